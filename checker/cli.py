@@ -1,0 +1,112 @@
+"""The ``bigactor`` command.
+
+    bigactor parse FILE…                          read and print normalised terms
+    bigactor query FILE --host NODE 'QUERY'       the observation [[QUERY]] at NODE
+    bigactor react FILE [--rule R] [--apply K]    every occurrence of each rule; apply one
+
+Exit status: 0 success, 1 a negative answer, 2 bad input or usage.  Bad input is
+reported in one line (``FILE:LINE:COL: message`` for text), never as a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+
+from .loading import UserError
+from .term_commands import parse_command, query_command, react_command
+
+
+def _parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="bigactor",
+        description="BigActors over bigraphs: the reference semantics of Pereira's thesis.",
+        epilog="Exit status: 0 success, 1 a negative answer, 2 bad input or usage.",
+    )
+    commands = top.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    def reading(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--bigmc",
+            action="store_true",
+            help="BigMC's reading: a token id_Control is one control, not an id and a control (D1)",
+        )
+        p.add_argument("--bars", action="store_true", help="print identified nodes as id_Control")
+
+    p = commands.add_parser(
+        "parse",
+        help="read BGM files and print them normalised",
+        description="Read BGM model files (and state logs: *.log, one term per line) and print "
+        "them normalised: siblings sorted, nodes as id:Control.  A model reads with the "
+        "concrete reading (id_Control is an id and a control), a state log with BigMC's.",
+    )
+    p.add_argument("files", nargs="+", metavar="FILE")
+    reading(p)
+    p.add_argument("--state-log", action="store_true", help="read every FILE as a state log")
+    p.add_argument("--concrete", action="store_true", help="read state logs with the concrete reading")
+    p.set_defaults(run=parse_command)
+
+    p = commands.add_parser(
+        "query",
+        help="interpret a query at a host",
+        description="Print [[QUERY]] at NODE in FILE's model term (thesis §2.2), with its interface. "
+        "QUERY is HOST, PARENT(q), CHILDREN(q), LINKED_TO(q) or HOSTED_AT(q).",
+    )
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("query", metavar="QUERY")
+    p.add_argument("--host", required=True, metavar="NODE", help="the node the query is relative to")
+    p.add_argument(
+        "--actor", action="append", default=[], metavar="NAME=NODE",
+        help="a bigActor NAME hosted at NODE, for HOSTED_AT (repeatable)",
+    )
+    p.add_argument("--json", action="store_true", help="print a JSON object")
+    reading(p)
+    p.set_defaults(run=query_command)
+
+    p = commands.add_parser(
+        "react",
+        help="list the occurrences of reaction rules, or apply one",
+        description="List every occurrence (decomposition B = C∘(R⊗id)∘d) of each rule of FILE in "
+        "its model term, numbered from 1; with --apply K, print the result of the K-th.",
+    )
+    p.add_argument("file", metavar="FILE")
+    p.add_argument(
+        "--rule", metavar="RULE",
+        help="only this rule, with its arguments if it has parameters: 'MOVE_HOST_TO(street1)'",
+    )
+    p.add_argument("--host", metavar="NODE", help="the node HOST stands for in --rule")
+    p.add_argument("--apply", type=int, metavar="K", help="apply the K-th occurrence and print the result")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    reading(p)
+    p.set_defaults(run=react_command)
+    return top
+
+
+def main(argv: Sequence[str] | None = None, stdout=None, stderr=None) -> int:
+    """Run the command line; returns the exit status."""
+    stdout = stdout or sys.stdout
+    stderr = stderr or sys.stderr
+    parser = _parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # argparse has printed the usage error or the help
+        return int(e.code or 0)
+    args.stdout, args.stderr = stdout, stderr
+    try:
+        return args.run(args)
+    except UserError as e:
+        print(f"bigactor: {e}", file=stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("bigactor: interrupted", file=stderr)
+        return 130
+
+
+def entry_point() -> None:
+    try:
+        sys.exit(main())
+    except BrokenPipeError:  # the reader of our output went away (`| head`)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)

@@ -1,0 +1,73 @@
+"""Reading the user's files: the only place where the project touches the disk for input.
+
+Every failure becomes a :class:`UserError` whose text is one line the command line
+prints as it is (``FILE:LINE:COL: message`` for bad text).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from semantics.bigraph import Bigraph
+from semantics.errors import BigraphError, RuleError, SourceError
+from semantics.model import Model, read_model
+from semantics.signature import Signature
+from semantics.syntax import parse
+from semantics.terms import TermReader
+
+
+class UserError(Exception):
+    """Bad input or usage: printed as one line, exit status 2."""
+
+
+def read_text(path: str) -> str:
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise UserError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise UserError(f"{path}: is a directory, not a file") from None
+    except UnicodeDecodeError as e:
+        raise UserError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    except OSError as e:
+        raise UserError(f"{path}: cannot read it ({e.strerror})") from None
+
+
+def load_model(path: str, *, bigmc: bool = False) -> Model:
+    """Read a BGM model file, or raise :class:`UserError`."""
+    text = read_text(path)
+    try:
+        return read_model(text, path, bigmc=bigmc)
+    except (SourceError, RuleError, BigraphError) as e:
+        raise UserError(str(e)) from None
+
+
+@dataclass(frozen=True)
+class StateLine:
+    """One state of a state log: its line number and the bigraph written there."""
+
+    line: int
+    bigraph: Bigraph
+
+
+def read_state_log(
+    path: str,
+    *,
+    signature: Signature | None = None,
+    bigmc: bool = True,
+) -> list[StateLine]:
+    """The states of a state log (one term per line, as the original runtime wrote
+    them; TRACE_FORMAT.md, *State logs*).  Blank lines are skipped.  By default each
+    ``id_Control`` token is a control, as BigMC read it; with no signature the controls
+    are inferred, consistently across all lines."""
+    reader = TermReader(signature, bigmc=bigmc)
+    states = []
+    for number, line in enumerate(read_text(path).split("\n"), start=1):
+        if not line.strip():
+            continue
+        try:
+            states.append(StateLine(number, reader.read(parse(line, "term", path, number)).bigraph))
+        except SourceError as e:
+            raise UserError(str(e)) from None
+    return states

@@ -1,0 +1,51 @@
+"""Errors raised by the semantics.
+
+Every refusal says what was refused and why, with the values involved, so that the
+command line can print it as one readable line instead of a traceback.  Errors about
+text carry a source position and print as ``FILE:LINE:COL: message``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+class BigraphError(Exception):
+    """A bigraph (or an operation on bigraphs) is ill-formed: Def 2.1, 2.3, 2.4."""
+
+
+class InterfaceError(BigraphError):
+    """Two bigraphs do not compose or tensor: their faces do not fit (Defs 2.3, 2.4)."""
+
+
+class SortingError(BigraphError):
+    """A bigraph breaks a formation rule of a place sorting (Def 2.2)."""
+
+    def __init__(self, violations: list[str]) -> None:
+        self.violations = violations
+        super().__init__("; ".join(violations))
+
+
+class RuleError(Exception):
+    """A reaction rule is ill-formed, or cannot be instantiated with the given values."""
+
+
+@dataclass(frozen=True)
+class Position:
+    """Where something was written: file (may be ``<string>``), 1-based line and column."""
+
+    source: str
+    line: int
+    column: int
+
+    def __str__(self) -> str:
+        return f"{self.source}:{self.line}:{self.column}"
+
+
+class SourceError(Exception):
+    """Bad input text: a syntax error or a semantic error found when reading it."""
+
+    def __init__(self, message: str, position: Position | None = None) -> None:
+        self.message = message
+        self.position = position
+        super().__init__(f"{position}: {message}" if position else message)
