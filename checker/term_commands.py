@@ -10,7 +10,7 @@ import json
 from argparse import Namespace
 from pathlib import Path
 
-from semantics.bigraph import Bigraph, Region
+from semantics.bigraph import Bigraph, Region, is_anonymous
 from semantics.decomposition import decompose, react
 from semantics.errors import RuleError, SourceError
 from semantics.matching import Occurrence, occurrences
@@ -102,12 +102,6 @@ def _rules(model: Model, agent: Bigraph, args: Namespace) -> list[Rule]:
         rules = model.rules(agent)
     except RuleError as e:
         raise UserError(str(e)) from None
-    skipped = [t.signature_text() for t in model.templates if t.parameters or t.uses_host]
-    if skipped:
-        print(
-            f"(not listed, they need --rule with arguments and --host: {', '.join(skipped)})",
-            file=args.stderr,
-        )
     return rules
 
 
@@ -137,9 +131,12 @@ def react_command(args: Namespace) -> int:
         listing = [{"index": k, "rule": r.label, **_describe(agent, r, o, args.bars)} for k, (r, o) in enumerate(found, 1)]
         print(json.dumps({"occurrences": listing}, indent=2), file=args.stdout)
     else:
+        skipped = [t.signature_text() for t in model.templates if (t.parameters or t.uses_host) and not args.rule]
+        if skipped:
+            print(f"(not listed, they need --rule with arguments and --host: {', '.join(skipped)})", file=args.stderr)
         for k, (rule, occurrence) in enumerate(found, 1):
             d = _describe(agent, rule, occurrence, args.bars)
-            nodes = ", ".join(f"{r}={b}" for r, b in d["nodes"].items()) or "no node"
+            nodes = ", ".join(f"{_redex_node(rule, r)}={b}" for r, b in d["nodes"].items()) or "no node"
             links = ", ".join(f"{r}={b}" for r, b in d["links"].items())
             parts = [f"{k}. {rule.label}: {nodes}", f"in {', '.join(d['places'])}"]
             if rule.redex.sites:
@@ -161,6 +158,16 @@ def _describe(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bool) ->
         "context": format_term(parts.context, bars=bars),
         "parameter": format_term(parts.parameter, bars=bars),
     }
+
+
+def _redex_node(rule: Rule, node: str) -> str:
+    """A redex node as a reader knows it: its id, or its control (numbered if the redex
+    has several nodes of that control)."""
+    if not is_anonymous(node):
+        return node
+    control = rule.redex.control_name(node)
+    alike = sorted(v for v in rule.redex.nodes_of_control(control) if is_anonymous(v))
+    return control if len(alike) == 1 else f"{control}{node}"
 
 
 def _show_parent(place) -> str:

@@ -5,7 +5,7 @@ of A with the outer names of B (by name); it is defined iff ``outer(B) = inner(A
 ``A ⊗ B`` puts the two side by side, shifting B's indices; their names must be disjoint.
 
     >>> from semantics.terms import parse_term
-    >>> street = parse_term("street1:Street[road].$0", names={"road"})
+    >>> street = parse_term("street1:Street[road].$0 | e/e")
     >>> print(compose(street, parse_term("sp:Smart[e]")))
     street1:Street[road].sp:Smart[e]
 

@@ -15,7 +15,9 @@ VF2 matcher decides.  So a visited set keyed by fingerprints never merges distin
 states silently.
 
     >>> from semantics.terms import parse_term
-    >>> parse_term("a | b.c") == parse_term("b.c | a")
+    >>> from semantics.signature import Signature
+    >>> K = Signature.of(a=0, b=0, c=0)
+    >>> parse_term("a | b.c", K) == parse_term("b.c | a", K)
     True
 """
 

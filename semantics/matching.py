@@ -183,6 +183,8 @@ class _Matcher:
         for i, place in enumerate(self.places):
             if place is not None and not self._context_place(place, image, set()):
                 return
+        # What holds the redex stays out of every parameter.
+        pinned = {a for v in image for a in B.ancestors(v)}
         # Inside a redex node, the children R does not name all go into its sites.
         inner_choices = []
         for u in self.order:
@@ -193,13 +195,15 @@ class _Matcher:
                 if extra:
                     return
                 continue
+            if any(c in pinned for c in extra):
+                return
             inner_choices.append(_deal(extra, sites, keep_some=False))
         for inner in itertools.product(*inner_choices):
             parameters: dict[int, list[Place]] = {j: [] for j in range(R.sites)}
             for dealt in inner:
                 for j, places in dealt.items():
                     parameters[j].extend(places)
-            yield from self._regions(0, list(self.places), parameters, image, set())
+            yield from self._regions(0, list(self.places), parameters, image, pinned)
 
     def _regions(
         self,
@@ -207,9 +211,11 @@ class _Matcher:
         places: list[Parent | None],
         parameters: dict[int, list[Place]],
         image: set[str],
-        claimed: set[Place],
+        pinned: set[Parent],
     ) -> Iterator[Occurrence]:
-        """Deal region i's place: its unnamed children to C or to the region's sites."""
+        """Place region i and deal out the children of its place: those R names are the
+        region's roots; the others stay in C or go into the region's sites — except
+        what is taken already, or holds the redex or another region (``pinned``)."""
         R, B = self.R, self.B
         if i == R.regions:
             yield Occurrence(
@@ -221,25 +227,23 @@ class _Matcher:
             )
             return
         sites = [c.index for c in R.children(Region(i)) if isinstance(c, Site)]
-        roots = {self.f[c] for c in R.node_children(Region(i))}
+        taken = {p for ps in parameters.values() for p in ps}
         if places[i] is None:
-            inside = {p for ps in parameters.values() for p in ps}
             candidates: Iterable[Parent] = [Region(r) for r in range(B.regions)] + sorted(B.nodes)
-            candidates = [p for p in candidates if self._context_place(p, image, inside)]
+            candidates = [p for p in candidates if self._context_place(p, image, taken)]
         else:
             candidates = [places[i]]
         for place in candidates:
+            holding = pinned | {place, *B.ancestors(place)}
             free = [
-                c for c in B.children(place)
-                if c not in roots and c not in claimed and c not in image
-            ]
+                c for c in B.children(place) if c not in image and c not in taken and c not in holding
+            ] if sites else []
             for dealt in _deal(free, sites, keep_some=True):
-                taken = [p for ps in dealt.values() for p in ps]
                 for j, ps in dealt.items():
                     parameters[j].extend(ps)
                 chosen = places[i]
                 places[i] = place
-                yield from self._regions(i + 1, places, parameters, image, claimed | roots | set(taken))
+                yield from self._regions(i + 1, places, parameters, image, holding)
                 places[i] = chosen
                 for j, ps in dealt.items():
                     del parameters[j][len(parameters[j]) - len(ps):]

@@ -15,9 +15,10 @@ runtime also wrote it:
 A file without declarations has its controls inferred from its terms.
 
     >>> m = read_model("%active a : 0; %active b : 0; a.b; a.$0 -> b.$0;")
-    >>> print(m.agent), [t.name for t in m.templates]
+    >>> print(m.agent)
     a.b
-    (None, ['r_0'])
+    >>> [t.name for t in m.templates]
+    ['r_0']
 """
 
 from __future__ import annotations

@@ -4,8 +4,9 @@ The instantiation map η is the identity: site ``$j`` of R' receives the paramet
 ``$j`` of R (R' may leave a site out, which discards that parameter).  A rule is written
 once, as a *template*, and instantiated for one use:
 
-* a named, parametric rule ``MOVE_HOST_TO(loc)`` names its parameters as nodes, and
-  ``HOST`` stands for the requesting bigActor's host, bound when the rule is used (D7);
+* a named, parametric rule ``MOVE_HOST_TO(loc)`` uses its parameters as nodes (or, in a
+  link list, as link names), and ``HOST`` stands for the requesting bigActor's host,
+  bound when the rule is used (D7);
 * nodes written with an identity match only that node; anonymous nodes match any node
   of their control (D1);
 * a link name that the model declares, or that is a link of the current bigraph, matches
@@ -103,6 +104,8 @@ class RuleTemplate:
         references: dict[str, Reference] = {}
         for parameter, argument in zip(self.parameters, arguments):
             references[parameter] = Reference(argument, _control_in(agent, argument))
+        # A parameter written where a link goes stands for a link name.
+        links = dict(zip(self.parameters, arguments))
         if self.uses_host:
             if host is None:
                 raise RuleError(f"{self.signature_text()} uses HOST, but no host is given")
@@ -111,8 +114,10 @@ class RuleTemplate:
             references[HOST] = Reference(host, agent.control_name(host))
         literal = frozenset(declared) | agent.outer
         try:
-            redex = reader.read(self.redex, references=references, any_site_labels=True, unwritten_links="keep")
-            reactum = reader.read(self.reactum, references=references, any_site_labels=True, unwritten_links="keep")
+            redex, reactum = (
+                reader.read(side, references=references, any_site_labels=True, unwritten_links="keep", link_arguments=links)
+                for side in (self.redex, self.reactum)
+            )
         except SourceError as e:
             raise RuleError(f"{self.signature_text()}: {e.message}" + (f" (at {e.position})" if e.position else "")) from None
         return _concrete(self, tuple(arguments), redex, reactum, literal)

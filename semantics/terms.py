@@ -102,7 +102,7 @@ class TermReader:
         references: Mapping[str, Reference] | None = None,
         any_site_labels: bool = False,
         unwritten_links: str = "error",
-        literal: Iterable[str] | None = None,
+        link_arguments: Mapping[str, str] | None = None,
     ) -> Built:
         """Build the bigraph of ``term``.
 
@@ -112,8 +112,10 @@ class TermReader:
         freely), otherwise sites must be ``$0 … $m-1``.  ``unwritten_links="keep"`` lets
         an identified node be written without links, meaning "its links, unchanged"
         (each port gets the variable ``_<node>_<i>``, shared by a rule's two sides);
-        ``"any"`` lets every node be (patterns: any links)."""
-        return _Build(self, references or {}, unwritten_links).run(term, names, any_site_labels)
+        ``"any"`` lets every node be (patterns: any links).  ``link_arguments`` replaces
+        link names (a rule's parameters that stand for links) by the names given."""
+        build = _Build(self, references or {}, unwritten_links, link_arguments or {})
+        return build.run(term, names, any_site_labels)
 
     # -- D1 ------------------------------------------------------------------------
 
@@ -140,7 +142,7 @@ class TermReader:
             return None, name
         if "_" in name.strip("_"):
             ident, control = name.rsplit("_", 1)
-            if control in self._controls or self.inferring:
+            if is_name(ident) and is_name(control) and (control in self._controls or self.inferring):
                 return ident, control
         known = "a declared control" if not self.inferring else "of the form id:Control or id_Control"
         raise SourceError(
@@ -170,10 +172,17 @@ class TermReader:
 class _Build:
     """One run of the reader over one term."""
 
-    def __init__(self, reader: TermReader, references: Mapping[str, Reference], unwritten: str):
+    def __init__(
+        self,
+        reader: TermReader,
+        references: Mapping[str, Reference],
+        unwritten: str,
+        link_arguments: Mapping[str, str],
+    ):
         self.reader = reader
         self.references = references
         self.unwritten = unwritten
+        self.link_arguments = link_arguments
         self.controls: dict[str, str] = {}
         self.parent: dict[str, Parent] = {}
         self.ports: dict[str, tuple[str, ...]] = {}
@@ -324,6 +333,7 @@ class _Build:
         for scope in reversed(self.scopes):
             if name in scope:
                 return scope[name]
+        name = self.link_arguments.get(name, name)
         self.outer.add(name)
         return name
 

@@ -1,0 +1,118 @@
+"""The ``bigactor`` command: parse, query, react; exit statuses; no traceback for bad input."""
+
+from __future__ import annotations
+
+import io
+import json
+import subprocess
+import sys
+
+import pytest
+
+from checker.cli import main
+from paths import corpus_root
+
+CITY = "paper_examples/fig2_3_city.bgm"
+
+
+def run(*argv: str) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    status = main(list(argv), stdout=out, stderr=err)
+    return status, out.getvalue(), err.getvalue()
+
+
+def test_parse_prints_a_normalised_model_that_reads_back(tmp_path):
+    status, out, _ = run("parse", CITY)
+    assert status == 0 and "%rule MOVE_HOST_TO(loc) HOST.$0 || loc.$1 -> nil || loc.(HOST.$0 | $1);" in out
+    again = tmp_path / "again.bgm"
+    again.write_text(out)
+    assert run("parse", str(again))[1] == out
+
+
+def test_parse_refuses_bad_files_with_file_line_column():
+    status, out, err = run("parse", str(corpus_root() / "bars-scala" / "oilSpill.bgm"), CITY)
+    assert status == 2
+    assert err.strip().endswith("oilSpill.bgm:15:14: unexpected end of input; expected ';', '->'")
+    assert "# paper_examples/fig2_3_city.bgm" in out  # the good file is still printed
+
+
+def test_parse_reads_state_logs_line_by_line():
+    log = corpus_root() / "bars-scala" / "logs" / "LOG_2013-02-20_02-01-14.log"
+    status, out, _ = run("parse", str(log))
+    assert status == 0
+    assert out.splitlines() == [
+        "l0_Location[x].(u0_UAV[y] | u1_UAV[y]) | l1_Location[x]",
+        "l0_Location[x].u1_UAV[y] | l1_Location[x].u0_UAV[y]",
+    ]
+
+
+def test_query_prints_the_observation_and_its_interface():
+    status, out, _ = run("query", CITY, "--host", "srv", "LINKED_TO(HOST)")
+    assert status == 0
+    assert out.splitlines() == [
+        "wlan0:Wlan[network].$0 || wlan1:Wlan[network].$1 || wlan2:Wlan[network].$2",
+        "  : ⟨3, ∅⟩ → ⟨3, {network}⟩",
+    ]
+    status, out, _ = run("query", CITY, "--host", "srv", "LINKED_TO(HOST)", "--json")
+    report = json.loads(out)
+    assert report["nodes"] == ["wlan0", "wlan1", "wlan2"] and report["outer"] == {"regions": 3, "names": ["network"]}
+
+
+def test_an_undefined_query_is_a_negative_answer():
+    status, out, _ = run("query", CITY, "--host", "sp", "PARENT(PARENT(HOST))")
+    assert status == 1 and "is undefined" in out and "(D3)" in out
+
+
+def test_hosted_at_takes_actors_from_the_command_line():
+    status, out, _ = run("query", CITY, "--host", "sp", "HOSTED_AT(LINKED_TO(PARENT(HOST)))", "--actor", "a=street3")
+    assert (status, out.strip()) == (0, "{a}")
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (("query", CITY, "--host", "nobody", "HOST"), "--host nobody: not a node"),
+        (("query", CITY, "--host", "sp", "CHILDREN(CHILDREN(HOST))"), "<query>:1:10: unexpected 'CHILDREN'"),
+        (("query", "missing.bgm", "--host", "sp", "HOST"), "missing.bgm: no such file"),
+        (("react", CITY, "--rule", "MOVE_HOST_TO(street1)"), "uses HOST, but no host is given"),
+        (("react", CITY, "--rule", "MOVE_HOST_TO", "--host", "sp"), "takes 1 argument, 0 given"),
+        (("react", CITY, "--rule", "FLY(street1)", "--host", "sp"), "has no rule FLY"),
+        (("react", CITY, "--apply", "9"), "--apply 9: there are 5 occurrences"),
+        (("react", CITY, "--rule", "MOVE_HOST_TO(street1", "--host", "sp"), "cannot read the rule"),
+    ],
+)
+def test_bad_input_is_one_line_and_status_2(argv, message):
+    status, out, err = run(*argv)
+    assert status == 2 and message in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_react_lists_every_occurrence_and_applies_one():
+    status, out, _ = run("react", CITY, "--rule", "MOVE")
+    assert status == 0 and len(out.splitlines()) == 5
+    assert out.splitlines()[1].startswith("2. MOVE: Smart=sp, Street=street1  in street2, region 0")
+    status, out, _ = run("react", CITY, "--rule", "MOVE_HOST_TO(street1)", "--host", "sp", "--apply", "1")
+    assert status == 0 and "street1:Street[road].(build2:Building | build3:Building | sp:Smart[e])" in out
+    status, out, _ = run("react", CITY, "--rule", "CONNECT_HOST_TO(wlan0)", "--host", "sp")
+    assert (status, out.strip()) == (1, "no occurrence")
+
+
+def test_react_json_lists_context_and_parameter():
+    status, out, _ = run("react", CITY, "--rule", "MOVE_HOST_TO(street3)", "--host", "sp", "--json")
+    (only,) = json.loads(out)["occurrences"]
+    assert only["nodes"] == {"sp": "sp", "street3": "street3"}
+    assert only["parameter"] == "nil || wlan0:Wlan[network]"
+
+
+def test_usage_errors_are_status_2(capsys):
+    assert main(["react"]) == 2
+    assert main(["nonsense"]) == 2
+    assert main(["--help"]) == 0
+
+
+def test_the_installed_command_runs():
+    done = subprocess.run(
+        [sys.executable, "-m", "checker", "query", CITY, "--host", "sp", "PARENT(HOST)"],
+        capture_output=True, text=True,
+    )
+    assert done.returncode == 0 and done.stdout.startswith("street2:Street[road].$0")

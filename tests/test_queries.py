@@ -1,0 +1,112 @@
+"""Queries (§2.2, §4.6): interfaces as defined, D3, and Def 2.7's composability."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from semantics.decomposition import decompose
+from semantics.errors import SourceError
+from semantics.queries import (
+    ChildrenOf,
+    Host,
+    HostedAt,
+    LinkedTo,
+    ParentOf,
+    QueryUndefined,
+    interpret,
+    locate,
+    parse_query,
+    size,
+)
+from semantics.terms import parse_term
+from oracle import identical
+from strategies import SIGNATURE, bigraphs
+
+
+def node_queries(depth: int = 3):
+    return st.recursive(st.just(Host()), lambda q: q.map(ParentOf), max_leaves=depth)
+
+
+def queries():
+    node = node_queries()
+    return st.one_of(node, node.map(ChildrenOf), node.map(LinkedTo))
+
+
+@pytest.mark.parametrize("text", ["HOST", "PARENT(HOST)", "CHILDREN(PARENT(HOST))", "LINKED_TO(HOST)",
+                                  "HOSTED_AT(LINKED_TO(PARENT(HOST)))", " PARENT ( PARENT(HOST) ) "])
+def test_queries_read_and_print(text):
+    assert str(parse_query(text)) == text.replace(" ", "")
+
+
+@pytest.mark.parametrize(
+    "text, column, message",
+    [
+        ("CHILDREN(CHILDREN(HOST))", 10, "unexpected 'CHILDREN'; expected 'HOST', 'PARENT'"),
+        ("LINKED_TO(HOST", 15, "unexpected end of input; expected ')'"),
+        ("host", 1, "unexpected character 'h'"),
+        ("PARENT(HOST))", 13, "unexpected ')'; expected end of input"),
+    ],
+)
+def test_query_syntax_errors_say_where(text, column, message):
+    with pytest.raises(SourceError) as refused:
+        parse_query(text)
+    assert refused.value.position.column == column and refused.value.message == message
+
+
+def test_size_counts_terminal_symbols():
+    assert size(parse_query("HOSTED_AT(CHILDREN(PARENT(HOST)))")) == 4
+
+
+@settings(max_examples=300, suppress_health_check=list(HealthCheck), deadline=None)
+@given(bigraphs(ground=True, max_nodes=7), queries(), st.data())
+def test_every_defined_observation_composes_back_into_the_bigraph(B, query, data):
+    """Def 2.7: ``B = C ∘ [[q]]^B_h ∘ d`` (with the identity on the parameters' names)."""
+    if not len(B):
+        return
+    host = data.draw(st.sampled_from(sorted(B.nodes)))
+    try:
+        observed = interpret(query, B, host)
+    except QueryUndefined as e:
+        assert "is undefined" in str(e) and "(D3)" in str(e)
+        return
+    # the interfaces of the definitions
+    assert not observed.inner
+    if isinstance(query, (Host, ParentOf)):
+        assert (observed.sites, observed.regions, len(observed)) == (1, 1, 1)
+    elif isinstance(query, ChildrenOf):
+        assert observed.regions == 1 and observed.sites == len(observed)
+    else:
+        assert observed.regions == observed.sites == len(observed)
+    assert observed.outer == {
+        y for v in observed.nodes for y in observed.ports(v)
+    }  # an outer name per link, no idle name
+    occurrence = locate(query, B, host)
+    if occurrence is None:  # LINKED_TO saw a node and one of its descendants
+        assert isinstance(query, LinkedTo)
+        return
+    assert identical(decompose(B, observed, occurrence).recompose(), B)
+
+
+def test_d3_parent_of_a_root_node_is_undefined(city):
+    with pytest.raises(QueryUndefined) as undefined:
+        interpret(parse_query("CHILDREN(PARENT(PARENT(HOST)))"), city, "sp")
+    assert str(undefined.value) == "PARENT(PARENT(HOST)) is undefined: the parent of street2 (PARENT(HOST)) is region 0 (D3)"
+    with pytest.raises(QueryUndefined, match="the host ghost is not a node"):
+        interpret(parse_query("HOST"), city, "ghost")
+
+
+def test_hosted_at_gives_the_bigactors_at_the_observed_nodes(city):
+    hosted = {"street3": ["a"], "street5": ["b"], "sp": ["app"], "street1": ["c", "d"]}
+    assert interpret(parse_query("HOSTED_AT(LINKED_TO(PARENT(HOST)))"), city, "sp", hosted) == ("a", "c", "d")
+    assert interpret(parse_query("HOSTED_AT(HOST)"), city, "sp", hosted) == ("app",)
+    assert interpret(parse_query("HOSTED_AT(HOST)"), city, "sp") == ()
+
+
+def test_edges_become_outer_names_of_the_observation():
+    B = parse_term("/e (a:B[e] | b:B[e]) | c:B[x]", SIGNATURE)
+    observed = interpret(parse_query("HOST"), B, "a")
+    assert observed.outer == {"y_e"}  # Def: an outer name y_e for each edge e of the host
+    linked = interpret(parse_query("LINKED_TO(HOST)"), B, "a")
+    assert set(linked.nodes) == {"b"} and linked.outer == {"y_e"}
