@@ -23,7 +23,6 @@ from semantics.bigraph import Bigraph, Region  # noqa: E402
 from semantics.decomposition import react  # noqa: E402
 from semantics.matching import occurrences  # noqa: E402
 from semantics.model import read_model  # noqa: E402
-from semantics.signature import Signature  # noqa: E402
 
 CORPUS = ROOT.parent / "shared" / "corpus"
 

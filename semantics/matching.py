@@ -180,7 +180,7 @@ class _Matcher:
             # A closed edge of R is all of its image: no point of it outside the redex.
             if len(B.points(b)) != len(R.points(e)):
                 return
-        for i, place in enumerate(self.places):
+        for place in self.places:
             if place is not None and not self._context_place(place, image, set()):
                 return
         # What holds the redex stays out of every parameter.

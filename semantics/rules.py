@@ -28,7 +28,7 @@ nodes of R' created.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
 from .algebra import with_outer_names
@@ -133,7 +133,7 @@ def _concrete(template: RuleTemplate, arguments, redex, reactum, literal: frozen
     if R.regions != R1.regions:
         raise RuleError(f"{what}: the redex has {R.regions} regions but the reactum {R1.regions}")
     eta = []
-    for label, k in sorted(reactum.site_labels.items(), key=lambda item: item[1]):
+    for label in sorted(reactum.site_labels, key=reactum.site_labels.get):
         if label not in redex.site_labels:
             raise RuleError(f"{what}: the reactum's site ${label} is not a site of the redex")
         eta.append(redex.site_labels[label])
@@ -172,40 +172,24 @@ def _correspondence(redex, reactum) -> dict[str, str]:
 # ---- checks on the text of a template, at load time ----
 
 
+def _subterms(term: Term) -> Iterator[Term]:
+    """``term`` and every term inside it, in the order written."""
+    yield term
+    if isinstance(term, NodeTerm) and term.body is not None:
+        yield from _subterms(term.body)
+    elif isinstance(term, (Merge, Regions)):
+        for item in term.items:
+            yield from _subterms(item)
+    elif isinstance(term, Closure):
+        yield from _subterms(term.body)
+
+
 def _nodes(term: Term) -> list[NodeTerm]:
-    found: list[NodeTerm] = []
-
-    def walk(t: Term) -> None:
-        if isinstance(t, NodeTerm):
-            found.append(t)
-            if t.body is not None:
-                walk(t.body)
-        elif isinstance(t, (Merge, Regions)):
-            for item in t.items:
-                walk(item)
-        elif isinstance(t, Closure):
-            walk(t.body)
-
-    walk(term)
-    return found
+    return [t for t in _subterms(term) if isinstance(t, NodeTerm)]
 
 
 def _sites(term: Term) -> list[SiteTerm]:
-    found: list[SiteTerm] = []
-
-    def walk(t: Term) -> None:
-        if isinstance(t, SiteTerm):
-            found.append(t)
-        elif isinstance(t, NodeTerm) and t.body is not None:
-            walk(t.body)
-        elif isinstance(t, (Merge, Regions)):
-            for item in t.items:
-                walk(item)
-        elif isinstance(t, Closure):
-            walk(t.body)
-
-    walk(term)
-    return found
+    return [t for t in _subterms(term) if isinstance(t, SiteTerm)]
 
 
 def _region_count(term: Term) -> int:
@@ -218,14 +202,18 @@ def check_template(template: RuleTemplate, reader: TermReader) -> None:
     """What can be checked before a template is used: every node name resolves (to a
     control, a known node, a parameter or HOST), sites and regions agree.  Raises
     :class:`SourceError` at the offending place."""
-    references = {p: Reference(p) for p in template.parameters}
-    references[HOST] = Reference(HOST)
+    stand_ins = {*template.parameters, HOST}
     for node in _nodes(template.redex) + _nodes(template.reactum):
-        _, control = reader.resolve(node, references)
-        if control is not None:
-            reader.control_for(
-                control,
-                None if node.links is None else len(node.links),
+        if node.name in stand_ins:
+            if node.control is not None:  # `loc:Location`: the control must exist
+                reader.control_for(node.control, None if node.links is None else len(node.links), node.pos)
+            continue
+        ident, control = reader.resolve(node, {})
+        arity = reader.control_for(control, None if node.links is None else len(node.links), node.pos).arity
+        if ident is None and node.links is None and arity:
+            raise SourceError(
+                f"node {node.name} has control {control} of arity {arity}: give its "
+                f"{arity} link{'s' if arity > 1 else ''} (only identified nodes keep theirs unwritten)",
                 node.pos,
             )
     labels = {s.label for s in _sites(template.redex)}

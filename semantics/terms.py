@@ -121,8 +121,8 @@ class TermReader:
 
     def resolve(
         self, node: NodeTerm, references: Mapping[str, Reference]
-    ) -> tuple[str | None, str | None]:
-        """(node id or None for anonymous, control or None if taken from elsewhere)."""
+    ) -> tuple[str | None, str]:
+        """(the node's id, or None for an anonymous node; its control)."""
         name = node.name
         if name in references:
             ref = references[name]
@@ -131,7 +131,10 @@ class TermReader:
                     f"{name} is {ref.node}, a node of control {ref.control}, not {node.control}",
                     node.pos,
                 )
-            return ref.node, node.control or ref.control
+            control = node.control or ref.control
+            if control is None:
+                raise SourceError(f"{name} is {ref.node}, which is not a node of the bigraph", node.pos)
+            return ref.node, control
         if node.control is not None:
             return name, node.control
         if self.bigmc:
@@ -280,8 +283,6 @@ class _Build:
 
     def node(self, term: NodeTerm, parent: Parent) -> None:
         ident, control_name = self.reader.resolve(term, self.references)
-        if control_name is None:
-            raise SourceError(f"the control of node {term.name} is unknown", term.pos)
         links_given = None if term.links is None else len(term.links)
         keep = term.links is None and (
             self.unwritten == "any" or (ident is not None and self.unwritten == "keep")

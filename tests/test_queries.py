@@ -11,7 +11,6 @@ from semantics.errors import SourceError
 from semantics.queries import (
     ChildrenOf,
     Host,
-    HostedAt,
     LinkedTo,
     ParentOf,
     QueryUndefined,
