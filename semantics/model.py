@@ -101,9 +101,10 @@ class Model:
         ]
 
 
-def read_model(text: str, source: str = "<string>", *, bigmc: bool = False) -> Model:
-    """Read a model file's text.  Raises :class:`SourceError` at the first problem."""
-    statements = parse(text, "model", source)
+def read_model(text: str, source: str = "<string>", *, bigmc: bool = False, first_line: int = 1) -> Model:
+    """Read a model file's text (which begins at line ``first_line`` of ``source``).
+    Raises :class:`SourceError` at the first problem."""
+    statements = parse(text, "model", source, first_line)
     declarations = [s for s in statements if isinstance(s, ControlDecl)]
     bars = not bigmc and bool(declarations) and all("_" in d.name.strip("_") for d in declarations)
     controls: dict[str, tuple[Control, Position]] = {}

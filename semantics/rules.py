@@ -76,7 +76,7 @@ class RuleTemplate:
 
     @property
     def uses_host(self) -> bool:
-        return any(n.name == HOST and n.control is None for n in _nodes(self.redex) + _nodes(self.reactum))
+        return any(n.name == HOST and n.control is None for n in template_nodes(self.redex) + template_nodes(self.reactum))
 
     def signature_text(self) -> str:
         return f"{self.name}({', '.join(self.parameters)})" if self.parameters else self.name
@@ -184,7 +184,8 @@ def _subterms(term: Term) -> Iterator[Term]:
         yield from _subterms(term.body)
 
 
-def _nodes(term: Term) -> list[NodeTerm]:
+def template_nodes(term: Term) -> list[NodeTerm]:
+    """The node terms of a rule's side, in the order written."""
     return [t for t in _subterms(term) if isinstance(t, NodeTerm)]
 
 
@@ -203,7 +204,7 @@ def check_template(template: RuleTemplate, reader: TermReader) -> None:
     control, a known node, a parameter or HOST), sites and regions agree.  Raises
     :class:`SourceError` at the offending place."""
     stand_ins = {*template.parameters, HOST}
-    for node in _nodes(template.redex) + _nodes(template.reactum):
+    for node in template_nodes(template.redex) + template_nodes(template.reactum):
         if node.name in stand_ins:
             if node.control is not None:  # `loc:Location`: the control must exist
                 reader.control_for(node.control, None if node.links is None else len(node.links), node.pos)

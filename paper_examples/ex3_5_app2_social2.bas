@@ -1,0 +1,19 @@
+# Example 3.5 (Fig 3.14): app2, hosted at the smartphone sp, moves to street1, takes a
+# photo of the street (the observation CHILDREN(PARENT(HOST))), moves to street3,
+# connects to wlan0 and sends the photo to social2, hosted at the server srv.
+system ex3_5_app2_social2;
+model "fig2_3_city.bgm";
+
+bigactor app2 hosted_at sp {
+  control(MOVE_HOST_TO(street1));
+  observe(CHILDREN(PARENT(HOST)));
+  ready(photo);
+  control(MOVE_HOST_TO(street3));
+  control(CONNECT_HOST_TO(wlan0));
+  send(social2, photo);
+}
+
+bigactor social2 hosted_at srv with log = [] {
+  ready(photo);
+  log = photo :: log;
+}

@@ -1,0 +1,248 @@
+"""BigActor configurations ``⟨α | host | μ | η | B⟩`` (thesis Def 3.2, Fig 3.12).
+
+* α: the bigActors ``[E ⊢ b]_a``, each with its environment E and its behaviour b (a
+  continuation: the statements still to run, the next one first);
+* host: the node each bigActor is hosted at;
+* μ: the pending messages ``⟨a ⇐ v⟩``, a multiset;
+* η: the pending requests ``(a, cmd)``, kept in request order (Def 3.4 needs it);
+* B: the bigraph.
+
+Configurations are immutable values.  Their fingerprint is the same in every process,
+and equality is exact (values compare by their canonical text and as values; the
+bigraph up to support), so a visited set never merges two distinct configurations.
+The plain actor configurations of Fig 3.6, ``⟨α | μ⟩``, are those with no host, no
+requests and no bigraph.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Union
+
+from .behaviour import Stmt, next_step, unfold
+from .bigraph import Bigraph
+from .queries import Query
+from .values import Value, canonical, show
+
+
+@dataclass(frozen=True)
+class Actor:
+    """``[E ⊢ b]_a`` without its name: environment, continuation, and how many
+    bigActors it has created (D9: its children are ``a.1``, ``a.2``, …)."""
+
+    env: tuple[tuple[str, Value], ...]
+    continuation: tuple[Stmt, ...]
+    created: int = 0
+
+    @classmethod
+    def make(cls, env: Mapping[str, Value], continuation: tuple[Stmt, ...], created: int = 0) -> Actor:
+        return cls(tuple(sorted(env.items())), unfold(continuation), created)
+
+    @property
+    def environment(self) -> dict[str, Value]:
+        return dict(self.env)
+
+    @property
+    def next(self) -> Stmt | None:
+        """The next statement; None when the behaviour is ``nil``."""
+        return next_step(self.continuation)
+
+    def key(self) -> tuple:
+        return (
+            tuple((x, canonical(v)) for x, v in self.env),
+            tuple(s.pp for s in self.continuation),
+            self.created,
+        )
+
+
+@dataclass(frozen=True)
+class Message:
+    """``⟨to ⇐ value⟩``."""
+
+    to: str
+    value: Value
+
+    def key(self) -> tuple[str, str]:
+        return (self.to, canonical(self.value))
+
+    def __str__(self) -> str:
+        return f"⟨{self.to} ⇐ {show(self.value)}⟩"
+
+
+@dataclass(frozen=True)
+class SendRequest:
+    to: str
+    value: Value
+
+
+@dataclass(frozen=True)
+class ObserveRequest:
+    query: Query
+
+
+@dataclass(frozen=True)
+class ControlRequest:
+    """``control(u)`` with u named by its rule and arguments (node or link names);
+    HOST is bound when the request is served (D7)."""
+
+    rule: str
+    args: tuple[str, ...]
+
+    @property
+    def call(self) -> str:
+        return f"{self.rule}({', '.join(self.args)})" if self.args else self.rule
+
+
+@dataclass(frozen=True)
+class MigrateRequest:
+    to: str
+
+
+RequestCommand = Union[SendRequest, ObserveRequest, ControlRequest, MigrateRequest]
+
+
+@dataclass(frozen=True)
+class Request:
+    """``(a, cmd)`` in η: the command's arguments evaluated when it was requested;
+    ``text`` is the command as written (``send(social2, photo)``), for labels."""
+
+    actor: str
+    command: RequestCommand
+    text: str = field(compare=False)
+
+    def key(self) -> tuple:
+        c = self.command
+        if isinstance(c, SendRequest):
+            args: tuple = ("send", c.to, canonical(c.value))
+        elif isinstance(c, ObserveRequest):
+            args = ("observe", str(c.query))
+        elif isinstance(c, ControlRequest):
+            args = ("control", c.rule, c.args)
+        else:
+            args = ("migrate", c.to)
+        return (self.actor, args)
+
+    @property
+    def kind(self) -> str:
+        return {SendRequest: "send", ObserveRequest: "observe", ControlRequest: "control", MigrateRequest: "migrate"}[
+            type(self.command)
+        ]
+
+    def __str__(self) -> str:
+        return f"({self.actor}, {self.text})"
+
+
+@dataclass(frozen=True, eq=False)
+class Configuration:
+    """``⟨α | host | μ | η | B⟩``."""
+
+    actors: tuple[tuple[str, Actor], ...]
+    hosts: tuple[tuple[str, str], ...]
+    messages: tuple[Message, ...]
+    requests: tuple[Request, ...]
+    bigraph: Bigraph | None
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @classmethod
+    def make(
+        cls,
+        actors: Mapping[str, Actor],
+        hosts: Mapping[str, str],
+        messages: Iterable[Message],
+        requests: Iterable[Request],
+        bigraph: Bigraph | None,
+    ) -> Configuration:
+        """A configuration; μ is sorted (it is a multiset), η keeps its order."""
+        return cls(
+            tuple(sorted(actors.items())),
+            tuple(sorted(hosts.items())),
+            tuple(sorted(messages, key=Message.key)),
+            tuple(requests),
+            bigraph,
+        )
+
+    def replace(self, **changes) -> Configuration:
+        parts = {
+            "actors": dict(self.actors),
+            "hosts": dict(self.hosts),
+            "messages": self.messages,
+            "requests": self.requests,
+            "bigraph": self.bigraph,
+        }
+        parts.update(changes)
+        return Configuration.make(**parts)
+
+    # -- reading ---------------------------------------------------------------------
+
+    def actor(self, name: str) -> Actor | None:
+        return dict(self.actors).get(name)
+
+    @property
+    def alpha(self) -> dict[str, Actor]:
+        return dict(self.actors)
+
+    def host(self, name: str) -> str | None:
+        """host(a); None for a bigActor that is not hosted (or gone, D5)."""
+        return dict(self.hosts).get(name)
+
+    @property
+    def hosted(self) -> dict[str, list[str]]:
+        """Each node → the bigActors it hosts (for HOSTED_AT, §4.6)."""
+        found: dict[str, list[str]] = {}
+        for a, node in self.hosts:
+            found.setdefault(node, []).append(a)
+        return found
+
+    def is_terminal(self) -> bool:
+        """Def 3.9: μ = ∅, η = ∅, and every bigActor waits for a message (or α = ∅)."""
+        from .behaviour import Ready
+
+        return (
+            not self.messages
+            and not self.requests
+            and all(isinstance(actor.next, Ready) for _, actor in self.actors)
+        )
+
+    # -- value semantics -------------------------------------------------------------
+
+    def key(self) -> tuple:
+        found = self._cache.get("key")
+        if found is None:
+            found = self._cache["key"] = (
+                tuple((a, actor.key()) for a, actor in self.actors),
+                self.hosts,
+                tuple(m.key() for m in self.messages),
+                tuple(r.key() for r in self.requests),
+            )
+        return found
+
+    def fingerprint(self) -> str:
+        """A hex digest, the same in every process, equal for equal configurations."""
+        found = self._cache.get("fingerprint")
+        if found is None:
+            bigraph = self.bigraph.fingerprint() if self.bigraph is not None else "-"
+            found = self._cache["fingerprint"] = hashlib.blake2b(
+                repr((self.key(), bigraph)).encode(), digest_size=16
+            ).hexdigest()
+        return found
+
+    def __hash__(self) -> int:
+        return int(self.fingerprint()[:16], 16)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Configuration):
+            return NotImplemented
+        if self is other:
+            return True
+        if self.fingerprint() != other.fingerprint() or self.key() != other.key():
+            return False
+        # canonical texts agree; compare the values too (a bigraph's text is its
+        # fingerprint, which is not a proof of equality)
+        return (
+            self.bigraph == other.bigraph
+            and self.actors == other.actors
+            and self.messages == other.messages
+            and [r.command for r in self.requests] == [r.command for r in other.requests]
+        )

@@ -1,0 +1,65 @@
+"""A BigActor system as a spec describes it: the model (signature, rules, initial
+bigraph), the bigActors with their hosts and behaviours, named behaviours, and the
+locality policy (D4).  Its :meth:`~System.initial` configuration is where executions
+start (``⟨α | host | ∅ | ∅ | B⟩``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from .behaviour import Definition, Stmt
+from .configuration import Actor, Configuration
+from .errors import Position
+from .locality import Locality
+from .model import Model
+from .values import Value
+
+SEMANTICS = ("bigactor", "actor")
+
+
+@dataclass(frozen=True)
+class ActorSpec:
+    """One bigActor of the spec: ``bigactor NAME hosted_at HOST with E { b }``."""
+
+    name: str
+    host: str | None
+    env: tuple[tuple[str, Value], ...]
+    body: tuple[Stmt, ...]
+    locality: Locality | None = None
+    position: Position | None = None
+
+
+@dataclass(frozen=True)
+class System:
+    name: str
+    semantics: str
+    """``bigactor`` (Fig 3.13) or ``actor`` (Fig 3.6)."""
+    model: Model | None
+    actors: tuple[ActorSpec, ...]
+    definitions: Mapping[str, Definition] = field(default_factory=dict)
+    locality: Locality = field(default_factory=Locality)
+    source: str = "<spec>"
+
+    def initial(self) -> Configuration:
+        return Configuration.make(
+            {a.name: Actor.make(dict(a.env), a.body) for a in self.actors},
+            {a.name: a.host for a in self.actors if a.host is not None},
+            (),
+            (),
+            self.model.agent if self.model is not None else None,
+        )
+
+    def locality_of(self, actor: str) -> Locality:
+        """The locality policy of a bigActor: its own, its creator's (``a.1`` is a's
+        child), or the spec's."""
+        specs = {a.name: a for a in self.actors}
+        name = actor
+        while True:
+            spec = specs.get(name)
+            if spec is not None and spec.locality is not None:
+                return spec.locality
+            if "." not in name:
+                return self.locality
+            name = name.rsplit(".", 1)[0]

@@ -1,0 +1,66 @@
+"""Transitions and their labels, shared by the BigActor (Fig 3.13), actor (Fig 3.6)
+and, later, logical-space semantics: the one interface the explorer, the REPL and the
+trace checker use.
+
+Labels print as the thesis prints them (SEMANTICS.md §2)::
+
+    ⟨req : app2, control(MOVE_HOST_TO(street1))⟩   ⟨ctr : app2, MOVE_HOST_TO(street1)⟩
+    ⟨rcv : social2, ⟨social2 ⇐ photo⟩⟩               ⟨nil : app2⟩
+
+and in ASCII for terminals and files that want it (``<rcv : social2, <social2 <= …>>``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .configuration import Configuration, Message, Request
+
+
+@dataclass(frozen=True)
+class Label:
+    """``⟨rule : actor, parts…⟩``; ``parts`` are already printed."""
+
+    rule: str
+    actor: str
+    parts: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return "⟨" + f"{self.rule} : " + ", ".join((self.actor, *self.parts)) + "⟩"
+
+    def ascii(self) -> str:
+        return str(self).replace("⟨", "<").replace("⟩", ">").replace("⇐", "<=").replace("→", "->")
+
+
+@dataclass(frozen=True)
+class Transition:
+    """``c —λ→ c'``, with what a trace records of it."""
+
+    label: Label
+    target: Configuration
+    event: dict[str, Any] = field(compare=False)
+    """The trace event (TRACE_FORMAT.md) that names this instance."""
+    served: Request | None = field(default=None, compare=False)
+    """The request of η that this transition consumes (⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩)."""
+    output: str | None = field(default=None, compare=False)
+    """What a ``print`` step printed."""
+    message: Message | None = field(default=None, compare=False)
+    """The message this transition puts in μ (⟨obs⟩, ⟨snd⟩) or takes from it (⟨rcv⟩)."""
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """Why something that waits cannot move: the rule, the premise, the values."""
+
+    rule: str
+    actor: str
+    subject: str
+    """What waits: a request ``(a, cmd)`` or an actor's next command."""
+    premise: str
+    reason: str
+    request: Request | None = field(default=None, compare=False)
+    """The request of η that waits, if it is a request that waits."""
+
+    def __str__(self) -> str:
+        return f"⟨{self.rule}⟩ {self.subject}: {self.premise} is false — {self.reason}"

@@ -1,0 +1,470 @@
+"""Reading ``.bas`` files ("BigActor system") into :class:`semantics.system.System`.
+
+The grammar is ``specs/bas.lark`` (it imports the query grammar).  Reading checks every
+name once, when the spec is loaded, so that a run never stops halfway on a typo:
+unknown rules, nodes, actors, variables, functions and behaviours, and wrong numbers of
+arguments, are errors with ``FILE:LINE:COL``.
+
+Names in expressions are resolved in this order: a variable of the bigActor, a
+bigActor of the spec, a node (of the initial bigraph, of the model's declarations, or
+of a ``nodes`` line), a control.  Sugar becomes the statements of Fig 3.12:
+
+* ``receive x { case e1 => b1 … case _ => b }`` is ``ready(x); if e1 {b1} else … {b}``
+  (no ``case _``: nothing is done with an unmatched message);
+* ``for x in e { b }`` is ``_for = e; while !empty(_for) { x = first(_for);
+  _for = rest(_for); b }``;
+* ``spawn at h { b }`` is ``new { migrate(h); b }``; ``x = new {…}`` and
+  ``x = spawn at h {…}`` also bind x, in the creator, to the new bigActor's name.
+
+    >>> system = read_spec('''
+    ...   model { %active Room : 0; %active Bot : 1; r0:Room.b0:Bot[w] | r1:Room; }
+    ...   bigactor a hosted_at b0 { observe(PARENT(HOST)); ready(where); print(where); }
+    ... ''')
+    >>> [str(s) for s in system.actors[0].body]
+    ['observe(PARENT(HOST))', 'ready(where)', 'print(where)']
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from collections.abc import Callable
+from functools import cache
+from importlib import resources
+from pathlib import Path
+
+from lark import Lark, Token, Tree
+
+import semantics.grammar
+from semantics.behaviour import (
+    Apply,
+    Assign,
+    BinOp,
+    CallDef,
+    Control,
+    Definition,
+    Expr,
+    If,
+    Index,
+    Lambda,
+    ListE,
+    Lit,
+    Loop,
+    MapE,
+    Migrate,
+    New,
+    Nil,
+    Not,
+    Observe,
+    Print,
+    Ready,
+    SelfName,
+    Send,
+    Stmt,
+    TupleE,
+    Var,
+    While,
+)
+from semantics.errors import Position, SourceError
+from semantics.host_language import BUILTINS, EvalError, evaluate
+from semantics.locality import Locality
+from semantics.model import Model, read_model
+from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query
+from semantics.rules import HOST, template_nodes
+from semantics.syntax import run_parser
+from semantics.system import ActorSpec, System
+from semantics.values import ActorName, Atom, ControlName, NodeName
+
+HIGHER_ORDER = ("filter", "map", "any", "all")
+
+
+@cache
+def _parser() -> Lark:
+    grammar_dir = str(Path(semantics.grammar.__file__).parent)
+    grammar = resources.files("specs").joinpath("bas.lark")
+    with resources.as_file(grammar) as path:
+        return Lark.open(str(path), parser="lalr", import_paths=[grammar_dir], propagate_positions=True)
+
+
+def load_spec(path: str) -> System:
+    """Read a ``.bas`` file; a ``model "file.bgm"`` is found next to it."""
+    text = _read(Path(path), None)
+    return read_spec(text, path, base=Path(path).parent)
+
+
+def _read(path: Path, at: Position | None) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise SourceError(f"cannot read {path}: no such file", at) from None
+    except UnicodeDecodeError as e:
+        raise SourceError(f"cannot read {path}: not UTF-8 text (byte {e.start})", at) from None
+    except OSError as e:
+        raise SourceError(f"cannot read {path}: {e.strerror}", at) from None
+
+
+def read_spec(text: str, source: str = "<spec>", *, base: Path | None = None) -> System:
+    """Read a spec's text.  Raises :class:`SourceError` at the first problem."""
+    tree = run_parser(_parser(), text, "start", source)
+    return _Compiler(source, base or Path.cwd()).system(tree)
+
+
+def parse_expression(text: str) -> Expr:
+    """A host-language expression over literal values only (for tests and examples)."""
+    spec = read_spec(f"semantics actor; actor probe {{ value = {text}; }}")
+    return spec.actors[0].body[0].expr
+
+
+class _Compiler:
+    def __init__(self, source: str, base: Path) -> None:
+        self.source = source
+        self.base = base
+        self.points = itertools.count()
+        self.model: Model | None = None
+        self.actor_names: set[str] = set()
+        self.definitions: dict[str, tuple[tuple[str, ...], Tree, Position]] = {}
+        self.nodes: set[str] = set()
+
+    def pos(self, item) -> Position:
+        if isinstance(item, Token):
+            return Position(self.source, item.line, item.column)
+        return Position(self.source, item.meta.line, item.meta.column)
+
+    def error(self, message: str, item) -> SourceError:
+        return SourceError(message, self.pos(item))
+
+    # -- the file ----------------------------------------------------------------------
+
+    def system(self, tree: Tree) -> System:
+        items = tree.children
+        name = Path(self.source).stem
+        semantics = "bigactor"
+        locality = Locality()
+        seen: dict[str, Tree] = {}
+        for item in items:
+            kind = item.data
+            if kind in ("system_decl", "semantics_decl", "locality_decl") or kind.startswith("model_"):
+                key = "model" if kind.startswith("model_") else kind
+                if key in seen:
+                    raise self.error(f"a second {key.replace('_decl', '')} line (the first is at {self.pos(seen[key])})", item)
+                seen[key] = item
+            if kind == "system_decl":
+                name = str(item.children[0])
+            elif kind == "semantics_decl":
+                semantics = str(item.children[0])
+                if semantics == "logical-space":
+                    raise self.error("semantics logical-space is not available yet (thesis Ch. 5)", item)
+            elif kind == "model_file":
+                path = self.base / _string(item.children[0])
+                self.model = read_model(_read(path, self.pos(item)), str(path))
+            elif kind == "model_inline":
+                block = item.children[0]
+                text = " " * block.column + str(block)[1:-1]
+                self.model = read_model(text, self.source, first_line=block.line)
+            elif kind == "nodes_decl":
+                self.nodes.update(str(n) for n in item.children)
+            elif kind == "def_decl":
+                def_name, *params, body = item.children
+                if str(def_name) in self.definitions:
+                    raise self.error(f"behaviour {def_name} is defined twice", item)
+                self.definitions[str(def_name)] = (tuple(str(p) for p in params if p is not None), body, self.pos(item))
+            elif kind == "actor_decl":
+                actor_name = str(item.children[1])
+                if actor_name in self.actor_names:
+                    raise self.error(f"bigActor {actor_name} is declared twice", item)
+                self.actor_names.add(actor_name)
+        if semantics == "actor" and self.model is not None:
+            raise self.error("semantics actor has no bigraph: remove the model line", seen["model"])
+        if semantics == "bigactor" and self.model is None:
+            raise SourceError("a bigActor system needs a model (model \"file.bgm\"; or model { … })", Position(self.source, 1, 1))
+        if self.model is not None:
+            self.nodes |= set(self.model.agent.nodes if self.model.agent else ()) | set(self.model.ids)
+        if "locality_decl" in seen:
+            locality = Locality(tuple(self.query(q) for q in seen["locality_decl"].children))
+        definitions = {n: self.definition(n, *d) for n, d in self.definitions.items()}
+        actors = [self.actor(item, semantics) for item in items if item.data == "actor_decl"]
+        return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source)
+
+    def definition(self, name: str, params: tuple[str, ...], body: Tree, pos: Position) -> Definition:
+        scope = set(params) | _assigned(body)
+        return Definition(name, params, self.block(body, scope), pos)
+
+    def actor(self, item: Tree, semantics: str) -> ActorSpec:
+        kind, name_token, *rest = item.children
+        name = str(name_token)
+        body = rest[-1]
+        host = None
+        locality = None
+        env: dict = {}
+        scope = _assigned(body)
+        for part in rest[:-1]:
+            if part.data == "hosting":
+                host = str(part.children[0])
+            elif part.data == "locality_clause":
+                locality = Locality(tuple(self.query(q) for q in part.children))
+            elif part.data == "with_clause":
+                for binding in part.children:
+                    var, expr = binding.children
+                    value_expr = self.expr(expr, set(env))
+                    try:
+                        env[str(var)] = evaluate(value_expr, env, name)
+                    except EvalError as e:
+                        raise self.error(f"{var} = {value_expr}: {e}", binding) from None
+        scope |= set(env)
+        if semantics == "bigactor":
+            if str(kind) != "bigactor":
+                raise self.error(f"in semantics bigactor, {name} must be a `bigactor … hosted_at NODE`", item)
+            if host is None:
+                raise self.error(f"bigActor {name} needs a host: bigactor {name} hosted_at NODE", item)
+            if host not in self.model.agent:
+                raise self.error(f"{name} is hosted at {host}, which is not a node of the initial bigraph", item)
+        elif str(kind) != "actor" or host is not None or locality is not None:
+            raise self.error(f"in semantics actor, {name} is a plain `actor` with no host and no locality", item)
+        return ActorSpec(name, host, tuple(env.items()), self.block(body, scope), locality, self.pos(item))
+
+    # -- statements --------------------------------------------------------------------
+
+    def block(self, tree: Tree, scope: set[str]) -> tuple[Stmt, ...]:
+        found: list[Stmt] = []
+        for child in tree.children:
+            found += self.statement(child, scope)
+        return tuple(found)
+
+    def point(self) -> int:
+        return next(self.points)
+
+    def statement(self, tree: Tree, scope: set[str]) -> list[Stmt]:
+        kind = tree.data
+        at = self.pos(tree)
+        c = tree.children
+        if kind == "send":
+            return [Send(self.point(), self.expr(c[0], scope), self.expr(c[1], scope), pos=at)]
+        if kind == "observe":
+            return [Observe(self.point(), self.query(c[0]), pos=at)]
+        if kind == "control":
+            rule, args = self.rule_call(c[0], scope)
+            return [Control(self.point(), rule, args, pos=at)]
+        if kind == "migrate":
+            return [Migrate(self.point(), self.expr(c[0], scope), pos=at)]
+        if kind == "ready":
+            return [Ready(self.point(), str(c[0]), pos=at)]
+        if kind == "assign":
+            return [Assign(self.point(), str(c[0]), self.expr(c[1], scope), pos=at)]
+        if kind == "print":
+            return [Print(self.point(), self.expr(c[0], scope), pos=at)]
+        if kind == "nil":
+            return [Nil(self.point(), pos=at)]
+        if kind == "call":
+            return [self.call(c[0], [a for a in c[1:] if a is not None], scope, tree)]
+        if kind in ("new", "new_bound"):
+            bind = str(c[0]) if kind == "new_bound" else None
+            return [New(self.point(), self.block(c[-1], scope | _assigned(c[-1])), bind, pos=at)]
+        if kind in ("spawn", "spawn_bound"):
+            bind = str(c[0]) if kind == "spawn_bound" else None
+            where = c[-2]
+            body = self.block(c[-1], scope | _assigned(c[-1]))
+            return [New(self.point(), (Migrate(self.point(), self.expr(where, scope), pos=self.pos(where)), *body), bind, pos=at)]
+        if kind == "if_stmt":
+            return [self.if_(tree, scope)]
+        if kind == "while_":
+            return [While(self.point(), self.expr(c[0], scope), self.block(c[1], scope), pos=at)]
+        if kind == "loop":
+            body = self.block(c[0], scope)
+            if not _has_step(body):
+                raise self.error("a loop needs a statement in its body (it would unfold forever)", tree)
+            return [Loop(self.point(), body, pos=at)]
+        if kind == "for_":
+            return self.for_(tree, scope)
+        if kind == "receive":
+            return self.receive(tree, scope)
+        raise AssertionError(kind)  # pragma: no cover - the grammar has no other statement
+
+    def if_(self, tree: Tree, scope: set[str]) -> If:
+        cond, then, *otherwise = tree.children
+        rest: tuple[Stmt, ...] = ()
+        if otherwise and otherwise[0] is not None:
+            branch = otherwise[0]
+            rest = (self.if_(branch, scope),) if branch.data == "if_stmt" else self.block(branch, scope)
+        return If(self.point(), self.expr(cond, scope), self.block(then, scope), rest, pos=self.pos(tree))
+
+    def for_(self, tree: Tree, scope: set[str]) -> list[Stmt]:
+        var, collection, body = tree.children
+        at = self.pos(tree)
+        hidden = f"_for{self.point()}"
+        items = Var(hidden, at)
+        loop_body = (
+            Assign(self.point(), str(var), Apply("first", (items,), at), pos=at),
+            Assign(self.point(), hidden, Apply("rest", (items,), at), pos=at),
+            *self.block(body, scope),
+        )
+        return [
+            Assign(self.point(), hidden, self.expr(collection, scope), pos=at),
+            While(self.point(), Not(Apply("empty", (items,), at), at), loop_body, pos=at),
+        ]
+
+    def receive(self, tree: Tree, scope: set[str]) -> list[Stmt]:
+        var, *cases = tree.children
+        ready = Ready(self.point(), str(var), pos=self.pos(tree))
+        branches: list[tuple[Expr | None, tuple[Stmt, ...], Tree]] = []
+        for case in cases:
+            guard, action = case.children
+            if branches and branches[-1][0] is None:
+                raise self.error("case _ matches every message: it must be the last case", branches[-1][2])
+            body = self.block(action, scope) if action.data == "block" else tuple(self.statement(action, scope))
+            test = None if isinstance(guard, Token) and guard.type == "ANY" else self.expr(guard, scope)
+            branches.append((test, body, case))
+        chain: tuple[Stmt, ...] = ()
+        for test, body, case in reversed(branches):
+            chain = body if test is None else (If(self.point(), test, body, chain, pos=self.pos(case)),)
+        return [ready, *chain]
+
+    def call(self, name_token: Token, args: list, scope: set[str], tree: Tree) -> Stmt:
+        name = str(name_token)
+        if name not in self.definitions:
+            known = ", ".join(sorted(self.definitions)) or "none"
+            raise self.error(f"unknown behaviour {name}() (defined: {known})", tree)
+        params = self.definitions[name][0]
+        if len(args) != len(params):
+            raise self.error(f"{name} takes {len(params)} argument{'s' if len(params) != 1 else ''}, {len(args)} given", tree)
+        return CallDef(self.point(), name, tuple(self.expr(a, scope) for a in args), pos=self.pos(tree))
+
+    def rule_call(self, tree: Tree, scope: set[str]) -> tuple[str, tuple[Expr, ...]]:
+        name_token, *args = tree.children
+        args = [a for a in args if a is not None]
+        name = str(name_token)
+        if self.model is None:
+            raise self.error("control needs a model with rules", tree)
+        templates = {t.name: t for t in self.model.templates}
+        if name not in templates:
+            known = ", ".join(t.signature_text() for t in self.model.templates) or "none"
+            raise self.error(f"unknown rule {name} (rules: {known})", tree)
+        template = templates[name]
+        if len(args) != len(template.parameters):
+            raise self.error(
+                f"{template.signature_text()} takes {len(template.parameters)} argument"
+                f"{'s' if len(template.parameters) != 1 else ''}, {len(args)} given",
+                tree,
+            )
+        links = _link_parameters(template)
+        compiled = []
+        for parameter, arg in zip(template.parameters, args):
+            if parameter in links and isinstance(arg, Tree) and arg.data == "name" and str(arg.children[0]) not in scope:
+                compiled.append(Lit(str(arg.children[0]), self.pos(arg)))  # a link name
+            else:
+                compiled.append(self.expr(arg, scope))
+        return name, tuple(compiled)
+
+    # -- queries -----------------------------------------------------------------------
+
+    def query(self, tree: Tree) -> Query:
+        kind = tree.data.split("__")[-1]
+        if kind == "host":
+            return Host()
+        inner = self.query(tree.children[0])
+        return {"parent": ParentOf, "children": ChildrenOf, "linked_to": LinkedTo, "hosted_at": HostedAt}[kind](inner)
+
+    # -- expressions -------------------------------------------------------------------
+
+    def expr(self, tree, scope: set[str]) -> Expr:
+        if isinstance(tree, Token):  # pragma: no cover - every expression is a tree
+            raise AssertionError(tree)
+        kind = tree.data
+        at = self.pos(tree)
+        c = tree.children
+        if kind == "int_":
+            return Lit(int(c[0]), at)
+        if kind == "string":
+            return Lit(_string(c[0]), at)
+        if kind == "atom":
+            return Lit(Atom(str(c[0])[1:]), at)
+        if kind in ("true", "false"):
+            return Lit(kind == "true", at)
+        if kind == "self_":
+            return SelfName(at)
+        if kind == "name":
+            return self.name(c[0], scope)
+        if kind == "list_":
+            return ListE(tuple(self.expr(e, scope) for e in c if e is not None), at)
+        if kind == "tuple_":
+            return TupleE(tuple(self.expr(e, scope) for e in c), at)
+        if kind == "map_":
+            pairs = [p for p in c if p is not None]
+            return MapE(tuple((self.expr(p.children[0], scope), self.expr(p.children[1], scope)) for p in pairs), at)
+        if kind == "binop":
+            return BinOp(str(c[1]), self.expr(c[0], scope), self.expr(c[2], scope), at)
+        if kind == "not_":
+            return Not(self.expr(c[0], scope), at)
+        if kind == "negate":
+            return BinOp("-", Lit(0, at), self.expr(c[0], scope), at)
+        if kind == "index":
+            return Index(self.expr(c[0], scope), self.expr(c[1], scope), at)
+        if kind == "apply":
+            return self.apply(tree, scope)
+        if kind == "lambda_":
+            raise self.error("a function x => … can only be the second argument of filter, map, any or all", tree)
+        raise AssertionError(kind)  # pragma: no cover
+
+    def apply(self, tree: Tree, scope: set[str]) -> Expr:
+        name_token, *args = tree.children
+        args = [a for a in args if a is not None]
+        name = str(name_token)
+        if name not in BUILTINS:
+            raise self.error(f"unknown function {name}() (functions: {', '.join(sorted(BUILTINS))})", tree)
+        arity = BUILTINS[name][0]
+        if len(args) not in arity:
+            wanted = " or ".join(str(n) for n in sorted(arity))
+            raise self.error(f"{name}() takes {wanted} argument{'s' if max(arity) != 1 else ''}, {len(args)} given", tree)
+        compiled = []
+        for k, arg in enumerate(args):
+            if name in HIGHER_ORDER and k == 1:
+                if arg.data != "lambda_":
+                    raise self.error(f"{name}()'s second argument is a function: x => …", arg)
+                param, body = arg.children
+                compiled.append(Lambda(str(param), self.expr(body, scope | {str(param)}), self.pos(arg)))
+            else:
+                compiled.append(self.expr(arg, scope))
+        return Apply(name, tuple(compiled), self.pos(tree))
+
+    def name(self, token: Token, scope: set[str]) -> Expr:
+        name = str(token)
+        at = self.pos(token)
+        if name in scope:
+            return Var(name, at)
+        if name in self.actor_names:
+            return Lit(ActorName(name), at)
+        if name in self.nodes:
+            return Lit(NodeName(name), at)
+        if self.model is not None and name in self.model.signature:
+            return Lit(ControlName(name), at)
+        raise SourceError(f"unknown name {name}: not a variable, bigActor, node or control", at)
+
+
+def _string(token: Token) -> str:
+    return json.loads(str(token))
+
+
+def _assigned(tree) -> set[str]:
+    """Every variable a block assigns (anywhere inside it): assignments, ready,
+    receive, for, and the names bound by new and spawn."""
+    found: set[str] = set()
+    if not isinstance(tree, Tree):
+        return found
+    kind = tree.data
+    if kind in ("assign", "ready", "receive", "for_", "new_bound", "spawn_bound"):
+        found.add(str(tree.children[0]))
+    for child in tree.children:
+        found |= _assigned(child)
+    return found
+
+
+def _has_step(body: tuple[Stmt, ...]) -> bool:
+    return any(not isinstance(s, Loop) or _has_step(s.body) for s in body)
+
+
+def _link_parameters(template) -> set[str]:
+    """The parameters of a rule template written where links go."""
+    found = set()
+    for node in template_nodes(template.redex) + template_nodes(template.reactum):
+        if node.links:
+            found |= set(node.links) & set(template.parameters)
+    return found - {HOST}
