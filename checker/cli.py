@@ -3,6 +3,8 @@
     bigactor parse FILE…                          read and print normalised terms
     bigactor query FILE --host NODE 'QUERY'       the observation [[QUERY]] at NODE
     bigactor react FILE [--rule R] [--apply K]    every occurrence of each rule; apply one
+    bigactor show SPEC                            a spec's initial configuration
+    bigactor run SPEC [--seed N] [--schedule S]   one execution, chosen by a seeded scheduler
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage.  Bad input is
 reported in one line (``FILE:LINE:COL: message`` for text), never as a traceback.
@@ -16,6 +18,8 @@ import sys
 from collections.abc import Sequence
 
 from .loading import UserError
+from .scheduling import SCHEDULES
+from .system_commands import run_command, show_command
 from .term_commands import parse_command, query_command, react_command
 
 
@@ -81,6 +85,32 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     reading(p)
     p.set_defaults(run=react_command)
+
+    p = commands.add_parser(
+        "show",
+        help="print a spec's initial configuration",
+        description="Print the initial configuration ⟨α | host | μ | η | B⟩ of a .bas spec: the "
+        "bigActors with their next command and environment, μ, η in request order, the bigraph.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("--ascii", action="store_true", help="ASCII only (<, >, <=)")
+    p.set_defaults(run=show_command)
+
+    p = commands.add_parser(
+        "run",
+        help="one execution of a spec",
+        description="Run one execution of a .bas spec, each step chosen at random by a scheduler "
+        "seeded with --seed (same seed, same execution, in every process).  Prints each label and "
+        "the final configuration.  Exit 0: terminal; 1: stuck (not terminal, no rule applies: the "
+        "waiting premises are printed); 3: --max-steps reached.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("--seed", type=int, default=0, help="the scheduler's seed (default 0)")
+    p.add_argument("--schedule", choices=SCHEDULES, default="any", help="scheduling discipline (default any)")
+    p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
+    p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
+    p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
+    p.set_defaults(run=run_command)
     return top
 
 

@@ -179,7 +179,9 @@ class Control(Stmt):
     args: tuple[Expr, ...]
 
     def __str__(self) -> str:
-        call = f"{self.rule}({', '.join(map(str, self.args))})" if self.args else self.rule
+        # a link name given to a link parameter is a name, not a string: print it bare
+        args = [a.value if isinstance(a, Lit) and isinstance(a.value, str) else str(a) for a in self.args]
+        call = f"{self.rule}({', '.join(args)})" if args else self.rule
         return f"control({call})"
 
 

@@ -274,6 +274,10 @@ def ctr(system: System, c: Configuration) -> Iterator[Outcome]:
     for i, r in _pending(c, ControlRequest):
         h = _hosted(c, r, "ctr")
         if isinstance(h, Refusal):
+            missing = [n for n in r.command.args if n not in c.bigraph and n not in c.bigraph.outer]
+            if missing:  # say what else is wrong, for who reads why it waits
+                also = f"; and {', '.join(missing)} {'is not a node' if len(missing) == 1 else 'are not nodes'} of the bigraph"
+                h = _waits("ctr", r, h.premise, h.reason + also)
             yield h
             continue
         call = r.command.call

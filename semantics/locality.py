@@ -94,11 +94,16 @@ class Verdict:
 @dataclass(frozen=True)
 class Locality:
     """A locality policy (D4): local to one of ``queries``, or, with none, the default
-    of Remark 3.4 (the host is a node of the redex)."""
+    of Remark 3.4 (the host is a node of the redex).  ``everywhere`` lifts the
+    constraint, for a bigActor that models the environment (§4.5: "the environment as a
+    bigActor named env that can arbitrarily request control actions")."""
 
     queries: Sequence[Query] = ()
+    everywhere: bool = False
 
     def check(self, rule: Rule, occurrence: Occurrence, agent: Bigraph, host: str) -> Verdict:
+        if self.everywhere:
+            return Verdict(True, f"{host}'s bigActor may control everywhere (locality everywhere)")
         if not self.queries:
             if host in occurrence.image:
                 return Verdict(True, f"{host} is a node of the redex of {rule.label}")

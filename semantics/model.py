@@ -24,7 +24,7 @@ A file without declarations has its controls inferred from its terms.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .bigraph import Bigraph, is_anonymous
 from .errors import Position, RuleError, SourceError
@@ -68,6 +68,18 @@ class Model:
     """Read with BigMC's reading of ``id_Control`` tokens."""
     check: bool
     """Whether the file asks for ``%check``."""
+
+    def with_agent(self, agent: Bigraph) -> Model:
+        """The same model with another initial bigraph (its node ids become known)."""
+        ids = {**self.ids, **{v: agent.control_name(v) for v in agent.nodes if not is_anonymous(v)}}
+        return replace(self, agent=agent, ids=ids)
+
+    def with_library(self, library: Mapping) -> Model:
+        """The model with the rules of a library too (``rules bars;``)."""
+        clash = sorted(name for name in library if any(t.name == name for t in self.templates))
+        if clash:
+            raise RuleError(f"{', '.join(clash)}: both a rule of {self.source} and of the library")
+        return replace(self, templates=self.templates + tuple(library.values()))
 
     def reader(self) -> TermReader:
         """A reader of further terms in this model's vocabulary (rules, log lines)."""

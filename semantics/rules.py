@@ -9,8 +9,9 @@ once, as a *template*, and instantiated for one use:
   bound when the rule is used (D7);
 * nodes written with an identity match only that node; anonymous nodes match any node
   of their control (D1);
-* a link name that the model declares, or that is a link of the current bigraph, matches
-  literally; any other name is a variable bound by the match (D2);
+* a link name that the model declares, or that is a link of the current bigraph (an
+  outer name in use, not an idle one), matches literally; any other name is a variable
+  bound by the match (D2);
 * an identified node written without links keeps its links: its ports become variables
   shared by R and R' (so ``MOVE_HOST_TO`` works for hosts of any arity).
 
@@ -78,6 +79,14 @@ class RuleTemplate:
     def uses_host(self) -> bool:
         return any(n.name == HOST and n.control is None for n in template_nodes(self.redex) + template_nodes(self.reactum))
 
+    @property
+    def link_parameters(self) -> frozenset[str]:
+        """The parameters written where links go (they stand for link names)."""
+        found: set[str] = set()
+        for node in template_nodes(self.redex) + template_nodes(self.reactum):
+            found |= set(node.links or ()) & set(self.parameters)
+        return frozenset(found)
+
     def signature_text(self) -> str:
         return f"{self.name}({', '.join(self.parameters)})" if self.parameters else self.name
 
@@ -112,7 +121,9 @@ class RuleTemplate:
             if host not in agent:
                 raise RuleError(f"the host {host} is not a node of the bigraph")
             references[HOST] = Reference(host, agent.control_name(host))
-        literal = frozenset(declared) | agent.outer
+        # D2: a name the model declares, or a link of the current bigraph (an outer
+        # name some point uses: an idle name links nothing), matches literally.
+        literal = frozenset(declared) | frozenset(y for y in agent.outer if agent.points(y))
         try:
             redex, reactum = (
                 reader.read(side, references=references, any_site_labels=True, unwritten_links="keep", link_arguments=links)

@@ -63,4 +63,4 @@ class Refusal:
     """The request of η that waits, if it is a request that waits."""
 
     def __str__(self) -> str:
-        return f"⟨{self.rule}⟩ {self.subject}: {self.premise} is false — {self.reason}"
+        return f"⟨{self.rule}⟩ {self.subject} waits: “{self.premise}” does not hold — {self.reason}"

@@ -7,8 +7,8 @@ configurations holding them have stable fingerprints.  :func:`to_json` and
 :func:`from_json` give the form traces use (TRACE_FORMAT.md): a bigraph is
 ``{"bigraph": "<term>"}``.
 
-    >>> show(ListV((Atom("ok"), 3, "Nina")))
-    "['ok, 3, \\"Nina\\"]"
+    >>> print(show(ListV((Atom("ok"), 3, "Nina"))))
+    ['ok, 3, "Nina"]
 """
 
 from __future__ import annotations

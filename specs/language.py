@@ -65,13 +65,13 @@ from semantics.behaviour import (
     Var,
     While,
 )
-from semantics.errors import Position, SourceError
+from semantics.errors import Position, RuleError, SourceError
 from semantics.host_language import BUILTINS, EvalError, evaluate
+from semantics.library import BARS
 from semantics.locality import Locality
 from semantics.model import Model, read_model
 from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query
-from semantics.rules import HOST, template_nodes
-from semantics.syntax import run_parser
+from semantics.syntax import parse, run_parser
 from semantics.system import ActorSpec, System
 from semantics.values import ActorName, Atom, ControlName, NodeName
 
@@ -143,7 +143,7 @@ class _Compiler:
         seen: dict[str, Tree] = {}
         for item in items:
             kind = item.data
-            if kind in ("system_decl", "semantics_decl", "locality_decl") or kind.startswith("model_"):
+            if kind in ("system_decl", "semantics_decl", "locality_decl", "agent_decl") or kind.startswith("model_"):
                 key = "model" if kind.startswith("model_") else kind
                 if key in seen:
                     raise self.error(f"a second {key.replace('_decl', '')} line (the first is at {self.pos(seen[key])})", item)
@@ -173,6 +173,11 @@ class _Compiler:
                 if actor_name in self.actor_names:
                     raise self.error(f"bigActor {actor_name} is declared twice", item)
                 self.actor_names.add(actor_name)
+        if "agent_decl" in seen:
+            self.model = self.agent(seen["agent_decl"])
+        for item in items:
+            if item.data == "rules_decl":
+                self.library(item)
         if semantics == "actor" and self.model is not None:
             raise self.error("semantics actor has no bigraph: remove the model line", seen["model"])
         if semantics == "bigactor" and self.model is None:
@@ -180,10 +185,33 @@ class _Compiler:
         if self.model is not None:
             self.nodes |= set(self.model.agent.nodes if self.model.agent else ()) | set(self.model.ids)
         if "locality_decl" in seen:
-            locality = Locality(tuple(self.query(q) for q in seen["locality_decl"].children))
+            locality = self.locality(seen["locality_decl"])
         definitions = {n: self.definition(n, *d) for n, d in self.definitions.items()}
         actors = [self.actor(item, semantics) for item in items if item.data == "actor_decl"]
         return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source)
+
+    def agent(self, item: Tree) -> Model:
+        """``bigraph { TERM }``: the initial bigraph, read with the model's signature."""
+        if self.model is None:
+            raise self.error("bigraph { … } needs a model line before it (for the signature and rules)", item)
+        block = item.children[0]
+        text = " " * block.column + str(block)[1:-1]
+        reader = self.model.reader()
+        agent = reader.read(parse(text, "term", self.source, block.line), names=self.model.names).bigraph
+        if not agent.is_ground():
+            raise self.error("the initial bigraph must be ground: no sites, no inner names", item)
+        return self.model.with_agent(agent)
+
+    def library(self, item: Tree) -> None:
+        name = str(item.children[0])
+        if name != "bars":
+            raise self.error(f"unknown rule library {name} (known: bars)", item)
+        if self.model is None:
+            raise self.error("rules bars; needs a model line before it", item)
+        try:
+            self.model = self.model.with_library(BARS)
+        except RuleError as e:
+            raise self.error(str(e), item) from None
 
     def definition(self, name: str, params: tuple[str, ...], body: Tree, pos: Position) -> Definition:
         scope = set(params) | _assigned(body)
@@ -201,7 +229,7 @@ class _Compiler:
             if part.data == "hosting":
                 host = str(part.children[0])
             elif part.data == "locality_clause":
-                locality = Locality(tuple(self.query(q) for q in part.children))
+                locality = self.locality(part)
             elif part.data == "with_clause":
                 for binding in part.children:
                     var, expr = binding.children
@@ -345,7 +373,7 @@ class _Compiler:
                 f"{'s' if len(template.parameters) != 1 else ''}, {len(args)} given",
                 tree,
             )
-        links = _link_parameters(template)
+        links = template.link_parameters
         compiled = []
         for parameter, arg in zip(template.parameters, args):
             if parameter in links and isinstance(arg, Tree) and arg.data == "name" and str(arg.children[0]) not in scope:
@@ -355,6 +383,12 @@ class _Compiler:
         return name, tuple(compiled)
 
     # -- queries -----------------------------------------------------------------------
+
+    def locality(self, tree: Tree) -> Locality:
+        parts = tree.children
+        if len(parts) == 1 and isinstance(parts[0], Token) and parts[0].type == "EVERYWHERE":
+            return Locality(everywhere=True)
+        return Locality(tuple(self.query(q) for q in parts))
 
     def query(self, tree: Tree) -> Query:
         kind = tree.data.split("__")[-1]
@@ -459,12 +493,3 @@ def _assigned(tree) -> set[str]:
 
 def _has_step(body: tuple[Stmt, ...]) -> bool:
     return any(not isinstance(s, Loop) or _has_step(s.body) for s in body)
-
-
-def _link_parameters(template) -> set[str]:
-    """The parameters of a rule template written where links go."""
-    found = set()
-    for node in template_nodes(template.redex) + template_nodes(template.reactum):
-        if node.links:
-            found |= set(node.links) & set(template.parameters)
-    return found - {HOST}

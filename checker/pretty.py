@@ -1,0 +1,82 @@
+"""Configurations and bigraphs as people read them: bigActors with their next command,
+hosts, μ, η in request order, the bigraph as an indented tree and as a term."""
+
+from __future__ import annotations
+
+from semantics.bigraph import Bigraph, Region, Site
+from semantics.configuration import Configuration
+from semantics.terms import format_term
+from semantics.transitions import Label
+from semantics.values import show
+
+
+def label_text(label: Label, ascii_only: bool = False) -> str:
+    return label.ascii() if ascii_only else str(label)
+
+
+def bigraph_tree(b: Bigraph, indent: str = "  ") -> list[str]:
+    """One line per node, children indented under their parent, regions numbered."""
+    lines: list[str] = []
+
+    def place(p, depth: int) -> None:
+        if isinstance(p, Site):
+            lines.append(f"{indent * depth}${p.index}")
+            return
+        control = b.control_name(p)
+        name = control if p.startswith("#") else f"{p}:{control}"
+        links = f"[{','.join(_link(b, l) for l in b.ports(p))}]" if b.ports(p) else ""
+        lines.append(f"{indent * depth}{name}{links}")
+        for c in b.children(p):
+            place(c, depth + 1)
+
+    for i in range(b.regions):
+        lines.append(f"region {i}")
+        for c in b.children(Region(i)):
+            place(c, 1)
+    names = []
+    if b.outer:
+        names.append("outer names: " + ", ".join(sorted(b.outer)))
+    if b.edges:
+        names.append("closed edges: " + ", ".join(sorted(_link(b, e) for e in b.edges)))
+    return lines + names
+
+
+def _link(b: Bigraph, link: str) -> str:
+    if link in b.edges:
+        return "-" if len(b.points(link)) == 1 else f"/{link.lstrip('/').split('#')[0] or 'e'}"
+    return link
+
+
+def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
+    """``⟨α | host | μ | η | B⟩``, section by section."""
+    out: list[str] = []
+    out.append("bigActors (α, host):" if c.bigraph is not None else "actors (α):")
+    if not c.actors:
+        out.append("  none")
+    width = max((len(a) for a, _ in c.actors), default=0)
+    for a, actor in c.actors:
+        host = c.host(a)
+        at = f" at {host}" if host is not None else ""
+        step = actor.next
+        nxt = str(step) if step is not None else "nil"
+        env = ", ".join(f"{x} = {_short(show(v))}" for x, v in actor.env)
+        line = f"  {a.ljust(width)}{at}  next: {nxt}"
+        if env:
+            line += f"  [{env}]"
+        out.append(line)
+    out.append("messages (μ):" + ("" if c.messages else " none"))
+    out += [f"  {m}" for m in c.messages]
+    if c.bigraph is not None:
+        out.append("requests (η, oldest first):" + ("" if c.requests else " none"))
+        out += [f"  {k}. {r}" for k, r in enumerate(c.requests, 1)]
+        out.append("bigraph (B):")
+        out += [f"  {line}" for line in bigraph_tree(c.bigraph)]
+        out.append(f"  term: {format_term(c.bigraph)}")
+    text = "\n".join(out)
+    if ascii_only:
+        text = text.replace("⟨", "<").replace("⟩", ">").replace("⇐", "<=")
+    return text
+
+
+def _short(text: str, limit: int = 60) -> str:
+    return text if len(text) <= limit else text[: limit - 1] + "…"

@@ -1,0 +1,75 @@
+"""``bigactor run`` and ``bigactor show``: one execution of a spec, and its start.
+
+``run`` exits 0 when the execution reaches a terminal configuration (Def 3.9), 1 when
+it is stuck in one that is not terminal (unsafe, Def 3.10: the waiting premises are
+printed), 3 when it stops at ``--max-steps`` without either.
+"""
+
+from __future__ import annotations
+
+from argparse import Namespace
+
+from semantics.errors import SourceError
+from semantics.executions import Execution, explain, successors
+from semantics.system import System
+from specs.language import load_spec
+
+from .loading import UserError
+from .pretty import configuration_text, label_text
+from .scheduling import SeededScheduler
+from .traces import trace_text, write_trace
+
+
+def load_system(path: str) -> System:
+    try:
+        return load_spec(path)
+    except SourceError as e:
+        raise UserError(str(e)) from None
+
+
+def show_command(args: Namespace) -> int:
+    system = load_system(args.spec)
+    print(f"{system.name} ({system.semantics} semantics, {args.spec})", file=args.stdout)
+    print(configuration_text(system.initial(), args.ascii), file=args.stdout)
+    return 0
+
+
+def run_command(args: Namespace) -> int:
+    system = load_system(args.spec)
+    if args.max_steps < 0:
+        raise UserError(f"--max-steps {args.max_steps}: must be 0 or more")
+    scheduler = SeededScheduler(args.seed, args.schedule)
+    c = system.initial()
+    steps = []
+    status = 3
+    while True:
+        enabled = successors(system, c)
+        if c.is_terminal() and not enabled:
+            status = 0
+            break
+        if len(steps) >= args.max_steps:
+            break
+        t = scheduler.choose(c, enabled)
+        if t is None:
+            status = 0 if c.is_terminal() else 1
+            break
+        steps.append(t)
+        line = f"{len(steps)}. {label_text(t.label, args.ascii)}"
+        if t.output is not None:
+            line += f"   printed: {t.output}"
+        print(line, file=args.stdout)
+        c = t.target
+    execution = Execution(system.initial(), tuple(steps))
+    print("", file=args.stdout)
+    print(configuration_text(c, args.ascii), file=args.stdout)
+    if status == 0:
+        print(f"terminal after {len(steps)} steps", file=args.stdout)
+    elif status == 1:
+        print(f"stuck after {len(steps)} steps: not terminal, and no rule applies", file=args.stdout)
+        for refusal in explain(system, c):
+            print(f"  {refusal}", file=args.stdout)
+    else:
+        print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
+    if args.trace_out:
+        write_trace(args.trace_out, trace_text(system, args.spec, execution))
+    return status

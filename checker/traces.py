@@ -1,0 +1,51 @@
+"""Writing traces in the trace format (../shared/TRACE_FORMAT.md, version 1): JSON Lines,
+a header, then one event per transition in execution order."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from semantics.executions import Execution
+from semantics.system import System
+from semantics.terms import format_term
+
+from .loading import UserError
+
+
+def header(system: System, spec: str, complete: bool = True) -> dict[str, Any]:
+    return {
+        "format": "bigactor-trace",
+        "version": 1,
+        "semantics": system.semantics,
+        "spec": spec,
+        "complete": complete,
+    }
+
+
+def events(execution: Execution, *, states: bool = False) -> list[dict[str, Any]]:
+    """The events of an execution; with ``states``, each carries the bigraph and the
+    hosts after it (the part of the state a checker can compare)."""
+    found = []
+    for seq, t in enumerate(execution.steps, start=1):
+        event = {**t.event, "seq": seq}
+        if states:
+            state: dict[str, Any] = {"hosts": dict(t.target.hosts), "pending": len(t.target.requests)}
+            if t.target.bigraph is not None:
+                state["bigraph"] = format_term(t.target.bigraph)
+            event["state"] = state
+        found.append(event)
+    return found
+
+
+def trace_text(system: System, spec: str, execution: Execution, *, states: bool = False) -> str:
+    lines = [header(system, spec), *events(execution, states=states)]
+    return "".join(json.dumps(line, ensure_ascii=False) + "\n" for line in lines)
+
+
+def write_trace(path: str, text: str) -> None:
+    try:
+        Path(path).write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise UserError(f"{path}: cannot write the trace ({e.strerror})") from None
