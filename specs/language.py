@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import itertools
 import json
-from collections.abc import Callable
 from functools import cache
 from importlib import resources
 from pathlib import Path

@@ -116,3 +116,48 @@ def test_the_installed_command_runs():
         capture_output=True, text=True,
     )
     assert done.returncode == 0 and done.stdout.startswith("street2:Street[road].$0")
+
+
+EX35 = "paper_examples/ex3_5_app2_social2.bas"
+
+
+def test_show_prints_the_initial_configuration():
+    status, out, _ = run("show", EX35)
+    assert status == 0
+    assert "  app2    at sp  next: control(MOVE_HOST_TO(street1))" in out
+    assert "  social2 at srv  next: ready(photo)  [log = []]" in out
+    assert "requests (η, oldest first): none" in out and "      sp:Smart[e]" in out
+
+
+def test_run_is_the_same_for_the_same_seed_in_every_process(tmp_path):
+    traces = []
+    for k, hashseed in enumerate(("1", "2")):
+        out = tmp_path / f"t{k}.jsonl"
+        done = subprocess.run(
+            [sys.executable, "-m", "checker", "run", EX35, "--seed", "7", "--trace-out", str(out)],
+            capture_output=True, text=True, env={**__import__("os").environ, "PYTHONHASHSEED": hashseed},
+        )
+        traces.append((done.returncode, done.stdout, out.read_text()))
+    assert traces[0] == traces[1]
+    header, *events = [json.loads(line) for line in traces[0][2].splitlines()]
+    assert header == {"format": "bigactor-trace", "version": 1, "semantics": "bigactor", "spec": EX35, "complete": True}
+    assert [e["seq"] for e in events] == list(range(1, len(events) + 1))
+    assert events[0] == {"rule": "req", "actor": "app2", "cmd": "control(MOVE_HOST_TO(street1))", "seq": 1}
+
+
+def test_run_exit_status_says_terminal_stuck_or_bound():
+    statuses = {run("run", EX35, "--seed", str(seed))[0] for seed in range(12)}
+    assert statuses == {0, 1}  # some schedules end app2 before its requests are served (D5)
+    status, out, _ = run("run", EX35, "--seed", "6", "--schedule", "fcfs")
+    assert (status, out.splitlines()[-1]) == (0, "terminal after 15 steps")
+    status, out, _ = run("run", EX35, "--max-steps", "3")
+    assert status == 3 and out.splitlines()[-1] == "stopped at --max-steps 3: neither terminal nor stuck yet"
+    status, out, _ = run("run", "paper_examples/ex3_10_grabber.bas")
+    assert status == 1 and "t1 is not a node of the bigraph" in out
+
+
+def test_a_bad_spec_is_one_line_with_its_position(tmp_path):
+    bad = tmp_path / "bad.bas"
+    bad.write_text('model "../nowhere.bgm";\n')
+    status, _, err = run("run", str(bad))
+    assert status == 2 and err.startswith(f"bigactor: {bad}:1:1: cannot read") and "Traceback" not in err
