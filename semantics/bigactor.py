@@ -216,7 +216,7 @@ def _name(value, rule: str) -> str:
 # ---- ⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩: serving requests ------------------------------------------
 
 
-def _waits(rule: str, r: Request, premise: str, reason: str) -> Refusal:
+def _waits(rule: str, r: Request, premise, reason) -> Refusal:
     """The request r stays in η (D8): ``premise`` is false, for ``reason``."""
     return Refusal(rule, r.actor, str(r), premise, reason, request=r)
 
@@ -282,21 +282,22 @@ def ctr(system: System, c: Configuration) -> Iterator[Outcome]:
             continue
         call = r.command.call
         try:
-            rule = system.model.rule(r.command.rule).instantiate(
-                c.bigraph, r.command.args, host=h, reader=system.model.reader(), declared=system.model.names
-            )
+            rule = system.model.use(r.command.rule, r.command.args, c.bigraph, h)
         except RuleError as e:
             yield _waits("ctr", r, f"u = {call} is a rule R → R'", str(e))
             continue
         found = list(occurrences(c.bigraph, rule.redex, rule.literal))
         if not found:
-            yield _waits("ctr", r, f"B = C ∘ R ∘ d for R = {rule.redex}", why_no_occurrence(c.bigraph, rule))
+            yield _waits(
+                "ctr", r, lambda rule=rule: f"B = C ∘ R ∘ d for R = {rule.redex}",
+                lambda rule=rule: why_no_occurrence(c.bigraph, rule),
+            )
             continue
         locality = system.locality_of(r.actor)
         for k, occurrence in enumerate(found):
             verdict = locality.check(rule, occurrence, c.bigraph, h)
             if not verdict.holds:
-                yield _waits("ctr", r, f"local({call}) at {h}", verdict.reason)
+                yield _waits("ctr", r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
                 continue
             try:
                 after = react(c.bigraph, rule, occurrence)
@@ -350,7 +351,10 @@ def mgrt(system: System, c: Configuration) -> Iterator[Outcome]:
             yield _waits("mgrt", r, f"{to} ∈ V_B", f"{to} is not a node of the bigraph")
             continue
         if not _share_link(c.bigraph, h, to):
-            yield _waits("mgrt", r, f"a port of {h} and a port of {to} share a link", _links_text(c.bigraph, h, to))
+            yield _waits(
+                "mgrt", r, f"a port of {h} and a port of {to} share a link",
+                lambda h=h, to=to: _links_text(c.bigraph, h, to),
+            )
             continue
         hosts = dict(c.hosts)
         hosts[r.actor] = to

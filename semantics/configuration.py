@@ -176,16 +176,23 @@ class Configuration:
 
     # -- reading ---------------------------------------------------------------------
 
+    def _table(self, name: str, pairs: tuple) -> dict:
+        found = self._cache.get(name)
+        if found is None:
+            found = self._cache[name] = dict(pairs)
+        return found
+
     def actor(self, name: str) -> Actor | None:
-        return dict(self.actors).get(name)
+        return self._table("alpha", self.actors).get(name)
 
     @property
     def alpha(self) -> dict[str, Actor]:
-        return dict(self.actors)
+        """α as a new dict (to build the next configuration from)."""
+        return dict(self._table("alpha", self.actors))
 
     def host(self, name: str) -> str | None:
         """host(a); None for a bigActor that is not hosted (or gone, D5)."""
-        return dict(self.hosts).get(name)
+        return self._table("hosts", self.hosts).get(name)
 
     @property
     def hosted(self) -> dict[str, list[str]]:

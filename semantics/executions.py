@@ -44,7 +44,10 @@ def explain(system: System, c: Configuration) -> list[Refusal]:
     for a, state in c.actors:
         if isinstance(state.next, Ready) and not any(m.to == a for m in c.messages):
             refusals.append(Refusal("rcv", a, f"{a} at {state.next}", f"⟨{a} ⇐ v⟩ ∈ μ", f"no message for {a} in μ"))
-    return list(dict.fromkeys(refusals))
+    unique: dict[str, Refusal] = {}
+    for refusal in refusals:
+        unique.setdefault(str(refusal), refusal)
+    return list(unique.values())
 
 
 def is_safe(system: System, c: Configuration) -> bool:

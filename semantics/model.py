@@ -24,7 +24,7 @@ A file without declarations has its controls inferred from its terms.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from .bigraph import Bigraph, is_anonymous
 from .errors import Position, RuleError, SourceError
@@ -68,6 +68,11 @@ class Model:
     """Read with BigMC's reading of ``id_Control`` tokens."""
     check: bool
     """Whether the file asks for ``%check``."""
+    _uses: dict = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        # Instantiated rules by everything an instantiation depends on (see use()).
+        object.__setattr__(self, "_uses", {})
 
     def with_agent(self, agent: Bigraph) -> Model:
         """The same model with another initial bigraph (its node ids become known)."""
@@ -84,6 +89,28 @@ class Model:
     def reader(self) -> TermReader:
         """A reader of further terms in this model's vocabulary (rules, log lines)."""
         return TermReader(self.signature, ids=self.ids, bigmc=self.bigmc)
+
+    def use(self, name: str, arguments: tuple[str, ...], agent: Bigraph, host: str | None) -> Rule:
+        """The rule ``name(arguments)`` instantiated against ``agent`` for ``host``,
+        remembered: an instantiation depends only on the controls of the nodes it
+        names and on which outer names are in use (D2), so equal keys give equal rules."""
+        def control(node: str | None) -> str | None:
+            return agent.control_name(node) if node is not None and node in agent else None
+
+        in_use = frozenset(y for y in agent.outer if agent.points(y))
+        key = (name, arguments, host, control(host), tuple(control(a) for a in arguments), in_use)
+        found = self._uses.get(key)
+        if found is None:
+            try:
+                found = self.rule(name).instantiate(agent, arguments, host=host, reader=self.reader(), declared=self.names)
+            except RuleError as e:
+                found = e
+            if len(self._uses) > 10_000:
+                self._uses.clear()
+            self._uses[key] = found
+        if isinstance(found, RuleError):
+            raise found
+        return found
 
     def rule(self, name: str) -> RuleTemplate:
         for template in self.templates:

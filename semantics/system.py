@@ -42,6 +42,10 @@ class System:
     locality: Locality = field(default_factory=Locality)
     source: str = "<spec>"
 
+    @property
+    def _specs(self) -> dict[str, ActorSpec]:
+        return {a.name: a for a in self.actors}
+
     def initial(self) -> Configuration:
         return Configuration.make(
             {a.name: Actor.make(dict(a.env), a.body) for a in self.actors},
@@ -54,7 +58,7 @@ class System:
     def locality_of(self, actor: str) -> Locality:
         """The locality policy of a bigActor: its own, its creator's (``a.1`` is a's
         child), or the spec's."""
-        specs = {a.name: a for a in self.actors}
+        specs = self._specs
         name = actor
         while True:
             spec = specs.get(name)

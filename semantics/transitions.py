@@ -12,6 +12,7 @@ and in ASCII for terminals and files that want it (``<rcv : social2, <social2 <=
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -49,18 +50,46 @@ class Transition:
     """The message this transition puts in μ (⟨obs⟩, ⟨snd⟩) or takes from it (⟨rcv⟩)."""
 
 
-@dataclass(frozen=True)
 class Refusal:
-    """Why something that waits cannot move: the rule, the premise, the values."""
+    """Why something that waits cannot move: the rule, the premise, the values.
 
-    rule: str
-    actor: str
-    subject: str
-    """What waits: a request ``(a, cmd)`` or an actor's next command."""
-    premise: str
-    reason: str
-    request: Request | None = field(default=None, compare=False)
-    """The request of η that waits, if it is a request that waits."""
+    The premise and the reason may be given as functions, so that finding what is
+    enabled costs nothing for what is not (they are written out when read)."""
+
+    __slots__ = ("rule", "actor", "subject", "_premise", "_reason", "request")
+
+    def __init__(
+        self,
+        rule: str,
+        actor: str,
+        subject: str,
+        premise: str | Callable[[], str],
+        reason: str | Callable[[], str],
+        request: Request | None = None,
+    ) -> None:
+        self.rule = rule
+        self.actor = actor
+        self.subject = subject
+        """What waits: a request ``(a, cmd)`` or a bigActor at its next command."""
+        self._premise = premise
+        self._reason = reason
+        self.request = request
+        """The request of η that waits, if it is a request that waits."""
+
+    @property
+    def premise(self) -> str:
+        if callable(self._premise):
+            self._premise = self._premise()
+        return self._premise
+
+    @property
+    def reason(self) -> str:
+        if callable(self._reason):
+            self._reason = self._reason()
+        return self._reason
 
     def __str__(self) -> str:
         return f"⟨{self.rule}⟩ {self.subject} waits: “{self.premise}” does not hold — {self.reason}"
+
+    def __repr__(self) -> str:
+        return f"Refusal({str(self)!r})"
