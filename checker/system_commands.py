@@ -31,7 +31,21 @@ def show_command(args: Namespace) -> int:
     system = load_system(args.spec)
     print(f"{system.name} ({system.semantics} semantics, {args.spec})", file=args.stdout)
     print(configuration_text(system.initial(), args.ascii), file=args.stdout)
+    _sorting_report(system, system.initial().bigraph, args)
     return 0
+
+
+def _sorting_report(system: System, bigraph, args: Namespace) -> None:
+    """The spec's sorting (Def 2.2) on a bigraph, when the spec has one."""
+    if system.sorting is None or bigraph is None:
+        return
+    found = system.sorting.violations(bigraph)
+    if not found:
+        print("sorting (Def 2.2): well sorted", file=args.stdout)
+        return
+    print("sorting (Def 2.2): broken", file=args.stdout)
+    for violation in found:
+        print(f"  {violation}", file=args.stdout)
 
 
 def run_command(args: Namespace) -> int:
@@ -70,6 +84,7 @@ def run_command(args: Namespace) -> int:
             print(f"  {refusal}", file=args.stdout)
     else:
         print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
+    _sorting_report(system, c.bigraph, args)
     if args.trace_out:
         write_trace(args.trace_out, trace_text(system, args.spec, execution))
     return status

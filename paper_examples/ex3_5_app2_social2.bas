@@ -17,3 +17,14 @@ bigactor social2 hosted_at srv with log = [] {
   ready(photo);
   log = photo :: log;
 }
+
+# Example 2.3's sorting Σcity (WiFi is the city's Wlan; the server, inside a hotspot,
+# is a device like the phone).
+sorting {
+  Street: s; Wlan: w; Smart, Server: p; Building: b;
+  atomic p;
+  children s: w, p, b;
+  children b: p, w;
+  children w: p;
+  roots s;
+}

@@ -10,7 +10,7 @@ Built-in functions, with the observation helpers the thesis's programs use
     contains(c, x)  nodes(obs)  nodes(obs, Control)  control(obs, n)  parent(obs, n)
     size(c)  empty(c)  first(l)  rest(l)  last(l)  reverse(l)
     filter(l, x => p)  map(l, x => e)  any(l, x => p)  all(l, x => p)
-    get(m, k)  put(m, k, v)  keys(m)  str(v)
+    get(m, k)  put(m, k, v)  keys(m)  str(v)  kind(v)
 
     >>> from semantics.values import ListV
     >>> bigger = Lambda("x", BinOp(">", Var("x"), Lit(1)))
@@ -208,6 +208,14 @@ def _nonempty(value: Value, function: str) -> tuple[Value, ...]:
     return items
 
 
+def _kind(value: Value) -> str:
+    """What kind of value: Fig 6.16's ``case obs: Observation`` is
+    ``case kind(m) == "observation"``."""
+    if isinstance(value, Bigraph):
+        return "observation"
+    return type_name(value).split(" ", 1)[1].replace("node name", "node").replace("actor name", "actor")
+
+
 def _map(value: Value, function: str) -> MapV:
     if not isinstance(value, MapV):
         raise EvalError(f"{function}() needs a map, got {type_name(value)} {show(value)}")
@@ -240,6 +248,7 @@ BUILTINS: dict[str, tuple[frozenset[int], Callable[..., Value]]] = {
     "put": (frozenset({3}), lambda m, k, v: MapV.of([*((a, b) for a, b in _map(m, "put").entries), (k, v)])),
     "keys": (frozenset({1}), lambda m: ListV(tuple(k for k, _ in _map(m, "keys").entries))),
     "str": (frozenset({1}), lambda v: v if isinstance(v, str) else show(v)),
+    "kind": (frozenset({1}), lambda v: _kind(v)),
 }
 """Name → (accepted numbers of arguments, implementation); the higher-order ones are
 evaluated in :func:`_apply`."""

@@ -14,6 +14,7 @@ from .configuration import Actor, Configuration
 from .errors import Position
 from .locality import Locality
 from .model import Model
+from .sorting import PlaceSorting
 from .values import Value
 
 SEMANTICS = ("bigactor", "actor")
@@ -41,6 +42,8 @@ class System:
     definitions: Mapping[str, Definition] = field(default_factory=dict)
     locality: Locality = field(default_factory=Locality)
     source: str = "<spec>"
+    sorting: PlaceSorting | None = None
+    """Def 2.2, when the spec gives one (checked on demand)."""
 
     @property
     def _specs(self) -> dict[str, ActorSpec]:

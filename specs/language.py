@@ -71,6 +71,7 @@ from semantics.locality import Locality
 from semantics.model import Model, read_model
 from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query
 from semantics.syntax import parse, run_parser
+from semantics import sorting as formation
 from semantics.system import ActorSpec, System
 from semantics.values import ActorName, Atom, ControlName, NodeName
 
@@ -142,7 +143,7 @@ class _Compiler:
         seen: dict[str, Tree] = {}
         for item in items:
             kind = item.data
-            if kind in ("system_decl", "semantics_decl", "locality_decl", "agent_decl") or kind.startswith("model_"):
+            if kind in ("system_decl", "semantics_decl", "locality_decl", "agent_decl", "sorting_decl") or kind.startswith("model_"):
                 key = "model" if kind.startswith("model_") else kind
                 if key in seen:
                     raise self.error(f"a second {key.replace('_decl', '')} line (the first is at {self.pos(seen[key])})", item)
@@ -187,7 +188,40 @@ class _Compiler:
             locality = self.locality(seen["locality_decl"])
         definitions = {n: self.definition(n, *d) for n, d in self.definitions.items()}
         actors = [self.actor(item, semantics) for item in items if item.data == "actor_decl"]
-        return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source)
+        if "sorting_decl" in seen and self.model is None:
+            raise self.error("a sorting needs a model", seen["sorting_decl"])
+        sorting = self.sorting(seen["sorting_decl"]) if "sorting_decl" in seen else None
+        return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting)
+
+    def sorting(self, item: Tree) -> formation.PlaceSorting:
+        """``sorting { … }`` (Def 2.2): a sort per control, and the formation rules."""
+        sort_of: dict[str, str] = {}
+        rules: list = []
+        roots = None
+        for part in item.children:
+            lists = [[str(n) for n in t.children] for t in part.children if isinstance(t, Tree)]
+            if part.data == "sort_of":
+                sort = str(part.children[-1])
+                for control in lists[0]:
+                    if control not in self.model.signature:
+                        raise self.error(f"sorting: {control} is not a control of the model", part)
+                    sort_of[control] = sort
+            elif part.data == "atomic":
+                rules.append(formation.Atomic(lists[0]))
+            elif part.data == "children_of":
+                rules.append(formation.ChildrenOf(lists[0], lists[1]))
+            elif part.data == "parents_of":
+                places = lists[1]
+                rules.append(formation.ParentsOf(lists[0], [p for p in places if p != "region"], root="region" in places))
+            elif part.data == "linked_to":
+                count, target = part.children[1], part.children[2]
+                rules.append(formation.LinkedTo(lists[0], str(target), int(count)))
+            else:  # roots
+                roots = [frozenset(lists[0])]
+        unsorted = sorted(set(self.model.signature) - set(sort_of))
+        if unsorted:
+            raise self.error(f"sorting: no sort for {', '.join(unsorted)}", item)
+        return formation.PlaceSorting(sort_of, rules, roots)
 
     def agent(self, item: Tree) -> Model:
         """``bigraph { TERM }``: the initial bigraph, read with the model's signature."""

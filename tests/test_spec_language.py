@@ -49,6 +49,8 @@ def spec(body: str):
         ("semantics logical-space;", (7, 1), "semantics logical-space is not available yet"),
         ("rules nope;", (7, 1), "unknown rule library nope (known: bars)"),
         ("bigraph { r0:Room.$0 }", (7, 1), "the initial bigraph must be ground"),
+        ("sorting { Room: r; }", (7, 1), "sorting: no sort for Bot"),
+        ("sorting { Room, Nope: r; Bot: b; }", (7, 11), "sorting: Nope is not a control of the model"),
     ],
 )
 def test_errors_are_found_when_the_spec_is_read(body, where, message):
@@ -125,6 +127,7 @@ def test_link_parameters_take_link_names():
         ("str(12)", "12"),
         ("{1: 2} == {1: 2}", True),
         ("reverse([1, 2])", ListV((2, 1))),
+        ('kind("x") + kind(1) + kind([1]) + kind(true)', "stringnumberlistboolean"),
     ],
 )
 def test_the_host_language_evaluates(text, value):
@@ -151,3 +154,13 @@ def test_the_host_language_says_why_an_expression_has_no_value(text, message):
 
 def test_maps_are_values():
     assert MapV.of([(1, "a"), (0, "b")]) == MapV.of([(0, "b"), (1, "a")])
+
+
+def test_a_sorting_in_a_spec_is_def_2_2():
+    system = spec("sorting { Room: r; Bot: b; atomic b; parents b: r; roots r; }")
+    assert system.sorting.violations(system.initial().bigraph) == []
+    broken = read_spec(MODEL.replace("r1:Room.b1:Bot[w]", "b1:Bot[w].r2:Room") + "sorting { Room: r; Bot: b; atomic b; roots r; }")
+    assert broken.sorting.violations(broken.initial().bigraph) == [
+        "node b1 (sort b) breaks 'a b-node is atomic': it has the child r2",
+        "node b1 (sort b) breaks 'all children of a r-root have sort r': it is in region 0",
+    ]
