@@ -76,6 +76,7 @@ def run_command(args: Namespace) -> int:
     execution = Execution(system.initial(), tuple(steps))
     print("", file=args.stdout)
     print(configuration_text(c, args.ascii), file=args.stdout)
+    _sorting_report(system, c.bigraph, args)
     if status == 0:
         print(f"terminal after {len(steps)} steps", file=args.stdout)
     elif status == 1:
@@ -84,7 +85,6 @@ def run_command(args: Namespace) -> int:
             print(f"  {refusal}", file=args.stdout)
     else:
         print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
-    _sorting_report(system, c.bigraph, args)
     if args.trace_out:
         write_trace(args.trace_out, trace_text(system, args.spec, execution))
     return status
