@@ -93,9 +93,10 @@ def test_fig_2_7_the_trace_of_move_move_connect(city_model):
     expected = [parse_term(t, K) for t in (B1, B2, B3)]
     B = city_model.agent
     abstract = []
-    for call, target in [("MOVE", ("sp", "street1")), ("MOVE", ("sp", "street3")), ("CONNECT", ("sp", "wlan0"))]:
+    moves = [("MOVE", {"street2", "sp", "street1"}), ("MOVE", {"street1", "sp", "street3"}), ("CONNECT", {"sp", "wlan0"})]
+    for call, target in moves:
         rule = city_model.instantiate(call, B)
-        chosen = [o for o in occurrences(B, rule.redex, rule.literal) if tuple(o.nodes.values()) == target]
+        chosen = [o for o in occurrences(B, rule.redex, rule.literal) if set(o.nodes.values()) == target]
         assert len(chosen) == 1
         B = react(B, rule, chosen[0])
         abstract.append(B)
@@ -137,10 +138,12 @@ def test_example_2_9_a_controller_may_move_its_own_host(city_model, city):
     host_only = Locality([parse_query("HOST")])
     verdict = host_only.check(rule, occurrence, city, "sp")
     assert verdict.holds and verdict.reason == "MOVE_HOST_TO(street1) changes sp, all observed by HOST at sp"
-    # but not another node
-    rule, occurrence = only(city_model, "MOVE_HOST_TO(street1)", city, host="srv")
-    verdict = host_only.check(rule, occurrence, city, "sp")
-    assert not verdict.holds and "HOST at sp does not observe srv" in verdict.reason
+    # but a controller hosted elsewhere may not move sp
+    verdict = host_only.check(rule, occurrence, city, "street1")
+    assert not verdict.holds and "HOST at street1 does not observe sp" in verdict.reason
+    # and street5 is not adjacent: "a can move to any street except street5" (Example 3.9)
+    rule = city_model.instantiate("MOVE_HOST_TO(street5)", host="sp")
+    assert list(occurrences(city, rule.redex, rule.literal)) == []
 
 
 GRABBER = read_model(

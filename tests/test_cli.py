@@ -23,7 +23,8 @@ def run(*argv: str) -> tuple[int, str, str]:
 
 def test_parse_prints_a_normalised_model_that_reads_back(tmp_path):
     status, out, _ = run("parse", CITY)
-    assert status == 0 and "%rule MOVE_HOST_TO(loc) HOST.$0 || loc.$1 -> nil || loc.(HOST.$0 | $1);" in out
+    assert status == 0
+    assert "%rule MOVE_HOST_TO(loc) Street[r].(HOST.$0 | $1) || loc[r].$2 -> Street[r].$1 || loc[r].(HOST.$0 | $2);" in out
     again = tmp_path / "again.bgm"
     again.write_text(out)
     assert run("parse", str(again))[1] == out
@@ -77,7 +78,7 @@ def test_hosted_at_takes_actors_from_the_command_line():
         (("react", CITY, "--rule", "MOVE_HOST_TO(street1)"), "uses HOST, but no host is given"),
         (("react", CITY, "--rule", "MOVE_HOST_TO", "--host", "sp"), "takes 1 argument, 0 given"),
         (("react", CITY, "--rule", "FLY(street1)", "--host", "sp"), "has no rule FLY"),
-        (("react", CITY, "--apply", "9"), "--apply 9: there are 5 occurrences"),
+        (("react", CITY, "--apply", "9"), "--apply 9: there are 4 occurrences"),
         (("react", CITY, "--rule", "MOVE_HOST_TO(street1", "--host", "sp"), "cannot read the rule"),
     ],
 )
@@ -89,8 +90,8 @@ def test_bad_input_is_one_line_and_status_2(argv, message):
 
 def test_react_lists_every_occurrence_and_applies_one():
     status, out, _ = run("react", CITY, "--rule", "MOVE")
-    assert status == 0 and len(out.splitlines()) == 5
-    assert out.splitlines()[1].startswith("2. MOVE: Smart=sp, Street=street1  in street2, region 0")
+    assert status == 0 and len(out.splitlines()) == 4  # street5 is not on road
+    assert out.splitlines()[1].startswith("2. MOVE: Street#0=street2, Smart=sp, Street#2=street1  in region 0, region 0")
     status, out, _ = run("react", CITY, "--rule", "MOVE_HOST_TO(street1)", "--host", "sp", "--apply", "1")
     assert status == 0 and "street1:Street[road].(build2:Building | build3:Building | sp:Smart[e])" in out
     status, out, _ = run("react", CITY, "--rule", "CONNECT_HOST_TO(wlan0)", "--host", "sp")
@@ -100,8 +101,8 @@ def test_react_lists_every_occurrence_and_applies_one():
 def test_react_json_lists_context_and_parameter():
     status, out, _ = run("react", CITY, "--rule", "MOVE_HOST_TO(street3)", "--host", "sp", "--json")
     (only,) = json.loads(out)["occurrences"]
-    assert only["nodes"] == {"sp": "sp", "street3": "street3"}
-    assert only["parameter"] == "nil || wlan0:Wlan[network]"
+    assert only["nodes"] == {"#0": "street2", "sp": "sp", "street3": "street3"}
+    assert only["parameter"] == "nil || nil || wlan0:Wlan[network]"
 
 
 def test_usage_errors_are_status_2(capsys):

@@ -113,7 +113,7 @@ def test_identified_redex_nodes_match_only_themselves():
     city = read_model(open("paper_examples/fig2_3_city.bgm").read())
     rule = city.instantiate("MOVE_HOST_TO(street1)", host="sp")
     (occurrence,) = occurrences(city.agent, rule.redex, rule.literal)
-    assert occurrence.nodes == {"sp": "sp", "street1": "street1"}
+    assert occurrence.nodes == {"#0": "street2", "sp": "sp", "street1": "street1"}
     # and the host cannot move where it already is: the redex's regions do not nest
     moved = react(city.agent, rule, occurrence)
     again = city.instantiate("MOVE_HOST_TO(street1)", agent=moved, host="sp")
