@@ -5,6 +5,8 @@
     bigactor react FILE [--rule R] [--apply K]    every occurrence of each rule; apply one
     bigactor show SPEC                            a spec's initial configuration
     bigactor run SPEC [--seed N] [--schedule S]   one execution, chosen by a seeded scheduler
+    bigactor explore SPEC|FILE.bgm [--check P,…]  every interleaving; properties and theorems
+    bigactor areas SPEC                           areas of influence and observation (Defs 3.5–3.8)
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage.  Bad input is
 reported in one line (``FILE:LINE:COL: message`` for text), never as a traceback.
@@ -17,6 +19,7 @@ import os
 import sys
 from collections.abc import Sequence
 
+from .explore_command import areas_command, explore_command
 from .loading import UserError
 from .scheduling import SCHEDULES
 from .system_commands import run_command, show_command
@@ -110,8 +113,67 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
     p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
     p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
+    p.add_argument("--keep-hosts", action="store_true",
+                   help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served")
     p.set_defaults(run=run_command)
+
+    p = commands.add_parser(
+        "explore",
+        help="explore every interleaving and check properties",
+        description="Explore every configuration a .bas spec can reach (or every state of a BGM "
+        "model's reactive system), breadth-first, and check properties over all of them; a violation "
+        "is reported with a shortest execution to it.  Exit 0: every checked property holds over the "
+        "whole space; 1: a violation; 2: bad input; 3: a bound was reached (or Ctrl-C) before a verdict.",
+    )
+    p.add_argument("file", metavar="SPEC|FILE.bgm")
+    p.add_argument("--schedule", choices=SCHEDULES, default="any",
+                   help="restrict the interleavings: fcfs (Def 3.4), fcfs-actor, atomic-rw (Def 3.13)")
+    p.add_argument("--check", metavar="P,…",
+                   help="properties: progress, terminates, feedback, partitioning, no-backchannel, or an "
+                   "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)")
+    p.add_argument("--theorem", choices=["3.1", "3.2", "3.3", "3.4"],
+                   help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)")
+    order = p.add_mutually_exclusive_group()
+    order.add_argument("--bfs", action="store_true", help="breadth-first (the default: shortest counterexamples)")
+    order.add_argument("--dfs", action="store_true", help="depth-first")
+    p.add_argument("--max-states", type=_positive, metavar="N", help="stop after N states")
+    p.add_argument("--max-depth", type=_positive, metavar="N", help="do not expand states deeper than N")
+    p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    p.add_argument("--max-memory", type=_positive, default=_default_memory(), metavar="MB",
+                   help="stop when the process uses more than MB megabytes (default: 3/4 of this machine's memory)")
+    p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
+    p.add_argument("--trace-out", metavar="FILE", help="write the counterexample in the trace format")
+    p.add_argument("--ascii", action="store_true", help="ASCII labels")
+    p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
+    p.add_argument("--keep-hosts", action="store_true",
+                   help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served")
+    p.set_defaults(run=explore_command)
+
+    p = commands.add_parser(
+        "areas",
+        help="areas of influence and of observation of each bigActor",
+        description="Print, for each bigActor of a spec at its initial configuration, its area of influence "
+        "(Def 3.5) and reachable area (Def 3.6), its area of observation (Def 3.7) and reachable area "
+        "(Def 3.8), and Theorem 3.1's condition for every pair.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.set_defaults(run=areas_command)
     return top
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{text}: must be a positive number")
+    return value
+
+
+def _default_memory() -> int | None:
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") * 0.75 / 2**20)
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - not a POSIX system
+        return None
 
 
 def main(argv: Sequence[str] | None = None, stdout=None, stderr=None) -> int:

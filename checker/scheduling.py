@@ -1,12 +1,12 @@
-"""Scheduling disciplines: restrictions of the transition relation.
+"""Scheduling disciplines for ``run``: restrictions of the transition relation, kept
+by the monitors of :mod:`checker.monitors`.
 
 * ``any``: every interleaving the rules allow;
-* ``fcfs``: Def 3.4 as a scheduler — a request is served only when it is the oldest
-  pending request (the original runtime's scheduler read its mailbox in this order);
-* ``fcfs-actor``: the weaker per-bigActor order — a request is served only when it is
-  the oldest pending request of its bigActor.
-
-Transitions that serve no request (nil, fun, new, rcv, req) are never restricted.
+* ``fcfs``: Def 3.4 — a request is served only when it is the oldest pending request
+  (the original runtime's scheduler read its mailbox in this order);
+* ``fcfs-actor``: the weaker per-bigActor order;
+* ``atomic-rw``: Def 3.13 — after an ⟨obs⟩ of a, no other bigActor's ⟨ctr⟩, ⟨mgrt⟩ or
+  ⟨snd⟩ until a's next one.
 """
 
 from __future__ import annotations
@@ -14,35 +14,43 @@ from __future__ import annotations
 import random
 
 from semantics.configuration import Configuration
+from semantics.system import System
 from semantics.transitions import Transition
 
-SCHEDULES = ("any", "fcfs", "fcfs-actor")
+from .monitors import SCHEDULE_MONITORS, Monitor
+
+SCHEDULES = ("any", *SCHEDULE_MONITORS)
 
 
-def allowed(schedule: str, c: Configuration, t: Transition) -> bool:
-    if t.served is None or schedule == "any":
-        return True
-    if schedule == "fcfs":
-        return t.served is c.requests[0]
-    if schedule == "fcfs-actor":
-        return t.served is next(r for r in c.requests if r.actor == t.served.actor)
-    raise ValueError(f"unknown schedule {schedule!r} (known: {', '.join(SCHEDULES)})")
-
-
-def restrict(schedule: str, c: Configuration, transitions: list[Transition]) -> list[Transition]:
-    return [t for t in transitions if allowed(schedule, c, t)]
+def schedule_monitor(schedule: str) -> Monitor | None:
+    """The monitor that keeps a schedule (None for ``any``)."""
+    if schedule == "any":
+        return None
+    if schedule not in SCHEDULE_MONITORS:
+        raise ValueError(f"unknown schedule {schedule!r} (known: {', '.join(SCHEDULES)})")
+    return SCHEDULE_MONITORS[schedule]()
 
 
 class SeededScheduler:
-    """Picks one of the allowed transitions at random, the same way in every process
-    for the same seed (the transitions come in a deterministic order)."""
+    """Picks one of the transitions the schedule allows at random, the same way in every
+    process for the same seed (the transitions come in a deterministic order)."""
 
-    def __init__(self, seed: int, schedule: str = "any") -> None:
-        if schedule not in SCHEDULES:
-            raise ValueError(f"unknown schedule {schedule!r} (known: {', '.join(SCHEDULES)})")
+    def __init__(self, system: System, seed: int, schedule: str = "any") -> None:
+        self.system = system
         self.random = random.Random(seed)
-        self.schedule = schedule
+        self.monitor = schedule_monitor(schedule)
+        self.state = None if self.monitor is None else self.monitor.start(system, system.initial())
 
     def choose(self, c: Configuration, transitions: list[Transition]) -> Transition | None:
-        allowed_now = restrict(self.schedule, c, transitions)
-        return self.random.choice(allowed_now) if allowed_now else None
+        if self.monitor is None:
+            allowed = transitions
+            states = [None] * len(allowed)
+        else:
+            steps = [self.monitor.step(self.system, self.state, c, t) for t in transitions]
+            allowed = [t for t, s in zip(transitions, steps) if s.ok]
+            states = [s.state for s in steps if s.ok]
+        if not allowed:
+            return None
+        k = self.random.randrange(len(allowed))
+        self.state = states[k]
+        return allowed[k]

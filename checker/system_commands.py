@@ -8,6 +8,7 @@ printed), 3 when it stops at ``--max-steps`` without either.
 from __future__ import annotations
 
 from argparse import Namespace
+from dataclasses import replace
 
 from semantics.errors import SourceError
 from semantics.executions import Execution, explain, successors
@@ -20,11 +21,13 @@ from .scheduling import SeededScheduler
 from .traces import trace_text, write_trace
 
 
-def load_system(path: str) -> System:
+def load_system(path: str, keep_hosts: bool = False) -> System:
+    """Read a spec; ``keep_hosts`` switches on the spec's ``option keep_hosts``."""
     try:
-        return load_spec(path)
+        system = load_spec(path)
     except SourceError as e:
         raise UserError(str(e)) from None
+    return replace(system, keep_hosts=True) if keep_hosts else system
 
 
 def show_command(args: Namespace) -> int:
@@ -49,10 +52,10 @@ def _sorting_report(system: System, bigraph, args: Namespace) -> None:
 
 
 def run_command(args: Namespace) -> int:
-    system = load_system(args.spec)
+    system = load_system(args.spec, args.keep_hosts)
     if args.max_steps < 0:
         raise UserError(f"--max-steps {args.max_steps}: must be 0 or more")
-    scheduler = SeededScheduler(args.seed, args.schedule)
+    scheduler = SeededScheduler(system, args.seed, args.schedule)
     c = system.initial()
     steps = []
     status = 3

@@ -65,13 +65,15 @@ Outcome = Transition | Refusal
 
 
 def nil(system: System, c: Configuration) -> Iterator[Outcome]:
-    """⟨nil : a⟩: a bigActor whose behaviour is nil leaves α, and host (D5)."""
+    """⟨nil : a⟩: a bigActor whose behaviour is nil leaves α, and host (D5) — unless the
+    system keeps the hosts of ended bigActors (``option keep_hosts``)."""
     for a, actor in c.actors:
         if actor.next is None:
             alpha = c.alpha
             del alpha[a]
             hosts = dict(c.hosts)
-            hosts.pop(a, None)
+            if not system.keep_hosts:
+                hosts.pop(a, None)
             yield Transition(Label("nil", a), c.replace(actors=alpha, hosts=hosts), {"rule": "nil", "actor": a})
 
 

@@ -196,10 +196,12 @@ class Configuration:
 
     @property
     def hosted(self) -> dict[str, list[str]]:
-        """Each node → the bigActors it hosts (for HOSTED_AT, §4.6)."""
+        """Each node → the live bigActors it hosts (for HOSTED_AT, §4.6)."""
+        alive = self._table("alpha", self.actors)
         found: dict[str, list[str]] = {}
         for a, node in self.hosts:
-            found.setdefault(node, []).append(a)
+            if a in alive:
+                found.setdefault(node, []).append(a)
         return found
 
     def is_terminal(self) -> bool:

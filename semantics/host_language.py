@@ -34,8 +34,10 @@ class EvalError(Exception):
 Env = Mapping[str, Value]
 
 
-def evaluate(expr: Expr, env: Env, me: str) -> Value:
-    """The value of ``expr`` in environment ``env``, for the bigActor ``me``."""
+def evaluate(expr: Expr, env: Env, me: str, functions: Mapping | None = None) -> Value:
+    """The value of ``expr`` in environment ``env``, for the bigActor ``me``; ``functions``
+    replaces the built-in functions (the invariants of a spec add their own)."""
+    functions = BUILTINS if functions is None else functions
     if isinstance(expr, Lit):
         return expr.value
     if isinstance(expr, Var):
@@ -45,19 +47,19 @@ def evaluate(expr: Expr, env: Env, me: str) -> Value:
     if isinstance(expr, SelfName):
         return ActorName(me)
     if isinstance(expr, ListE):
-        return ListV(tuple(evaluate(e, env, me) for e in expr.items))
+        return ListV(tuple(evaluate(e, env, me, functions) for e in expr.items))
     if isinstance(expr, TupleE):
-        return TupleV(tuple(evaluate(e, env, me) for e in expr.items))
+        return TupleV(tuple(evaluate(e, env, me, functions) for e in expr.items))
     if isinstance(expr, MapE):
-        return MapV.of((evaluate(k, env, me), evaluate(v, env, me)) for k, v in expr.pairs)
+        return MapV.of((evaluate(k, env, me, functions), evaluate(v, env, me, functions)) for k, v in expr.pairs)
     if isinstance(expr, Not):
-        return not _truth(evaluate(expr.operand, env, me), "!")
+        return not _truth(evaluate(expr.operand, env, me, functions), "!")
     if isinstance(expr, BinOp):
-        return _binary(expr, env, me)
+        return _binary(expr, env, me, functions)
     if isinstance(expr, Index):
-        return _index(evaluate(expr.target, env, me), evaluate(expr.index, env, me))
+        return _index(evaluate(expr.target, env, me, functions), evaluate(expr.index, env, me, functions))
     if isinstance(expr, Apply):
-        return _apply(expr, env, me)
+        return _apply(expr, env, me, functions)
     if isinstance(expr, Lambda):
         raise EvalError(f"a function ({expr}) is not a value; pass it to filter, map, any or all")
     raise TypeError(expr)  # pragma: no cover
@@ -69,14 +71,14 @@ def _truth(value: Value, where: str) -> bool:
     return value
 
 
-def _binary(expr: BinOp, env: Env, me: str) -> Value:
+def _binary(expr: BinOp, env: Env, me: str, functions: Mapping) -> Value:
     op = expr.op
     if op in ("&&", "||"):
-        left = _truth(evaluate(expr.left, env, me), op)
+        left = _truth(evaluate(expr.left, env, me, functions), op)
         if (op == "&&" and not left) or (op == "||" and left):
             return left
-        return _truth(evaluate(expr.right, env, me), op)
-    left, right = evaluate(expr.left, env, me), evaluate(expr.right, env, me)
+        return _truth(evaluate(expr.right, env, me, functions), op)
+    left, right = evaluate(expr.left, env, me, functions), evaluate(expr.right, env, me, functions)
     if op == "==":
         return canonical(left) == canonical(right)
     if op == "!=":
@@ -139,30 +141,30 @@ def _observation(value: Value, function: str) -> Bigraph:
     return value
 
 
-def _call(fn: Expr, env: Env, me: str, param: Value, function: str) -> Value:
+def _call(fn: Expr, env: Env, me: str, param: Value, function: str, functions: Mapping) -> Value:
     if not isinstance(fn, Lambda):
         raise EvalError(f"{function}() takes a function x => … as its second argument")
-    return evaluate(fn.body, {**env, fn.param: param}, me)
+    return evaluate(fn.body, {**env, fn.param: param}, me, functions)
 
 
-def _apply(expr: Apply, env: Env, me: str) -> Value:
+def _apply(expr: Apply, env: Env, me: str, functions: Mapping) -> Value:
     name, args = expr.function, expr.args
-    spec = BUILTINS.get(name)
+    spec = functions.get(name)
     if spec is None:
         raise EvalError(f"unknown function {name}()")  # pragma: no cover - checked when read
     arity, run = spec
     if len(args) not in arity:
         raise EvalError(f"{name}() takes {' or '.join(map(str, sorted(arity)))} arguments")
     if name in ("filter", "map", "any", "all"):
-        items = _items(evaluate(args[0], env, me), name)
-        results = [_call(args[1], env, me, item, name) for item in items]
+        items = _items(evaluate(args[0], env, me, functions), name)
+        results = [_call(args[1], env, me, item, name, functions) for item in items]
         if name == "map":
             return ListV(tuple(results))
         truths = [_truth(r, f"{name}()'s function") for r in results]
         if name == "filter":
             return ListV(tuple(item for item, keep in zip(items, truths) if keep))
         return any(truths) if name == "any" else all(truths)
-    return run(*(evaluate(a, env, me) for a in args))
+    return run(*(evaluate(a, env, me, functions) for a in args))
 
 
 def _contains(collection: Value, item: Value) -> bool:

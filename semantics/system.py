@@ -14,6 +14,7 @@ from .configuration import Actor, Configuration
 from .errors import Position
 from .locality import Locality
 from .model import Model
+from .invariants import Invariant
 from .sorting import PlaceSorting
 from .values import Value
 
@@ -44,6 +45,11 @@ class System:
     source: str = "<spec>"
     sorting: PlaceSorting | None = None
     """Def 2.2, when the spec gives one (checked on demand)."""
+    invariants: tuple[Invariant, ...] = ()
+    """Predicates over configurations the spec asks to hold in every reachable one."""
+    keep_hosts: bool = False
+    """A departure from D5, on request: after ⟨nil : a⟩, host(a) stays defined, so that
+    a's pending requests can still be served."""
 
     @property
     def _specs(self) -> dict[str, ActorSpec]:

@@ -67,15 +67,17 @@ from semantics.behaviour import (
 from semantics.errors import Position, RuleError, SourceError
 from semantics.host_language import BUILTINS, EvalError, evaluate
 from semantics.library import BARS
+from semantics.invariants import CONFIGURATION_FUNCTIONS, Invariant
 from semantics.locality import Locality
 from semantics.model import Model, read_model
-from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query
+from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query, parse_query
 from semantics.syntax import parse, run_parser
 from semantics import sorting as formation
 from semantics.system import ActorSpec, System
 from semantics.values import ActorName, Atom, ControlName, NodeName
 
 HIGHER_ORDER = ("filter", "map", "any", "all")
+OPTIONS = ("keep_hosts",)
 
 
 @cache
@@ -124,6 +126,7 @@ class _Compiler:
         self.actor_names: set[str] = set()
         self.definitions: dict[str, tuple[tuple[str, ...], Tree, Position]] = {}
         self.nodes: set[str] = set()
+        self.functions: dict | None = None
 
     def pos(self, item) -> Position:
         if isinstance(item, Token):
@@ -191,7 +194,29 @@ class _Compiler:
         if "sorting_decl" in seen and self.model is None:
             raise self.error("a sorting needs a model", seen["sorting_decl"])
         sorting = self.sorting(seen["sorting_decl"]) if "sorting_decl" in seen else None
-        return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting)
+        invariants = self.invariants([item for item in items if item.data == "invariant_decl"])
+        options = set()
+        for item in items:
+            if item.data == "option_decl":
+                option = str(item.children[0])
+                if option not in OPTIONS:
+                    raise self.error(f"unknown option {option} (known: {', '.join(OPTIONS)})", item)
+                options.add(option)
+        return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting,
+                      invariants, keep_hosts="keep_hosts" in options)
+
+    def invariants(self, items: list[Tree]) -> tuple[Invariant, ...]:
+        found: dict[str, Invariant] = {}
+        self.functions = {**{k: v[0] for k, v in BUILTINS.items()}, **CONFIGURATION_FUNCTIONS}
+        try:
+            for item in items:
+                name, expr = item.children
+                if str(name) in found:
+                    raise self.error(f"invariant {name} is defined twice", item)
+                found[str(name)] = Invariant(str(name), self.expr(expr, set()), self.pos(item))
+        finally:
+            self.functions = None
+        return tuple(found.values())
 
     def sorting(self, item: Tree) -> formation.PlaceSorting:
         """``sorting { … }`` (Def 2.2): a sort per control, and the formation rules."""
@@ -475,9 +500,18 @@ class _Compiler:
         name_token, *args = tree.children
         args = [a for a in args if a is not None]
         name = str(name_token)
-        if name not in BUILTINS:
-            raise self.error(f"unknown function {name}() (functions: {', '.join(sorted(BUILTINS))})", tree)
-        arity = BUILTINS[name][0]
+        functions = self.functions or {k: v[0] for k, v in BUILTINS.items()}
+        if name not in functions:
+            raise self.error(f"unknown function {name}() (functions: {', '.join(sorted(functions))})", tree)
+        arity = functions[name]
+        if name == "observe" and len(args) == 2:
+            query = args[1]
+            if query.data != "string":
+                raise self.error("observe()'s second argument is a query, written as a string", query)
+            try:
+                parse_query(_string(query.children[0]))
+            except SourceError as e:
+                raise self.error(f"observe(): {e.message}", query) from None
         if len(args) not in arity:
             wanted = " or ".join(str(n) for n in sorted(arity))
             raise self.error(f"{name}() takes {wanted} argument{'s' if max(arity) != 1 else ''}, {len(args)} given", tree)

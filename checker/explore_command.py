@@ -1,0 +1,316 @@
+"""``bigactor explore``: every interleaving of a spec (or every reaction of a BGM model),
+with the properties and theorems it is asked to check.
+
+Exit status: 0 every checked property holds over the whole space; 1 a violation
+(its shortest counterexample is printed); 2 bad input; 3 a bound was reached, or the
+run was interrupted, before a verdict.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from argparse import Namespace
+from pathlib import Path
+
+from semantics.bigraph import Bigraph
+from semantics.model import Model
+
+from .bigmc_properties import check_properties
+from .exploration import Bounds, StateSpace, explore
+from .loading import UserError, load_model
+from .monitors import Monitor
+from .pretty import configuration_text, label_text
+from .properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
+from .scheduling import schedule_monitor
+from .system_commands import load_system
+from .theorems import check_theorem
+from .traces import trace_text, write_trace
+from .transition_systems import BigActorSystem, ReactiveSystem
+
+EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
+
+
+def explore_command(args: Namespace) -> int:
+    bounds = Bounds(args.max_states, args.max_depth, args.timeout, args.max_memory)
+    order = "dfs" if args.dfs else "bfs"
+    progress = _progress(args) if args.stderr.isatty() else None
+    is_model = Path(args.file).suffix in (".bgm", ".bmg")
+    if is_model:
+        if args.theorem:
+            raise UserError("--theorem needs a BigActor spec (.bas), not a BGM model")
+        return _explore_model(args, load_model(args.file, bigmc=args.bigmc), bounds, order, progress)
+    system = load_system(args.file, args.keep_hosts)
+    if args.theorem:
+        return _theorem(args, system, bounds, order, progress)
+    names = _properties(args, system)
+    restrict = [m] if (m := schedule_monitor(args.schedule)) else []
+    check: list[Monitor] = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
+    invariants = {i.name: i for i in system.invariants}
+    state_checks = [(n, invariants[n].check) for n in names if n in invariants]
+    space = explore(
+        BigActorSystem(system), restrict=restrict, check=check, state_checks=state_checks, order=order,
+        bounds=bounds, keep_edges="terminates" in names or args.dot is not None, progress=progress,
+        goals=frozenset(n for n in names if n != "terminates"),
+    )
+    found = verdicts(space, names)
+    extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}
+    for v in found:
+        v.details += extra.get(v.name, [])
+    return _report(args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system)
+
+
+def _properties(args: Namespace, system) -> list[str]:
+    known = [*BIGACTOR_PROPERTIES, *(i.name for i in system.invariants)]
+    if not args.check:
+        return ["progress", *(i.name for i in system.invariants)]
+    names = [n.strip() for n in args.check.split(",") if n.strip()]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise UserError(f"--check {','.join(unknown)}: unknown (known: {', '.join(known)})")
+    return names
+
+
+def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, progress) -> int:
+    if model.agent is None:
+        raise UserError(f"{args.file}: the model has no model term to start from")
+    if args.check or args.schedule != "any":
+        raise UserError("--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines")
+    space = explore(ReactiveSystem(model), order=order, bounds=bounds, keep_edges=True, progress=progress)
+    violations = check_properties(model, space)
+    found = []
+    for prop in model.properties:
+        violation = violations.get(prop.name)
+        if violation is not None:
+            found.append(Verdict(prop.name, "violated", violation.reason, space.path(violation.state), violation.state))
+        elif space.complete:
+            found.append(Verdict(prop.name, "holds"))
+        else:
+            found.append(Verdict(prop.name, "unknown", f"true in the {space.states} states explored ({space.stop})"))
+    return _report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
+
+
+def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
+    report = check_theorem(args.theorem, system, bounds, order, progress)
+    space = report.space
+    out = args.stdout
+    info = {
+        "theorem": report.theorem,
+        "hypotheses": report.hypotheses,
+        "initial": [{"hypothesis": h, "holds": ok} for h, ok in report.initial],
+        "verdict": report.verdict,
+        "details": report.details,
+    }
+    if args.json:
+        data = _json(args, space, [report.conclusion], {"spec": args.file, "semantics": system.semantics})
+        data["theorem"] = info
+        print(json.dumps(data, indent=2, ensure_ascii=False), file=out)
+    else:
+        print(f"Theorem {report.theorem} on {args.file}", file=out)
+        print(f"  hypotheses on executions: {', '.join(report.hypotheses)}", file=out)
+        for h, ok in report.initial:
+            print(f"  {h}: {'yes' if ok else 'NO'}", file=out)
+        for line in report.details:
+            print(f"  {line}", file=out)
+        print(_statistics(space), file=out)
+        if space.pruned:
+            print("  executions leaving the hypotheses were cut at: "
+                  + ", ".join(f"{n} ({k})" for n, k in sorted(space.pruned.items())), file=out)
+        conclusion = report.conclusion
+        if report.verdict == "violated":
+            print("VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
+                  f"({conclusion.reason}); the theorem, as stated, is false for this system.", file=out)
+            _counterexample(args, space, conclusion)
+        elif report.verdict == "vacuous":
+            print("WARNING: vacuous — " + (
+                "a hypothesis on c0 does not hold" if not all(ok for _, ok in report.initial)
+                else "no execution step satisfies the hypotheses") + "; the theorem says nothing here.", file=out)
+        elif report.verdict == "holds":
+            print(f"holds: the conclusion is true in all {space.states} configurations reached under the hypotheses", file=out)
+        else:
+            print(f"unknown: {conclusion.reason}", file=out)
+    _write_outputs(args, space, [report.conclusion], system)
+    return EXIT_FOR[report.verdict]
+
+
+def _report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system) -> int:
+    out = args.stdout
+    if args.json:
+        print(json.dumps(_json(args, space, found, header), indent=2, ensure_ascii=False), file=out)
+    else:
+        what = header.get("spec") or header.get("model")
+        extra = f", schedule {header['schedule']}" if header.get("schedule") else ""
+        print(f"explored {what} ({header['semantics']}{extra}, {'depth' if args.dfs else 'breadth'}-first)", file=out)
+        print(_statistics(space), file=out)
+        for v in found:
+            line = f"{v.name}: {v.verdict}"
+            if v.reason and v.verdict != "holds":
+                line += f" — {v.reason}"
+            print(line, file=out)
+            for d in v.details if v.verdict != "violated" else []:
+                print(f"  {d}", file=out)
+            if v.verdict == "violated":
+                _counterexample(args, space, v)
+        if not found:
+            print("no property to check", file=out)
+    _write_outputs(args, space, found, system)
+    verdict_set = {v.verdict for v in found}
+    if "violated" in verdict_set:
+        return 1
+    if "unknown" in verdict_set or not space.complete:
+        return 3
+    return 0
+
+
+def _counterexample(args: Namespace, space: StateSpace, v: Verdict) -> None:
+    out = args.stdout
+    steps = v.counterexample or []
+    count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
+    print(f"  {'counterexample' if args.dfs else 'shortest counterexample'} ({count}):", file=out)
+    for k, t in enumerate(steps, 1):
+        print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
+    if v.cycle:
+        print("  then for ever:", file=out)
+        for k, label in enumerate(v.cycle, 1):
+            print(f"    {k}. {label}", file=out)
+    state = space.configurations[v.state] if v.state is not None else None
+    if state is not None and v.name in ("progress", "terminates") and not isinstance(state, Bigraph):
+        print("  reaching:", file=out)
+        print("\n".join("    " + line for line in configuration_text(state, args.ascii).splitlines()), file=out)
+    elif isinstance(state, Bigraph):
+        print(f"  reaching: {state}", file=out)
+    for d in v.details:
+        print(f"  {d}", file=out)
+
+
+def _statistics(space: StateSpace) -> str:
+    rate = space.states / space.elapsed if space.elapsed > 0 else float("inf")
+    rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
+    lines = [
+        f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+        f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
+        f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
+    ]
+    if not space.complete:
+        lines.append(f"  incomplete: stopped at {space.stop}")
+    return "\n".join(lines)
+
+
+def _json(args: Namespace, space: StateSpace, found: list[Verdict], header: dict) -> dict:
+    return {
+        **header,
+        "order": "dfs" if args.dfs else "bfs",
+        "complete": space.complete,
+        "stopped": space.stop,
+        "statistics": {
+            "states": space.states,
+            "transitions": space.transitions,
+            "max_depth": space.max_depth,
+            "seconds": round(space.elapsed, 3),
+            "states_per_second": round(space.states / space.elapsed, 1) if space.elapsed else None,
+            "terminal": len(space.terminal),
+            "stuck": len(space.stuck),
+            "rules": dict(sorted(space.rules.items())),
+            "pruned": dict(sorted(space.pruned.items())),
+        },
+        "properties": [
+            {
+                "name": v.name,
+                "verdict": v.verdict,
+                "reason": v.reason or None,
+                "counterexample": [str(t.label) for t in v.counterexample] if v.counterexample is not None else None,
+                "cycle": v.cycle,
+                "details": v.details,
+            }
+            for v in found
+        ],
+    }
+
+
+def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], system) -> None:
+    if args.dot:
+        _write_dot(args.dot, space, found)
+    if args.trace_out:
+        violated = [v for v in found if v.verdict == "violated" and v.counterexample is not None]
+        if not violated:
+            print(f"(no counterexample: {args.trace_out} not written)", file=args.stderr)
+            return
+        if system is None:
+            raise UserError("--trace-out writes BigActor traces; a BGM model's counterexample is printed instead")
+        from semantics.executions import Execution
+
+        execution = Execution(system.initial(), tuple(violated[0].counterexample))
+        write_trace(args.trace_out, trace_text(system, args.file, execution))
+
+
+def _write_dot(path: str, space: StateSpace, found: list[Verdict]) -> None:
+    """The state graph in Graphviz's DOT, the first counterexample's path in red."""
+    on_path: set[tuple[int, int]] = set()
+    for v in found:
+        if v.verdict == "violated" and v.state is not None:
+            s = v.state
+            while space.parent[s] is not None:
+                p, _ = space.parent[s]
+                on_path.add((p, s))
+                s = p
+            break
+    lines = ["digraph states {", '  node [shape=circle, label=""];']
+    for k in range(space.states):
+        style = "doublecircle" if k in space.terminal else "circle"
+        color = ', color=red, style=filled, fillcolor="#ffdddd"' if k in space.stuck else ""
+        lines.append(f'  s{k} [shape={style}, tooltip="state {k}"{color}];')
+    for src, label, dst in space.edges:
+        extra = ", color=red, penwidth=2" if (src, dst) in on_path else ""
+        lines.append(f"  s{src} -> s{dst} [label={json.dumps(label, ensure_ascii=False)}{extra}];")
+    lines.append("}")
+    try:
+        Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    except OSError as e:
+        raise UserError(f"{path}: cannot write the graph ({e.strerror})") from None
+
+
+def _progress(args: Namespace):
+    started = time.monotonic()
+
+    def show(space: StateSpace) -> None:
+        elapsed = time.monotonic() - started
+        rate = space.states / elapsed if elapsed else 0.0
+        print(f"\r  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+              f"{rate:,.0f} states/s   ", end="", file=args.stderr, flush=True)
+
+    return show
+
+
+def areas_command(args: Namespace) -> int:
+    """``bigactor areas SPEC``: Defs 3.5–3.8 at the initial configuration, and Thm 3.1's
+    condition pair by pair."""
+    from semantics.areas import (
+        area_of_influence,
+        area_of_observation,
+        links_of,
+        reachable_influence,
+        reachable_observation,
+    )
+
+    system = load_system(args.spec)
+    if system.semantics != "bigactor":
+        raise UserError("areas are about bigActors: the spec's semantics is actor")
+    c0 = system.initial()
+    out = args.stdout
+
+    def nodes(s) -> str:
+        return "{" + ", ".join(sorted(s)) + "}"
+
+    for a, _ in c0.actors:
+        influence = area_of_influence(system, c0, a)
+        print(f"{a} at {c0.host(a)}", file=out)
+        print(f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}", file=out)
+        reach = reachable_influence(system, c0, a)
+        print(f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}", file=out)
+        print(f"  area of observation O (Def 3.7): {nodes(area_of_observation(system, c0, a))}", file=out)
+        reach = reachable_observation(system, c0, a)
+        print(f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}", file=out)
+    print("Theorem 3.1:", file=out)
+    for line in backchannel_condition(system):
+        print(f"  {line}", file=out)
+    return 0

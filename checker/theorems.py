@@ -1,0 +1,83 @@
+"""Theorems 3.1–3.4 checked, not assumed (D11).
+
+A theorem's hypotheses on executions are monitors that restrict exploration to the
+executions satisfying them; its hypotheses on c0 are checked on c0; its conclusion is
+checked in every configuration those executions reach.  The report says how much was
+explored, whether anything satisfied the hypotheses (vacuity is a warning, not a
+pass), and any execution that satisfies them all but breaks the conclusion, shortest
+first: then the theorem, as stated, is false for this system.
+
+* 3.1 — Â_a ∩ Ô_a' = ∅ for all a ≠ a' ⇒ no back-channelling;
+* 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
+* 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from semantics.executions import is_safe
+from semantics.system import System
+
+from .exploration import Bounds, StateSpace, explore
+from .monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
+from .properties import NoBackchannel, Verdict, backchannel_condition, verdicts
+from .transition_systems import BigActorSystem
+
+THEOREMS = ("3.1", "3.2", "3.3", "3.4")
+
+
+@dataclass
+class TheoremReport:
+    theorem: str
+    hypotheses: list[str]
+    initial: list[tuple[str, bool]]
+    """The hypotheses on c0, each with whether it holds."""
+    space: StateSpace
+    conclusion: Verdict
+    vacuous: bool
+    details: list[str] = field(default_factory=list)
+
+    @property
+    def verdict(self) -> str:
+        """``holds``, ``violated``, ``vacuous`` or ``unknown``."""
+        if self.conclusion.verdict == "violated" and not self.vacuous:
+            return "violated"
+        if self.vacuous:
+            return "vacuous"
+        return self.conclusion.verdict
+
+
+def check_theorem(theorem: str, system: System, bounds: Bounds = Bounds(), order: str = "bfs", progress=None) -> TheoremReport:
+    if theorem not in THEOREMS:
+        raise ValueError(f"unknown theorem {theorem} (known: {', '.join(THEOREMS)})")
+    c0 = system.initial()
+    ts = BigActorSystem(system)
+    if theorem == "3.1":
+        details = backchannel_condition(system)
+        applies = all(": Thm 3.1 does not apply" not in line for line in details)
+        space = explore(ts, check=[NoBackchannel()], order=order, bounds=bounds, progress=progress,
+                        goals=frozenset({"no-backchannel"}))
+        (conclusion,) = verdicts(space, ["no-backchannel"])
+        return TheoremReport("3.1", ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"], [("Â_a ∩ Ô_a' = ∅", applies)],
+                             space, conclusion, vacuous=not applies, details=details)
+    monitors: list[Monitor] = {
+        "3.2": [SingleActor(), Feedback(), FCFS()],
+        "3.3": [FCFS(), AtomicReadWrite(), Feedback()],
+        "3.4": [FCFS(), Partitioning(), Feedback()],
+    }[theorem]
+    initial = [
+        ("η = μ = ∅ at c0", not c0.requests and not c0.messages),
+        ("c0 is safe", is_safe(system, c0)),
+    ]
+    if theorem == "3.2":
+        initial.append(("a single bigActor at c0", len(c0.actors) <= 1))
+    if theorem == "3.4":
+        problems = Partitioning().violations_at_start(system, c0)
+        initial.append(("partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems))
+    space = explore(ts, hypotheses=monitors, order=order, bounds=bounds, progress=progress, goals=frozenset({"progress"}))
+    (conclusion,) = verdicts(space, ["progress"])
+    vacuous = not all(ok for _, ok in initial) or space.transitions == 0
+    names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
+    return TheoremReport(theorem, names, initial, space, conclusion, vacuous)
