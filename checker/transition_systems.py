@@ -89,7 +89,7 @@ class ReactiveSystem(TransitionSystem):
         return self.system.agent
 
     def rules(self, b: Bigraph) -> list[Rule]:
-        return self.system.rules(b)
+        return [self.system.use(t.name, (), b, None) for t in self.system.templates if not t.parameters and not t.uses_host]
 
     def transitions(self, b: Bigraph) -> list[Reaction]:
         found = []

@@ -106,9 +106,11 @@ class Bigraph:
         "edges",
         "regions",
         "_children",
+        "_node_children",
         "_points",
         "_by_control",
         "_canonical",
+        "_key",
     )
 
     signature: Signature
@@ -179,11 +181,12 @@ class Bigraph:
             points.setdefault(link, []).append(InnerName(x))
         # Lean support: an edge with no point is invisible, so it is not kept.
         edges = frozenset(e for e in edges if e in points)
-        children: dict[Parent, list[Place]] = {}
+        node_children: dict[Parent, list[str]] = {}
         for v, p in parent.items():
-            children.setdefault(p, []).append(v)
+            node_children.setdefault(p, []).append(v)
+        site_children: dict[Parent, list[Site]] = {}
         for j, p in enumerate(site_parents):
-            children.setdefault(p, []).append(Site(j))
+            site_children.setdefault(p, []).append(Site(j))
         by_control: dict[str, list[str]] = {}
         for v, c in controls.items():
             by_control.setdefault(c, []).append(v)
@@ -196,10 +199,15 @@ class Bigraph:
         self.outer = outer
         self.edges = edges
         self.regions = regions
-        self._children = {p: tuple(sorted(cs, key=_place_key)) for p, cs in children.items()}
+        # Children in a fixed order (node ids sorted, then sites), so that everything that
+        # walks a bigraph — matching, printing — does so the same way every time.
+        self._node_children = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
+        self._children = {p: self._node_children.get(p, ()) + tuple(site_children.get(p, ()))
+                          for p in node_children.keys() | site_children.keys()}
         self._points = {link: tuple(ps) for link, ps in points.items()}
         self._by_control = {c: tuple(sorted(vs)) for c, vs in by_control.items()}
         self._canonical = None
+        self._key = None
 
     # -- the five components and the interface --------------------------------------
 
@@ -262,7 +270,7 @@ class Bigraph:
         return self._children.get(parent, ())
 
     def node_children(self, parent: Parent) -> tuple[str, ...]:
-        return tuple(c for c in self.children(parent) if isinstance(c, str))
+        return self._node_children.get(parent, ())
 
     def points(self, link: str) -> tuple[Point, ...]:
         """The ports and inner names linked to ``link`` (an edge or an outer name)."""
@@ -310,9 +318,10 @@ class Bigraph:
         return canonical(self).fingerprint
 
     def __hash__(self) -> int:
-        from .canonical import canonical
+        from .canonical import exact_key, canonical
 
-        return canonical(self).hash
+        key = exact_key(self)
+        return hash(key) if key is not None else canonical(self).hash
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Bigraph):
@@ -328,12 +337,6 @@ class Bigraph:
 
     def __repr__(self) -> str:
         return f"Bigraph({str(self)!r})"
-
-
-def _place_key(place: Place) -> tuple[int, str, int]:
-    if isinstance(place, Site):
-        return (1, "", place.index)
-    return (0, place, 0)
 
 
 def _validate(

@@ -60,8 +60,55 @@ def canonical(b: Bigraph) -> Canonical:
     """The invariant hashes of ``b``, computed once."""
     found = b._canonical
     if found is None:
-        found = b._canonical = _compute(b)
+        key = exact_key(b)
+        if key is not None:
+            digest = _h("exact", key)
+            found = Canonical(digest.hex(), int.from_bytes(digest[:8], "big"), {}, {})
+        else:
+            found = _compute(b)
+        b._canonical = found
     return found
+
+
+_IDLE = "-"  # not a name, so it cannot be confused with one
+
+
+def exact_key(b: Bigraph) -> tuple | None:
+    """A complete description of ``b`` up to support, as nested tuples (AHU with the
+    labels themselves rather than their hashes): equal keys exactly when the bigraphs are
+    equal.  It exists when every closed edge is an idle port (one port, no inner name),
+    as in BigMC's and the original runtime's models; with other edges, None."""
+    found = b._key
+    if found is None:
+        found = b._key = _exact_key(b) or ()
+    return found or None
+
+
+def _exact_key(b: Bigraph) -> tuple | None:
+    for e in b.edges:
+        points = b.points(e)
+        if len(points) != 1 or isinstance(points[0], InnerName):
+            return None
+    idle = b.edges
+
+    def link(l: str):
+        return _IDLE if l in idle else l
+
+    subtree: dict[str, tuple] = {}
+    order = [v for i in range(b.regions) for v in b.descendants(Region(i)) if isinstance(v, str)]
+    for v in reversed(order):
+        children = b.children(v)
+        subtree[v] = (
+            "" if is_anonymous(v) else v,
+            b.control_name(v),
+            tuple(link(l) for l in b.ports(v)),
+            tuple(sorted(subtree[c] if isinstance(c, str) else ("$", c.index) for c in children)),
+        )
+    regions = tuple(
+        tuple(sorted(subtree[c] if isinstance(c, str) else ("$", c.index) for c in b.children(Region(i))))
+        for i in range(b.regions)
+    )
+    return ("bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), tuple(sorted(b.inner.items())))
 
 
 def _compute(b: Bigraph) -> Canonical:
@@ -140,25 +187,16 @@ def equal(a: Bigraph, b: Bigraph) -> bool:
         or len(a.edges) != len(b.edges)
     ):
         return False
+    ka, kb = exact_key(a), exact_key(b)
+    if ka is not None or kb is not None:
+        return ka == kb
     ca, cb = canonical(a), canonical(b)
     if ca.fingerprint != cb.fingerprint:
         return False
-    if not a.edges and not a.anonymous and not b.anonymous:
-        return _same_maps(a, b)
     proposal = _propose(a, b, ca, cb)
     if proposal is not None and _verify(a, b, *proposal):
         return True
     return _vf2(a, b, ca, cb)
-
-
-def _same_maps(a: Bigraph, b: Bigraph) -> bool:
-    return (
-        a._control == b._control
-        and a._parent == b._parent
-        and a._ports == b._ports
-        and a._site_parent == b._site_parent
-        and a._inner == b._inner
-    )
 
 
 def _propose(

@@ -84,10 +84,54 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
 
     Nodes of R' that correspond to nodes of R keep the identity of the agent's node;
     created nodes get the identity written in the rule, or a fresh anonymous one.
-    Raises :class:`RuleError` if a created identity already exists."""
+    Raises :class:`RuleError` if a created identity already exists.
+
+    The result is built in one pass — the context's nodes as they are, the reactum's
+    in the redex's places, each kept parameter under the reactum's site — which is the
+    composition (:func:`react_by_composition` computes it so, and the tests check that
+    both agree)."""
+    B, R1 = agent, rule.reactum
+    image = occurrence.image
+    inside = _parameter_nodes(B, occurrence.parameters)
+    kept = _parameter_nodes(B, tuple(occurrence.parameters[j] for j in rule.eta))
+    context = [v for v in B.nodes if v not in image and v not in inside]
+    identities = _identities(agent, rule, occurrence, set(context) | kept)
+
+    def place(p: Parent) -> Parent:
+        return occurrence.places[p.index] if isinstance(p, Region) else identities[p]
+
+    controls = {v: B.control_name(v) for v in (*context, *kept)}
+    parent: dict[str, Parent] = {v: B.parent(v) for v in (*context, *kept)}
+    ports = {v: B.ports(v) for v in (*context, *kept)}
+    for k, j in enumerate(rule.eta):
+        for root in occurrence.parameters[j]:
+            parent[root] = place(R1.site_parent(k))
+    edges = {e: name for e, name in zip(sorted(R1.edges), fresh_names("r", B.edges | B.outer))}
+    for v1 in R1.nodes:
+        w = identities[v1]
+        controls[w] = R1.control_name(v1)
+        parent[w] = place(R1.parent(v1))
+        ports[w] = tuple(edges[l] if l in edges else occurrence.links[l] for l in R1.ports(v1))
+    reactum_edges = frozenset(edges.values())
+    return Bigraph.trusted(
+        B.signature, controls, parent, ports, (), B.regions, B.outer,
+        (B.edges - set(occurrence.edges.values())) | reactum_edges, {},
+    )
+
+
+def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
+    """The same reaction, literally as a composition: ``C ∘ (R' ⊗ id_Z) ∘ d'``."""
     parts = decompose(agent, rule.redex, occurrence)
-    created = [v for v in rule.reactum.nodes if v not in rule.correspondence and not is_anonymous(v)]
     remaining = set(parts.context.nodes) | set(parts.parameter.nodes)
+    identities = _identities(agent, rule, occurrence, remaining)
+    parameter = _parameter(agent, [occurrence.parameters[j] for j in rule.eta], parts.through)
+    return parts.compose_with(rename(rule.reactum, identities, {}), parameter)
+
+
+def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: set[str]) -> dict[str, str]:
+    """The node of B' each node of R' is: the agent's node it corresponds to, the id the
+    rule writes, or a fresh anonymous id."""
+    created = [v for v in rule.reactum.nodes if v not in rule.correspondence and not is_anonymous(v)]
     clash = sorted(v for v in created if v in remaining)
     if clash:
         raise RuleError(
@@ -95,13 +139,11 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
             "which the bigraph already has"
         )
     fresh = fresh_ids(agent.nodes)
-    identities = {
+    return {
         v: occurrence.nodes[rule.correspondence[v]] if v in rule.correspondence
         else next(fresh) if is_anonymous(v) else v
         for v in rule.reactum.nodes
     }
-    parameter = _parameter(agent, [occurrence.parameters[j] for j in rule.eta], parts.through)
-    return parts.compose_with(rename(rule.reactum, identities, {}), parameter)
 
 
 def _parameter_nodes(B: Bigraph, parameters: tuple[frozenset[Place], ...]) -> set[str]:
