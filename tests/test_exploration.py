@@ -1,0 +1,230 @@
+"""The explorer: bounds, orders, exact state identity, BRS models and their %property
+lines, and the ``explore`` / ``areas`` commands."""
+
+from __future__ import annotations
+
+import io
+import json
+
+import pytest
+
+from pathlib import Path
+
+from checker.bigmc_properties import check_properties
+from checker.cli import main
+from checker.exploration import Bounds, explore
+from checker.monitors import FCFS, AtomicReadWrite, FCFSPerActor
+from checker.transition_systems import BigActorSystem, ReactiveSystem
+from conftest import paper_system
+from paths import corpus_root
+from semantics import canonical
+from semantics.model import read_model
+from semantics.signature import Signature
+from semantics.terms import parse_term
+
+# Every model of the corpus, explored to the end (or to 2 000 states): states,
+# transitions, terminal states, complete.  Anonymous nodes are identified up to
+# isomorphism, exactly.
+CORPUS_SPACES = {
+    "bars-scala/ICCPS.bgm": (1, 0, 1, True),
+    "bars-scala/REP13.bgm": (296, 1114, 0, True),
+    "bars-scala/qualsEx1.bgm": (1, 0, 1, True),
+    "bars-scala/qualsEx2.bgm": (1, 0, 1, True),
+    "bars-scala/robots.bgm": (1, 0, 1, True),
+    "bars-scala/simple.bgm": (1, 0, 1, True),
+    "bars-scala/smartphone.bgm": (1, 0, 1, True),
+    "bars-scala/airport.bmg": (6, 5, 1, True),
+    "bigmc/addition.bgm": (16, 24, 1, True),
+    "bigmc/airport.bgm": (6, 5, 1, True),
+    "bigmc/airport2.bgm": (1715, 5782, 1, True),
+    "bigmc/ccs.bgm": (4, 3, 1, True),
+    "bigmc/ccs2.bgm": (8, 9, 2, True),
+    "bigmc/clone.bgm": (12, 18, 2, True),
+    "bigmc/dining.bgm": (242, 805, 1, True),
+    "bigmc/dining_mutex.bgm": (21, 30, 0, True),
+    "bigmc/dining_nil.bgm": (242, 805, 1, True),
+    "bigmc/diverge.bgm": (2000, 13544, 5, False),
+    "bigmc/diverge_prop.bgm": (2000, 13544, 5, False),
+    "bigmc/foo.bgm": (7, 6, 1, True),
+    "bigmc/foo2.bgm": (7, 6, 1, True),
+    "bigmc/foo3.bgm": (7, 6, 1, True),
+    "bigmc/hole.bgm": (2, 1, 1, True),
+    "bigmc/hole2.bgm": (2, 1, 1, True),
+    "bigmc/link.bgm": (8, 7, 2, True),
+    "bigmc/match.bgm": (24, 52, 1, True),
+    "bigmc/matches.bgm": (4, 4, 1, True),
+    "bigmc/nil.bgm": (2, 1, 1, True),
+    "bigmc/notify.bgm": (2000, 7857, 0, False),
+    "bigmc/par.bgm": (4, 4, 1, True),
+    "bigmc/par2.bgm": (2, 1, 1, True),
+    "bigmc/par3.bgm": (1, 1, 0, True),
+    "bigmc/par4.bgm": (2, 1, 1, True),
+    "bigmc/prop.bgm": (3, 2, 1, True),
+    "bigmc/subtree.bgm": (2, 1, 1, True),
+    "bigmc/terminal.bgm": (1, 0, 1, True),
+    "bigmc/unary.bgm": (10, 12, 1, True),
+    "bigmc/unordered_subtree.bgm": (2, 1, 1, True),
+    "bigmc/wide.bgm": (16, 29, 4, True),
+    "bigmc/wide2.bgm": (3, 2, 2, True),
+    "bigmc/wide3.bgm": (50, 135, 10, True),
+}
+# The %property lines each violates, at which state (BFS order: shortest first).
+CORPUS_VIOLATIONS = {
+    "bigmc/ccs.bgm": {"shrink": 1},
+    "bigmc/dining.bgm": {"deadlock_free": 91},
+    "bigmc/diverge_prop.bgm": {"growth": 2},
+    "bigmc/matches.bgm": {"cc": 2},
+    "bigmc/prop.bgm": {"finished": 2},
+}
+
+
+@pytest.mark.parametrize("name", sorted(CORPUS_SPACES))
+def test_every_corpus_model_is_explored(name):
+    path = corpus_root() / name
+    model = read_model(path.read_text(), str(path))
+    space = explore(ReactiveSystem(model), bounds=Bounds(max_states=2000), keep_edges=True)
+    assert (space.states, space.transitions, len(space.terminal), space.complete) == CORPUS_SPACES[name]
+    found = {k: v.state for k, v in check_properties(model, space).items()}
+    assert found == CORPUS_VIOLATIONS.get(name, {})
+
+
+def test_dining_philosophers_deadlock_is_a_shortest_trace():
+    path = corpus_root() / "bigmc" / "dining.bgm"
+    space = explore(ReactiveSystem(read_model(path.read_text())), keep_edges=True)
+    v = check_properties(space.ts.system, space)["deadlock_free"]
+    steps = space.path(v.state)
+    assert len(steps) == 5 and all(str(t.label) == "r_0" for t in steps)  # every philosopher takes a left fork
+
+
+def test_distinct_states_are_never_merged_even_when_hashes_collide(monkeypatch):
+    """The fingerprint only buckets: equality is decided exactly (here every bigraph with
+    shared edges gets the same hash, and still the two below stay apart)."""
+    monkeypatch.setattr(canonical, "_h", lambda *parts: b"\0" * 16)
+    K = Signature.of(L=1, T=2)
+    a = parse_term("/e /f (T[e,f] | T[e,f] | L[x])", K)
+    b = parse_term("/e /f (T[e,e] | T[f,f] | L[x])", K)
+    assert a.fingerprint() == b.fingerprint() and hash(a) == hash(b)
+    assert a != b and len({a, b}) == 2
+    assert parse_term("/g /h (T[h,g] | T[h,g] | L[x])", K) == a
+
+
+def test_bounds_stop_without_a_verdict():
+    system = paper_system("ex3_4_app_social.bas")  # app loops for ever: infinitely many states
+    space = explore(BigActorSystem(system), bounds=Bounds(max_states=50))
+    assert (space.states, space.complete, space.stop) == (50, False, "--max-states 50")
+    space = explore(BigActorSystem(system), bounds=Bounds(max_depth=3))
+    assert space.max_depth == 3 and space.stop == "--max-depth 3"
+    space = explore(BigActorSystem(system), bounds=Bounds(timeout=0.0))
+    assert space.stop == "--timeout 0s"
+    space = explore(BigActorSystem(system), bounds=Bounds(max_memory_mb=1))
+    assert space.stop == "--max-memory 1 MB"
+
+
+def test_an_interruption_keeps_what_was_found():
+    def interrupt(space):
+        raise KeyboardInterrupt
+
+    space = explore(BigActorSystem(paper_system("ex3_4_app_social.bas")), progress=interrupt)
+    assert space.stop == "interrupted" and not space.complete and space.states >= 500
+
+
+def test_depth_first_finds_a_violation_too():
+    system = paper_system("ex3_11_grabbers.bas")
+    bfs = explore(BigActorSystem(system), goals=frozenset({"progress"}))
+    dfs = explore(BigActorSystem(system), order="dfs", goals=frozenset({"progress"}))
+    assert "progress" in bfs.violations and "progress" in dfs.violations
+    assert len(bfs.path(bfs.violations["progress"].state)) <= len(dfs.path(dfs.violations["progress"].state))
+
+
+def test_schedules_restrict_the_interleavings():
+    system = paper_system("ex3_11_grabbers.bas")
+    counts = {}
+    for name, monitors in [("any", []), ("fcfs-actor", [FCFSPerActor()]), ("fcfs", [FCFS()]), ("atomic-rw", [AtomicReadWrite()])]:
+        space = explore(BigActorSystem(system), restrict=monitors)
+        counts[name] = (space.states, space.transitions)
+        assert space.complete
+    assert counts["fcfs"][1] < counts["fcfs-actor"][1] < counts["any"][1]
+    assert counts["fcfs-actor"][0] < counts["any"][0]
+    assert counts["atomic-rw"] == counts["any"]  # the grabbers never observe: atomic read-write restricts nothing
+
+
+def run(*argv: str) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    return main(list(argv), stdout=out, stderr=err), out.getvalue(), err.getvalue()
+
+
+def test_explore_json_report_and_exit_status():
+    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--keep-hosts", "--json")
+    report = json.loads(out)
+    assert status == 1 and report["complete"] is False and report["stopped"] == "every checked property was already violated"
+    (progress,) = report["properties"]
+    assert progress["name"] == "progress" and progress["verdict"] == "violated"
+    assert progress["counterexample"][0] == "⟨req : grabberBA0, control(GRAB(t0))⟩"
+    assert set(report["statistics"]) == {"states", "transitions", "max_depth", "seconds", "states_per_second",
+                                         "terminal", "stuck", "rules", "pruned"}
+    status, out, _ = run("explore", "paper_examples/thm3_4_grabbers.bas", "--schedule", "fcfs", "--json")
+    assert status == 0 and json.loads(out)["properties"][0]["verdict"] == "holds"
+    status, out, _ = run("explore", "paper_examples/ex3_4_app_social.bas", "--max-states", "40")
+    assert status == 3 and "incomplete: stopped at --max-states 40" in out and "progress: unknown" in out
+
+
+def test_explore_writes_the_counterexample_and_the_state_graph(tmp_path):
+    trace, dot = tmp_path / "c.jsonl", tmp_path / "g.dot"
+    status, out, _ = run("explore", "paper_examples/ex3_10_grabber.bas", "--trace-out", str(trace), "--dot", str(dot))
+    assert status == 1
+    header, *events = [json.loads(line) for line in trace.read_text().splitlines()]
+    assert header["spec"] == "paper_examples/ex3_10_grabber.bas" and [e["rule"] for e in events] == ["req", "req", "nil"]
+    text = dot.read_text()
+    assert text.startswith("digraph states {") and text.count("->") == 6 and "color=red, penwidth=2" in text
+
+
+def test_explore_a_bigmc_model_with_its_properties():
+    status, out, _ = run("explore", str(corpus_root() / "bigmc" / "dining.bgm"))
+    assert status == 1
+    assert "deadlock_free: violated — !terminal() is false here (reached from state" in out
+    status, out, _ = run("explore", str(corpus_root() / "bigmc" / "dining_mutex.bgm"))
+    assert status == 0 and "deadlock_free: holds" in out
+
+
+def test_explore_theorem_report():
+    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2")
+    assert status == 1
+    assert "VIOLATED: an execution satisfying every hypothesis breaks the conclusion" in out
+    assert "the theorem, as stated, is false for this system" in out
+    status, out, _ = run("explore", "paper_examples/thm3_3_grabbers.bas", "--theorem", "3.4")
+    assert status == 3 and "WARNING: vacuous" in out
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (("explore", "paper_examples/ex3_5_app2_social2.bas", "--check", "liveness"), "--check liveness: unknown"),
+        (("explore", "paper_examples/fig2_3_city.bgm", "--theorem", "3.2"), "--theorem needs a BigActor spec"),
+        (("explore", "paper_examples/fig2_3_city.bgm", "--check", "progress"), "a BGM model is checked against its %property"),
+    ],
+)
+def test_explore_refuses_bad_usage(argv, message):
+    status, _, err = run(*argv)
+    assert status == 2 and message in err
+
+
+def test_areas_command_prints_defs_3_5_to_3_8():
+    status, out, _ = run("areas", "paper_examples/ex3_9_backchannel.bas")
+    assert status == 0
+    assert "  area of influence A (Def 3.5): {sp, street0, street1, street2, street3, street4}  links {e, road}" in out
+    assert "  reachable area of observation Ô (Def 3.8): {srv, wlan2}" in out
+    assert "  Â(a) ∩ Ô(a2) = ∅: a cannot back-channel to a2" in out
+
+
+def test_invariants_are_checked_in_every_state(tmp_path):
+    spec = tmp_path / "inv.bas"
+    model = Path("paper_examples/fig3_20_tokens.bgm").resolve()
+    spec.write_text(
+        f'model "{model}";\n'
+        "bigraph { room:Room.(bag0:Bag | t0:Token) }\nlocality CHILDREN(PARENT(HOST));\n"
+        'invariant t0_in_the_room = contains(observe(room, "CHILDREN(HOST)"), t0) || pending() > 0;\n'
+        "bigactor g hosted_at bag0 { control(GRAB(t0)); ready(x); }\n"
+    )
+    status, out, _ = run("explore", str(spec))
+    assert status == 1
+    assert "t0_in_the_room: violated — t0_in_the_room is false" in out
