@@ -49,7 +49,8 @@ class TheoremReport:
         return self.conclusion.verdict
 
 
-def check_theorem(theorem: str, system: System, bounds: Bounds = Bounds(), order: str = "bfs", progress=None) -> TheoremReport:
+def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, order: str = "bfs", progress=None) -> TheoremReport:
+    bounds = bounds or Bounds()
     if theorem not in THEOREMS:
         raise ValueError(f"unknown theorem {theorem} (known: {', '.join(THEOREMS)})")
     c0 = system.initial()

@@ -111,6 +111,7 @@ class Bigraph:
         "_by_control",
         "_canonical",
         "_key",
+        "_hash",
     )
 
     signature: Signature
@@ -208,6 +209,7 @@ class Bigraph:
         self._by_control = {c: tuple(sorted(vs)) for c, vs in by_control.items()}
         self._canonical = None
         self._key = None
+        self._hash = None
 
     # -- the five components and the interface --------------------------------------
 
@@ -318,10 +320,13 @@ class Bigraph:
         return canonical(self).fingerprint
 
     def __hash__(self) -> int:
-        from .canonical import exact_key, canonical
+        found = self._hash
+        if found is None:
+            from .canonical import canonical, exact_key
 
-        key = exact_key(self)
-        return hash(key) if key is not None else canonical(self).hash
+            key = exact_key(self)
+            found = self._hash = hash(key) if key is not None else canonical(self).hash
+        return found
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Bigraph):

@@ -238,16 +238,21 @@ class Configuration:
         return found
 
     def __hash__(self) -> int:
-        return int(self.fingerprint()[:16], 16)
+        # Within a process Python's hash is enough to bucket; fingerprint() is the
+        # stable digest for what leaves the process.
+        found = self._cache.get("hash")
+        if found is None:
+            found = self._cache["hash"] = hash((self.key(), self.bigraph))
+        return found
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Configuration):
             return NotImplemented
         if self is other:
             return True
-        if self.fingerprint() != other.fingerprint() or self.key() != other.key():
+        if hash(self) != hash(other) or self.key() != other.key():
             return False
-        # canonical texts agree; compare the values too (a bigraph's text is its
+        # the canonical texts agree; compare the values too (a bigraph's text is its
         # fingerprint, which is not a proof of equality)
         return (
             self.bigraph == other.bigraph

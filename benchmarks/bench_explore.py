@@ -1,0 +1,177 @@
+"""Exploration speed and memory: states per second and bytes per state, on
+
+* the token grabbers (Examples 3.10, 3.11) scaled to N bigActors and M tokens: grabber
+  i asks for tokens i and i+1 (mod M), under every interleaving (D5);
+* BigMC's dining philosophers (``dining.bgm``) scaled to N philosophers;
+
+each also written for Maude (the PyPI ``maude`` package) and explored with Maude's
+``search`` in the same run, as the peer.  Both count the same states: the Maude
+modules encode exactly these systems (for the grabbers: program counters, hosts, η as a
+list, token places), so the counts check each other.
+
+    pip install maude       # the peer (optional: without it only ours is timed)
+    python benchmarks/bench_explore.py
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+GRAB_MODEL = str(ROOT / "paper_examples" / "fig3_20_tokens.bgm")
+
+
+def grabbers_spec(n: int, m: int) -> str:
+    bags = " | ".join(f"bag{i}:Bag" for i in range(n))
+    tokens = " | ".join(f"t{j}:Token" for j in range(m))
+    actors = "\n".join(
+        f"bigactor g{i} hosted_at bag{i} {{ control(GRAB(t{i % m})); control(GRAB(t{(i + 1) % m})); }}"
+        for i in range(n)
+    )
+    return f"""model "{GRAB_MODEL}";
+bigraph {{ room:Room.({bags} | {tokens}) }}
+nodes {", ".join(f"t{j}" for j in range(m))};
+locality CHILDREN(PARENT(HOST));
+{actors}
+"""
+
+
+def dining_model(n: int) -> str:
+    names = "".join(f"%name P{i}; %name F{i};\n" for i in range(1, n + 1))
+    table = " | ".join(f"F[F{i}] | P[F{i},P{i},F{i % n + 1}]" for i in range(1, n + 1))
+    return f"""{names}
+%passive F : 1; %passive P : 3; %passive Q : 1;
+P[lf,p,rf] || F[lf] -> P[lf,p,rf].F[lf] || Q[lf];
+P[lf,p,rf].F[lf] || F[rf] -> P[lf,p,rf].(F[lf] | F[rf]) || Q[rf];
+P[lf,p,rf].(F[lf] | F[rf]) || Q[lf] -> P[lf,p,rf].F[rf] || F[lf];
+P[lf,p,rf].F[rf] || Q[rf] -> P[lf,p,rf] || F[rf];
+{table};
+"""
+
+
+OURS = r"""
+import json, resource, sys, time
+sys.path.insert(0, {root!r})
+from checker.exploration import explore
+from checker.transition_systems import BigActorSystem, ReactiveSystem
+from semantics.model import read_model
+from specs.language import read_spec
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+kind, text = {kind!r}, {text!r}
+ts = BigActorSystem(read_spec(text, "bench.bas")) if kind == "bas" else ReactiveSystem(read_model(text, "bench.bgm"))
+start = time.perf_counter()
+space = explore(ts)
+seconds = time.perf_counter() - start
+after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({{"states": space.states, "seconds": seconds, "kb": after - before}}))
+"""
+
+
+def ours(kind: str, text: str) -> dict:
+    code = OURS.format(root=str(ROOT), kind=kind, text=text)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return json.loads(done.stdout)
+
+
+MAUDE_DINING = """
+mod DINING is
+  protecting NAT .
+  sorts Item Soup .
+  subsort Item < Soup .
+  op none : -> Soup [ctor] .
+  op __ : Soup Soup -> Soup [ctor assoc comm id: none] .
+  ops F Q : Nat -> Item [ctor] .
+  op P : Nat Nat Nat Soup -> Item [ctor] .
+  vars L R I : Nat .
+  rl [left] : P(L, I, R, none) F(L) => P(L, I, R, F(L)) Q(L) .
+  rl [right] : P(L, I, R, F(L)) F(R) => P(L, I, R, F(L) F(R)) Q(R) .
+  rl [dropl] : P(L, I, R, F(L) F(R)) Q(L) => P(L, I, R, F(R)) F(L) .
+  rl [dropr] : P(L, I, R, F(R)) Q(R) => P(L, I, R, none) F(R) .
+endm
+"""
+
+MAUDE_GRABBERS = """
+mod GRABBERS is
+  protecting NAT .
+  sorts Actor Actors Req Reqs Tok Toks Host Hosts Conf .
+  subsort Actor < Actors .  subsort Req < Reqs .  subsort Tok < Toks .  subsort Host < Hosts .
+  op a : Nat Nat -> Actor [ctor] .              --- bigActor i, at its k-th command
+  op noA : -> Actors [ctor] .
+  op __ : Actors Actors -> Actors [ctor assoc comm id: noA] .
+  op h : Nat -> Host [ctor] .                   --- i still has its host (D5)
+  op noH : -> Hosts [ctor] .
+  op __ : Hosts Hosts -> Hosts [ctor assoc comm id: noH] .
+  op r : Nat Nat -> Req [ctor] .                --- (g_i, control(GRAB(t_j)))
+  op noR : -> Reqs [ctor] .
+  op _;_ : Reqs Reqs -> Reqs [ctor assoc id: noR] .   --- η keeps request order
+  op room : Nat -> Tok [ctor] .
+  op bag : Nat Nat -> Tok [ctor] .
+  op noT : -> Toks [ctor] .
+  op __ : Toks Toks -> Toks [ctor assoc comm id: noT] .
+  op <_|_|_|_> : Actors Hosts Reqs Toks -> Conf [ctor] .
+  op want : Nat Nat -> Nat .                    --- the token of i's k-th request
+  op M : -> Nat .
+  vars I J K : Nat .  var AS : Actors .  var HS : Hosts .  vars R1 R2 : Reqs .  var TS : Toks .
+  eq want(I, K) = (I + K) rem M .
+  crl [req] : < a(I, K) AS | HS | R1 | TS > => < a(I, s K) AS | HS | R1 ; r(I, want(I, K)) | TS > if K < 2 .
+  rl [nil] : < a(I, 2) AS | h(I) HS | R1 | TS > => < AS | HS | R1 | TS > .
+  rl [ctr] : < AS | h(I) HS | R1 ; r(I, J) ; R2 | room(J) TS > => < AS | h(I) HS | R1 ; R2 | bag(I, J) TS > .
+endm
+"""
+
+
+def maude_count(module: str, name: str, initial: str, extra: str = "") -> dict | None:
+    try:
+        import maude
+    except ImportError:
+        return None
+    if not getattr(maude_count, "ready", False):
+        maude.init(advise=False)
+        maude_count.ready = True
+    maude.input(module.replace("endm", extra + "\nendm"))
+    mod = maude.getModule(name)
+    term = mod.parseTerm(initial)
+    pattern = mod.parseTerm("X:" + ("Soup" if name.startswith("DINING") else "Conf"))
+    start = time.perf_counter()
+    states = sum(1 for _ in term.search(maude.ANY_STEPS, pattern))
+    return {"states": states, "seconds": time.perf_counter() - start}
+
+
+def row(name, our, peer) -> str:
+    rate = our["states"] / our["seconds"]
+    # the process's peak memory grows measurably only for spaces of some size
+    per_state = f"{our['kb'] * 1024 / our['states']:,.0f}" if our["states"] >= 1000 else "–"
+    if peer is None:
+        return f"| {name} | {our['states']} | {rate:,.0f} | {per_state} | – | – | – |"
+    same = "" if peer["states"] == our["states"] else f" (Maude: {peer['states']})"
+    ratio = our["seconds"] / peer["seconds"] if peer["seconds"] else float("inf")
+    return (f"| {name} | {our['states']}{same} | {rate:,.0f} | {per_state} | "
+            f"{peer['states'] / peer['seconds']:,.0f} | {ratio:,.0f}× | {our['seconds']:.2f} s / {peer['seconds']:.3f} s |")
+
+
+def main() -> None:
+    print("| system | states | ours: states/s | ours: bytes/state | Maude: states/s | ours ÷ Maude (time) | times |")
+    print("|---|---:|---:|---:|---:|---:|---|")
+    for n, m in [(2, 2), (2, 3), (3, 3), (3, 4), (4, 4)]:
+        our = ours("bas", grabbers_spec(n, m))
+        actors = " ".join(f"a({i}, 0)" for i in range(n))
+        hosts = " ".join(f"h({i})" for i in range(n))
+        tokens = " ".join(f"room({j})" for j in range(m))
+        peer = maude_count(MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >",
+                           extra=f"  eq M = {m} .")
+        print(row(f"grabbers N={n} M={m}", our, peer))
+    for n in [3, 4, 5, 6, 7]:
+        our = ours("bgm", dining_model(n))
+        soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
+        peer = maude_count(MAUDE_DINING, "DINING", soup)
+        print(row(f"dining N={n}", our, peer))
+
+
+if __name__ == "__main__":
+    main()
