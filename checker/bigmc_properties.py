@@ -82,10 +82,8 @@ def check_properties(model: Model, space: StateSpace) -> dict[str, Violation]:
     for prop in model.properties:
         for state in range(space.states):
             preds = incoming.get(state) or [None]
-            failing = [p for p in preds if not _holds(evaluation, prop, state, p)]
-            if failing:
-                where = "" if failing[0] is None else f" (reached from state {failing[0]})"
-                found[prop.name] = Violation(prop.name, state, f"{format_property(prop.expr)} is false here{where}")
+            if any(not _holds(evaluation, prop, state, p) for p in preds):
+                found[prop.name] = Violation(prop.name, state, f"{format_property(prop.expr)} is false here")
                 break
     return found
 

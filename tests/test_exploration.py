@@ -181,7 +181,7 @@ def test_explore_writes_the_counterexample_and_the_state_graph(tmp_path):
 def test_explore_a_bigmc_model_with_its_properties():
     status, out, _ = run("explore", str(corpus_root() / "bigmc" / "dining.bgm"))
     assert status == 1
-    assert "deadlock_free: violated — !terminal() is false here (reached from state" in out
+    assert "deadlock_free: violated — !terminal() is false here" in out
     status, out, _ = run("explore", str(corpus_root() / "bigmc" / "dining_mutex.bgm"))
     assert status == 0 and "deadlock_free: holds" in out
 
