@@ -7,6 +7,7 @@
     bigactor run SPEC [--seed N] [--schedule S]   one execution, chosen by a seeded scheduler
     bigactor explore SPEC|FILE.bgm [--check P,…]  every interleaving; properties and theorems
     bigactor areas SPEC                           areas of influence and observation (Defs 3.5–3.8)
+    bigactor check-trace SPEC TRACE               a recorded trace against the semantics
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage.  Bad input is
 reported in one line (``FILE:LINE:COL: message`` for text), never as a traceback.
@@ -24,6 +25,7 @@ from .loading import UserError
 from .scheduling import SCHEDULES
 from .system_commands import run_command, show_command
 from .term_commands import parse_command, query_command, react_command
+from .trace_command import check_trace_command
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -159,6 +161,26 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("spec", metavar="SPEC")
     p.set_defaults(run=areas_command)
+
+    p = commands.add_parser(
+        "check-trace",
+        help="check a recorded trace against the semantics",
+        description="Replay TRACE (the trace format, JSON Lines) from SPEC's initial configuration over "
+        "every candidate configuration, and accept it with a derivation or reject it at the first event "
+        "no rule explains, saying why.  A state log (one bigraph term per line, as the original runtime "
+        "wrote them) is checked against a BGM model instead: SPEC is then the model, or a directory whose "
+        "models are the candidates.  Exit 0 accepted, 1 rejected, 2 input error.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("trace", metavar="TRACE")
+    p.add_argument("--format", choices=["auto", "jsonl", "state-log"], default="auto", help="the trace's format (default: auto)")
+    p.add_argument("--partial", action="store_true", help="the trace may leave out fun, rcv, req, new and nil steps")
+    p.add_argument("--max-inserted", type=int, default=2, metavar="N",
+                   help="for a partial trace (--partial, or complete: false in its header): at most N unlogged steps before an event (default 2)")
+    p.add_argument("--rules", choices=["bars"], help="state logs: also the original runtime's move/connect rules")
+    p.add_argument("--json", action="store_true", help="print the verdict as JSON")
+    p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
+    p.set_defaults(run=check_trace_command)
     return top
 
 

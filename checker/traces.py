@@ -10,6 +10,7 @@ from typing import Any
 from semantics.executions import Execution
 from semantics.system import System
 from semantics.terms import format_term
+from semantics.transitions import Transition
 
 from .loading import UserError
 
@@ -27,15 +28,17 @@ def header(system: System, spec: str, complete: bool = True) -> dict[str, Any]:
 def events(execution: Execution, *, states: bool = False) -> list[dict[str, Any]]:
     """The events of an execution; with ``states``, each carries the bigraph and the
     hosts after it (the part of the state a checker can compare)."""
-    found = []
-    for seq, t in enumerate(execution.steps, start=1):
-        event = {**t.event, "seq": seq}
-        if states:
-            state: dict[str, Any] = {"hosts": dict(t.target.hosts), "pending": len(t.target.requests)}
-            if t.target.bigraph is not None:
-                state["bigraph"] = format_term(t.target.bigraph)
-            event["state"] = state
-        found.append(event)
+    return [event(seq, t, states=states) for seq, t in enumerate(execution.steps, start=1)]
+
+
+def event(seq: int, t: Transition, *, states: bool = False) -> dict[str, Any]:
+    """The event of the ``seq``-th step ``t``."""
+    found = {**t.event, "seq": seq}
+    if states:
+        state: dict[str, Any] = {"hosts": dict(t.target.hosts), "pending": len(t.target.requests)}
+        if t.target.bigraph is not None:
+            state["bigraph"] = format_term(t.target.bigraph)
+        found["state"] = state
     return found
 
 

@@ -115,7 +115,9 @@ def test_fig_3_11_connect_needs_the_hotspot_beside_the_host(city_model):
 
 
 def test_example_2_7_querying_the_street_map_around_sp(city_model, city):
-    observe = lambda q, B: str(interpret(parse_query(q), B, "sp"))
+    def observe(q: str, B) -> str:
+        return str(interpret(parse_query(q), B, "sp"))
+
     assert observe("HOST", city) == "sp:Smart[e].$0"
     assert observe("PARENT(HOST)", city) == "street2:Street[road].$0"
     assert observe("CHILDREN(PARENT(HOST))", city) == "sp:Smart[e].$0"

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .behaviour import Send
-from .bigactor import Outcome, fun, new, nil, rcv, request_command
+from .bigactor import Outcome, actors_of, fun, new, nil, rcv, request_command
 from .configuration import Actor, Configuration, Message
 from .host_language import EvalError
 from .system import System
@@ -20,9 +20,9 @@ from .transitions import Label, Refusal, Transition
 from .values import to_json
 
 
-def snd(system: System, c: Configuration) -> Iterator[Outcome]:
+def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨snd : a, ⟨a' ⇐ v⟩⟩: the message goes straight into μ (Fig 3.6)."""
-    for a, actor in c.actors:
+    for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, Send):
             continue

@@ -62,12 +62,23 @@ Outcome = Transition | Refusal
 
 
 # ---- ⟨nil⟩ ⟨fun⟩ ⟨new⟩ ⟨rcv⟩: the actor rules ------------------------------------------
+#
+# Every rule takes ``only``: the instances of one bigActor (the trace checker asks for
+# those an event names), or, with None, of all of them.
 
 
-def nil(system: System, c: Configuration) -> Iterator[Outcome]:
+def actors_of(c: Configuration, only: str | None):
+    """(name, state) of every live bigActor, or of ``only``."""
+    if only is None:
+        return c.actors
+    state = c.actor(only)
+    return () if state is None else ((only, state),)
+
+
+def nil(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨nil : a⟩: a bigActor whose behaviour is nil leaves α, and host (D5) — unless the
     system keeps the hosts of ended bigActors (``option keep_hosts``)."""
-    for a, actor in c.actors:
+    for a, actor in actors_of(c, only):
         if actor.next is None:
             alpha = c.alpha
             del alpha[a]
@@ -77,9 +88,9 @@ def nil(system: System, c: Configuration) -> Iterator[Outcome]:
             yield Transition(Label("nil", a), c.replace(actors=alpha, hosts=hosts), {"rule": "nil", "actor": a})
 
 
-def fun(system: System, c: Configuration) -> Iterator[Outcome]:
+def fun(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨fun : a⟩: one step ``E →λ E'`` of the host language."""
-    for a, actor in c.actors:
+    for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, FUN_STATEMENTS):
             continue
@@ -126,10 +137,10 @@ def _condition(expr, env, a) -> bool:
     return value
 
 
-def new(system: System, c: Configuration) -> Iterator[Outcome]:
+def new(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨new : a, a'⟩: a creates a' (named a.k, D9) with behaviour b' and a's environment,
     hosted where a is (D6)."""
-    for a, actor in c.actors:
+    for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, New):
             continue
@@ -148,17 +159,16 @@ def new(system: System, c: Configuration) -> Iterator[Outcome]:
         yield Transition(Label("new", a, (child,)), target, {"rule": "new", "actor": a, "child": child})
 
 
-def rcv(system: System, c: Configuration) -> Iterator[Outcome]:
+def rcv(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨rcv : a, ⟨a ⇐ v⟩⟩: a, at ready(x), takes any message addressed to it."""
-    for a, actor in c.actors:
+    for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, Ready):
             continue
-        seen = set()
-        for i, m in enumerate(c.messages):
-            if m.to != a or m.key() in seen:
-                continue
-            seen.add(m.key())
+        mine = [(i, m) for i, m in enumerate(c.messages) if m.to == a]
+        if len(mine) > 1:
+            mine = _distinct(mine)
+        for i, m in mine:
             env = actor.environment
             env[step.var] = m.value
             alpha = c.alpha
@@ -168,12 +178,24 @@ def rcv(system: System, c: Configuration) -> Iterator[Outcome]:
             yield Transition(label, target, {"rule": "rcv", "actor": a, "value": to_json(m.value)}, message=m)
 
 
+def _distinct(messages: list[tuple[int, Message]]) -> list[tuple[int, Message]]:
+    """The first of each group of equal messages: μ is a multiset, so equal messages
+    are one instance (their keys are only worth computing when there is a choice)."""
+    seen = set()
+    found = []
+    for i, m in messages:
+        if m.key() not in seen:
+            seen.add(m.key())
+            found.append((i, m))
+    return found
+
+
 # ---- ⟨req⟩ ---------------------------------------------------------------------------
 
 
-def req(system: System, c: Configuration) -> Iterator[Outcome]:
+def req(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨req : a, r⟩: a command's arguments are evaluated in E and (a, r) joins η."""
-    for a, actor in c.actors:
+    for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, (Send, Observe, Control, Migrate)):
             continue
@@ -223,9 +245,9 @@ def _waits(rule: str, r: Request, premise, reason) -> Refusal:
     return Refusal(rule, r.actor, str(r), premise, reason, request=r)
 
 
-def _pending(c: Configuration, kind: type) -> Iterator[tuple[int, Request]]:
+def _pending(c: Configuration, kind: type, only: str | None = None) -> Iterator[tuple[int, Request]]:
     for i, r in enumerate(c.requests):
-        if isinstance(r.command, kind):
+        if isinstance(r.command, kind) and (only is None or r.actor == only):
             yield i, r
 
 
@@ -243,9 +265,9 @@ def _hosted(c: Configuration, r: Request, rule: str) -> str | Refusal:
     return h
 
 
-def obs(system: System, c: Configuration) -> Iterator[Outcome]:
+def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨obs : a, q, B_obs⟩: B_obs = [[q]]^B_host(a) is defined; ⟨a ⇐ B_obs⟩ joins μ."""
-    for i, r in _pending(c, ObserveRequest):
+    for i, r in _pending(c, ObserveRequest, only):
         h = _hosted(c, r, "obs")
         if isinstance(h, Refusal):
             yield h
@@ -269,11 +291,11 @@ def _observation_value(observation):
     return observation
 
 
-def ctr(system: System, c: Configuration) -> Iterator[Outcome]:
+def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨ctr : a, u⟩: u = R → R' with HOST bound to host(a) now (D7), local to a's host,
     and B = C ∘ R ∘ d; then B' = C ∘ R' ∘ d.  Each occurrence is an instance."""
     assert system.model is not None
-    for i, r in _pending(c, ControlRequest):
+    for i, r in _pending(c, ControlRequest, only):
         h = _hosted(c, r, "ctr")
         if isinstance(h, Refusal):
             missing = [n for n in r.command.args if n not in c.bigraph and n not in c.bigraph.outer]
@@ -308,7 +330,7 @@ def ctr(system: System, c: Configuration) -> Iterator[Outcome]:
                 continue
             target = c.replace(requests=_without(c, i), bigraph=after)
             event = {"rule": "ctr", "actor": r.actor, "reaction": call, "match": k}
-            yield Transition(Label("ctr", r.actor, (call,)), target, event, served=r)
+            yield Transition(Label("ctr", r.actor, (call,)), target, event, served=r, matched=occurrence.image)
 
 
 def why_no_occurrence(B: Bigraph, rule) -> str:
@@ -341,9 +363,9 @@ def _where(place) -> str:
     return f"region {place.index}" if not isinstance(place, str) else place
 
 
-def mgrt(system: System, c: Configuration) -> Iterator[Outcome]:
+def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨mgrt : a, h'⟩: h' ∈ V_B and a port of host(a) and a port of h' share a link."""
-    for i, r in _pending(c, MigrateRequest):
+    for i, r in _pending(c, MigrateRequest, only):
         h = _hosted(c, r, "mgrt")
         if isinstance(h, Refusal):
             yield h
@@ -364,10 +386,10 @@ def mgrt(system: System, c: Configuration) -> Iterator[Outcome]:
         yield Transition(Label("mgrt", r.actor, (to,)), target, {"rule": "mgrt", "actor": r.actor, "to": to}, served=r)
 
 
-def snd(system: System, c: Configuration) -> Iterator[Outcome]:
+def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨snd : a, ⟨a' ⇐ m⟩⟩: a' is alive, and the hosts of a and a' share a link or are
     the same node; ⟨a' ⇐ m⟩ joins μ."""
-    for i, r in _pending(c, SendRequest):
+    for i, r in _pending(c, SendRequest, only):
         to = r.command.to
         if c.actor(to) is None:
             yield _waits("snd", r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")

@@ -112,6 +112,7 @@ class Bigraph:
         "_canonical",
         "_key",
         "_hash",
+        "_text",
     )
 
     signature: Signature
@@ -210,6 +211,7 @@ class Bigraph:
         self._canonical = None
         self._key = None
         self._hash = None
+        self._text: str | None = None
 
     # -- the five components and the interface --------------------------------------
 
@@ -336,9 +338,12 @@ class Bigraph:
         return equal(self, other)
 
     def __str__(self) -> str:
-        from .terms import format_term
+        # Printed once: labels, traces and the trace checker all print the same values.
+        if self._text is None:
+            from .terms import format_term
 
-        return format_term(self)
+            self._text = format_term(self)
+        return self._text
 
     def __repr__(self) -> str:
         return f"Bigraph({str(self)!r})"

@@ -17,6 +17,7 @@ requests and no bigraph.
 from __future__ import annotations
 
 import hashlib
+from functools import wraps
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Union
@@ -25,6 +26,22 @@ from .behaviour import Stmt, next_step, unfold
 from .bigraph import Bigraph
 from .queries import Query
 from .values import Value, canonical, show
+
+
+def _cached(method):
+    """Compute a frozen value's key once: a configuration's key is built from those of
+    its bigActors, messages and requests, and μ can hold many."""
+    slot = "_" + method.__name__
+
+    @wraps(method)
+    def cached(self):
+        found = self.__dict__.get(slot)
+        if found is None:
+            found = method(self)
+            object.__setattr__(self, slot, found)
+        return found
+
+    return cached
 
 
 @dataclass(frozen=True)
@@ -49,6 +66,7 @@ class Actor:
         """The next statement; None when the behaviour is ``nil``."""
         return next_step(self.continuation)
 
+    @_cached
     def key(self) -> tuple:
         return (
             tuple((x, canonical(v)) for x, v in self.env),
@@ -64,6 +82,7 @@ class Message:
     to: str
     value: Value
 
+    @_cached
     def key(self) -> tuple[str, str]:
         return (self.to, canonical(self.value))
 
@@ -112,6 +131,7 @@ class Request:
     command: RequestCommand
     text: str = field(compare=False)
 
+    @_cached
     def key(self) -> tuple:
         c = self.command
         if isinstance(c, SendRequest):
@@ -163,16 +183,24 @@ class Configuration:
             bigraph,
         )
 
-    def replace(self, **changes) -> Configuration:
-        parts = {
-            "actors": dict(self.actors),
-            "hosts": dict(self.hosts),
-            "messages": self.messages,
-            "requests": self.requests,
-            "bigraph": self.bigraph,
-        }
-        parts.update(changes)
-        return Configuration.make(**parts)
+    def replace(
+        self,
+        *,
+        actors: Mapping[str, Actor] | None = None,
+        hosts: Mapping[str, str] | None = None,
+        messages: Iterable[Message] | None = None,
+        requests: Iterable[Request] | None = None,
+        bigraph: Bigraph | None = None,
+    ) -> Configuration:
+        """This configuration with the parts given changed (the others are shared, not
+        rebuilt: a step changes one or two parts)."""
+        return Configuration(
+            self.actors if actors is None else tuple(sorted(actors.items())),
+            self.hosts if hosts is None else tuple(sorted(hosts.items())),
+            self.messages if messages is None else tuple(sorted(messages, key=Message.key)),
+            self.requests if requests is None else tuple(requests),
+            self.bigraph if bigraph is None else bigraph,
+        )
 
     # -- reading ---------------------------------------------------------------------
 

@@ -28,6 +28,11 @@ def outcomes(system: System, c: Configuration) -> Iterator[Transition | Refusal]
         yield from rule(system, c)
 
 
+def rule_named(system: System, name: str):
+    """The rule of the system's semantics whose label is ``name`` (``ctr``…), or None."""
+    return next((r for r in rules(system) if r.__name__ == name), None)
+
+
 def successors(system: System, c: Configuration) -> list[Transition]:
     """Every enabled instance of every rule, in a deterministic order (the rules in the
     figure's order; bigActors by name; η in request order; μ sorted)."""

@@ -48,6 +48,8 @@ class Transition:
     """What a ``print`` step printed."""
     message: Message | None = field(default=None, compare=False)
     """The message this transition puts in μ (⟨obs⟩, ⟨snd⟩) or takes from it (⟨rcv⟩)."""
+    matched: frozenset[str] | None = field(default=None, compare=False)
+    """For ⟨ctr⟩: the nodes of B that the redex's nodes are."""
 
 
 class Refusal:
