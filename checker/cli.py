@@ -8,6 +8,7 @@
     bigactor explore SPEC|FILE.bgm [--check P,…]  every interleaving; properties and theorems
     bigactor areas SPEC                           areas of influence and observation (Defs 3.5–3.8)
     bigactor check-trace SPEC TRACE               a recorded trace against the semantics
+    bigactor repl SPEC [--script FILE]            step configurations by hand
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage.  Bad input is
 reported in one line (``FILE:LINE:COL: message`` for text), never as a traceback.
@@ -22,6 +23,7 @@ from collections.abc import Sequence
 
 from .explore_command import areas_command, explore_command
 from .loading import UserError
+from .repl import repl_command
 from .scheduling import SCHEDULES
 from .system_commands import run_command, show_command
 from .term_commands import parse_command, query_command, react_command
@@ -181,6 +183,21 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
     p.set_defaults(run=check_trace_command)
+
+    p = commands.add_parser(
+        "repl",
+        help="step a spec's configurations by hand",
+        description="An interactive session on a .bas spec: see every enabled transition with its label, take "
+        "one, go back and take another (the session is a tree: nothing visited is lost), inspect the bigraph, "
+        "the hosts, μ and η, ask why something waits, explore from here, save the path as a trace or replay "
+        "one.  `help` in the session lists the commands.  When stdin is not a terminal (or with --script) "
+        "it reads one command per line and prints the session's transcript.  Exit 0: every command was "
+        "carried out; 2: one was not (its error is printed, the session goes on).",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
+    p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
+    p.set_defaults(run=repl_command)
     return top
 
 
@@ -198,16 +215,17 @@ def _default_memory() -> int | None:
         return None
 
 
-def main(argv: Sequence[str] | None = None, stdout=None, stderr=None) -> int:
+def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None) -> int:
     """Run the command line; returns the exit status."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
+    stdin = stdin or sys.stdin
     parser = _parser()
     try:
         args = parser.parse_args(argv)
     except SystemExit as e:  # argparse has printed the usage error or the help
         return int(e.code or 0)
-    args.stdout, args.stderr = stdout, stderr
+    args.stdout, args.stderr, args.stdin = stdout, stderr, stdin
     try:
         return args.run(args)
     except UserError as e:

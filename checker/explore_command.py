@@ -14,7 +14,9 @@ from argparse import Namespace
 from pathlib import Path
 
 from semantics.bigraph import Bigraph
+from semantics.configuration import Configuration
 from semantics.model import Model
+from semantics.system import System
 
 from .bigmc_properties import check_properties
 from .exploration import Bounds, StateSpace, explore
@@ -44,30 +46,55 @@ def explore_command(args: Namespace) -> int:
     if args.theorem:
         return _theorem(args, system, bounds, order, progress)
     names = _properties(args, system)
-    restrict = [m] if (m := schedule_monitor(args.schedule)) else []
+    space, found = explore_system(
+        system, names, schedule=args.schedule, bounds=bounds, order=order, progress=progress,
+        keep_edges=args.dot is not None,
+    )
+    return report(args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system)
+
+
+def explore_system(
+    system: System,
+    names: list[str],
+    *,
+    schedule: str = "any",
+    bounds: Bounds = Bounds(),
+    order: str = "bfs",
+    progress=None,
+    keep_edges: bool = False,
+    start: Configuration | None = None,
+) -> tuple[StateSpace, list[Verdict]]:
+    """Explore from ``start`` (the initial configuration by default) and decide the
+    properties ``names`` (built-in ones and the spec's invariants)."""
+    restrict = [m] if (m := schedule_monitor(schedule)) else []
     check: list[Monitor] = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
     invariants = {i.name: i for i in system.invariants}
     state_checks = [(n, invariants[n].check) for n in names if n in invariants]
     space = explore(
-        BigActorSystem(system), restrict=restrict, check=check, state_checks=state_checks, order=order,
-        bounds=bounds, keep_edges="terminates" in names or args.dot is not None, progress=progress,
+        BigActorSystem(system, start), restrict=restrict, check=check, state_checks=state_checks, order=order,
+        bounds=bounds, keep_edges=keep_edges or "terminates" in names, progress=progress,
         goals=frozenset(n for n in names if n != "terminates"),
     )
     found = verdicts(space, names)
     extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}
     for v in found:
         v.details += extra.get(v.name, [])
-    return _report(args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system)
+    return space, found
 
 
 def _properties(args: Namespace, system) -> list[str]:
+    return property_names(system, args.check, "--check ")
+
+
+def property_names(system: System, text: str | None, what: str = "") -> list[str]:
+    """The properties named in ``text`` (``P,…``); by default progress and the spec's invariants."""
     known = [*BIGACTOR_PROPERTIES, *(i.name for i in system.invariants)]
-    if not args.check:
+    if not text:
         return ["progress", *(i.name for i in system.invariants)]
-    names = [n.strip() for n in args.check.split(",") if n.strip()]
+    names = [n.strip() for n in text.split(",") if n.strip()]
     unknown = [n for n in names if n not in known]
     if unknown:
-        raise UserError(f"--check {','.join(unknown)}: unknown (known: {', '.join(known)})")
+        raise UserError(f"{what}{','.join(unknown)}: unknown property (known: {', '.join(known)})")
     return names
 
 
@@ -87,7 +114,7 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
             found.append(Verdict(prop.name, "holds"))
         else:
             found.append(Verdict(prop.name, "unknown", f"true in the {space.states} states explored ({space.stop})"))
-    return _report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
+    return report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
 
 
 def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
@@ -133,7 +160,7 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
     return EXIT_FOR[report.verdict]
 
 
-def _report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system) -> int:
+def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system) -> int:
     out = args.stdout
     if args.json:
         print(json.dumps(_json(args, space, found, header), indent=2, ensure_ascii=False), file=out)

@@ -47,10 +47,9 @@ def _link(b: Bigraph, link: str) -> str:
     return link
 
 
-def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
-    """``⟨α | host | μ | η | B⟩``, section by section."""
-    out: list[str] = []
-    out.append("bigActors (α, host):" if c.bigraph is not None else "actors (α):")
+def actors_lines(c: Configuration) -> list[str]:
+    """α and host: each bigActor with its host, next command and environment."""
+    out = ["bigActors (α, host):" if c.bigraph is not None else "actors (α):"]
     if not c.actors:
         out.append("  none")
     width = max((len(a) for a, _ in c.actors), default=0)
@@ -64,15 +63,36 @@ def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
         if env:
             line += f"  [{env}]"
         out.append(line)
-    out.append("messages (μ):" + ("" if c.messages else " none"))
-    out += [f"  {m}" for m in c.messages]
+    return out
+
+
+def messages_lines(c: Configuration) -> list[str]:
+    return ["messages (μ):" + ("" if c.messages else " none"), *(f"  {m}" for m in c.messages)]
+
+
+def requests_lines(c: Configuration) -> list[str]:
+    return [
+        "requests (η, oldest first):" + ("" if c.requests else " none"),
+        *(f"  {k}. {r}" for k, r in enumerate(c.requests, 1)),
+    ]
+
+
+def bigraph_lines(c: Configuration) -> list[str]:
+    if c.bigraph is None:
+        return ["bigraph (B): none (actor semantics)"]
+    return ["bigraph (B):", *(f"  {line}" for line in bigraph_tree(c.bigraph)), f"  term: {format_term(c.bigraph)}"]
+
+
+def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
+    """``⟨α | host | μ | η | B⟩``, section by section."""
+    out = actors_lines(c) + messages_lines(c)
     if c.bigraph is not None:
-        out.append("requests (η, oldest first):" + ("" if c.requests else " none"))
-        out += [f"  {k}. {r}" for k, r in enumerate(c.requests, 1)]
-        out.append("bigraph (B):")
-        out += [f"  {line}" for line in bigraph_tree(c.bigraph)]
-        out.append(f"  term: {format_term(c.bigraph)}")
-    text = "\n".join(out)
+        out += requests_lines(c) + bigraph_lines(c)
+    return as_text(out, ascii_only)
+
+
+def as_text(lines: list[str], ascii_only: bool = False) -> str:
+    text = "\n".join(lines)
     if ascii_only:
         text = text.replace("⟨", "<").replace("⟩", ">").replace("⇐", "<=")
     return text

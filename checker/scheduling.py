@@ -12,6 +12,7 @@ by the monitors of :mod:`checker.monitors`.
 from __future__ import annotations
 
 import random
+from collections.abc import Sequence
 
 from semantics.configuration import Configuration
 from semantics.system import System
@@ -35,11 +36,21 @@ class SeededScheduler:
     """Picks one of the transitions the schedule allows at random, the same way in every
     process for the same seed (the transitions come in a deterministic order)."""
 
-    def __init__(self, system: System, seed: int, schedule: str = "any") -> None:
+    def __init__(self, system: System, seed: int, schedule: str = "any", history: Sequence[Transition] = ()) -> None:
+        """``history``: the execution so far, from the initial configuration (a REPL runs
+        from where its session stands); ValueError if it does not keep the schedule."""
         self.system = system
         self.random = random.Random(seed)
         self.monitor = schedule_monitor(schedule)
         self.state = None if self.monitor is None else self.monitor.start(system, system.initial())
+        c = system.initial()
+        for k, t in enumerate(history, 1):
+            if self.monitor is not None:
+                step = self.monitor.step(system, self.state, c, t)
+                if not step.ok:
+                    raise ValueError(f"step {k}, {t.label}, does not keep {schedule}: {step.reason}")
+                self.state = step.state
+            c = t.target
 
     def choose(self, c: Configuration, transitions: list[Transition]) -> Transition | None:
         if self.monitor is None:

@@ -135,18 +135,24 @@ def react_command(args: Namespace) -> int:
         if skipped:
             print(f"(not listed, they need --rule with arguments and --host: {', '.join(skipped)})", file=args.stderr)
         for k, (rule, occurrence) in enumerate(found, 1):
-            d = _describe(agent, rule, occurrence, args.bars)
-            nodes = ", ".join(f"{_redex_node(rule, r)}={b}" for r, b in d["nodes"].items()) or "no node"
-            links = ", ".join(f"{r}={b}" for r, b in d["links"].items())
-            parts = [f"{k}. {rule.label}: {nodes}", f"in {', '.join(d['places'])}"]
-            if rule.redex.sites:
-                parts.append(f"d = {d['parameter']}")
-            if links:
-                parts.append(f"links {links}")
-            print("  ".join(parts), file=args.stdout)
+            print(f"{k}. {occurrence_text(agent, rule, occurrence, args.bars)}", file=args.stdout)
         if not found:
             print("no occurrence", file=args.stdout)
     return 0 if found else 1
+
+
+def occurrence_text(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bool = False) -> str:
+    """One line: the rule, the nodes of the agent its redex's nodes are, where they sit,
+    the parameter d and the links."""
+    d = _describe(agent, rule, occurrence, bars)
+    nodes = ", ".join(f"{_redex_node(rule, r)}={b}" for r, b in d["nodes"].items()) or "no node"
+    links = ", ".join(f"{r}={b}" for r, b in d["links"].items())
+    parts = [f"{rule.label}: {nodes}", f"in {', '.join(d['places'])}"]
+    if rule.redex.sites:
+        parts.append(f"d = {d['parameter']}")
+    if links:
+        parts.append(f"links {links}")
+    return "  ".join(parts)
 
 
 def _describe(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bool) -> dict:

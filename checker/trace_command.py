@@ -16,7 +16,7 @@ from pathlib import Path
 from .loading import UserError, load_model, read_state_log, read_text
 from .state_logs import CorruptedLine, check_state_log, choose_model
 from .system_commands import load_system
-from .trace_check import check_trace
+from .trace_check import TraceVerdict, check_trace
 from .trace_reading import looks_like_state_log, read_trace
 
 
@@ -45,24 +45,30 @@ def check_trace_command(args: Namespace) -> int:
         return 0 if verdict.verdict == "accepted" else 1
     partial = (f" (partial: up to {args.max_inserted} unlogged steps inserted before an event, where it needs them)"
                if (args.partial or not trace.complete) else "")
+    for line in verdict_lines(verdict, partial):
+        print(line, file=out)
+    return 0 if verdict.verdict == "accepted" else 1
+
+
+def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
+    """The verdict as ``check-trace`` prints it: the derivation, or the rejected event
+    and why no candidate configuration has its step."""
+    lines = []
     if verdict.verdict == "accepted":
-        print(f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
-              f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once", file=out)
+        lines.append(f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
+                     f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once")
         for step in verdict.derivation:
             where = "   (inserted)" if step.event is None else f"line {step.event.line}"
-            print(f"  {where}: {step.label}", file=out)
+            lines.append(f"  {where}: {step.label}")
     else:
         event = verdict.rejected_at
-        print(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}", file=out)
-        print(f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
-              f"has a step the event describes:", file=out)
-        for reason in verdict.reasons:
-            print(f"    {reason}", file=out)
+        lines.append(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}")
+        lines.append(f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
+                     "has a step the event describes:")
+        lines += [f"    {reason}" for reason in verdict.reasons]
     for line, fields in verdict.unknown_fields:
-        print(f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}", file=out)
-    for remark in verdict.end:
-        print(f"  {remark}", file=out)
-    return 0 if verdict.verdict == "accepted" else 1
+        lines.append(f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}")
+    return lines + [f"  {remark}" for remark in verdict.end]
 
 
 def _state_log(args: Namespace) -> int:

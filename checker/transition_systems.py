@@ -36,13 +36,15 @@ class TransitionSystem:
 
 
 class BigActorSystem(TransitionSystem):
-    """A spec's configurations and the rules of its semantics."""
+    """A spec's configurations and the rules of its semantics, from its initial
+    configuration or from ``start`` (where a REPL session stands)."""
 
-    def __init__(self, system: System) -> None:
+    def __init__(self, system: System, start: Configuration | None = None) -> None:
         self.system = system
+        self.start = start
 
     def initial(self) -> Configuration:
-        return self.system.initial()
+        return self.system.initial() if self.start is None else self.start
 
     def transitions(self, c: Configuration) -> list:
         return successors(self.system, c)

@@ -3,6 +3,8 @@ folder: what the thesis says, asserted."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from conftest import eager, paper_model, paper_system, replay
 from semantics.bigraph import Region
 from semantics.configuration import Configuration
@@ -197,3 +199,59 @@ def test_every_paper_example_reads():
 def test_models_of_the_examples_read(city_model):
     assert paper_model("fig3_1_robots.bgm").agent.parent("robot2") == "building1"
     assert isinstance(paper_model("fig3_20_tokens.bgm").agent.parent("room"), Region)
+
+
+# ---- The same examples stepped by hand in the REPL (bigactor repl) ----
+
+
+def repl_transcript(spec: str, script: str) -> tuple[int, str]:
+    import io
+
+    from checker.cli import main
+
+    out = io.StringIO()
+    status = main(["repl", f"paper_examples/{spec}"], stdout=out, stderr=out, stdin=io.StringIO(script))
+    return status, out.getvalue()
+
+
+def steps_taken(transcript: str) -> list[str]:
+    """The labels of the steps the transcript reports, ``  #k: label``."""
+    return [line.split(": ", 1)[1] for line in transcript.splitlines() if line.startswith("  #") and ": ⟨" in line]
+
+
+def test_fig_3_16_is_stepped_in_the_repl_by_its_labels():
+    script = "".join(f"step {label}\n" for label in FIG_3_16)
+    status, out = repl_transcript("ex3_5_app2_social2.bas", script + "show actors\n")
+    assert status == 0, out
+    assert steps_taken(out) == FIG_3_16
+    end = out.split("#15> show actors\n")[1]
+    assert "terminal (Def 3.9)" in out.split("#15>")[0].splitlines()[-2] and "  none" in end
+    # the labels may be cut short and written in ASCII
+    short = "step req app2\nstep ctr app2\nstep req app2 observe\nstep <obs : app2\nstep rcv app2\n"
+    status, out = repl_transcript("ex3_5_app2_social2.bas", short)
+    assert status == 0 and steps_taken(out) == FIG_3_16[:5]
+
+
+def test_example_3_11_back_and_another_branch_reach_the_unsafe_configuration():
+    script = (Path(__file__).parent / "ex3_11_race.repl").read_text()
+    status, out = repl_transcript("ex3_11_grabbers.bas", script)
+    assert status == 0, out
+    taken = steps_taken(out)
+    # the first branch: grabberBA0 takes both tokens; the second starts at #2
+    assert taken[3] == "⟨ctr : grabberBA0, GRAB(t1)⟩" and taken[4] == "⟨req : grabberBA1, control(GRAB(t1))⟩"
+    assert "  #5: ⟨req : grabberBA1, control(GRAB(t1))⟩" in out
+    assert "stuck: not terminal, and no rule applies (Def 3.10)" in out.split("#11> enabled")[1]
+    # why on the request that waits names the token it wants and where it is
+    why = out.split("#7> why 1\n")[1].splitlines()[0]
+    assert "(grabberBA0, control(GRAB(t1))) waits" in why and "t1 is in bag1" in why
+    # nothing visited is lost: the history holds both branches
+    history = out.split("#11> history\n")[1]
+    assert "├ #3 ⟨req : grabberBA0, control(GRAB(t1))⟩" in history and "└ #5 ⟨req : grabberBA1" in history
+
+
+def test_example_3_10_why_names_the_missing_token():
+    script = "step req grabberBA\nstep ctr grabberBA\nstep req grabberBA\nwhy 1\n"
+    status, out = repl_transcript("ex3_10_grabber.bas", script)
+    assert status == 0
+    why = out.split("why 1\n")[1]
+    assert "u = GRAB(t1) is a rule R → R'" in why and "t1, which is not a node of the bigraph" in why
