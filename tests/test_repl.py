@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import io
 import json
+import re
 import threading
 import time
+from pathlib import Path
 
 from hypothesis import given, settings, strategies as st
 from prompt_toolkit import PromptSession
@@ -309,3 +311,24 @@ def test_the_terminal_session_completes_and_recalls_commands():
     assert status == 0
     assert out.getvalue().count("1. ⟨req : grabberBA0, control(GRAB(t0))⟩") == 1
     assert "  3. ⟨ctr : grabberBA0, GRAB(t0)⟩" in out.getvalue() and repl.session.here == 1
+
+
+def test_the_readme_transcript_is_what_the_session_prints(tmp_path, monkeypatch):
+    """Docs that match behaviour: every line of the README's session comes out of it, in
+    order (the README cuts one stretch short with …; timings differ)."""
+    root = Path(__file__).resolve().parents[1]
+    command = "$ bigactor repl paper_examples/ex3_11_grabbers.bas < paper_examples/ex3_11_tour.repl\n"
+    block = (root / "README.md").read_text().split(command)[1].split("\n\n")[0]
+    expected = [line[4:] for line in block.splitlines() if line.strip() != "…"]
+    (tmp_path / "paper_examples").symlink_to(root / "paper_examples")
+    monkeypatch.chdir(tmp_path)
+    script = (root / "paper_examples" / "ex3_11_tour.repl").read_text()
+    status, out = transcript("paper_examples/ex3_11_grabbers.bas", script)
+    assert status == 0 and (tmp_path / "race.jsonl").exists()
+
+    def timeless(line: str) -> str:
+        return re.sub(r"\d[\d.,]* s \([\d,]+ states/s\)", "T", line)
+
+    got = iter(timeless(line) for line in out.splitlines())
+    for line in expected:
+        assert any(timeless(line) == other for other in got), f"not printed (in this order): {line}"
