@@ -10,8 +10,10 @@
     bigactor check-trace SPEC TRACE               a recorded trace against the semantics
     bigactor repl SPEC [--script FILE]            step configurations by hand
 
-Exit status: 0 success, 1 a negative answer, 2 bad input or usage.  Bad input is
-reported in one line (``FILE:LINE:COL: message`` for text), never as a traceback.
+Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 70 an internal
+error (a bug: reported in one line; ``BIGACTOR_DEBUG=1`` shows the traceback).  Bad
+input is reported in one line (``FILE:LINE:COL: message`` for text), never as a
+traceback.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ import sys
 from collections.abc import Sequence
 
 from .explore_command import areas_command, explore_command
-from .loading import UserError
+from .loading import UserError, silence_stdout
 from .repl import repl_command
 from .scheduling import SCHEDULES
 from .system_commands import run_command, show_command
@@ -133,7 +135,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--schedule", choices=SCHEDULES, default="any",
                    help="restrict the interleavings: fcfs (Def 3.4), fcfs-actor, atomic-rw (Def 3.13)")
     p.add_argument("--check", metavar="P,…",
-                   help="properties: progress, terminates, feedback, partitioning, no-backchannel, or an "
+                   help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), or an "
                    "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)")
     p.add_argument("--theorem", choices=["3.1", "3.2", "3.3", "3.4"],
                    help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)")
@@ -226,19 +228,33 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     except SystemExit as e:  # argparse has printed the usage error or the help
         return int(e.code or 0)
     args.stdout, args.stderr, args.stdin = stdout, stderr, stdin
+    # A spec's numbers are the user's, however long they grow (Python guards int↔text
+    # conversion at 4300 digits against hostile input; a spec is not that).
+    sys.set_int_max_str_digits(0)
     try:
         return args.run(args)
     except UserError as e:
         print(f"bigactor: {e}", file=stderr)
         return 2
+    except RecursionError:
+        print("bigactor: the input nests deeper than this reader can follow (Python's recursion limit)", file=stderr)
+        return 2
     except KeyboardInterrupt:
         print("bigactor: interrupted", file=stderr)
         return 130
+    except BrokenPipeError:  # the reader of our output went away: entry_point's business
+        raise
+    except Exception as e:  # a bug: one line for the user, the traceback on request
+        if os.environ.get("BIGACTOR_DEBUG"):
+            raise
+        print(f"bigactor: internal error, please report it with the command that caused it "
+              f"(BIGACTOR_DEBUG=1 shows the traceback): {type(e).__name__}: {e}", file=stderr)
+        return 70
 
 
 def entry_point() -> None:
     try:
         sys.exit(main())
     except BrokenPipeError:  # the reader of our output went away (`| head`)
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        silence_stdout()
         sys.exit(0)

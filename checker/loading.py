@@ -1,4 +1,5 @@
-"""Reading the user's files: the only place where the project touches the disk for input.
+"""Reading the user's files: the only place where the project touches the disk for input
+(and where standard output is let go when its reader leaves).
 
 Every failure becomes a :class:`UserError` whose text is one line the command line
 prints as it is (``FILE:LINE:COL: message`` for bad text).
@@ -6,6 +7,8 @@ prints as it is (``FILE:LINE:COL: message`` for bad text).
 
 from __future__ import annotations
 
+import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +22,12 @@ from semantics.terms import TermReader
 
 class UserError(Exception):
     """Bad input or usage: printed as one line, exit status 2."""
+
+
+def silence_stdout() -> None:
+    """The reader of standard output has gone (``| head``): what is still written, and
+    flushed at exit, goes nowhere instead of failing."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
 def read_text(path: str) -> str:

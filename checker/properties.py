@@ -10,6 +10,8 @@ their verdicts.
 * ``partitioning`` — Def 3.14 in every execution;
 * ``no-backchannel`` — no bigActor's reaction changes a node another observes (the
   conclusion of Thm 3.1), with Thm 3.1's sufficient condition reported beside;
+* ``fcfs``, ``fcfs-actor``, ``atomic-rw`` — every execution keeps the schedule (Defs 3.4,
+  3.13): the monitors ``--schedule`` imposes, only checking;
 * the spec's invariants, by name, in every reachable configuration.
 
 For a plain BRS (a BGM file) the properties are its ``%property`` lines (BigMC).
@@ -28,9 +30,9 @@ from semantics.matching import occurrences
 from semantics.system import System
 
 from .exploration import StateSpace
-from .monitors import Feedback, Monitor, Partitioning, Step
+from .monitors import SCHEDULE_MONITORS, Feedback, Monitor, Partitioning, Step
 
-BIGACTOR_PROPERTIES = ("progress", "terminates", "feedback", "partitioning", "no-backchannel")
+BIGACTOR_PROPERTIES = ("progress", "terminates", "feedback", "partitioning", "no-backchannel", "fcfs", "fcfs-actor", "atomic-rw")
 
 
 @dataclass
@@ -74,7 +76,10 @@ class NoBackchannel(Monitor):
         return Step(True, state)
 
 
-CHECK_MONITORS = {"feedback": Feedback, "partitioning": Partitioning, "no-backchannel": NoBackchannel}
+CHECK_MONITORS = {
+    "feedback": Feedback, "partitioning": Partitioning, "no-backchannel": NoBackchannel,
+    **SCHEDULE_MONITORS,  # a schedule checked, not imposed: does every execution keep it?
+}
 
 
 def backchannel_condition(system: System) -> list[str]:

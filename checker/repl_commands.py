@@ -96,6 +96,9 @@ class Repl:
         except (CommandError, UserError) as e:
             self._error(str(e))
             return False
+        except RecursionError:
+            self._error("the command nests deeper than this reader can follow (Python's recursion limit)")
+            return False
         return True
 
     @staticmethod

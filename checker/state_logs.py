@@ -108,6 +108,24 @@ def check_vocabulary(states: list[StateLine], model: Model) -> None:
         )
 
 
+def truncated_line(states: list[StateLine]) -> CorruptedLine | None:
+    """The first line that writes a control token of the line before it with its first
+    letters lost (``oom_Room`` for ``room_Room``): the corruption the corpus's logs show,
+    found without a model."""
+    for before, state in zip(states, states[1:]):
+        was = controls(before.bigraph)
+        for token in sorted(set(controls(state.bigraph)) - set(was)):
+            whole = [u for u in sorted(was) if u.endswith(token) and u != token]
+            if whole:
+                lost = len(whole[0]) - len(token)
+                return CorruptedLine(
+                    state.line,
+                    f"{token} is {whole[0]} of line {before.line} without its first "
+                    f"{'letter' if lost == 1 else f'{lost} letters'}: this line is corrupted",
+                )
+    return None
+
+
 def _idle_free(b: Bigraph) -> Bigraph:
     used = frozenset(y for y in b.outer if b.points(y))
     if used == b.outer:

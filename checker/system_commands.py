@@ -7,6 +7,8 @@ printed), 3 when it stops at ``--max-steps`` without either.
 
 from __future__ import annotations
 
+import os
+import sys
 from argparse import Namespace
 from dataclasses import replace
 
@@ -15,7 +17,7 @@ from semantics.executions import Execution, explain, successors
 from semantics.system import System
 from specs.language import load_spec
 
-from .loading import UserError
+from .loading import UserError, silence_stdout
 from .pretty import configuration_text, label_text
 from .scheduling import SeededScheduler
 from .traces import trace_text, write_trace
@@ -56,8 +58,29 @@ def run_command(args: Namespace) -> int:
     if args.max_steps < 0:
         raise UserError(f"--max-steps {args.max_steps}: must be 0 or more")
     scheduler = SeededScheduler(system, args.seed, args.schedule)
+    steps: list = []
+    try:
+        return _run(system, scheduler, steps, args)
+    finally:
+        # written whatever happens to stdout (``| head`` closes it) or to the run (Ctrl-C):
+        # the steps taken are an execution either way
+        if args.trace_out:
+            write_trace(args.trace_out, trace_text(system, args.spec, Execution(system.initial(), tuple(steps))))
+
+
+def _say(args: Namespace, line: str) -> None:
+    """Print a step; if the reader has gone (``| head``), the run and its trace go on."""
+    try:
+        print(line, file=args.stdout, flush=True)
+    except BrokenPipeError:
+        if args.stdout is sys.stdout:
+            silence_stdout()
+        else:
+            args.stdout = open(os.devnull, "w", encoding="utf-8")
+
+
+def _run(system: System, scheduler: SeededScheduler, steps: list, args: Namespace) -> int:
     c = system.initial()
-    steps = []
     status = 3
     while True:
         enabled = successors(system, c)
@@ -74,9 +97,8 @@ def run_command(args: Namespace) -> int:
         line = f"{len(steps)}. {label_text(t.label, args.ascii)}"
         if t.output is not None:
             line += f"   printed: {t.output}"
-        print(line, file=args.stdout)
+        _say(args, line)
         c = t.target
-    execution = Execution(system.initial(), tuple(steps))
     print("", file=args.stdout)
     print(configuration_text(c, args.ascii), file=args.stdout)
     _sorting_report(system, c.bigraph, args)
@@ -88,6 +110,4 @@ def run_command(args: Namespace) -> int:
             print(f"  {refusal}", file=args.stdout)
     else:
         print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
-    if args.trace_out:
-        write_trace(args.trace_out, trace_text(system, args.spec, execution))
     return status

@@ -20,6 +20,7 @@ from semantics.rules import Rule
 from semantics.terms import format_term
 
 from .loading import UserError, load_model, read_state_log
+from .state_logs import truncated_line
 
 
 def is_state_log(path: str, forced: bool) -> bool:
@@ -33,6 +34,11 @@ def parse_command(args: Namespace) -> int:
         try:
             if is_state_log(path, args.state_log):
                 states = read_state_log(path, bigmc=not args.concrete)
+                corrupted = truncated_line(states)
+                if corrupted is not None:  # reported, and the other lines still printed
+                    print(f"{path}:{corrupted.line}: {corrupted}", file=args.stderr)
+                    failed = True
+                    states = [s for s in states if s.line != corrupted.line]
                 text = "".join(f"{format_term(s.bigraph, bars=args.bars)}\n" for s in states)
             else:
                 text = format_model(load_model(path, bigmc=args.bigmc), bars=args.bars)

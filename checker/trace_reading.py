@@ -103,6 +103,20 @@ def read_trace(path: str, semantics: str | None = None) -> Trace:
     return Trace(path, header, events)
 
 
+def _check_state(path: str, number: int, state: Any) -> None:
+    """A ``state`` snapshot: ``bigraph`` a term, ``hosts`` names to nodes, counts as counts."""
+    if not isinstance(state, dict):
+        raise UserError(f"{path}:{number}: state must be an object")
+    if "bigraph" in state and not isinstance(state["bigraph"], str):
+        raise UserError(f"{path}:{number}: state.bigraph must be a term (a string)")
+    hosts = state.get("hosts")
+    if hosts is not None and not (isinstance(hosts, dict) and all(isinstance(v, str) for v in hosts.values())):
+        raise UserError(f"{path}:{number}: state.hosts must map bigActor names to node names")
+    for count in ("pending", "messages"):
+        if count in state and (not isinstance(state[count], int) or isinstance(state[count], bool) or state[count] < 0):
+            raise UserError(f"{path}:{number}: state.{count} must be a count (a whole number, 0 or more)")
+
+
 def _event(path: str, number: int, data: dict, semantics: str) -> Event:
     rule = data.get("rule")
     table = RULE_FIELDS[semantics]
@@ -110,8 +124,8 @@ def _event(path: str, number: int, data: dict, semantics: str) -> Event:
         raise UserError(f"{path}:{number}: an event needs a rule")
     if rule not in table:
         raise UserError(f"{path}:{number}: unknown rule {rule!r} for the {semantics} semantics (rules: {', '.join(table)})")
-    if "state" in data and not isinstance(data["state"], dict):
-        raise UserError(f"{path}:{number}: state must be an object")
+    if "state" in data:
+        _check_state(path, number, data["state"])
     for name in ("actor", "child", "to", "cmd", "query", "reaction", "event"):
         if name in data and not isinstance(data[name], str):
             raise UserError(f"{path}:{number}: {name} must be a string")

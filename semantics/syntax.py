@@ -398,15 +398,25 @@ def _refusal(parser: Lark, text: str, source: str, e: UnexpectedInput, offset: i
     return SourceError(message, Position(source, e.line + offset, e.column))
 
 
+TOO_DEEP = "the text nests deeper than this reader can follow (Python's recursion limit)"
+
+
 def parse(text: str, start: str, source: str = "<string>", first_line: int = 1):
     """Parse ``text`` from the grammar rule ``start`` (``model``, ``term`` or
     ``rule_call``) into the syntax tree above, or raise :class:`SourceError` with the
     position (``text`` begins at line ``first_line`` of ``source``)."""
-    tree = run_parser(_parser(), text, start, source, first_line)
     try:
+        tree = run_parser(_parser(), text, start, source, first_line)
         return _ToAst(source, first_line).transform(tree)
     except VisitError as e:  # an int too large for a site, for instance
-        raise SourceError(f"cannot read this term: {e.orig_exc}", None) from None
+        meta = getattr(e.obj, "meta", None)
+        line, column = (meta.line, meta.column) if meta is not None and not meta.empty else (1, 1)
+        where = Position(source, line + first_line - 1, column)
+        if isinstance(e.orig_exc, RecursionError):
+            raise SourceError(TOO_DEEP, where) from None
+        raise SourceError(f"cannot read this term: {e.orig_exc}", where) from None
+    except RecursionError:
+        raise SourceError(TOO_DEEP, Position(source, first_line, 1)) from None
 
 
 def _end_position(text: str) -> tuple[int, int]:

@@ -6,6 +6,7 @@ import io
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -162,3 +163,44 @@ def test_a_bad_spec_is_one_line_with_its_position(tmp_path):
     bad.write_text('model "../nowhere.bgm";\n')
     status, _, err = run("run", str(bad))
     assert status == 2 and err.startswith(f"bigactor: {bad}:1:1: cannot read") and "Traceback" not in err
+
+
+def test_input_nested_too_deep_or_numbers_too_long_are_input_errors(tmp_path):
+    deep = tmp_path / "deep.bgm"
+    deep.write_text("%active A : 0;\n" + "(" * 3000 + "A" + ")" * 3000 + ";\n")
+    status, _, err = run("parse", str(deep))
+    assert status == 2 and err.startswith(f"{deep}:") and "nests deeper than this reader can follow" in err
+    chain = tmp_path / "chain.bgm"
+    chain.write_text("%active A : 0;\n" + "A." * 3000 + "A;\n")
+    status, _, err = run("parse", str(chain))
+    assert status == 2 and err.startswith(f"{chain}:2:") and "Traceback" not in err
+    status, out, err = run("query", CITY, "--host", "sp", "PARENT(" * 800 + "HOST" + ")" * 800)
+    assert status == 2 and "nests deeper" in err
+    # a spec's numbers may grow past Python's 4300-digit guard on int-to-text conversion
+    big = tmp_path / "big.bas"
+    big.write_text(f'model "{Path(CITY).resolve()}";\n'
+                   "bigactor a hosted_at sp { x = 10; while x > 0 { x = x * 99999999999; } }\n")
+    status, out, err = run("run", str(big), "--max-steps", "2000")
+    assert status == 3 and err == "" and "stopped at --max-steps 2000" in out
+
+
+def test_a_malformed_state_snapshot_is_an_input_error(tmp_path):
+    trace = tmp_path / "t.jsonl"
+    for state, message in [
+        ('{"hosts": 5}', "state.hosts must map bigActor names to node names"),
+        ('{"bigraph": 3}', "state.bigraph must be a term (a string)"),
+        ('{"pending": -1}', "state.pending must be a count"),
+        ('[]', "state must be an object"),
+    ]:
+        trace.write_text('{"rule": "req", "actor": "app2", "state": ' + state + "}\n")
+        status, _, err = run("check-trace", "paper_examples/ex3_5_app2_social2.bas", str(trace))
+        assert status == 2 and err.startswith(f"bigactor: {trace}:1: {message}"), err
+
+
+def test_run_writes_its_whole_trace_even_when_the_reader_of_its_output_leaves(tmp_path):
+    trace = tmp_path / "run.jsonl"
+    command = (f"{sys.executable} -m checker run paper_examples/ex3_9_backchannel.bas --max-steps 300 "
+               f"--trace-out {trace} | head -1")
+    done = subprocess.run(command, shell=True, capture_output=True, text=True, timeout=120)
+    assert done.stdout == "1. ⟨req : a2, observe(HOST)⟩\n" and done.stderr == ""
+    assert len(trace.read_text().splitlines()) == 301  # the header and 300 events

@@ -3,10 +3,12 @@ refused with FILE:LINE:COL and a reason."""
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import pytest
 
+from checker.cli import main
 from checker.loading import UserError, load_model, read_state_log
 from semantics.model import format_model, read_model
 from semantics.terms import format_term, parse_term
@@ -87,9 +89,10 @@ def test_the_same_token_twice_is_legal_only_under_bigmc_s_reading():
 
 def test_the_line_the_corpus_calls_corrupted():
     """LOG_2013-05-09_22-13-50.log:2 lost the first letter of ``room_Room``.  It is still a
-    well-formed term — no line of the 318 logs is malformed — so the readers accept it;
-    what no rule explains is the state it describes (the trace checker's business).  The
-    same truncation is at line 2 of sixteen other logs of that day and the next week."""
+    well-formed term — no line of the 318 logs is malformed — so the term reader accepts
+    it; ``bigactor parse`` rejects it with its file and line (a token of the line before,
+    its first letters lost), and prints the other lines.  The same truncation is at line 2
+    of sixteen other logs of that day and the next week, and nowhere else."""
     log = CORPUS / "bars-scala" / "logs" / "LOG_2013-05-09_22-13-50.log"
     first, second = read_state_log(str(log))
     assert (first.line, second.line) == (1, 2)
@@ -99,3 +102,15 @@ def test_the_line_the_corpus_calls_corrupted():
         if any(line.startswith("oom") for line in p.read_text().splitlines())
     ]
     assert len(truncated) == 17 and log.name in truncated
+    rejected = []
+    for path in LOGS:
+        out, err = io.StringIO(), io.StringIO()
+        status = main(["parse", str(path)], stdout=out, stderr=err)
+        if status != 0:
+            rejected.append(path.name)
+            assert err.getvalue().startswith(f"{path}:2: oom") and "this line is corrupted" in err.getvalue()
+            assert len(out.getvalue().splitlines()) == len(read_state_log(str(path))) - 1
+    assert sorted(rejected) == sorted(truncated)
+    out, err = io.StringIO(), io.StringIO()
+    assert main(["parse", str(log)], stdout=out, stderr=err) == 2
+    assert err.getvalue() == f"{log}:2: oom_Room is room_Room of line 1 without its first letter: this line is corrupted\n"

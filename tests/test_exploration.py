@@ -228,3 +228,17 @@ def test_invariants_are_checked_in_every_state(tmp_path):
     status, out, _ = run("explore", str(spec))
     assert status == 1
     assert "t0_in_the_room: violated — t0_in_the_room is false" in out
+
+
+def test_a_schedule_can_be_checked_instead_of_imposed():
+    """Each discipline is also a monitor that only checks: under ``any`` some execution of
+    Ex 3.11 serves GRAB(t1) before the older GRAB(t0); under ``--schedule fcfs`` none does."""
+    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs")
+    assert status == 1
+    assert ("fcfs: violated — ⟨ctr : grabberBA0, GRAB(t1)⟩ serves (grabberBA0, control(GRAB(t1))) before the older "
+            "(grabberBA0, control(GRAB(t0))) (Def 3.4)") in out
+    assert "    3. ⟨ctr : grabberBA0, GRAB(t1)⟩" in out
+    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--schedule", "fcfs", "--check", "fcfs,fcfs-actor")
+    assert status == 0 and "fcfs: holds" in out and "fcfs-actor: holds" in out
+    status, out, _ = run("explore", "paper_examples/ex3_5_app2_social2.bas", "--check", "atomic-rw")
+    assert status == 0 and "atomic-rw: holds" in out  # a single bigActor observes: no one can interfere
