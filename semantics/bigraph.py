@@ -92,6 +92,9 @@ def is_anonymous(node: str) -> bool:
     return node.startswith(ANONYMOUS)
 
 
+_set = object.__setattr__
+
+
 class Bigraph:
     """An immutable concrete bigraph with its interface ``⟨m, X⟩ → ⟨n, Y⟩``."""
 
@@ -192,26 +195,37 @@ class Bigraph:
         by_control: dict[str, list[str]] = {}
         for v, c in controls.items():
             by_control.setdefault(c, []).append(v)
-        self.signature = signature
-        self._control = controls
-        self._parent = parent
-        self._site_parent = site_parents
-        self._ports = ports
-        self._inner = inner
-        self.outer = outer
-        self.edges = edges
-        self.regions = regions
+        # (set past __setattr__, which refuses every change once the bigraph exists)
+        _set(self, "signature", signature)
+        _set(self, "_control", controls)
+        _set(self, "_parent", parent)
+        _set(self, "_site_parent", site_parents)
+        _set(self, "_ports", ports)
+        _set(self, "_inner", inner)
+        _set(self, "outer", outer)
+        _set(self, "edges", edges)
+        _set(self, "regions", regions)
         # Children in a fixed order (node ids sorted, then sites), so that everything that
         # walks a bigraph — matching, printing — does so the same way every time.
-        self._node_children = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
-        self._children = {p: self._node_children.get(p, ()) + tuple(site_children.get(p, ()))
-                          for p in node_children.keys() | site_children.keys()}
-        self._points = {link: tuple(ps) for link, ps in points.items()}
-        self._by_control = {c: tuple(sorted(vs)) for c, vs in by_control.items()}
-        self._canonical = None
-        self._key = None
-        self._hash = None
-        self._text: str | None = None
+        node_table = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
+        _set(self, "_node_children", node_table)
+        _set(self, "_children", {p: node_table.get(p, ()) + tuple(site_children.get(p, ()))
+                                 for p in node_children.keys() | site_children.keys()})
+        _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
+        _set(self, "_by_control", {c: tuple(sorted(vs)) for c, vs in by_control.items()})
+        for cache in ("_canonical", "_key", "_hash", "_text"):
+            _set(self, cache, None)
+
+    def __setattr__(self, name: str, value) -> None:
+        raise AttributeError(f"a bigraph is immutable: {name} cannot be set (build a new one)")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"a bigraph is immutable: {name} cannot be deleted")
+
+    def _cache(self, name: str, value):
+        """Remember a value computed from the bigraph (its canonical form, key, hash, text)."""
+        _set(self, name, value)
+        return value
 
     # -- the five components and the interface --------------------------------------
 
@@ -327,7 +341,7 @@ class Bigraph:
             from .canonical import canonical, exact_key
 
             key = exact_key(self)
-            found = self._hash = hash(key) if key is not None else canonical(self).hash
+            found = self._cache("_hash", hash(key) if key is not None else canonical(self).hash)
         return found
 
     def __eq__(self, other: object) -> bool:
@@ -342,7 +356,7 @@ class Bigraph:
         if self._text is None:
             from .terms import format_term
 
-            self._text = format_term(self)
+            self._cache("_text", format_term(self))
         return self._text
 
     def __repr__(self) -> str:

@@ -66,7 +66,7 @@ def canonical(b: Bigraph) -> Canonical:
             found = Canonical(digest.hex(), int.from_bytes(digest[:8], "big"), {}, {})
         else:
             found = _compute(b)
-        b._canonical = found
+        b._cache("_canonical", found)
     return found
 
 
@@ -80,7 +80,7 @@ def exact_key(b: Bigraph) -> tuple | None:
     as in BigMC's and the original runtime's models; with other edges, None."""
     found = b._key
     if found is None:
-        found = b._key = _exact_key(b) or ()
+        found = b._cache("_key", _exact_key(b) or ())
     return found or None
 
 

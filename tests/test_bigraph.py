@@ -156,3 +156,14 @@ def test_children_and_points_are_indexed():
     assert b.node_children("m2") == ("m0", "m1")
     assert b.links_of("q0") == {"e", "y"}
     assert list(b.ancestors("q0")) == ["m0", "m2", Region(0)]
+
+
+def test_a_bigraph_cannot_be_changed_once_built():
+    b = parse_term("a:A | b:B[x].c:A", SIGNATURE)
+    before = (b.fingerprint(), hash(b), str(b))
+    for name, value in [("regions", 7), ("outer", frozenset()), ("_parent", {}), ("fresh", 1)]:
+        with pytest.raises(AttributeError, match="a bigraph is immutable"):
+            setattr(b, name, value)
+    with pytest.raises(AttributeError, match="immutable"):
+        del b.edges
+    assert (b.fingerprint(), hash(b), str(b)) == before and b.regions == 1
