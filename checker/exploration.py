@@ -110,13 +110,15 @@ def explore(
     keep_edges: bool = False,
     progress: Callable[[StateSpace], None] | None = None,
     goals: frozenset[str] = frozenset(),
+    stop_early: bool = True,
 ) -> StateSpace:
     """Explore every state ``ts`` can reach under the restricting monitors.
 
     ``state_checks`` are ``(name, f)`` with ``f(state)`` a reason when the state breaks
     the property.  A stuck state (no step allowed, not terminal) is recorded in
     ``stuck``, and, if ``"progress"`` is a goal, as a violation of progress.  When every
-    goal has a violation, there is nothing more to learn and exploration stops.  Ctrl-C
+    goal has a violation, there is nothing more to learn and exploration stops (unless
+    ``stop_early`` is false: then every stuck state is found).  Ctrl-C
     stops cleanly: the space says ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
@@ -149,7 +151,7 @@ def explore(
     frontier = deque([0])
     try:
         while frontier:
-            if goals and goals <= space.violations.keys():
+            if stop_early and goals and goals <= space.violations.keys():
                 break
             s = frontier.popleft() if order == "bfs" else frontier.pop()
             if bounds.max_depth is not None and space.depth[s] >= bounds.max_depth:

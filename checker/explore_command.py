@@ -127,6 +127,11 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         "initial": [{"hypothesis": h, "holds": ok} for h, ok in report.initial],
         "verdict": report.verdict,
         "details": report.details,
+        "violations": [
+            {"counterexample": [str(t.label) for t in v.counterexample],
+             "hypotheses": report.trail(system, v.counterexample), "details": v.details}
+            for v in report.violations
+        ],
     }
     if args.json:
         data = _json(args, space, [report.conclusion], {"spec": args.file, "semantics": system.semantics})
@@ -147,7 +152,7 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         if report.verdict == "violated":
             print("VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
                   f"({conclusion.reason}); the theorem, as stated, is false for this system.", file=out)
-            _counterexample(args, space, conclusion)
+            _theorem_violations(args, report, system)
         elif report.verdict == "vacuous":
             print("WARNING: vacuous — " + (
                 "a hypothesis on c0 does not hold" if not all(ok for _, ok in report.initial)
@@ -158,6 +163,33 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
             print(f"unknown: {conclusion.reason}", file=out)
     _write_outputs(args, space, [report.conclusion], system)
     return EXIT_FOR[report.verdict]
+
+
+SHOWN_VIOLATIONS = 5
+
+
+def _theorem_violations(args: Namespace, report, system) -> None:
+    """Every violation (up to a few; --json has them all), each a shortest execution with
+    the hypothesis monitors' state after each step."""
+    out = args.stdout
+    found = report.violations
+    print(f"  {len(found)} configuration{'s' if len(found) > 1 else ''} reached within the hypotheses "
+          f"{'are' if len(found) > 1 else 'is'} stuck; a shortest execution to each, with the hypotheses' state:", file=out)
+    for i, v in enumerate(found[:SHOWN_VIOLATIONS], 1):
+        steps = v.counterexample
+        print(f"  violation {i} ({len(steps)} step{'' if len(steps) == 1 else 's'}):", file=out)
+        for k, (t, states) in enumerate(zip(steps, report.trail(system, steps)), 1):
+            print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
+            if states:
+                print(f"         [{'; '.join(states)}]", file=out)
+        if i == 1:
+            print("  reaching:", file=out)
+            state = report.space.configurations[v.state]
+            print("\n".join("    " + line for line in configuration_text(state, args.ascii).splitlines()), file=out)
+        for d in v.details:
+            print(f"  {d}", file=out)
+    if len(found) > SHOWN_VIOLATIONS:
+        print(f"  … and {len(found) - SHOWN_VIOLATIONS} more (--json lists them all)", file=out)
 
 
 def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system) -> int:

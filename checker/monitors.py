@@ -54,6 +54,11 @@ class Monitor:
     def step(self, system: System, state: Hashable, c: Configuration, t: Transition) -> Step:
         raise NotImplementedError
 
+    def describe(self, state: Hashable) -> str:
+        """The monitor's state in words, for reports along a counterexample ("" when it
+        keeps none: its verdict depends on the configuration only)."""
+        return ""
+
 
 class FCFS(Monitor):
     """Def 3.4: requests are served in request order (global)."""
@@ -99,6 +104,9 @@ class AtomicReadWrite(Monitor):
                 return Step(False, state, f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)")
             return Step(True, state - {a})
         return Step(True, state)
+
+    def describe(self, state) -> str:
+        return f"read, not yet written: {', '.join(sorted(state))}" if state else "no read-write window open"
 
 
 class SingleActor(Monitor):
@@ -160,6 +168,14 @@ class Feedback(Monitor):
         table[a] = _Feedback(True, False, mine.seen, mine.then)
         return Step(True, frozenset(table.items()))
 
+    def describe(self, state) -> str:
+        if not state:
+            return "nobody has observed yet"
+        return "; ".join(
+            f"{a} {'observed since its last request' if f.observed else 'must observe before it requests'}"
+            for a, f in sorted(state)
+        )
+
 
 def _not_executable(system: System, c: Configuration, a: str, command, last: _Feedback) -> str | None:
     """None if the request can be served on the last observation (see Feedback); else why."""
@@ -220,6 +236,9 @@ class Partitioning(Monitor):
         if problems:
             return Step(False, state, f"after {t.label}: {problems[0]} (Def 3.14)")
         return Step(True, new_state)
+
+    def describe(self, state) -> str:
+        return "; ".join(f"{a}'s areas so far: {{{', '.join(sorted(nodes))}}}" for a, nodes, _ in sorted(state, key=lambda x: x[0]))
 
     def violations_at_start(self, system, c0) -> list[str]:
         return self._update(system, c0, frozenset())[0]

@@ -38,6 +38,22 @@ class TheoremReport:
     conclusion: Verdict
     vacuous: bool
     details: list[str] = field(default_factory=list)
+    monitors: list[Monitor] = field(default_factory=list)
+    """The hypotheses on executions, as monitors."""
+    violations: list[Verdict] = field(default_factory=list)
+    """Every configuration reached within the hypotheses where the conclusion fails,
+    each with a shortest execution to it (the first is ``conclusion``'s)."""
+
+    def trail(self, system: System, steps: list) -> list[list[str]]:
+        """Each hypothesis monitor's state after each step of ``steps`` (from c0), in words."""
+        c = system.initial()
+        states = [m.start(system, c) for m in self.monitors]
+        trail = []
+        for t in steps:
+            states = [m.step(system, state, c, t).state for m, state in zip(self.monitors, states)]
+            trail.append([f"{m.name}: {text}" for m, state in zip(self.monitors, states) if (text := m.describe(state))])
+            c = t.target
+        return trail
 
     @property
     def verdict(self) -> str:
@@ -77,8 +93,25 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
     if theorem == "3.4":
         problems = Partitioning().violations_at_start(system, c0)
         initial.append(("partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems))
-    space = explore(ts, hypotheses=monitors, order=order, bounds=bounds, progress=progress, goals=frozenset({"progress"}))
+    # every violation is wanted, not only the first: exploration goes on past it
+    space = explore(ts, hypotheses=monitors, order=order, bounds=bounds, progress=progress,
+                    goals=frozenset({"progress"}), stop_early=False)
     (conclusion,) = verdicts(space, ["progress"])
     vacuous = not all(ok for _, ok in initial) or space.transitions == 0
     names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
-    return TheoremReport(theorem, names, initial, space, conclusion, vacuous)
+    return TheoremReport(theorem, names, initial, space, conclusion, vacuous,
+                         monitors=monitors, violations=_stuck(space, conclusion))
+
+
+def _stuck(space: StateSpace, first: Verdict) -> list[Verdict]:
+    """One violation per distinct stuck configuration, shortest first (breadth-first
+    numbering), ``first`` among them."""
+    if first.verdict != "violated":
+        return []
+    found: dict = {}
+    for s in sorted(space.stuck):
+        c = space.configurations[s]
+        if c not in found:
+            details = [str(r) for r in space.ts.explain(c)]
+            found[c] = Verdict("progress", "violated", first.reason, space.path(s), s, details=details)
+    return list(found.values())

@@ -242,3 +242,19 @@ def test_a_schedule_can_be_checked_instead_of_imposed():
     assert status == 0 and "fcfs: holds" in out and "fcfs-actor: holds" in out
     status, out, _ = run("explore", "paper_examples/ex3_5_app2_social2.bas", "--check", "atomic-rw")
     assert status == 0 and "atomic-rw: holds" in out  # a single bigActor observes: no one can interfere
+
+
+def test_a_theorem_violation_shows_the_hypotheses_along_it_and_every_violation_is_listed():
+    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2")
+    assert status == 1
+    assert "  1 configuration reached within the hypotheses is stuck" in out
+    steps = out.split("  violation 1 (7 steps):\n")[1].split("  reaching:")[0].splitlines()
+    assert steps[0] == "    1. ⟨req : grabber, observe(CHILDREN(PARENT(HOST)))⟩"
+    assert steps[1] == "         [feedback: nobody has observed yet]"
+    assert steps[3] == "         [feedback: grabber observed since its last request]"
+    assert steps[-3:] == ["         [feedback: grabber must observe before it requests]",
+                          "    7. ⟨nil : grabber⟩", "         [feedback: grabber must observe before it requests]"]
+    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2", "--json")
+    (violation,) = json.loads(out)["theorem"]["violations"]
+    assert violation["counterexample"][-1] == "⟨nil : grabber⟩" and len(violation["hypotheses"]) == 7
+    assert "no longer hosted (it ended, D5)" in violation["details"][0]
