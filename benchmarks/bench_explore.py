@@ -56,7 +56,7 @@ P[lf,p,rf].F[rf] || Q[rf] -> P[lf,p,rf] || F[rf];
 
 
 OURS = r"""
-import json, resource, sys, time
+import json, resource, sys, time, tracemalloc
 sys.path.insert(0, {root!r})
 from checker.exploration import explore
 from checker.transition_systems import BigActorSystem, ReactiveSystem
@@ -69,12 +69,25 @@ start = time.perf_counter()
 space = explore(ts)
 seconds = time.perf_counter() - start
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print(json.dumps({{"states": space.states, "seconds": seconds, "kb": after - before}}))
+states, traced = space.states, None
+if states <= {traced_up_to}:
+    # the memory the explored space keeps, exactly: a second, untimed exploration traced
+    del space
+    tracemalloc.start()
+    again = explore(ts)
+    traced = tracemalloc.get_traced_memory()[0]
+    tracemalloc.stop()
+    assert again.states == states
+print(json.dumps({{"states": states, "seconds": seconds, "kb": after - before, "traced": traced}}))
 """
+
+TRACED_UP_TO = 25_000
+"""Spaces up to this size are explored a second time under tracemalloc (2–3× slower) to
+measure what they keep; larger ones are measured by the growth of the peak resident set."""
 
 
 def ours(kind: str, text: str) -> dict:
-    code = OURS.format(root=str(ROOT), kind=kind, text=text)
+    code = OURS.format(root=str(ROOT), kind=kind, text=text, traced_up_to=TRACED_UP_TO)
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return json.loads(done.stdout)
 
@@ -145,8 +158,10 @@ def maude_count(module: str, name: str, initial: str, extra: str = "") -> dict |
 
 def row(name, our, peer) -> str:
     rate = our["states"] / our["seconds"]
-    # the process's peak memory grows measurably only for spaces of some size
-    per_state = f"{our['kb'] * 1024 / our['states']:,.0f}" if our["states"] >= 1000 else "–"
+    if our["traced"] is not None:
+        per_state = f"{our['traced'] / our['states']:,.0f}"
+    else:  # the peak resident set's growth: the space and the garbage of building it
+        per_state = f"≈ {our['kb'] * 1024 / our['states']:,.0f}"
     if peer is None:
         return f"| {name} | {our['states']} | {rate:,.0f} | {per_state} | – | – | – |"
     same = "" if peer["states"] == our["states"] else f" (Maude: {peer['states']})"
@@ -166,7 +181,7 @@ def main() -> None:
         peer = maude_count(MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >",
                            extra=f"  eq M = {m} .")
         print(row(f"grabbers N={n} M={m}", our, peer))
-    for n in [3, 4, 5, 6, 7]:
+    for n in [3, 4, 5, 6, 7, 8, 9]:
         our = ours("bgm", dining_model(n))
         soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
         peer = maude_count(MAUDE_DINING, "DINING", soup)

@@ -9,6 +9,7 @@
     bigactor areas SPEC                           areas of influence and observation (Defs 3.5–3.8)
     bigactor check-trace SPEC TRACE               a recorded trace against the semantics
     bigactor repl SPEC [--script FILE]            step configurations by hand
+    bigactor render FILE|SPEC [-o OUT.svg]        a picture of a bigraph or configuration
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 70 an internal
 error (a bug: reported in one line; ``BIGACTOR_DEBUG=1`` shows the traceback).  Bad
@@ -25,6 +26,7 @@ from collections.abc import Sequence
 
 from .explore_command import areas_command, explore_command
 from .loading import UserError, silence_stdout
+from .render import render_command
 from .repl import repl_command
 from .scheduling import SCHEDULES
 from .system_commands import run_command, show_command
@@ -200,6 +202,20 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
     p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
     p.set_defaults(run=repl_command)
+
+    p = commands.add_parser(
+        "render",
+        help="draw a bigraph or a configuration (SVG)",
+        description="Draw a BGM model's term, or a spec's initial configuration, as the thesis draws them: "
+        "regions as dashed rectangles, nodes as nested rounded shapes labelled id : Control, sites grey, "
+        "ports as dots, links as lines (outer names on top), each bigActor as a badge on its host and μ, η "
+        "beside.  Laid out by Graphviz's dot, or graphviz-pure (installed with this project).",
+    )
+    p.add_argument("file", metavar="FILE|SPEC")
+    p.add_argument("-o", "--output", metavar="OUT", help="where to write (default: FILE's name with .svg, here)")
+    p.add_argument("--format", choices=["svg", "dot"], default="svg", help="svg (default) or the DOT text")
+    p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
+    p.set_defaults(run=render_command)
     return top
 
 

@@ -24,10 +24,12 @@ from semantics.terms import format_term
 from semantics.transitions import Transition
 
 from .configuration_diff import configuration_diff
+from .drawing import configuration_dot
 from .exploration import Bounds
 from .explore_command import explore_system, property_names, report
 from .properties import BIGACTOR_PROPERTIES
 from .loading import UserError
+from .render import svg, write_text
 from .pretty import actors_lines, as_text, bigraph_lines, configuration_text, messages_lines, requests_lines
 from .scheduling import SCHEDULES, SeededScheduler
 from .session import Session
@@ -55,7 +57,7 @@ SECTIONS: dict[str, Callable] = {
 }
 
 
-ORDER = ("show", "enabled", "step", "run", "back", "forward", "goto", "history", "why", "diff",
+ORDER = ("show", "render", "enabled", "step", "run", "back", "forward", "goto", "history", "why", "diff",
          "query", "matches", "check", "save", "load", "help", "quit")
 """The commands, in the order help lists them."""
 
@@ -126,16 +128,32 @@ class Repl:
         self.print("Ctrl-C interrupts a long run or check; Ctrl-D (or quit) leaves.")
 
     def do_show(self, words: list[str]) -> None:
-        """show [actors|mailbox|requests|bigraph|term] — the current configuration ⟨α | host | μ | η | B⟩.
+        """show [actors|mailbox|requests|bigraph|term|--svg FILE] — the current configuration ⟨α | host | μ | η | B⟩.
 
         Without an argument, every part: the bigActors with their host, next command
         and variables; μ; η in request order; the bigraph as an indented tree and as a
         term.  With one, only that part."""
         c = self.session.configuration
+        if words and words[0] == "--svg":
+            self.do_render(words[1:])
+            return
         if words and (words[0] not in SECTIONS or len(words) > 1):
             raise CommandError(f"show {' '.join(words)}: expected one of {', '.join(SECTIONS)}")
         self.print(f"#{self.session.here}, {self._where()}")
         self.print(as_text(SECTIONS[words[0]](c)) if words else configuration_text(c))
+
+    def do_render(self, words: list[str]) -> None:
+        """render FILE — draw the configuration here (SVG; FILE.dot for the DOT text): the bigraph, each bigActor on its host, μ and η beside.
+
+        The nodes the step into here matched are outlined in red."""
+        if len(words) != 1:
+            raise CommandError("render FILE: one file name (.svg, or .dot for the DOT text)")
+        step = self.session.current.step
+        changed = step.matched if step is not None and step.matched else frozenset()
+        dot = configuration_dot(self.session.configuration, f"{self.system.name} #{self.session.here}", changed)
+        text = dot if words[0].endswith(".dot") else svg(dot)
+        write_text(words[0], text)
+        self.print(f"  wrote {words[0]}")
 
     def do_enabled(self, words: list[str]) -> None:
         """enabled — the transitions enabled here, numbered for step, with their labels (Fig 3.13).
@@ -487,7 +505,7 @@ class Repl:
         rules = [t.name for t in self.system.model.templates] if self.system.model is not None else []
         table = {
             "help": list(self.commands),
-            "show": list(SECTIONS),
+            "show": [*SECTIONS, "--svg"],
             "step": [str(k) for k in range(1, len(self.session.enabled()) + 1)],
             "goto": [str(v.number) for v in self.session.visits],
             "back": [str(k) for k in range(1, self.session.depth() + 1)],

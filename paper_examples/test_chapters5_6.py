@@ -47,7 +47,7 @@ def test_fig_5_10_without_fcfs_piles_up_requests():
 
 
 def test_fig_6_15_the_tracker_ends_on_the_oil_spill():
-    system = paper_system("fig6_15_tracker.bas")
+    system = paper_system("fig6_15_track.bas")
     space, found = verdicts(system, ["progress"])
     assert found == {"progress": "holds"} and space.complete
     # the only configuration where nothing is left to do: uav0 on the spill, the tracker

@@ -351,6 +351,12 @@ class Bigraph:
 
         return equal(self, other)
 
+    def _repr_svg_(self) -> str | None:
+        """Jupyter's picture of the bigraph (semantics.display: None until a renderer is registered)."""
+        from .display import svg_of
+
+        return svg_of(self)
+
     def __str__(self) -> str:
         # Printed once: labels, traces and the trace checker all print the same values.
         if self._text is None:

@@ -232,6 +232,12 @@ class Configuration:
                 found.setdefault(node, []).append(a)
         return found
 
+    def _repr_svg_(self) -> str | None:
+        """Jupyter's picture: B with the bigActors on their hosts, μ and η beside (semantics.display)."""
+        from .display import svg_of
+
+        return svg_of(self)
+
     def is_terminal(self) -> bool:
         """Def 3.9: μ = ∅, η = ∅, and every bigActor waits for a message (or α = ∅)."""
         from .behaviour import Ready

@@ -7,7 +7,7 @@
 # the figure writes it, only the `case _` branch observes again: once the UAV has moved,
 # its next `react` waits for an observation nobody requested (the runtime's periodic
 # loop is not in the program), and the configuration is terminal (Def 3.9).
-system fig6_15_tracker;
+system fig6_15_track;
 model "fig4_17_oil_spill.bgm";
 bigraph { searchArea0:Loc | airfield:Loc.uav0:Uav[3G,ais0] }
 nodes oilSpill0;

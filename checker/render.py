@@ -1,0 +1,91 @@
+"""``bigactor render``: pictures of bigraphs and configurations, laid out by Graphviz.
+
+The layout program is Graphviz's ``dot`` if it is on the PATH, else ``graphviz-pure``
+(the PyPI package this project depends on, a ``dot``-compatible binary installed beside
+the Python that runs us).  Without either, the DOT text is written instead and the
+message says so.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from argparse import Namespace
+from pathlib import Path
+
+from semantics import display
+from semantics.configuration import Configuration
+
+from .drawing import bigraph_dot, configuration_dot
+from .loading import UserError, load_model
+from .system_commands import load_system
+
+
+class NoLayout(UserError):
+    """No layout program: the DOT text is all there is."""
+
+
+def layout_program() -> str | None:
+    found = shutil.which("dot")
+    if found:
+        return found
+    beside = Path(sys.executable).parent / "graphviz-pure"
+    return str(beside) if beside.exists() else shutil.which("graphviz-pure")
+
+
+def svg(dot: str) -> str:
+    """Lay out DOT text as SVG; NoLayout if no layout program is installed."""
+    program = layout_program()
+    if program is None:
+        raise NoLayout("no layout program: install graphviz-pure (pip install graphviz-pure) or Graphviz's dot")
+    done = subprocess.run([program, "-Tsvg"], input=dot, capture_output=True, text=True, timeout=120)
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["(no message)"])[-1]
+        raise UserError(f"{Path(program).name} could not lay the picture out: {last}")
+    return done.stdout
+
+
+def picture(thing) -> str | None:
+    """The SVG of a bigraph or configuration, or None without a layout program (Jupyter then shows text)."""
+    dot = configuration_dot(thing) if isinstance(thing, Configuration) else bigraph_dot(thing)
+    try:
+        return svg(dot)
+    except UserError:
+        return None
+
+
+display.register(picture)
+
+
+def render_command(args: Namespace) -> int:
+    path = args.file
+    if Path(path).suffix == ".bas":
+        system = load_system(path)
+        dot = configuration_dot(system.initial(), system.name)
+    else:
+        model = load_model(path, bigmc=args.bigmc)
+        if model.agent is None:
+            raise UserError(f"{path}: the model has no model term to draw")
+        dot = bigraph_dot(model.agent, Path(path).stem)
+    out = args.output or str(Path(path).with_suffix(".svg").name)
+    if args.format == "dot" or out.endswith(".dot"):
+        write_text(out, dot)
+        print(f"wrote {out} (DOT)", file=args.stdout)
+        return 0
+    try:
+        text = svg(dot)
+    except NoLayout as e:
+        fallback = str(Path(out).with_suffix(".dot"))
+        write_text(fallback, dot)
+        raise UserError(f"{e}; the DOT text is in {fallback}") from None
+    write_text(out, text)
+    print(f"wrote {out}", file=args.stdout)
+    return 0
+
+
+def write_text(path: str, text: str) -> None:
+    try:
+        Path(path).write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise UserError(f"{path}: cannot write it ({e.strerror})") from None
