@@ -262,7 +262,7 @@ def completions(repl: Repl, text: str) -> list[str]:
 def test_completion_offers_what_each_command_expects_there():
     repl = Repl(load_spec(APP), APP, io.StringIO())
     assert completions(repl, "st") == ["step"]
-    assert completions(repl, "show ") == ["actors", "mailbox", "requests", "bigraph", "term"]
+    assert completions(repl, "show ") == ["actors", "mailbox", "requests", "bigraph", "term", "--svg"]
     assert completions(repl, "step ") == ["1"]
     assert completions(repl, "why ") == ["app2", "social2"]
     assert "street1" in completions(repl, "query ") and "app2" in completions(repl, "query ")
