@@ -10,6 +10,7 @@
     bigactor check-trace SPEC TRACE               a recorded trace against the semantics
     bigactor repl SPEC [--script FILE]            step configurations by hand
     bigactor render FILE|SPEC [-o OUT.svg]        a picture of a bigraph or configuration
+    bigactor render SPEC --trace T -o OUT.html    a page that steps through a trace
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 70 an internal
 error (a bug: reported in one line; ``BIGACTOR_DEBUG=1`` shows the traceback).  Bad
@@ -152,6 +153,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
     p.add_argument("--trace-out", metavar="FILE", help="write the counterexample in the trace format")
+    p.add_argument("--html", metavar="FILE", help="write the counterexample as an HTML page that steps through it (pictures)")
     p.add_argument("--ascii", action="store_true", help="ASCII labels")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     p.add_argument("--keep-hosts", action="store_true",
@@ -212,7 +214,9 @@ def _parser() -> argparse.ArgumentParser:
         "beside.  Laid out by Graphviz's dot, or graphviz-pure (installed with this project).",
     )
     p.add_argument("file", metavar="FILE|SPEC")
-    p.add_argument("-o", "--output", metavar="OUT", help="where to write (default: FILE's name with .svg, here)")
+    p.add_argument("-o", "--output", metavar="OUT", help="where to write (default: FILE's name with .svg, or the trace's with .html, here)")
+    p.add_argument("--trace", metavar="TRACE",
+                   help="draw a trace of SPEC (JSON Lines: a run, a counterexample, a saved REPL path) as an HTML page that steps through it")
     p.add_argument("--format", choices=["svg", "dot"], default="svg", help="svg (default) or the DOT text")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     p.set_defaults(run=render_command)

@@ -102,3 +102,20 @@ def _reach(b: Bigraph, v: str, link: str) -> str:
         for p in b.points(link) if isinstance(p, Port) and p.node != v
     })
     return "with " + " ".join(peers) if peers else "-"
+
+
+def changed_nodes(before: Configuration, after: Configuration) -> frozenset[str]:
+    """The named nodes a step touched: added, moved or relinked in B, or hosting a
+    bigActor that arrived or left — what a picture of ``after`` highlights."""
+    a, b = before.bigraph, after.bigraph
+    found: set[str] = set()
+    if a is not None and b is not None:
+        named = {v for v in b.nodes if not is_anonymous(v)}
+        for v in named:
+            if v not in a or _where(a, v) != _where(b, v) or _links(a, v) != _links(b, v):
+                found.add(v)
+    was, now = dict(before.hosts), dict(after.hosts)
+    for actor in set(was) | set(now):
+        if was.get(actor) != now.get(actor) and now.get(actor) is not None:
+            found.add(now[actor])
+    return frozenset(found)

@@ -104,8 +104,8 @@ def _links(b: Bigraph, ids: _Ids) -> list[str]:
 
 def configuration_dot(c: Configuration, title: str = "configuration", changed: frozenset[str] = frozenset()) -> str:
     """⟨α | host | μ | η | B⟩: B with each bigActor on its host, μ and η beside."""
-    side = ["μ: " + (", ".join(str(m) for m in c.messages) or "∅")]
-    side += ["η: " + (" · ".join(str(r) for r in c.requests) or "∅")]
+    side = ["μ:", *(f"  {m}" for m in c.messages)] if c.messages else ["μ: ∅"]
+    side += ["η, oldest first:", *(f"  {k}. {r}" for k, r in enumerate(c.requests, 1))] if c.requests else ["η: ∅"]
     unhosted = [a for a, _ in c.actors if c.host(a) is None]
     if unhosted:
         side.append("not hosted: " + ", ".join(unhosted))

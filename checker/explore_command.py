@@ -15,6 +15,7 @@ from pathlib import Path
 
 from semantics.bigraph import Bigraph
 from semantics.configuration import Configuration
+from semantics.executions import Execution
 from semantics.model import Model
 from semantics.system import System
 
@@ -289,17 +290,24 @@ def _json(args: Namespace, space: StateSpace, found: list[Verdict], header: dict
 def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], system) -> None:
     if args.dot:
         _write_dot(args.dot, space, found)
-    if args.trace_out:
-        violated = [v for v in found if v.verdict == "violated" and v.counterexample is not None]
+    violated = [v for v in found if v.verdict == "violated" and v.counterexample is not None]
+    for option, path in (("--trace-out", args.trace_out), ("--html", getattr(args, "html", None))):
+        if not path:
+            continue
         if not violated:
-            print(f"(no counterexample: {args.trace_out} not written)", file=args.stderr)
-            return
-        if system is None:
-            raise UserError("--trace-out writes BigActor traces; a BGM model's counterexample is printed instead")
-        from semantics.executions import Execution
+            print(f"(no counterexample: {path} not written)", file=args.stderr)
+        elif system is None:
+            raise UserError(f"{option} is for BigActor specs; a BGM model's counterexample is printed instead")
+        elif option == "--trace-out":
+            execution = Execution(system.initial(), tuple(violated[0].counterexample))
+            write_trace(path, trace_text(system, args.file, execution))
+        else:
+            from .render import write_text
+            from .trace_page import trace_page
 
-        execution = Execution(system.initial(), tuple(violated[0].counterexample))
-        write_trace(args.trace_out, trace_text(system, args.file, execution))
+            v = violated[0]
+            note = f"The shortest counterexample to {v.name}: {v.reason}."
+            write_text(path, trace_page(f"{system.name}: {v.name} violated", system.initial(), list(v.counterexample), note))
 
 
 def _write_dot(path: str, space: StateSpace, found: list[Verdict]) -> None:

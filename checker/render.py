@@ -60,6 +60,8 @@ display.register(picture)
 
 def render_command(args: Namespace) -> int:
     path = args.file
+    if args.trace:
+        return _trace_page(args)
     if Path(path).suffix == ".bas":
         system = load_system(path)
         dot = configuration_dot(system.initial(), system.name)
@@ -82,6 +84,26 @@ def render_command(args: Namespace) -> int:
     write_text(out, text)
     print(f"wrote {out}", file=args.stdout)
     return 0
+
+
+def _trace_page(args: Namespace) -> int:
+    from .trace_check import derivation_steps, load_checked
+    from .trace_page import trace_page
+
+    if Path(args.file).suffix != ".bas":
+        raise UserError(f"{args.file}: --trace draws a trace of a spec (.bas)")
+    system = load_system(args.file)
+    verdict = load_checked(system, args.trace)
+    steps = derivation_steps(system, verdict)
+    note = ""
+    if verdict.verdict != "accepted":
+        event = verdict.rejected_at
+        note = (f"The trace is rejected at line {event.line}: {'; '.join(verdict.reasons) or 'no rule explains it'}. "
+                f"The page shows the {verdict.explained} events before it.")
+    out = args.output or str(Path(args.trace).with_suffix(".html").name)
+    write_text(out, trace_page(f"{system.name}: {args.trace}", system.initial(), steps, note))
+    print(f"wrote {out} ({len(steps)} steps{', the trace rejected' if note else ''})", file=args.stdout)
+    return 0 if not note else 1
 
 
 def write_text(path: str, text: str) -> None:

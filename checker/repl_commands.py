@@ -34,9 +34,8 @@ from .pretty import actors_lines, as_text, bigraph_lines, configuration_text, me
 from .scheduling import SCHEDULES, SeededScheduler
 from .session import Session
 from .term_commands import occurrence_text
-from .trace_check import check_trace
+from .trace_check import derivation_steps, load_checked
 from .trace_command import verdict_lines
-from .trace_reading import read_trace
 from .traces import trace_text, write_trace
 
 
@@ -465,16 +464,9 @@ class Repl:
         last one the trace explains."""
         if len(words) != 1:
             raise CommandError("load FILE: one trace file")
-        trace = read_trace(words[0])
-        if trace.semantics != self.system.semantics:
-            raise CommandError(f"{words[0]} is a {trace.semantics} trace; this spec has {self.system.semantics} semantics")
-        try:
-            verdict = check_trace(self.system, trace)
-        except ValueError as e:
-            raise CommandError(f"{words[0]}: {e}") from None
+        verdict = load_checked(self.system, words[0])
         self.session.goto(0)
-        for step in verdict.derivation:
-            t = next(t for t in self.session.enabled() if t.event == step.instance)
+        for t in derivation_steps(self.system, verdict):
             self.session.take(t)
         for line in verdict_lines(verdict):
             self.print(line)

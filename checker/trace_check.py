@@ -34,7 +34,8 @@ from semantics.terms import parse_term
 from semantics.transitions import Label, Transition
 from semantics.values import Value, canonical, from_json, show, to_json
 
-from .trace_reading import Event, Trace
+from .loading import UserError
+from .trace_reading import Event, Trace, read_trace
 
 INSERTABLE = ("fun", "rcv", "req", "new", "nil")
 SERVING = {"obs": "observe", "ctr": "control", "mgrt": "migrate", "snd": "send"}
@@ -296,6 +297,30 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> T
         _, tid = next(iter(frontier.items()))
         verdict.derivation = _derivation(back, tid)
     return verdict
+
+
+def derivation_steps(system: System, verdict: TraceVerdict) -> list[Transition]:
+    """The transitions of a verdict's derivation, from the initial configuration (each
+    step's instance names exactly one enabled transition)."""
+    c = system.initial()
+    steps = []
+    for step in verdict.derivation:
+        t = next(t for t in successors(system, c) if t.event == step.instance)
+        steps.append(t)
+        c = t.target
+    return steps
+
+
+def load_checked(system: System, path: str) -> TraceVerdict:
+    """Read a JSON Lines trace and check it against ``system``: a UserError for a trace
+    that cannot be read or is of another semantics."""
+    trace = read_trace(path)
+    if trace.semantics != system.semantics:
+        raise UserError(f"{path} is a {trace.semantics} trace; this spec has {system.semantics} semantics")
+    try:
+        return check_trace(system, trace)
+    except ValueError as e:
+        raise UserError(f"{path}: {e}") from None
 
 
 def _derivation(back, tid: int) -> list[Step]:
