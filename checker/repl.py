@@ -15,13 +15,13 @@ import os
 from argparse import Namespace
 from collections.abc import Iterable, Iterator
 from pathlib import Path
-from typing import TextIO
 
 from prompt_toolkit import PromptSession
 from prompt_toolkit.completion import CompleteEvent, Completer, Completion
 from prompt_toolkit.document import Document
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
+from .loading import read_text
 from .repl_commands import Repl
 from .system_commands import load_system
 
@@ -33,7 +33,7 @@ def repl_command(args: Namespace) -> int:
     repl.print(f"#0 is the initial configuration; {repl.status()}.  help lists the commands.")
     stdin = args.stdin
     if args.script is not None or not (stdin.isatty() and args.stdout.isatty()):
-        lines: Iterable[str] = Path(args.script).read_text(encoding="utf-8").splitlines() if args.script else stdin
+        lines: Iterable[str] = read_text(args.script).splitlines() if args.script else stdin
         return scripted(repl, lines)
     return interactive(repl, PromptSession(history=_history(), completer=ReplCompleter(repl), complete_while_typing=False))
 
