@@ -28,13 +28,13 @@ from .system_commands import load_system
 
 def repl_command(args: Namespace) -> int:
     system = load_system(args.spec, args.keep_hosts)
+    script = read_text(args.script).splitlines() if args.script else None
     repl = Repl(system, args.spec, args.stdout)
     repl.print(f"{system.name} ({system.semantics} semantics, {args.spec})")
     repl.print(f"#0 is the initial configuration; {repl.status()}.  help lists the commands.")
     stdin = args.stdin
-    if args.script is not None or not (stdin.isatty() and args.stdout.isatty()):
-        lines: Iterable[str] = read_text(args.script).splitlines() if args.script else stdin
-        return scripted(repl, lines)
+    if script is not None or not (stdin.isatty() and args.stdout.isatty()):
+        return scripted(repl, script if script is not None else stdin)
     return interactive(repl, PromptSession(history=_history(), completer=ReplCompleter(repl), complete_while_typing=False))
 
 
