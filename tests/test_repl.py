@@ -332,3 +332,9 @@ def test_the_readme_transcript_is_what_the_session_prints(tmp_path, monkeypatch)
     got = iter(timeless(line) for line in out.splitlines())
     for line in expected:
         assert any(timeless(line) == other for other in got), f"not printed (in this order): {line}"
+
+
+def test_a_missing_script_is_an_input_error_before_anything_is_printed():
+    out, err = io.StringIO(), io.StringIO()
+    assert main(["repl", GRABBERS, "--script", "nowhere.repl"], stdout=out, stderr=err, stdin=io.StringIO("")) == 2
+    assert out.getvalue() == "" and err.getvalue() == "bigactor: nowhere.repl: no such file\n"
