@@ -289,7 +289,7 @@ def _json(args: Namespace, space: StateSpace, found: list[Verdict], header: dict
 
 def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], system) -> None:
     if args.dot:
-        _write_dot(args.dot, space, found)
+        _write_dot(args.dot, space, found, args.stderr)
     violated = [v for v in found if v.verdict == "violated" and v.counterexample is not None]
     for option, path in (("--trace-out", args.trace_out), ("--html", getattr(args, "html", None))):
         if not path:
@@ -310,8 +310,15 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
             write_text(path, trace_page(f"{system.name}: {v.name} violated", system.initial(), list(v.counterexample), note))
 
 
-def _write_dot(path: str, space: StateSpace, found: list[Verdict]) -> None:
-    """The state graph in Graphviz's DOT, the first counterexample's path in red."""
+DRAWN_STATES = 400
+"""A state graph larger than this is drawn around the counterexample (a picture of more
+states is not read)."""
+
+
+def _write_dot(path: str, space: StateSpace, found: list[Verdict], stderr) -> None:
+    """The state graph in Graphviz's DOT, the first counterexample's path in red; past
+    DRAWN_STATES states, only the path and its neighbours (or, with no counterexample,
+    the states nearest the start), and the file and stderr say so."""
     on_path: set[tuple[int, int]] = set()
     for v in found:
         if v.verdict == "violated" and v.state is not None:
@@ -321,12 +328,28 @@ def _write_dot(path: str, space: StateSpace, found: list[Verdict]) -> None:
                 on_path.add((p, s))
                 s = p
             break
+    kept: set[int] | None = None
+    if space.states > DRAWN_STATES:
+        path_states = {0} | {s for edge in on_path for s in edge}
+        if on_path:
+            kept = path_states | {d for src, _, d in space.edges if src in path_states} | \
+                {src for src, _, d in space.edges if d in path_states}
+        else:
+            kept = set(range(DRAWN_STATES))
+        what = "the counterexample's path and its neighbours" if on_path else "the states nearest the start"
+        print(f"({path}: the state graph has {space.states} states; drawn: {what}, {len(kept)} states)", file=stderr)
     lines = ["digraph states {", '  node [shape=circle, label=""];']
+    if kept is not None:
+        lines.append(f"  // {len(kept)} of {space.states} states drawn")
     for k in range(space.states):
+        if kept is not None and k not in kept:
+            continue
         style = "doublecircle" if k in space.terminal else "circle"
         color = ', color=red, style=filled, fillcolor="#ffdddd"' if k in space.stuck else ""
         lines.append(f'  s{k} [shape={style}, tooltip="state {k}"{color}];')
     for src, label, dst in space.edges:
+        if kept is not None and (src not in kept or dst not in kept):
+            continue
         extra = ", color=red, penwidth=2" if (src, dst) in on_path else ""
         lines.append(f"  s{src} -> s{dst} [label={json.dumps(label, ensure_ascii=False)}{extra}];")
     lines.append("}")

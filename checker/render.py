@@ -18,7 +18,7 @@ from semantics import display
 from semantics.configuration import Configuration
 
 from .drawing import bigraph_dot, configuration_dot
-from .loading import UserError, load_model
+from .loading import UserError, load_model, read_text
 from .system_commands import load_system
 
 
@@ -62,7 +62,9 @@ def render_command(args: Namespace) -> int:
     path = args.file
     if args.trace:
         return _trace_page(args)
-    if Path(path).suffix == ".bas":
+    if Path(path).suffix == ".dot":  # a DOT file, e.g. explore --dot's state graph: laid out as it is
+        dot = read_text(path)
+    elif Path(path).suffix == ".bas":
         system = load_system(path)
         dot = configuration_dot(system.initial(), system.name)
     else:

@@ -114,3 +114,23 @@ def test_every_paper_configuration_renders(spec):
     c = load_spec(f"paper_examples/{spec}").initial()
     shown = texts(render.svg(configuration_dot(c)))
     assert all(a in shown for a, _ in c.actors)
+
+
+def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexample(tmp_path, monkeypatch):
+    from checker import explore_command
+
+    graph = tmp_path / "states.dot"
+    err = io.StringIO()
+    assert main(["explore", "paper_examples/ex3_11_grabbers.bas", "--dot", str(graph)], stdout=io.StringIO(), stderr=err) == 1
+    assert err.getvalue() == "" and "color=red, penwidth=2" in graph.read_text()
+    picture = tmp_path / "states.svg"
+    assert main(["render", str(graph), "-o", str(picture)], stdout=io.StringIO()) == 0
+    ET.fromstring(picture.read_text())
+    # past the limit: the path and its neighbours only, and it says so
+    monkeypatch.setattr(explore_command, "DRAWN_STATES", 5)
+    err = io.StringIO()
+    main(["explore", "paper_examples/ex3_11_grabbers.bas", "--dot", str(graph)], stdout=io.StringIO(), stderr=err)
+    text = graph.read_text()
+    drawn = text.count("tooltip=\"state ")
+    assert err.getvalue().startswith(f"({graph}: the state graph has ") and f"drawn: the counterexample's path and its neighbours, {drawn} states)" in err.getvalue()
+    assert f"// {drawn} of " in text and text.count("color=red, penwidth=2") == 6
