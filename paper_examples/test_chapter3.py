@@ -255,3 +255,24 @@ def test_example_3_10_why_names_the_missing_token():
     assert status == 0
     why = out.split("why 1\n")[1]
     assert "u = GRAB(t1) is a rule R → R'" in why and "t1, which is not a node of the bigraph" in why
+
+
+def test_the_fig_3_16_trace_renders_as_a_page(tmp_path):
+    """Fig 3.16's execution, saved from the REPL, drawn step by step (the page's labels
+    are the figure's, and it has a picture of each of B0…B3's configurations)."""
+    import io
+    import json
+    import re
+
+    from checker.cli import main
+
+    trace, page = tmp_path / "fig3_16.jsonl", tmp_path / "fig3_16.html"
+    script = "".join(f"step {label}\n" for label in FIG_3_16) + f"save {trace}\n"
+    assert repl_transcript("ex3_5_app2_social2.bas", script)[0] == 0
+    assert main(["render", "paper_examples/ex3_5_app2_social2.bas", "--trace", str(trace), "-o", str(page)],
+                stdout=io.StringIO()) == 0
+    html = page.read_text()
+    steps = json.loads(re.search(r"const steps = (.*);\n", html).group(1).replace("<\\/", "</"))
+    assert [s["label"] for s in steps] == FIG_3_16
+    assert html.count('<template id="picture-') == 16
+    assert "B: relinked sp: [network] (was [e])" in steps[8]["diff"]  # ⟨ctr : app2, CONNECT_HOST_TO(wlan0)⟩
