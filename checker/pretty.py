@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from semantics.bigraph import Bigraph, Region, Site
 from semantics.configuration import Configuration
+from semantics.spatial_configuration import SpatialConfiguration
 from semantics.terms import format_term
 from semantics.transitions import Label
 from semantics.values import show
@@ -83,11 +84,28 @@ def bigraph_lines(c: Configuration) -> list[str]:
     return ["bigraph (B):", *(f"  {line}" for line in bigraph_tree(c.bigraph)), f"  term: {format_term(c.bigraph)}"]
 
 
+def physical_lines(c: Configuration) -> list[str]:
+    """P (each location with its parent_P), β, and whether S is consistent (Def 5.4)."""
+    if not isinstance(c, SpatialConfiguration):
+        return []
+    P = c.physical
+    out = ["physical model (P):" + ("" if P.locations or P.connections else " empty")]
+    for location in P.locations:
+        parent = P.parent(location.name)
+        out.append(f"  {location}" + (f"   in {parent}" if parent else ""))
+    for connection in P.connections:
+        out.append(f"  connection {connection.name}: {', '.join(sorted(connection.locations)) or 'nothing'}")
+    out.append("interpretation (β): " + (", ".join(f"{l} ↦ {p}" for l, p in c.beta) or "none"))
+    problems = c.structure.inconsistencies()
+    out.append("consistent (Def 5.4)" if not problems else "inconsistent (Def 5.4):")
+    return out + [f"  {p}" for p in problems]
+
+
 def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
-    """``⟨α | host | μ | η | B⟩``, section by section."""
+    """``⟨α | host | μ | η | B⟩`` (and P, β for ⟨α | S | η⟩), section by section."""
     out = actors_lines(c) + messages_lines(c)
     if c.bigraph is not None:
-        out += requests_lines(c) + bigraph_lines(c)
+        out += requests_lines(c) + bigraph_lines(c) + physical_lines(c)
     return as_text(out, ascii_only)
 
 

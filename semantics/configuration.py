@@ -119,7 +119,15 @@ class MigrateRequest:
     to: str
 
 
-RequestCommand = Union[SendRequest, ObserveRequest, ControlRequest, MigrateRequest]
+@dataclass(frozen=True)
+class ReadyRequest:
+    """READY(a, obs) of the logical-space semantics (Def 5.9): an observation made,
+    waiting to be delivered to a."""
+
+    value: Value
+
+
+RequestCommand = Union[SendRequest, ObserveRequest, ControlRequest, MigrateRequest, ReadyRequest]
 
 
 @dataclass(frozen=True)
@@ -140,15 +148,16 @@ class Request:
             args = ("observe", str(c.query))
         elif isinstance(c, ControlRequest):
             args = ("control", c.rule, c.args)
+        elif isinstance(c, ReadyRequest):
+            args = ("ready", canonical(c.value))
         else:
             args = ("migrate", c.to)
         return (self.actor, args)
 
     @property
     def kind(self) -> str:
-        return {SendRequest: "send", ObserveRequest: "observe", ControlRequest: "control", MigrateRequest: "migrate"}[
-            type(self.command)
-        ]
+        return {SendRequest: "send", ObserveRequest: "observe", ControlRequest: "control", MigrateRequest: "migrate",
+                ReadyRequest: "ready"}[type(self.command)]
 
     def __str__(self) -> str:
         return f"({self.actor}, {self.text})"

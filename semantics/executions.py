@@ -1,5 +1,6 @@
 """Executions (Def 3.3) and their projections (Eqs 3.4–3.7), over whichever semantics
-the system chooses: Fig 3.13 (``bigactor``) or Fig 3.6 (``actor``).
+the system chooses: Fig 3.13 (``bigactor``), Fig 3.6 (``actor``) or the seven rules of
+§5.5 (``logical-space``).
 
 :func:`successors` and :func:`explain` are the interface every tool uses: the
 explorer, the REPL, ``run`` and the trace checker.
@@ -11,7 +12,7 @@ from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from . import actor, bigactor
+from . import actor, bigactor, logical_space
 from .behaviour import Ready
 from .bigraph import Bigraph
 from .configuration import Configuration
@@ -20,7 +21,7 @@ from .transitions import Label, Refusal, Transition
 
 
 def rules(system: System) -> tuple:
-    return bigactor.RULES if system.semantics == "bigactor" else actor.RULES
+    return {"bigactor": bigactor.RULES, "actor": actor.RULES, "logical-space": logical_space.RULES}[system.semantics]
 
 
 def outcomes(system: System, c: Configuration) -> Iterator[Transition | Refusal]:

@@ -167,3 +167,36 @@ class PhysicalModel:
     def with_connection(self, connection: Connection) -> PhysicalModel:
         others = [c for c in self.connections if c.name != connection.name]
         return PhysicalModel.make(self.locations, [*others, connection])
+
+
+@dataclass(frozen=True)
+class EnvironmentEvent:
+    """A named change of the physical model (D14): a location appears (or changes
+    shape), moves (its centroid to a point), disappears; a connection comes up (or
+    changes whom it joins) or goes down.  ⟨env⟩ steps are these events."""
+
+    name: str
+    action: str
+    location: Location | None = None
+    target: str | None = None
+    to: Coordinate | None = None
+    connection: Connection | None = None
+
+    ACTIONS = ("add", "move", "remove", "connect", "disconnect")
+
+    def apply(self, P: PhysicalModel) -> PhysicalModel:
+        """P′; ValueError when the event cannot happen in P (it moves a location that is
+        not there, for instance)."""
+        if self.action == "add":
+            return P.with_location(self.location)
+        if self.action == "connect":
+            return P.with_connection(self.connection)
+        here = P.location(self.target) if self.action != "disconnect" else P.connection(self.target)
+        if here is None:
+            raise ValueError(f"{self.target} is not in the physical model")
+        if self.action == "move":
+            return P.with_location(here.moved_to(self.to))
+        return P.without(self.target)
+
+    def __str__(self) -> str:
+        return self.name

@@ -14,11 +14,13 @@ from .configuration import Actor, Configuration
 from .errors import Position
 from .locality import Locality
 from .model import Model
+from .physical import EnvironmentEvent, PhysicalModel
+from .spatial_configuration import SpatialConfiguration
 from .invariants import Invariant
 from .sorting import PlaceSorting
 from .values import Value
 
-SEMANTICS = ("bigactor", "actor")
+SEMANTICS = ("bigactor", "actor", "logical-space")
 
 
 @dataclass(frozen=True)
@@ -37,7 +39,7 @@ class ActorSpec:
 class System:
     name: str
     semantics: str
-    """``bigactor`` (Fig 3.13) or ``actor`` (Fig 3.6)."""
+    """``bigactor`` (Fig 3.13), ``actor`` (Fig 3.6) or ``logical-space`` (Ch. 5)."""
     model: Model | None
     actors: tuple[ActorSpec, ...]
     definitions: Mapping[str, Definition] = field(default_factory=dict)
@@ -50,19 +52,29 @@ class System:
     keep_hosts: bool = False
     """A departure from D5, on request: after ⟨nil : a⟩, host(a) stays defined, so that
     a's pending requests can still be served."""
+    physical: PhysicalModel | None = None
+    """The logical-space semantics' physical model P at the start."""
+    beta: tuple[tuple[str, str], ...] = ()
+    """β at the start: logical name ↦ physical name."""
+    environment: tuple[EnvironmentEvent, ...] = ()
+    """The named environment events ⟨env⟩ can perform (D14)."""
 
     @property
     def _specs(self) -> dict[str, ActorSpec]:
         return {a.name: a for a in self.actors}
 
     def initial(self) -> Configuration:
-        return Configuration.make(
+        c = Configuration.make(
             {a.name: Actor.make(dict(a.env), a.body) for a in self.actors},
             {a.name: a.host for a in self.actors if a.host is not None},
             (),
             (),
             self.model.agent if self.model is not None else None,
         )
+        if self.semantics != "logical-space":
+            return c
+        return SpatialConfiguration(c.actors, c.hosts, c.messages, c.requests, c.bigraph,
+                                    physical=self.physical or PhysicalModel(), beta=self.beta)
 
     def locality_of(self, actor: str) -> Locality:
         """The locality policy of a bigActor: its own, its creator's (``a.1`` is a's

@@ -26,9 +26,12 @@ class Label:
     rule: str
     actor: str
     parts: tuple[str, ...] = ()
+    shown: str | None = field(default=None, compare=False)
+    """What follows the rule's name when it is not ``actor, parts…`` (the logical-space
+    semantics labels ⟨sense : OBS(a, q)⟩, ⟨env : P′⟩)."""
 
     def __str__(self) -> str:
-        return "⟨" + f"{self.rule} : " + ", ".join((self.actor, *self.parts)) + "⟩"
+        return "⟨" + f"{self.rule} : " + (self.shown or ", ".join((self.actor, *self.parts))) + "⟩"
 
     def ascii(self) -> str:
         return str(self).replace("⟨", "<").replace("⟩", ">").replace("⇐", "<=").replace("→", "->")

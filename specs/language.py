@@ -73,6 +73,7 @@ from semantics.model import Model, read_model
 from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query, parse_query
 from semantics.syntax import parse, run_parser
 from semantics import sorting as formation
+from semantics.physical import Connection, EnvironmentEvent, Location, PhysicalModel
 from semantics.system import ActorSpec, System
 from semantics.values import ActorName, Atom, ControlName, NodeName
 
@@ -155,8 +156,6 @@ class _Compiler:
                 name = str(item.children[0])
             elif kind == "semantics_decl":
                 semantics = str(item.children[0])
-                if semantics == "logical-space":
-                    raise self.error("semantics logical-space is not available yet (thesis Ch. 5)", item)
             elif kind == "model_file":
                 path = self.base / _string(item.children[0])
                 self.model = read_model(_read(path, self.pos(item)), str(path))
@@ -183,7 +182,12 @@ class _Compiler:
                 self.library(item)
         if semantics == "actor" and self.model is not None:
             raise self.error("semantics actor has no bigraph: remove the model line", seen["model"])
-        if semantics == "bigactor" and self.model is None:
+        if semantics != "logical-space":
+            for kind in ("physical_decl", "beta_decl", "environment_decl"):
+                for item in items:
+                    if item.data == kind:
+                        raise self.error(f"{kind.replace('_decl', '')} {{ … }} is for semantics logical-space", item)
+        if semantics in ("bigactor", "logical-space") and self.model is None:
             raise SourceError("a bigActor system needs a model (model \"file.bgm\"; or model { … })", Position(self.source, 1, 1))
         if self.model is not None:
             self.nodes |= set(self.model.agent.nodes if self.model.agent else ()) | set(self.model.ids)
@@ -202,8 +206,76 @@ class _Compiler:
                 if option not in OPTIONS:
                     raise self.error(f"unknown option {option} (known: {', '.join(OPTIONS)})", item)
                 options.add(option)
+        physical, beta, environment = self.physical_space(items) if semantics == "logical-space" else (None, (), ())
         return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting,
-                      invariants, keep_hosts="keep_hosts" in options)
+                      invariants, keep_hosts="keep_hosts" in options, physical=physical, beta=beta,
+                      environment=environment)
+
+    # -- the physical model (logical-space semantics) -----------------------------------
+
+    def physical_space(self, items: list[Tree]):
+        """P, β and the environment events of a logical-space spec.  β defaults to the
+        same names (the thesis's footnote 4): a logical name that names a location or
+        a connection is interpreted by it; ``beta { l -> p; }`` says otherwise."""
+        locations, connections = [], []
+        for item in (i for i in items if i.data == "physical_decl"):
+            for part in item.children:
+                if part.data == "location":
+                    locations.append(self.location(part))
+                else:
+                    connections.append(self.connection(part))
+        try:
+            P = PhysicalModel.make(locations, connections)
+        except ValueError as e:
+            raise SourceError(str(e), Position(self.source, 1, 1)) from None
+        logical = set(self.model.agent.nodes) | set(self.model.agent.outer)
+        beta = {n: n for n in sorted(logical) if n in P.domain}
+        for item in (i for i in items if i.data == "beta_decl"):
+            for pair in item.children:
+                name, place = (str(t) for t in pair.children)
+                if name not in logical:
+                    raise self.error(f"beta: {name} is neither a node nor a link name of the initial bigraph", pair)
+                if place not in P.domain:
+                    raise self.error(f"beta: {place} is not a location or connection of the physical model", pair)
+                beta[name] = place
+        events = []
+        for item in (i for i in items if i.data == "environment_decl"):
+            for event in item.children:
+                events.append(self.event(event, P))
+        names = [e.name for e in events]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise SourceError(f"environment: {', '.join(twice)} named twice", Position(self.source, 1, 1))
+        return P, tuple(sorted(beta.items())), tuple(events)
+
+    def location(self, part: Tree) -> Location:
+        name, shape, *rest = part.children
+        coords = [c for c in rest if isinstance(c, Tree)]
+        radius = [float(t) for t in rest if isinstance(t, Token)]
+        try:
+            return Location(str(name), str(shape), tuple((float(a), float(b)) for a, b in (c.children for c in coords)),
+                            radius[0] if radius else 0.0)
+        except ValueError as e:
+            raise self.error(str(e), part) from None
+
+    def connection(self, part: Tree) -> Connection:
+        if part.data == "connection":
+            part = part.children[0]
+        name, *members = part.children
+        return Connection(str(name), frozenset(str(m) for m in members if m is not None))
+
+    def event(self, event: Tree, P: PhysicalModel) -> EnvironmentEvent:
+        name, *args = event.children
+        action = event.data.removeprefix("env_")
+        if action == "add":
+            return EnvironmentEvent(str(name), "add", location=self.location(args[0]))
+        if action == "connect":
+            return EnvironmentEvent(str(name), "connect", connection=self.connection(args[0]))
+        target = str(args[0])
+        if action == "move":
+            a, b = args[1].children
+            return EnvironmentEvent(str(name), "move", target=target, to=(float(a), float(b)))
+        return EnvironmentEvent(str(name), action, target=target)
 
     def invariants(self, items: list[Tree]) -> tuple[Invariant, ...]:
         found: dict[str, Invariant] = {}
@@ -297,9 +369,9 @@ class _Compiler:
                     except EvalError as e:
                         raise self.error(f"{var} = {value_expr}: {e}", binding) from None
         scope |= set(env)
-        if semantics == "bigactor":
+        if semantics in ("bigactor", "logical-space"):
             if str(kind) != "bigactor":
-                raise self.error(f"in semantics bigactor, {name} must be a `bigactor … hosted_at NODE`", item)
+                raise self.error(f"in semantics {semantics}, {name} must be a `bigactor … hosted_at NODE`", item)
             if host is None:
                 raise self.error(f"bigActor {name} needs a host: bigactor {name} hosted_at NODE", item)
             if host not in self.model.agent:

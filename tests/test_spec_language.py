@@ -46,7 +46,7 @@ def spec(body: str):
         ("bigactor a hosted_at b0 { receive m { case _ => nil; case 1 => nil; } }", (7, 39), "case _ matches every message"),
         ("bigactor a hosted_at b0 { observe(CHILDREN(CHILDREN(HOST))); }", (7, 44), "unexpected 'CHILDREN'"),
         ("bigactor a hosted_at b0 { ready(x) }", (7, 36), "unexpected '}'; expected ';'"),
-        ("semantics logical-space;", (7, 1), "semantics logical-space is not available yet"),
+        ("physical { p: point (0, 0); }", (7, 1), "physical { … } is for semantics logical-space"),
         ("rules nope;", (7, 1), "unknown rule library nope (known: bars)"),
         ("bigraph { r0:Room.$0 }", (7, 1), "the initial bigraph must be ground"),
         ("sorting { Room: r; }", (7, 1), "sorting: no sort for Bot"),
