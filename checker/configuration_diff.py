@@ -9,6 +9,8 @@ from collections import Counter
 
 from semantics.bigraph import Bigraph, Port, Region, is_anonymous
 from semantics.configuration import Configuration
+from semantics.physical import PhysicalModel
+from semantics.spatial_configuration import SpatialConfiguration
 from semantics.values import show
 
 
@@ -18,7 +20,39 @@ def configuration_diff(before: Configuration, after: Configuration) -> list[str]
     lines += _multiset("η", [str(r) for r in before.requests], [str(r) for r in after.requests])
     if before.bigraph is not None and after.bigraph is not None:
         lines += [f"B: {line}" for line in bigraph_diff(before.bigraph, after.bigraph)]
+    if isinstance(before, SpatialConfiguration) and isinstance(after, SpatialConfiguration):
+        lines += [f"P: {line}" for line in physical_diff(before.physical, after.physical)]
+        was, now = dict(before.beta), dict(after.beta)
+        lines += [f"β: {l} ↦ {now[l]}" + (f" (was {was[l]})" if l in was else " (new)")
+                  for l in sorted(now) if was.get(l) != now[l]]
     return lines or ["nothing changed"]
+
+
+def _points(location) -> str:
+    return ", ".join(f"({x:g}, {y:g})" for x, y in location.coordinates)
+
+
+def physical_diff(a: PhysicalModel, b: PhysicalModel) -> list[str]:
+    """Locations that appeared, vanished, moved or changed shape, with parent_P's change;
+    connections that came up, went down or changed whom they join."""
+    lines = []
+    for name in sorted(set(a.names) | set(b.names)):
+        old, new = a.location(name), b.location(name)
+        if old is None:
+            lines.append(f"+ {new}")
+        elif new is None:
+            lines.append(f"− {name}")
+        elif old != new:
+            lines.append(f"{name} moved to {_points(new)} (was {_points(old)})")
+        if old is not None and new is not None and a.parent(name) != b.parent(name):
+            lines.append(f"{name} is in {b.parent(name) or 'no region'} (was in {a.parent(name) or 'no region'})")
+    was = {c.name: c.locations for c in a.connections}
+    now = {c.name: c.locations for c in b.connections}
+    for name in sorted(set(was) | set(now)):
+        if was.get(name) != now.get(name):
+            joins = ", ".join(sorted(now[name])) if name in now else ""
+            lines.append(f"connection {name}: " + (f"joins {joins or 'nothing'}" if name in now else "down"))
+    return lines
 
 
 def _actors(before: Configuration, after: Configuration) -> list[str]:

@@ -37,7 +37,8 @@ from semantics.values import Value, canonical, from_json, show, to_json
 from .loading import UserError
 from .trace_reading import Event, Trace, read_trace
 
-INSERTABLE = ("fun", "rcv", "req", "new", "nil")
+INSERTABLE = ("fun", "rcv", "req", "new", "nil", "req_obs", "rcv_obs", "req_ctr")
+"""The kinds of step a partial trace may leave out (TRACE_FORMAT.md, "Partial traces")."""
 SERVING = {"obs": "observe", "ctr": "control", "mgrt": "migrate", "snd": "send"}
 
 
@@ -128,6 +129,14 @@ class _Matcher:
             if _normal(d["cmd"]) not in {_normal(e["cmd"]), _normal(evaluated)}:
                 values = f" ({evaluated})" if _normal(evaluated) != _normal(e["cmd"]) else ""
                 return f"the event requests {d['cmd']}; {t.label.actor} requests {e['cmd']}{values}"
+        if rule in ("req_obs", "sense") and "query" in d and _query_text(d["query"], event) != e["query"]:
+            return f"the event observes {d['query']}; this step observes {e['query']}"
+        if rule in ("sense", "rcv_obs") and ("observation" in d or "value" in d):
+            field = "observation" if "observation" in d else "value"
+            if not self.same(event, field, t.message.value):
+                return f"the event's {field} is {show(self.value(event, field))}, the semantics gives {show(t.message.value)}"
+        if rule == "env" and "event" in d and d["event"] != e["event"]:
+            return f"the event is {d['event']}; this step is {e['event']}"
         if rule == "obs":
             if "query" in d and _query_text(d["query"], event) != str(t.served.command.query):
                 return f"the event observes {d['query']}; the request is observe({t.served.command.query})"
@@ -137,10 +146,10 @@ class _Matcher:
             return f"the event's value is {show(self.value(event, 'value'))}, this step's {show(t.message.value)}"
         if rule in ("snd", "mgrt") and "to" in d and d["to"] != e["to"]:
             return f"the event goes to {d['to']}, this step to {e['to']}"
-        if rule == "ctr":
+        if rule in ("ctr", "req_ctr", "actuate"):
             if "reaction" in d and _normal(d["reaction"]) != _normal(e["reaction"]):
                 return f"the event's reaction is {d['reaction']}, this step's {e['reaction']}"
-            match = d.get("match")
+            match = d.get("match") if rule != "req_ctr" else None
             if isinstance(match, int) and match != e["match"]:
                 return f"the event names occurrence {match}, this step is occurrence {e['match']}"
             if isinstance(match, list) and frozenset(match) != t.matched:

@@ -30,7 +30,7 @@ RULE_FIELDS = {
         "sense": {"actor", "query", "observation"},
         "rcv_obs": {"actor", "value"},
         "req_ctr": {"actor", "reaction"},
-        "actuate": {"actor", "reaction"},
+        "actuate": {"actor", "reaction", "match"},
         "env": {"event", "physical"},
     },
 }

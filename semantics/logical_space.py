@@ -25,7 +25,7 @@ from collections.abc import Iterator
 from .behaviour import Control, Observe, Ready
 from .bigactor import _observation_value, _pending, _waits, _without, actors_of, fun, request_command, why_no_occurrence
 from .bigraph import Bigraph, Region, is_anonymous
-from .configuration import Actor, ControlRequest, ObserveRequest, ReadyRequest, Request
+from .configuration import Actor, ControlRequest, Message, ObserveRequest, ReadyRequest, Request
 from .decomposition import react
 from .errors import BigraphError, RuleError
 from .host_language import EvalError
@@ -44,6 +44,8 @@ Outcome = Transition | Refusal
 
 
 def _request(system: System, c: SpatialConfiguration, only: str | None, kind: type, rule: str) -> Iterator[Outcome]:
+    """A request joins η; the event names it as the trace format does (``query`` for an
+    observation, ``reaction`` for a control, as written)."""
     for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, kind):
@@ -56,7 +58,8 @@ def _request(system: System, c: SpatialConfiguration, only: str | None, kind: ty
         alpha = c.alpha
         alpha[a] = Actor.make(actor.environment, actor.continuation[1:], actor.created)
         target = c.replace(actors=alpha, requests=c.requests + (Request(a, command, str(step)),))
-        yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, "cmd": str(step)})
+        named = {"query": str(step.query)} if isinstance(step, Observe) else {"reaction": command.call}
+        yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named})
 
 
 def req_obs(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
@@ -146,7 +149,8 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
         # β′ (Eq 5.5): an observed name that now names a location gets it (footnote 4)
         found = {v: v for v in seen if v not in beta and c.physical.location(v) is not None}
         target = c.replace(requests=_without(c, i) + (ready,), bigraph=after, beta={**beta, **found} if found else None)
-        yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r)
+        yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
+                         message=Message(r.actor, value))
 
 
 def rcv_obs(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
@@ -163,7 +167,8 @@ def rcv_obs(system: System, c: SpatialConfiguration, only: str | None = None) ->
             alpha = c.alpha
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
             label = Label("rcv_obs", a, (f"react({step.var})",))
-            yield Transition(label, c.replace(actors=alpha, requests=_without(c, i)), {"rule": "rcv_obs", "actor": a})
+            yield Transition(label, c.replace(actors=alpha, requests=_without(c, i)), {"rule": "rcv_obs", "actor": a},
+                             message=Message(a, r.command.value))
             break  # READYs for one agent are served in order: the first is the instance
 
 

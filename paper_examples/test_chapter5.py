@@ -1,0 +1,203 @@
+"""Chapter 5 of the thesis: the logical-space semantics over a real physical model.
+Example 5.4's execution (Fig 5.5) with Table 5.1's physical side, the rules' premises
+and their refusals, ⟨sense⟩ bringing L back in line with P (D12, Lemma 5.2)."""
+
+from __future__ import annotations
+
+import pytest
+
+from checker.explore_command import explore_system
+from conftest import paper_system, replay
+from semantics.errors import SourceError
+from semantics.executions import explain, successors
+from semantics.physical import EnvironmentEvent
+from semantics.spatial import logical_relations
+from specs.language import read_spec
+
+FIG_5_5 = [
+    "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩",
+    "⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩",
+    "⟨env : spill⟩",
+    "⟨req_obs : uav, observe(CHILDREN(PARENT(HOST)))⟩",
+    "⟨sense : OBS(uav, CHILDREN(PARENT(HOST)))⟩",
+    "⟨rcv_obs : uav, react(obs)⟩",
+    "⟨fun : uav⟩",
+    "⟨req_ctr : uav, control(MOVE_HOST_TO(oilSpill0))⟩",
+    "⟨actuate : CTR(uav, MOVE_HOST_TO(oilSpill0))⟩",
+]
+
+
+def test_example_5_4_the_execution_of_fig_5_5():
+    system = paper_system("ex5_4_oil_spill.bas")
+    execution = replay(system, FIG_5_5)
+    assert [str(label) for label in execution.labels] == FIG_5_5
+    configurations = execution.configurations
+    # every configuration of the execution is consistent (Def 5.4)
+    assert all(c.structure.is_consistent() for c in configurations)
+    # the four moments of Table 5.1: uav0 physically in shore, then the search area, then the spill
+    t = [configurations[0], configurations[2], configurations[3], configurations[9]]
+    assert [c.physical.parent("uav0") for c in t] == ["shore", "searchArea0", "searchArea0", "oilSpill0"]
+    assert [c.bigraph.parent("uav0") for c in t] == ["shore", "searchArea0", "searchArea0", "oilSpill0"]
+    # oilSpill0: no polygon at t0 and t1, one from t2 (the environment); β gives it at the sense step
+    assert [c.physical.location("oilSpill0") is not None for c in t] == [False, False, True, True]
+    assert "oilSpill0" not in dict(configurations[4].beta) and dict(configurations[5].beta)["oilSpill0"] == "oilSpill0"
+    # the actuator puts the UAV at the centroid of where it is sent (D13)
+    area = configurations[0].physical.location("searchArea0").centroid
+    assert configurations[2].physical.location("uav0").coordinates == (area,)
+    assert configurations[-1].is_terminal()
+
+
+def test_example_5_4_every_interleaving_is_safe_and_ends():
+    system = paper_system("ex5_4_oil_spill.bas")
+    space, found = explore_system(system, ["progress", "terminates"], keep_edges=True)
+    assert {v.name: v.verdict for v in found} == {"progress": "holds", "terminates": "holds"}
+    ends = [space.configurations[k] for k in space.terminal]
+    # the UAV ends on the spill, logically, unless it looked before it had left the shore
+    # (then it saw only itself); physically too, unless the spill had no polygon yet
+    assert {c.bigraph.parent("uav0") for c in ends} == {"oilSpill0", "searchArea0"}
+    assert {(c.bigraph.parent("uav0"), c.physical.parent("uav0")) for c in ends} == {
+        ("oilSpill0", "oilSpill0"), ("oilSpill0", "searchArea0"), ("searchArea0", "searchArea0")}
+    assert all(c.structure.is_consistent() for c in space.configurations)
+
+
+NESTED = """
+semantics logical-space;
+model {
+  %active Loc : 0; %active Uav : 2;
+  %rule MOVE_HOST_TO(loc) HOST.$0 || loc.$1 -> nil || loc.(HOST.$0 | $1);
+  %rule LAND(from, to) from.(HOST.$0 | $1) || to.$2 -> from.$1 || to.(HOST.$0 | $2);
+  nil;
+}
+bigraph { searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc }
+physical {
+  searchArea0: polygon (37.04, -8.59), (37.04, -8.79), (36.94, -8.79), (36.94, -8.59);
+  island: circle (36.99, -8.69) radius 0.01;
+  shore: polygon (37.17, -8.61), (37.17, -8.56), (37.11, -8.56), (37.11, -8.61);
+  uav0: point (37.15, -8.58);
+}
+environment { drift: move uav0 to (37.0, -8.62); }
+bigactor uav hosted_at uav0 { BODY }
+"""
+
+
+def spatial(body: str):
+    return read_spec(NESTED.replace("BODY", body), "t.bas")
+
+
+def test_actuate_waits_when_a_physical_premise_fails():
+    """uav0 is physically on the shore while L has it in the search area (inconsistent):
+    landing it from the search area is logically executable (R ⊆L L) but not
+    physically (P_R ⊆P P fails, Def 5.13), and the refusal says so."""
+    system = spatial("control(LAND(searchArea0, shore));")
+    c = system.initial()
+    assert c.structure.inconsistencies() == [
+        "parent: uav0 is in searchArea0 in the logical model, but β(uav0) = uav0 lies in shore, not in β(searchArea0) = searchArea0"
+    ]
+    waiting = next(t.target for t in successors(system, c) if t.label.rule == "req_ctr")
+    assert [t.label.rule for t in successors(system, waiting)] == ["env"]  # the drift; no actuate
+    (why,) = [r for r in explain(system, waiting) if r.rule == "actuate"]
+    assert why.premise == "P_R ⊆P P" and why.reason == "uav0 is not in searchArea0"
+
+
+def test_the_centroid_can_land_in_a_nested_region_and_the_reactum_premise_fails():
+    """D13's actuator sends uav0 to searchArea0's centroid, which is inside the island:
+    P_R′ ⊆P P′ fails (parent_P′(uav0) = island, not searchArea0)."""
+    system = spatial("control(MOVE_HOST_TO(searchArea0));")
+    ashore = NESTED.replace("searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
+                            "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]")
+    system = read_spec(ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));"), "t.bas")
+    c = system.initial()
+    assert c.structure.is_consistent()
+    waiting = successors(system, c)[0].target
+    (why,) = [r for r in explain(system, waiting) if r.rule == "actuate"]
+    assert why.premise == "P_R′ ⊆P P′" and why.reason == "uav0 is not in searchArea0"
+
+
+def test_sense_brings_the_observed_part_of_l_in_line_with_p():
+    """D12 and Lemma 5.2: after an environment event moves uav0 physically, an
+    observation makes L agree with P for what was observed, and the structure is then
+    locally consistent with respect to the observation."""
+    system = spatial("observe(HOST); ready(here);")
+    c = system.initial()
+    drifted = next(t.target for t in successors(system, c) if str(t.label) == "⟨env : drift⟩")
+    assert drifted.physical.parent("uav0") == "searchArea0"  # now where L has it
+    # from the initial configuration (uav0 physically ashore), sensing moves it ashore in L
+    asked = next(t.target for t in successors(system, c) if t.label.rule == "req_obs")
+    sensed = next(t.target for t in successors(system, asked) if t.label.rule == "sense")
+    assert sensed.bigraph.parent("uav0") == "shore" and sensed.structure.is_consistent()
+    observation = sensed.requests[-1].command.value
+    assert sensed.structure.is_locally_consistent(logical_relations(observation))
+
+
+def test_environment_events_change_only_p():
+    event = EnvironmentEvent("gone", "remove", target="uav0")
+    system = paper_system("ex5_4_oil_spill.bas")
+    P = system.initial().physical
+    assert event.apply(P).location("uav0") is None and P.location("uav0") is not None
+    with pytest.raises(ValueError, match="nowhere is not in the physical model"):
+        EnvironmentEvent("x", "move", target="nowhere", to=(0, 0)).apply(P)
+
+
+@pytest.mark.parametrize("physical, message", [
+    ("p: polygon (0, 0), (1, 1);", "location p: a polygon needs at least 3 vertices, not 2"),
+    ("c: circle (0, 0) radius 0;", "location c: a circle needs a positive radius"),
+])
+def test_a_bad_physical_model_is_refused_where_it_is_written(physical, message):
+    text = f'semantics logical-space;\nmodel "fig4_17_oil_spill.bgm";\nphysical {{\n  {physical}\n}}\n'
+    from pathlib import Path
+
+    with pytest.raises(SourceError) as refused:
+        read_spec(text, "t.bas", base=Path("paper_examples"))
+    assert str(refused.value) == f"t.bas:4:3: {message}"
+
+
+def test_beta_names_what_it_interprets():
+    from pathlib import Path
+
+    text = ('semantics logical-space;\nmodel "fig4_17_oil_spill.bgm";\nphysical { x: point (0, 0); }\n'
+            "beta { nowhere -> x; }\n")
+    with pytest.raises(SourceError, match="beta: nowhere is neither a node nor a link name of the initial bigraph"):
+        read_spec(text, "t.bas", base=Path("paper_examples"))
+
+
+def test_logical_space_traces_are_checked_complete_and_partial(tmp_path):
+    """The trace format's logical-space events (TRACE_FORMAT.md): a run is accepted; with
+    its req_obs, req_ctr, rcv_obs and fun steps left out it is accepted as a partial
+    trace, the missing steps inserted; a wrong reaction is rejected, saying why."""
+    import io
+    import json
+
+    from checker.cli import main
+
+    spec = "paper_examples/ex5_4_oil_spill.bas"
+    trace = tmp_path / "run.jsonl"
+    main(["run", spec, "--seed", "3", "--trace-out", str(trace)], stdout=io.StringIO())
+    out = io.StringIO()
+    assert main(["check-trace", spec, str(trace)], stdout=out) == 0
+    assert "fields the format does not define" not in out.getvalue()
+    lines = [json.loads(line) for line in trace.read_text().splitlines()]
+    partial = tmp_path / "partial.jsonl"
+    kept = [{**lines[0], "complete": False}] + [e for e in lines[1:] if e["rule"] in ("actuate", "sense", "env")]
+    partial.write_text("".join(json.dumps(e) + "\n" for e in kept))
+    out = io.StringIO()
+    assert main(["check-trace", spec, str(partial), "--max-inserted", "4"], stdout=out) == 0
+    assert out.getvalue().count("(inserted)") == len(lines) - len(kept)
+    wrong = tmp_path / "wrong.jsonl"
+    bad = [e if e.get("rule") != "actuate" else {**e, "reaction": "MOVE_HOST_TO(shore)"} for e in lines]
+    wrong.write_text("".join(json.dumps(e) + "\n" for e in bad))
+    out = io.StringIO()
+    assert main(["check-trace", spec, str(wrong)], stdout=out) == 1
+    assert "the event's reaction is MOVE_HOST_TO(shore), this step's MOVE_HOST_TO(searchArea0)" in out.getvalue()
+
+
+def test_diff_shows_what_changed_in_p_and_beta():
+    import io
+
+    from checker.cli import main
+
+    script = "step req_ctr\nstep actuate\ndiff\nstep env\nstep req_obs\nstep sense\ndiff\n"
+    out = io.StringIO()
+    assert main(["repl", "paper_examples/ex5_4_oil_spill.bas"], stdout=out, stderr=out, stdin=io.StringIO(script)) == 0
+    text = out.getvalue()
+    assert "    P: uav0 moved to (36.99, -8.69) (was (37.15, -8.58))\n    P: uav0 is in searchArea0 (was in shore)\n" in text
+    assert "    β: oilSpill0 ↦ oilSpill0 (new)\n" in text
