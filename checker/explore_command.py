@@ -24,6 +24,7 @@ from .exploration import Bounds, StateSpace, explore
 from .loading import UserError, load_model
 from .monitors import Monitor
 from .pretty import configuration_text, label_text
+from .spatial_properties import SPATIAL_PROPERTIES, Lemmas, consistency
 from .properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
 from .scheduling import schedule_monitor
 from .system_commands import load_system
@@ -69,8 +70,10 @@ def explore_system(
     properties ``names`` (built-in ones and the spec's invariants)."""
     restrict = [m] if (m := schedule_monitor(schedule)) else []
     check: list[Monitor] = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
+    check += [Lemmas()] if "lemmas" in names else []
     invariants = {i.name: i for i in system.invariants}
     state_checks = [(n, invariants[n].check) for n in names if n in invariants]
+    state_checks += [("consistency", consistency)] if "consistency" in names else []
     space = explore(
         BigActorSystem(system, start), restrict=restrict, check=check, state_checks=state_checks, order=order,
         bounds=bounds, keep_edges=keep_edges or "terminates" in names, progress=progress,
@@ -89,7 +92,8 @@ def _properties(args: Namespace, system) -> list[str]:
 
 def property_names(system: System, text: str | None, what: str = "") -> list[str]:
     """The properties named in ``text`` (``P,…``); by default progress and the spec's invariants."""
-    known = [*BIGACTOR_PROPERTIES, *(i.name for i in system.invariants)]
+    spatial = SPATIAL_PROPERTIES if system.semantics == "logical-space" else ()
+    known = [*BIGACTOR_PROPERTIES, *spatial, *(i.name for i in system.invariants)]
     if not text:
         return ["progress", *(i.name for i in system.invariants)]
     names = [n.strip() for n in text.split(",") if n.strip()]

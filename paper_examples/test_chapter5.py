@@ -201,3 +201,23 @@ def test_diff_shows_what_changed_in_p_and_beta():
     text = out.getvalue()
     assert "    P: uav0 moved to (36.99, -8.69) (was (37.15, -8.58))\n    P: uav0 is in searchArea0 (was in shore)\n" in text
     assert "    β: oilSpill0 ↦ oilSpill0 (new)\n" in text
+
+
+def test_example_5_6_the_inconsistent_structure_and_the_observation_that_mends_it():
+    system = paper_system("ex5_6_inconsistent.bas")
+    c = system.initial()
+    assert c.structure.inconsistencies() == [
+        "parent: uav0 is in shore in the logical model, but β(uav0) = uav0 lies in searchArea0, not in β(shore) = shore"
+    ]
+    execution = replay(system, ["⟨req_obs : uav", "⟨sense : OBS(uav, CHILDREN(PARENT(HOST)))", "⟨rcv_obs : uav"])
+    end = execution.last
+    assert end.bigraph.parent("uav0") == "searchArea0" and end.structure.is_consistent()
+    assert str(end.actor("uav").environment["where"]) == "uav0:Uav[3G,ais0].$0"
+
+
+@pytest.mark.parametrize("spec", ["ex5_4_oil_spill.bas", "ex5_6_inconsistent.bas"])
+def test_lemmas_5_2_and_5_3_hold_on_every_step(spec):
+    _, found = explore_system(paper_system(spec), ["lemmas", "consistency"])
+    verdicts = {v.name: v.verdict for v in found}
+    assert verdicts["lemmas"] == "holds"
+    assert verdicts["consistency"] == ("holds" if spec == "ex5_4_oil_spill.bas" else "violated")  # 5.6 at c0

@@ -121,7 +121,8 @@ def _region(L: Bigraph, v: str) -> Region:
 def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨sense : OBS(a, q)⟩ (Eqs 5.4, 5.5; D12): (L_q, P_q, β_q) = [[q]](L, P, β) and
     L_q ⊆L L′; then ⟨α | (L′, P, β′) | η, READY(a, L_q)⟩, β′ giving each observed node
-    without an interpretation the location of its name, if there is one (footnote 4)."""
+    without an interpretation the location of its name, if there is one, and each of
+    their links the connection of its name (footnote 4)."""
     beta = dict(c.beta)
     for i, r in _pending(c, ObserveRequest, only):
         host = c.host(r.actor)
@@ -148,6 +149,8 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
         ready = Request(r.actor, ReadyRequest(value), f"READY({r.actor}, {value})")
         # β′ (Eq 5.5): an observed name that now names a location gets it (footnote 4)
         found = {v: v for v in seen if v not in beta and c.physical.location(v) is not None}
+        found |= {l: l for v in seen for l in after.ports(v)
+                  if l in after.outer and l not in beta and c.physical.connection(l) is not None}
         target = c.replace(requests=_without(c, i) + (ready,), bigraph=after, beta={**beta, **found} if found else None)
         yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
                          message=Message(r.actor, value))
@@ -175,7 +178,7 @@ def rcv_obs(system: System, c: SpatialConfiguration, only: str | None = None) ->
 # ---- ⟨actuate⟩ ⟨env⟩: changing the world --------------------------------------------------
 
 
-def _redex_relations(rule, occurrence: Occurrence, L: Bigraph) -> Relations:
+def redex_relations(rule, occurrence: Occurrence, L: Bigraph) -> Relations:
     """R as a part of L (through the occurrence): its named nodes, their placing and linking."""
     R = rule.redex
     nodes = {v: occurrence.nodes[v] for v in R.nodes}
@@ -188,7 +191,7 @@ def _redex_relations(rule, occurrence: Occurrence, L: Bigraph) -> Relations:
     )
 
 
-def _reactum_relations(rule, after: Bigraph) -> Relations:
+def reactum_relations(rule, after: Bigraph) -> Relations:
     """R′ as a part of L′: the reactum's named nodes and how L′ places and links them."""
     named = {v for v in rule.reactum.nodes if not is_anonymous(v) and v in after}
     return Relations(
@@ -235,7 +238,7 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
                 yield _waits("actuate", r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
                 continue
             moved = actuated(P, beta, L, after)
-            R, R2 = _redex_relations(rule, occurrence, L), _reactum_relations(rule, after)
+            R, R2 = redex_relations(rule, occurrence, L), reactum_relations(rule, after)
             premises = [
                 ("R ⊆L L", R, logical_relations(L)),
                 ("R′ ⊆L L′", R2, logical_relations(after)),

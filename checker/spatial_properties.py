@@ -1,0 +1,51 @@
+"""What ``explore --check`` decides of a logical-space spec (thesis §5.6), beside the
+properties every spec has:
+
+* ``consistency`` — every reachable configuration's S is consistent (Def 5.4); a
+  violation names the relation and the locations;
+* ``lemmas`` — Lemmas 5.2 and 5.3, checked on every step they speak of: after
+  ⟨sense : OBS(a, q)⟩, S′ is locally consistent with respect to the observation L_q;
+  around ⟨actuate : CTR(a, R ⇒ R′)⟩, S is locally consistent with respect to R before
+  and S′ with respect to R′ after (Def 5.7).  They are theorems of the thesis: a
+  violation means the semantics here, or the thesis, is wrong.
+"""
+
+from __future__ import annotations
+
+from semantics.bigraph import Bigraph
+from semantics.matching import occurrences
+from semantics.logical_space import reactum_relations, redex_relations
+from semantics.spatial import logical_relations
+from semantics.spatial_configuration import SpatialConfiguration
+from semantics.system import System
+
+from .monitors import Monitor, Step
+
+SPATIAL_PROPERTIES = ("consistency", "lemmas")
+
+
+def consistency(c: SpatialConfiguration) -> str | None:
+    """Def 5.4 in one configuration: None, or the first inconsistency."""
+    problems = c.structure.inconsistencies()
+    return f"S is not consistent (Def 5.4): {problems[0]}" if problems else None
+
+
+class Lemmas(Monitor):
+    name = "lemmas"
+
+    def step(self, system: System, state, c, t) -> Step:
+        rule = t.label.rule
+        if rule == "sense":
+            observation = t.message.value
+            if isinstance(observation, Bigraph) and not t.target.structure.is_locally_consistent(logical_relations(observation)):
+                return Step(False, state, f"Lemma 5.2 fails: after {t.label}, S′ is not locally consistent with respect to "
+                                          f"the observation {observation}")
+        if rule == "actuate":
+            request = t.served.command
+            use = system.model.use(request.rule, request.args, c.bigraph, c.host(t.served.actor))
+            occurrence = list(occurrences(c.bigraph, use.redex, use.literal))[t.event["match"]]
+            if not c.structure.is_locally_consistent(redex_relations(use, occurrence, c.bigraph)):
+                return Step(False, state, f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R")
+            if not t.target.structure.is_locally_consistent(reactum_relations(use, t.target.bigraph)):
+                return Step(False, state, f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′")
+        return Step(True, state)
