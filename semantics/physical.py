@@ -15,9 +15,11 @@ its geometry is built once, when first asked for.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
+from shapely import STRtree
 from shapely.geometry import Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
@@ -96,8 +98,8 @@ class PhysicalModel:
     @classmethod
     def make(cls, locations=(), connections=()) -> PhysicalModel:
         """Locations and connections in name order; a name is used once."""
-        names = [l.name for l in locations] + [c.name for c in connections]
-        twice = sorted({n for n in names if names.count(n) > 1})
+        counts = Counter([l.name for l in locations] + [c.name for c in connections])
+        twice = sorted(n for n, k in counts.items() if k > 1)
         if twice:
             raise ValueError(f"physical model: {', '.join(twice)} named twice")
         model = cls(tuple(sorted(locations, key=lambda l: l.name)), tuple(sorted(connections, key=lambda c: c.name)))
@@ -110,7 +112,7 @@ class PhysicalModel:
     def names(self) -> list[str]:
         return [l.name for l in self.locations]
 
-    @property
+    @cached_property
     def domain(self) -> frozenset[str]:
         """dom(P): the locations and the connections (a connection is a physical location of a link)."""
         return frozenset(self.names) | frozenset(c.name for c in self.connections)
@@ -124,16 +126,23 @@ class PhysicalModel:
         return next((c for c in self.connections if c.name == name), None)
 
     @cached_property
+    def _regions(self) -> tuple[list[Location], STRtree]:
+        """The polygons and circles, in a spatial index (containment queries in log time)."""
+        regions = [l for l in self.locations if l.is_region]
+        return regions, STRtree([r.geometry for r in regions])
+
+    @cached_property
     def parents(self) -> dict[str, str | None]:
         """parent_P as a function: each location's smallest containing region (or None)."""
-        regions = sorted((l for l in self.locations if l.is_region), key=lambda l: (l.geometry.area, l.name))
+        regions, tree = self._regions
         found: dict[str, str | None] = {}
         for l in self.locations:
-            found[l.name] = next(
-                (r.name for r in regions if r.name != l.name and r.geometry.contains(l.geometry)
-                 and not (l.is_region and l.geometry.contains(r.geometry) and l.name < r.name)),
-                None,
-            )
+            # the regions that totally contain l ("within": l has no point outside them
+            # and shares an interior point with them)
+            around = [regions[k] for k in tree.query(l.geometry, predicate="within")]
+            around = [r for r in around if r.name != l.name
+                      and not (l.is_region and l.geometry.equals(r.geometry) and l.name < r.name)]
+            found[l.name] = min(around, key=lambda r: (r.geometry.area, r.name)).name if around else None
         return found
 
     def parent(self, name: str) -> str | None:
@@ -143,17 +152,22 @@ class PhysicalModel:
     def overlaps(self) -> list[tuple[str, str]]:
         """Pairs of regions that overlap without one containing the other: §5.3 forbids
         them (parent_P would not be a tree)."""
-        regions = [l for l in self.locations if l.is_region]
-        return [
-            (a.name, b.name) for i, a in enumerate(regions) for b in regions[i + 1:]
-            if a.geometry.overlaps(b.geometry)
-        ]
+        regions, tree = self._regions
+        return sorted({
+            tuple(sorted((a.name, regions[k].name)))
+            for a in regions for k in tree.query(a.geometry, predicate="overlaps")
+        })
 
     def parent_pairs(self) -> frozenset[tuple[str, str]]:
-        return frozenset((child, p) for child, p in self.parents.items() if p is not None)
+        return self._pairs[0]
 
     def linking_pairs(self) -> frozenset[tuple[str, str]]:
-        return frozenset((c.name, p) for c in self.connections for p in c.locations)
+        return self._pairs[1]
+
+    @cached_property
+    def _pairs(self) -> tuple[frozenset, frozenset]:
+        return (frozenset((child, p) for child, p in self.parents.items() if p is not None),
+                frozenset((c.name, p) for c in self.connections for p in c.locations))
 
     def with_location(self, location: Location) -> PhysicalModel:
         """P with ``location`` added or replaced (an environment event, an actuation)."""

@@ -93,16 +93,17 @@ class SpatialStructure:
         L = logical if logical is not None else logical_relations(self.logical)
         P = self.physical
         found = []
-        for name in sorted(n for n in L.domain if n in beta and beta[n] not in P.domain):
+        parents, links, domain = P.parent_pairs(), P.linking_pairs(), P.domain
+        for name in sorted(n for n in L.domain if n in beta and beta[n] not in domain):
             found.append(f"β({name}) = {beta[name]}, which is not a location of the physical model")
         for child, parent in sorted(L.parent):
-            if child in beta and parent in beta and (beta[child], beta[parent]) not in P.parent_pairs():
+            if child in beta and parent in beta and (beta[child], beta[parent]) not in parents:
                 where = P.parent(beta[child])
                 inside = f"lies in {where}" if where is not None else "lies in no region"
                 found.append(f"parent: {child} is in {parent} in the logical model, but β({child}) = {beta[child]} "
                              f"{inside}, not in β({parent}) = {beta[parent]}")
         for link, member in sorted(L.linking):
-            if link in beta and member in beta and (beta[link], beta[member]) not in P.linking_pairs():
+            if link in beta and member in beta and (beta[link], beta[member]) not in links:
                 found.append(f"linking: {member} is on {link} in the logical model, but β({link}) = {beta[link]} "
                              f"does not join β({member}) = {beta[member]}")
         return found
