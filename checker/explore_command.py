@@ -24,7 +24,7 @@ from .exploration import Bounds, StateSpace, explore
 from .loading import UserError, load_model
 from .monitors import Monitor
 from .pretty import configuration_text, label_text
-from .spatial_properties import SPATIAL_PROPERTIES, Lemmas, consistency
+from .spatial_properties import SPATIAL_PROPERTIES, Lemmas, consistency, theorem_5_1, theorem_5_2
 from .properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
 from .scheduling import schedule_monitor
 from .system_commands import load_system
@@ -74,6 +74,7 @@ def explore_system(
     invariants = {i.name: i for i in system.invariants}
     state_checks = [(n, invariants[n].check) for n in names if n in invariants]
     state_checks += [("consistency", consistency)] if "consistency" in names else []
+    state_checks += [(n, f(system)) for n, f in (("thm5.1", theorem_5_1), ("thm5.2", theorem_5_2)) if n in names]
     space = explore(
         BigActorSystem(system, start), restrict=restrict, check=check, state_checks=state_checks, order=order,
         bounds=bounds, keep_edges=keep_edges or "terminates" in names, progress=progress,

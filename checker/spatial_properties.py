@@ -7,7 +7,12 @@ properties every spec has:
   ⟨sense : OBS(a, q)⟩, S′ is locally consistent with respect to the observation L_q;
   around ⟨actuate : CTR(a, R ⇒ R′)⟩, S is locally consistent with respect to R before
   and S′ with respect to R′ after (Def 5.7).  They are theorems of the thesis: a
-  violation means the semantics here, or the thesis, is wrong.
+  violation means the semantics here, or the thesis, is wrong;
+* ``thm5.1``, ``thm5.2`` — Theorems 5.1 and 5.2 in every reachable configuration, for
+  every pending control request and every occurrence R of its redex: if S is consistent
+  and R ⊆L L, then P_R ⊆P P (5.1); if R ⊆L L and P_R ⊆P P and β interprets some name of
+  R, then S is locally consistent with respect to R (5.2, with dom(R) for the thesis's
+  dom(L)).
 """
 
 from __future__ import annotations
@@ -15,19 +20,59 @@ from __future__ import annotations
 from semantics.bigraph import Bigraph
 from semantics.matching import occurrences
 from semantics.logical_space import reactum_relations, redex_relations
-from semantics.spatial import logical_relations
+from semantics.errors import RuleError
+from semantics.spatial import logical_relations, physical_relations
 from semantics.spatial_configuration import SpatialConfiguration
 from semantics.system import System
 
 from .monitors import Monitor, Step
 
-SPATIAL_PROPERTIES = ("consistency", "lemmas")
+SPATIAL_PROPERTIES = ("consistency", "lemmas", "thm5.1", "thm5.2")
 
 
 def consistency(c: SpatialConfiguration) -> str | None:
     """Def 5.4 in one configuration: None, or the first inconsistency."""
     problems = c.structure.inconsistencies()
     return f"S is not consistent (Def 5.4): {problems[0]}" if problems else None
+
+
+def _instances(system: System, c: SpatialConfiguration):
+    """(request, R) for every pending control request and every occurrence of its redex."""
+    for r in c.requests:
+        if r.kind != "control":
+            continue
+        try:
+            use = system.model.use(r.command.rule, r.command.args, c.bigraph, c.host(r.actor))
+        except RuleError:
+            continue
+        for occurrence in occurrences(c.bigraph, use.redex, use.literal):
+            yield r, redex_relations(use, occurrence, c.bigraph)
+
+
+def theorem_5_1(system: System):
+    def check(c: SpatialConfiguration) -> str | None:
+        S = c.structure
+        if not S.is_consistent():
+            return None
+        for r, R in _instances(system, c):
+            if R <= logical_relations(c.bigraph) and not S.canonical(R) <= physical_relations(c.physical):
+                return f"Theorem 5.1 fails for {r}: S is consistent and R ⊆L L, but P_R ⊈P P"
+        return None
+
+    return check
+
+
+def theorem_5_2(system: System):
+    def check(c: SpatialConfiguration) -> str | None:
+        S = c.structure
+        beta = S.interpretation
+        for r, R in _instances(system, c):
+            executable = R <= logical_relations(c.bigraph) and S.canonical(R) <= physical_relations(c.physical)
+            if executable and any(n in beta for n in R.domain) and not S.is_locally_consistent(R):
+                return f"Theorem 5.2 fails for {r}: it is logically and physically executable, but S is not locally consistent with respect to R"
+        return None
+
+    return check
 
 
 class Lemmas(Monitor):

@@ -221,3 +221,42 @@ def test_lemmas_5_2_and_5_3_hold_on_every_step(spec):
     verdicts = {v.name: v.verdict for v in found}
     assert verdicts["lemmas"] == "holds"
     assert verdicts["consistency"] == ("holds" if spec == "ex5_4_oil_spill.bas" else "violated")  # 5.6 at c0
+
+
+def test_example_5_5_the_handover_and_the_failed_one():
+    system = paper_system("ex5_5_handover.bas")
+    c0 = system.initial()
+    assert c0.structure.is_consistent() and "ch1" not in dict(c0.beta)  # ch1: no physical interpretation yet
+    switched = replay(system, ["⟨fun : bob⟩", "⟨req_obs : bob", "⟨env : alice_switches⟩", "⟨env : uav_on_channel1⟩"]).last
+    # physically on channel 1, logically still under Alice (on ch0): L and P disagree until Bob looks
+    assert switched.bigraph.ports("uav0") == ("ch0",)
+    assert switched.structure.inconsistencies() == [
+        "linking: uav0 is on ch0 in the logical model, but β(ch0) = ch0 does not join β(uav0) = uav0"]
+    execution = replay(system, ["⟨fun : bob⟩", "⟨req_obs : bob", "⟨env : alice_switches⟩", "⟨env : uav_on_channel1⟩",
+                                "⟨sense : OBS(bob, LINKED_TO(HOST))⟩", "⟨rcv_obs : bob", "⟨fun : bob⟩", "⟨fun : bob⟩",
+                                "⟨fun : bob⟩"])
+    done = execution.last
+    assert done.bigraph.ports("uav0") == ("ch1",) and dict(done.beta)["ch1"] == "ch1"
+    assert done.structure.is_consistent() and execution.steps[-1].output == '"handover successful"'
+    # the failed hand-over: the UAV returns to channel 0 and nothing changed, logically or physically
+    failed = replay(system, ["⟨env : alice_switches⟩", "⟨env : timeout⟩"]).last
+    assert failed.physical == c0.physical and failed.bigraph == c0.bigraph
+
+
+@pytest.mark.parametrize("spec", ["ex5_4_oil_spill.bas", "ex5_5_handover.bas", "ex5_6_inconsistent.bas"])
+def test_theorems_5_1_and_5_2_hold_in_every_reachable_configuration(spec):
+    space, found = explore_system(paper_system(spec), ["thm5.1", "thm5.2"])
+    assert space.complete and {v.name: v.verdict for v in found} == {"thm5.1": "holds", "thm5.2": "holds"}
+
+
+def test_a_theorem_check_reports_a_counterexample_when_the_conclusion_fails(monkeypatch):
+    """The check is not vacuous: with local consistency made to fail, Thm 5.2's check
+    finds the pending request that breaks it, at the shortest depth."""
+    from semantics.spatial import SpatialStructure
+
+    monkeypatch.setattr(SpatialStructure, "is_locally_consistent", lambda self, part: False)
+    _, found = explore_system(paper_system("ex5_4_oil_spill.bas"), ["thm5.2"])
+    (v,) = found
+    assert v.verdict == "violated" and [str(t.label) for t in v.counterexample] == [
+        "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩"]
+    assert v.reason.startswith("Theorem 5.2 fails for (uav, control(MOVE_HOST_TO(searchArea0)))")

@@ -124,6 +124,10 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
     without an interpretation the location of its name, if there is one, and each of
     their links the connection of its name (footnote 4)."""
     beta = dict(c.beta)
+    # what the query interpretation may use (Eq 5.5's β_q): β, and every logical name
+    # that names a location or connection of P (footnote 4)
+    named = {n: n for n in logical_relations(c.bigraph).domain if n not in beta and n in c.physical.domain}
+    view_beta = {**named, **beta}
     for i, r in _pending(c, ObserveRequest, only):
         host = c.host(r.actor)
         label = Label("sense", r.actor, shown=f"OBS({r.actor}, {r.command.query})")
@@ -131,7 +135,7 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
             yield _waits("sense", r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
             continue
         try:
-            view = physical_view(c.bigraph, c.physical, beta)
+            view = physical_view(c.bigraph, c.physical, view_beta)
             observed = interpret(r.command.query, view, host, c.hosted)
         except BigraphError as e:
             yield _waits("sense", r, "L as P says it is is a bigraph", str(e))
@@ -141,16 +145,15 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
             continue
         seen = frozenset(observed.nodes) if isinstance(observed, Bigraph) else frozenset()
         try:
-            after = physical_view(c.bigraph, c.physical, beta, only=seen)
+            after = physical_view(c.bigraph, c.physical, view_beta, only=seen)
         except BigraphError as e:
             yield _waits("sense", r, "L′ is a bigraph", str(e))
             continue
         value = _observation_value(observed)
         ready = Request(r.actor, ReadyRequest(value), f"READY({r.actor}, {value})")
-        # β′ (Eq 5.5): an observed name that now names a location gets it (footnote 4)
-        found = {v: v for v in seen if v not in beta and c.physical.location(v) is not None}
-        found |= {l: l for v in seen for l in after.ports(v)
-                  if l in after.outer and l not in beta and c.physical.connection(l) is not None}
+        # β′ (Eq 5.5): the observed names, and their links, that β_q interpreted
+        found = {v: named[v] for v in seen if v in named}
+        found |= {l: named[l] for v in seen for l in after.ports(v) if l in named}
         target = c.replace(requests=_without(c, i) + (ready,), bigraph=after, beta={**beta, **found} if found else None)
         yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
                          message=Message(r.actor, value))
