@@ -124,6 +124,10 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
 
 
 def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
+    spatial = system.semantics == "logical-space"
+    if spatial != (args.theorem == "5.4"):
+        raise UserError(f"Theorem {args.theorem} is about {'logical-space' if args.theorem == '5.4' else 'BigActor'} specs; "
+                        f"{args.file} has {system.semantics} semantics")
     report = check_theorem(args.theorem, system, bounds, order, progress)
     space = report.space
     out = args.stdout
@@ -162,7 +166,7 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         elif report.verdict == "vacuous":
             print("WARNING: vacuous — " + (
                 "a hypothesis on c0 does not hold" if not all(ok for _, ok in report.initial)
-                else "no execution step satisfies the hypotheses") + "; the theorem says nothing here.", file=out)
+                else report.why_vacuous or "no execution step satisfies the hypotheses") + "; the theorem says nothing here.", file=out)
         elif report.verdict == "holds":
             print(f"holds: the conclusion is true in all {space.states} configurations reached under the hypotheses", file=out)
         else:
@@ -180,7 +184,8 @@ def _theorem_violations(args: Namespace, report, system) -> None:
     out = args.stdout
     found = report.violations
     print(f"  {len(found)} configuration{'s' if len(found) > 1 else ''} reached within the hypotheses "
-          f"{'are' if len(found) > 1 else 'is'} stuck; a shortest execution to each, with the hypotheses' state:", file=out)
+          f"{'break' if len(found) > 1 else 'breaks'} the conclusion; a shortest execution to each, with the hypotheses' state:",
+          file=out)
     for i, v in enumerate(found[:SHOWN_VIOLATIONS], 1):
         steps = v.counterexample
         print(f"  violation {i} ({len(steps)} step{'' if len(steps) == 1 else 's'}):", file=out)

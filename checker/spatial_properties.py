@@ -24,6 +24,7 @@ from semantics.errors import RuleError
 from semantics.spatial import logical_relations, physical_relations
 from semantics.spatial_configuration import SpatialConfiguration
 from semantics.system import System
+from semantics.transitions import Refusal
 
 from .monitors import Monitor, Step
 
@@ -94,3 +95,70 @@ class Lemmas(Monitor):
             if not t.target.structure.is_locally_consistent(reactum_relations(use, t.target.bigraph)):
                 return Step(False, state, f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′")
         return Step(True, state)
+
+
+# ---- Theorem 5.4: its hypotheses as monitors, its conclusion as a state check ----------
+
+
+class PartitioningControl(Monitor):
+    """Def 5.15: the agents' control requests touch disjoint parts of the logical model —
+    checked on the executions: the names each agent's actuated R and R′ use so far (the
+    smallest L_a the definition could choose) never meet another agent's."""
+
+    name = "partitioning control"
+
+    def start(self, system, c0):
+        return frozenset()
+
+    def step(self, system: System, state, c, t) -> Step:
+        if t.label.rule != "actuate":
+            return Step(True, state)
+        request = t.served.command
+        use = system.model.use(request.rule, request.args, c.bigraph, c.host(t.served.actor))
+        occurrence = list(occurrences(c.bigraph, use.redex, use.literal))[t.event["match"]]
+        used = redex_relations(use, occurrence, c.bigraph).domain | reactum_relations(use, t.target.bigraph).domain
+        table = {a: set(names) for a, names in state}
+        mine = table.setdefault(t.served.actor, set())
+        mine |= used
+        for other, names in sorted(table.items()):
+            shared = names & mine if other != t.served.actor else set()
+            if shared:
+                return Step(False, state, f"{t.label}: {t.served.actor} and {other} both control {', '.join(sorted(shared))} (Def 5.15)")
+        return Step(True, frozenset((a, frozenset(n)) for a, n in table.items()))
+
+    def describe(self, state) -> str:
+        return "; ".join(f"{a} controls {{{', '.join(sorted(n))}}}" for a, n in sorted(state)) or "nobody has acted yet"
+
+
+class UnobtrusiveEnvironment(Monitor):
+    """Def 5.14: an ⟨env : P′⟩ step keeps P_R ⊆P P′ for every pending control request's R.
+    As the definition is written, an environment step with no control request pending
+    is unobtrusive, whatever it does to the places a later request will need (Thm 5.4's
+    proof assumes more: unobtrusiveness with respect to R from c0 on)."""
+
+    name = "unobtrusive environment"
+
+    def step(self, system: System, state, c, t) -> Step:
+        if t.label.rule != "env":
+            return Step(True, state)
+        after = physical_relations(t.target.physical)
+        for r, R in _instances(system, c):
+            if not c.structure.canonical(R) <= after:
+                return Step(False, state, f"{t.label} is obtrusive for {r}: P_R ⊈P P′ (Def 5.14)")
+        return Step(True, state)
+
+
+def actuatable(system: System):
+    """Theorem 5.4's conclusion in one configuration: every pending control request that
+    is logically executable (R ⊆L L) can be actuated (some ⟨actuate⟩ serves it)."""
+    from semantics.logical_space import actuate
+
+    def check(c: SpatialConfiguration) -> str | None:
+        served = {id(t.served) for t in actuate(system, c) if not isinstance(t, Refusal)}
+        for r, R in _instances(system, c):
+            if R <= logical_relations(c.bigraph) and id(r) not in served:
+                reasons = [o.reason for o in actuate(system, c, r.actor) if isinstance(o, Refusal) and o.request is r]
+                return f"{r} cannot be actuated" + (f": {reasons[0]}" if reasons else "")
+        return None
+
+    return check

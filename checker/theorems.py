@@ -10,7 +10,10 @@ first: then the theorem, as stated, is false for this system.
 * 3.1 — Â_a ∩ Ô_a' = ∅ for all a ≠ a' ⇒ no back-channelling;
 * 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
 * 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
-* 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe.
+* 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 5.4 — S0 consistent, the agents follow a partitioning control (Def 5.15), every
+  environmental action unobtrusive (Def 5.14) ⇒ every pending, logically executable
+  control request can be actuated (logical-space specs).
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ from .monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, Si
 from .properties import NoBackchannel, Verdict, backchannel_condition, verdicts
 from .transition_systems import BigActorSystem
 
-THEOREMS = ("3.1", "3.2", "3.3", "3.4")
+THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.4")
 
 
 @dataclass
@@ -40,6 +43,8 @@ class TheoremReport:
     details: list[str] = field(default_factory=list)
     monitors: list[Monitor] = field(default_factory=list)
     """The hypotheses on executions, as monitors."""
+    why_vacuous: str = ""
+    """Why nothing was tested, when the theorem has its own reason (5.4: no control request)."""
     violations: list[Verdict] = field(default_factory=list)
     """Every configuration reached within the hypotheses where the conclusion fails,
     each with a shortest execution to it (the first is ``conclusion``'s)."""
@@ -79,6 +84,8 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
         (conclusion,) = verdicts(space, ["no-backchannel"])
         return TheoremReport("3.1", ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"], [("Â_a ∩ Ô_a' = ∅", applies)],
                              space, conclusion, vacuous=not applies, details=details)
+    if theorem == "5.4":
+        return _theorem_5_4(system, ts, bounds, order, progress)
     monitors: list[Monitor] = {
         "3.2": [SingleActor(), Feedback(), FCFS()],
         "3.3": [FCFS(), AtomicReadWrite(), Feedback()],
@@ -101,6 +108,24 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
     names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
     return TheoremReport(theorem, names, initial, space, conclusion, vacuous,
                          monitors=monitors, violations=_stuck(space, conclusion))
+
+
+def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
+    from .spatial_properties import PartitioningControl, UnobtrusiveEnvironment, actuatable
+
+    if system.semantics != "logical-space":
+        raise ValueError("Theorem 5.4 is about logical-space specs (semantics logical-space;)")
+    c0 = system.initial()
+    monitors: list[Monitor] = [PartitioningControl(), UnobtrusiveEnvironment()]
+    initial = [("S0 is consistent", c0.structure.is_consistent())]
+    space = explore(ts, hypotheses=monitors, state_checks=[("actuatable", actuatable(system))], order=order,
+                    bounds=bounds, progress=progress, goals=frozenset({"actuatable"}))
+    (conclusion,) = verdicts(space, ["actuatable"])
+    # with no control request made, the theorem has nothing to say
+    vacuous = not all(ok for _, ok in initial) or space.rules.get("req_ctr", 0) == 0
+    return TheoremReport("5.4", [m.name for m in monitors] + ["S0 consistent"], initial, space, conclusion, vacuous,
+                         monitors=monitors, violations=[conclusion] if conclusion.verdict == "violated" else [],
+                         why_vacuous="no agent makes a control request" if vacuous else "")
 
 
 def _stuck(space: StateSpace, first: Verdict) -> list[Verdict]:

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import pytest
 
+from dataclasses import replace
+
 from checker.explore_command import explore_system
 from conftest import paper_system, replay
 from semantics.errors import SourceError
@@ -260,3 +262,47 @@ def test_a_theorem_check_reports_a_counterexample_when_the_conclusion_fails(monk
     assert v.verdict == "violated" and [str(t.label) for t in v.counterexample] == [
         "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩"]
     assert v.reason.startswith("Theorem 5.2 fails for (uav, control(MOVE_HOST_TO(searchArea0)))")
+
+
+def test_theorem_5_4_holds_under_its_hypotheses_and_they_matter():
+    from checker.exploration import explore
+    from checker.spatial_properties import actuatable
+    from checker.theorems import check_theorem
+    from checker.transition_systems import BigActorSystem
+
+    system = paper_system("ex5_4_oil_spill.bas")
+    report = check_theorem("5.4", system)
+    assert report.verdict == "holds" and report.initial == [("S0 is consistent", True)]
+    assert report.hypotheses == ["partitioning control", "unobtrusive environment", "S0 consistent"]
+    # an environment that removes the search area while the UAV is asked to go there is
+    # obtrusive (Def 5.14): those executions are cut …
+    gone = EnvironmentEvent("erase", "remove", target="searchArea0")
+    obtrusive = replace(system, environment=system.environment + (gone,))
+    report = check_theorem("5.4", obtrusive)
+    assert report.space.pruned["unobtrusive environment"] > 0
+    # … but Def 5.14 speaks of a pending request: removing the area *before* the UAV asks
+    # to go there is unobtrusive by the definition, and then the request can never be
+    # actuated.  Read with Def 5.14 as written, the theorem is false for this system (its
+    # proof assumes the environment unobtrusive with respect to R from c0 on).
+    assert report.verdict == "violated"
+    assert [str(t.label) for t in report.conclusion.counterexample] == [
+        "⟨env : erase⟩", "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩"]
+    assert report.conclusion.reason == ("(uav, control(MOVE_HOST_TO(searchArea0))) cannot be actuated: "
+                                        "searchArea0 is not in the model")
+    # and the hypothesis matters: without it, the request pending when the area goes is stuck too
+    space = explore(BigActorSystem(obtrusive), state_checks=[("actuatable", actuatable(obtrusive))],
+                    goals=frozenset({"actuatable"}), stop_early=False)
+    assert space.violations["actuatable"].reason.startswith("(uav, control(MOVE_HOST_TO(searchArea0))) cannot be actuated")
+
+
+def test_theorem_5_4_is_vacuous_without_control_and_refused_for_bigactor_specs():
+    import io
+
+    from checker.cli import main
+
+    out = io.StringIO()
+    assert main(["explore", "paper_examples/ex5_5_handover.bas", "--theorem", "5.4"], stdout=out) == 3
+    assert "WARNING: vacuous — no agent makes a control request" in out.getvalue()
+    err = io.StringIO()
+    assert main(["explore", "paper_examples/ex3_11_grabbers.bas", "--theorem", "5.4"], stdout=io.StringIO(), stderr=err) == 2
+    assert "Theorem 5.4 is about logical-space specs" in err.getvalue()

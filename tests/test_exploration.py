@@ -247,7 +247,7 @@ def test_a_schedule_can_be_checked_instead_of_imposed():
 def test_a_theorem_violation_shows_the_hypotheses_along_it_and_every_violation_is_listed():
     status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2")
     assert status == 1
-    assert "  1 configuration reached within the hypotheses is stuck" in out
+    assert "  1 configuration reached within the hypotheses breaks the conclusion" in out
     steps = out.split("  violation 1 (7 steps):\n")[1].split("  reaching:")[0].splitlines()
     assert steps[0] == "    1. ⟨req : grabber, observe(CHILDREN(PARENT(HOST)))⟩"
     assert steps[1] == "         [feedback: nobody has observed yet]"
