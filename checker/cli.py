@@ -140,7 +140,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--check", metavar="P,…",
                    help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), or an "
                    "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)")
-    p.add_argument("--theorem", choices=["3.1", "3.2", "3.3", "3.4", "5.4"],
+    p.add_argument("--theorem", choices=["3.1", "3.2", "3.3", "3.4", "5.3", "5.4"],
                    help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)")
     order = p.add_mutually_exclusive_group()
     order.add_argument("--bfs", action="store_true", help="breadth-first (the default: shortest counterexamples)")

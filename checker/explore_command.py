@@ -125,9 +125,9 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
 
 def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
     spatial = system.semantics == "logical-space"
-    if spatial != (args.theorem == "5.4"):
-        raise UserError(f"Theorem {args.theorem} is about {'logical-space' if args.theorem == '5.4' else 'BigActor'} specs; "
-                        f"{args.file} has {system.semantics} semantics")
+    if spatial != args.theorem.startswith("5."):
+        raise UserError(f"Theorem {args.theorem} is about {'logical-space' if args.theorem.startswith('5.') else 'BigActor'} "
+                        f"specs; {args.file} has {system.semantics} semantics")
     report = check_theorem(args.theorem, system, bounds, order, progress)
     space = report.space
     out = args.stdout
@@ -168,7 +168,8 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
                 "a hypothesis on c0 does not hold" if not all(ok for _, ok in report.initial)
                 else report.why_vacuous or "no execution step satisfies the hypotheses") + "; the theorem says nothing here.", file=out)
         elif report.verdict == "holds":
-            print(f"holds: the conclusion is true in all {space.states} configurations reached under the hypotheses", file=out)
+            print("holds: " + (report.summary or f"the conclusion is true in all {space.states} configurations reached "
+                                                  "under the hypotheses"), file=out)
         else:
             print(f"unknown: {conclusion.reason}", file=out)
     _write_outputs(args, space, [report.conclusion], system)

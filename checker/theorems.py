@@ -11,6 +11,9 @@ first: then the theorem, as stated, is false for this system.
 * 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
 * 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
 * 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 5.3 — an agent that observes and then requests a control has a trajectory from c0 in
+  which the request is made and actuated: searched for, the shortest one reported
+  (logical-space specs);
 * 5.4 — S0 consistent, the agents follow a partitioning control (Def 5.15), every
   environmental action unobtrusive (Def 5.14) ⇒ every pending, logically executable
   control request can be actuated (logical-space specs).
@@ -28,7 +31,7 @@ from .monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, Si
 from .properties import NoBackchannel, Verdict, backchannel_condition, verdicts
 from .transition_systems import BigActorSystem
 
-THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.4")
+THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
 
 
 @dataclass
@@ -44,6 +47,8 @@ class TheoremReport:
     monitors: list[Monitor] = field(default_factory=list)
     """The hypotheses on executions, as monitors."""
     why_vacuous: str = ""
+    summary: str = ""
+    """What "holds" means, when it is not "true in every configuration reached" (5.3)."""
     """Why nothing was tested, when the theorem has its own reason (5.4: no control request)."""
     violations: list[Verdict] = field(default_factory=list)
     """Every configuration reached within the hypotheses where the conclusion fails,
@@ -86,6 +91,8 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
                              space, conclusion, vacuous=not applies, details=details)
     if theorem == "5.4":
         return _theorem_5_4(system, ts, bounds, order, progress)
+    if theorem == "5.3":
+        return _theorem_5_3(system, ts, bounds, order, progress)
     monitors: list[Monitor] = {
         "3.2": [SingleActor(), Feedback(), FCFS()],
         "3.3": [FCFS(), AtomicReadWrite(), Feedback()],
@@ -108,6 +115,37 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
     names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
     return TheoremReport(theorem, names, initial, space, conclusion, vacuous,
                          monitors=monitors, violations=_stuck(space, conclusion))
+
+
+def _theorem_5_3(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
+    """The trajectory Theorem 5.3 claims, for every agent that requests a control: the
+    shortest execution ending with the ⟨actuate⟩ of one of its requests."""
+    space = explore(ts, order=order, bounds=bounds, progress=progress)
+    requests = sorted({(t.label.actor, t.event["reaction"]) for _, (_, t) in _steps(space) if t.label.rule == "req_ctr"})
+    details, missing = [], []
+    for a, reaction in requests:
+        ends = [s for s, (_, t) in _steps(space)
+                if t.label.rule == "actuate" and t.label.actor == a and t.event["reaction"] == reaction]
+        if not ends:
+            missing.append(f"{a}'s {reaction}")
+            details.append(f"{a} requests {reaction}, and no execution actuates it")
+            continue
+        path = space.path(min(ends, key=lambda s: space.depth[s]))
+        details.append(f"{a}'s {reaction}: requested and actuated in {len(path)} steps: " + "; ".join(str(t.label) for t in path))
+    if missing and space.complete:
+        conclusion = Verdict("trajectory", "violated", f"no execution actuates {', '.join(missing)}")
+    elif missing:
+        conclusion = Verdict("trajectory", "unknown", f"none found for {', '.join(missing)} in {space.states} states ({space.stop})")
+    else:
+        conclusion = Verdict("trajectory", "holds")
+    return TheoremReport("5.3", ["none: a search for the trajectory, not a restriction"], [], space, conclusion,
+                         not requests, details, why_vacuous="no agent requests a control" if not requests else "",
+                         summary=f"every control request an agent makes ({len(requests)}) is actuated in some trajectory")
+
+
+def _steps(space: StateSpace):
+    """(state, (parent, transition)) for every state but the first: the step BFS reached it by."""
+    return ((s, p) for s, p in enumerate(space.parent) if p is not None)
 
 
 def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:

@@ -306,3 +306,23 @@ def test_theorem_5_4_is_vacuous_without_control_and_refused_for_bigactor_specs()
     err = io.StringIO()
     assert main(["explore", "paper_examples/ex3_11_grabbers.bas", "--theorem", "5.4"], stdout=io.StringIO(), stderr=err) == 2
     assert "Theorem 5.4 is about logical-space specs" in err.getvalue()
+
+
+def test_theorem_5_3_finds_the_trajectory_and_says_when_there_is_none():
+    from checker.theorems import check_theorem
+
+    report = check_theorem("5.3", paper_system("ex5_4_oil_spill.bas"))
+    assert report.verdict == "holds"
+    (to_spill, to_area) = report.details
+    assert to_area == ("uav's MOVE_HOST_TO(searchArea0): requested and actuated in 2 steps: "
+                       "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩; ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩")
+    assert to_spill.startswith("uav's MOVE_HOST_TO(oilSpill0): requested and actuated in 8 steps: ")
+    assert "⟨sense : OBS(uav, CHILDREN(PARENT(HOST)))⟩" in to_spill  # it observes, then controls
+    # a request whose reactum premise can never hold (the centroid lands in the island)
+    ashore = NESTED.replace("searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
+                            "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]")
+    system = read_spec(ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));").replace(
+        "environment { drift: move uav0 to (37.0, -8.62); }", ""), "t.bas")
+    report = check_theorem("5.3", system)
+    assert report.verdict == "violated"
+    assert report.conclusion.reason == "no execution actuates uav's MOVE_HOST_TO(searchArea0)"
