@@ -130,3 +130,33 @@ class SpatialStructure:
     def physically_executable(self, redex: Bigraph | Relations) -> bool:
         """Def 5.13: P_R ⊆P P."""
         return self.canonical(redex) <= physical_relations(self.physical)
+
+
+def induced_bigraph(P: PhysicalModel, controls: Mapping[str, str], signature) -> tuple[Bigraph, dict[str, str]]:
+    """The bigraph driver (§6.4): from a physical model alone, the logical model it
+    induces and β.  Each location becomes a node of the same name (footnote 4), with the
+    control ``controls`` gives it, placed in the node of its parent_P (a root if none);
+    each connection becomes an outer name linking the nodes of the locations it lists,
+    through their ports in name order (a node has as many connections as its control's
+    arity, or the induced model is refused).  S = (L, P, β) is then consistent."""
+    from .bigraph import Region
+
+    missing = sorted(set(P.names) - set(controls))
+    if missing:
+        raise ValueError(f"no control for {', '.join(missing)}")
+    ports: dict[str, list[str]] = {n: [] for n in P.names}
+    for c in P.connections:
+        for p in sorted(c.locations):
+            ports[p].append(c.name)
+    for n, links in ports.items():
+        arity = signature[controls[n]].arity
+        if len(links) > arity:
+            raise ValueError(f"{n} is on {len(links)} connections, but a {controls[n]} has {arity} ports")
+        links += [f"/{n}_{k}" for k in range(len(links), arity)]
+    L = Bigraph(
+        signature, controls={n: controls[n] for n in P.names},
+        parent={n: P.parent(n) if P.parent(n) is not None else Region(0) for n in P.names},
+        ports={n: tuple(l) for n, l in ports.items()},
+        outer=[c.name for c in P.connections], edges=[l for ls in ports.values() for l in ls if l.startswith("/")],
+    )
+    return L, {n: n for n in [*P.names, *(c.name for c in P.connections)]}

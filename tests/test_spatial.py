@@ -148,3 +148,15 @@ def test_lemma_5_1_a_logically_executable_redex_of_a_consistent_structure_is_phy
     assert S.is_consistent() and R <= logical_relations(S.logical)
     assert S.canonical(R) <= physical_relations(S.physical)
     assert S.is_locally_consistent(R)  # Cor 5.1's hypothesis follows too
+
+
+def test_the_bigraph_driver_induces_a_consistent_logical_model():
+    """§6.4: from P alone, the bigraph (parents from parent_P, a link per connection) and β."""
+    from semantics.spatial import induced_bigraph
+
+    P = table_5_1("t3").with_connection(Connection("ais", frozenset({"uav0"})))
+    L, beta = induced_bigraph(P, {"searchArea0": "Loc", "shore": "Loc", "oilSpill0": "Loc", "uav0": "Drone"}, SIGNATURE)
+    assert L == parse_term("shore:Loc | searchArea0:Loc.oilSpill0:Loc.uav0:Drone[ais]", SIGNATURE)
+    assert SpatialStructure.make(L, P, beta).is_consistent()
+    with pytest.raises(ValueError, match="no control for uav0"):
+        induced_bigraph(P, {"searchArea0": "Loc", "shore": "Loc", "oilSpill0": "Loc"}, SIGNATURE)
