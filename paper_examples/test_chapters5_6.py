@@ -1,7 +1,7 @@
 """The programs of chapters 5 and 6 — Fig 5.10's feedback controller and the field
-test's bigActors of Figs 6.15 and 6.16 — as specs over the BigActor semantics (their
-logical-space side, the physical model, is not here): what the thesis says of them,
-asserted over every interleaving."""
+test's Fig 6.15 as logical-space specs, Fig 6.16 as a BigActor spec (it receives the
+operator's messages, which Def 5.8's spatial agents cannot) — what the thesis says of
+them, asserted over every interleaving."""
 
 from __future__ import annotations
 
@@ -9,8 +9,6 @@ from dataclasses import replace
 
 from checker.exploration import Bounds, explore
 from checker.explore_command import explore_system
-from checker.monitors import FCFS
-from checker.theorems import check_theorem
 from checker.transition_systems import BigActorSystem
 from conftest import paper_system
 from semantics.executions import explain
@@ -23,24 +21,30 @@ def verdicts(system, names, schedule="any"):
 
 
 def test_fig_5_10_is_a_feedback_controller_that_moves_only_on_what_it_saw():
+    """Example 5.8, a spatial agent: every interleaving is safe and consistent, the move
+    is made in some, and with the spill elsewhere it never moves."""
     system = paper_system("fig5_10_feedback.bas")
-    space, found = verdicts(system, ["progress", "feedback"], schedule="fcfs")
-    assert found == {"progress": "holds", "feedback": "holds"}
-    assert any(c.bigraph.parent("uav0") == "oilSpill0" for c in space.configurations)
-    # Theorem 3.2's hypotheses hold (one feedback bigActor, FCFS, η = μ = ∅) and so does its conclusion
-    assert check_theorem("3.2", system).verdict == "holds"
-    # "executes MOVE_HOST_TO(oilSpill0) only if it observes oilSpill0": elsewhere, it never moves
-    far = parse_term("searchArea0:Loc.uav0:Uav[3G,ais0] | airfield:Loc.oilSpill0:Loc", system.model.signature)
-    blind = replace(system, model=replace(system.model, agent=far))
-    space = explore(BigActorSystem(blind), restrict=[FCFS()], keep_edges=True)
-    assert space.complete and "ctr" not in space.rules and "req" in space.rules
+    space, found = verdicts(system, ["progress", "consistency", "lemmas"])
+    assert found == {"progress": "holds", "consistency": "holds", "lemmas": "holds"}
+    assert any(c.bigraph.parent("uav0") == "oilSpill0" and c.physical.parent("uav0") == "oilSpill0"
+               for c in space.configurations)
+    # η is a set (Def 5.9): observing again before the move is served asks for nothing new
+    assert max(sum(r.kind == "control" for r in c.requests) for c in space.configurations) == 1
+    # "executes MOVE_HOST_TO(oilSpill0) only if it observes oilSpill0": with the spill on
+    # the shore (logically, and no polygon saying otherwise), it never moves
+    far = parse_term("searchArea0:Loc.uav0:Uav[3G,ais0] | shore:Loc.oilSpill0:Loc", system.model.signature)
+    blind = replace(system, model=replace(system.model, agent=far), physical=system.physical.without("oilSpill0"),
+                    beta=tuple(p for p in system.beta if p[0] != "oilSpill0"))
+    space = explore(BigActorSystem(blind), keep_edges=True)
+    assert space.complete and "actuate" not in space.rules and "sense" in space.rules
 
 
-def test_fig_5_10_without_fcfs_piles_up_requests():
-    """Feedback alone does not keep its requests executable (§5.4): without FCFS the
-    controller observes again before its move is served, sees the spill again, and asks
-    again; the requests of η grow without bound."""
-    system = paper_system("fig5_10_feedback.bas")
+def test_a_feedback_bigactor_without_fcfs_piles_up_requests():
+    """Feedback alone does not keep requests executable (§5.4): in the BigActor
+    semantics, whose η keeps every request, without FCFS the grabber of thm3_2_feedback.bas
+    observes again before its grab is served, sees the token again and asks again; η
+    grows without bound.  (Theorem 3.2, with FCFS, is checked in test_checking.py.)"""
+    system = paper_system("thm3_2_feedback.bas")
     space, _ = explore_system(system, ["progress"], bounds=Bounds(max_states=300))
     assert not space.complete
     assert max(len(c.requests) for c in space.configurations) >= 4
@@ -48,12 +52,15 @@ def test_fig_5_10_without_fcfs_piles_up_requests():
 
 def test_fig_6_15_the_tracker_ends_on_the_oil_spill():
     system = paper_system("fig6_15_track.bas")
-    space, found = verdicts(system, ["progress"])
-    assert found == {"progress": "holds"} and space.complete
-    # the only configuration where nothing is left to do: uav0 on the spill, the tracker
-    # waiting at its react for an observation nobody asked for (Def 3.9)
-    (end,) = [space.configurations[k] for k in space.terminal]
-    assert end.bigraph.parent("uav0") == "oilSpill0" and str(end.actor("tracker").next) == "ready(obs)"
+    space, found = verdicts(system, ["progress", "consistency", "lemmas"])
+    assert found == {"progress": "holds", "consistency": "holds", "lemmas": "holds"} and space.complete
+    # where nothing is left to do, uav0 is logically on the spill, the tracker waiting at
+    # its react for an observation nobody asked for; physically on it too once the spill
+    # had its polygon when the UAV was sent there
+    ends = [space.configurations[k] for k in space.terminal]
+    assert ends and all(c.bigraph.parent("uav0") == "oilSpill0" and str(c.actor("tracker").next) == "ready(obs)"
+                        for c in ends)
+    assert {c.physical.parent("uav0") for c in ends} == {"oilSpill0", "searchArea0"}
 
 
 def test_fig_6_16_hands_uav0_over_and_loses_sight_of_it():

@@ -43,6 +43,12 @@ Outcome = Transition | Refusal
 # ---- ⟨req_obs⟩ ⟨req_ctr⟩: requests --------------------------------------------------------
 
 
+def _joined(requests: tuple[Request, ...], new: Request) -> tuple[Request, ...]:
+    """η ∪ {new}: η is a set (Def 5.9), so a request already pending is not added twice."""
+    key = new.key()
+    return requests if any(r.key() == key for r in requests) else requests + (new,)
+
+
 def _request(system: System, c: SpatialConfiguration, only: str | None, kind: type, rule: str) -> Iterator[Outcome]:
     """A request joins η; the event names it as the trace format does (``query`` for an
     observation, ``reaction`` for a control, as written)."""
@@ -57,7 +63,7 @@ def _request(system: System, c: SpatialConfiguration, only: str | None, kind: ty
             continue
         alpha = c.alpha
         alpha[a] = Actor.make(actor.environment, actor.continuation[1:], actor.created)
-        target = c.replace(actors=alpha, requests=c.requests + (Request(a, command, str(step)),))
+        target = c.replace(actors=alpha, requests=_joined(c.requests, Request(a, command, str(step))))
         named = {"query": str(step.query)} if isinstance(step, Observe) else {"reaction": command.call}
         yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named})
 
@@ -154,7 +160,7 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
         # β′ (Eq 5.5): the observed names, and their links, that β_q interpreted
         found = {v: named[v] for v in seen if v in named}
         found |= {l: named[l] for v in seen for l in after.ports(v) if l in named}
-        target = c.replace(requests=_without(c, i) + (ready,), bigraph=after, beta={**beta, **found} if found else None)
+        target = c.replace(requests=_joined(_without(c, i), ready), bigraph=after, beta={**beta, **found} if found else None)
         yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
                          message=Message(r.actor, value))
 
