@@ -240,18 +240,18 @@ def _name(value, rule: str) -> str:
 # ---- ⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩: serving requests ------------------------------------------
 
 
-def _waits(rule: str, r: Request, premise, reason) -> Refusal:
+def waits(rule: str, r: Request, premise, reason) -> Refusal:
     """The request r stays in η (D8): ``premise`` is false, for ``reason``."""
     return Refusal(rule, r.actor, str(r), premise, reason, request=r)
 
 
-def _pending(c: Configuration, kind: type, only: str | None = None) -> Iterator[tuple[int, Request]]:
+def pending_requests(c: Configuration, kind: type, only: str | None = None) -> Iterator[tuple[int, Request]]:
     for i, r in enumerate(c.requests):
         if isinstance(r.command, kind) and (only is None or r.actor == only):
             yield i, r
 
 
-def _without(c: Configuration, i: int) -> tuple[Request, ...]:
+def without_request(c: Configuration, i: int) -> tuple[Request, ...]:
     return c.requests[:i] + c.requests[i + 1:]
 
 
@@ -259,15 +259,15 @@ def _hosted(c: Configuration, r: Request, rule: str) -> str | Refusal:
     """host(a) for the requester, or the refusal saying it has none."""
     h = c.host(r.actor)
     if h is None:
-        return _waits(rule, r, f"host({r.actor}) is defined", f"{r.actor} is no longer hosted (it ended, D5)")
+        return waits(rule, r, f"host({r.actor}) is defined", f"{r.actor} is no longer hosted (it ended, D5)")
     if h not in c.bigraph:
-        return _waits(rule, r, f"host({r.actor}) ∈ V_B", f"its host {h} is not a node of the bigraph")
+        return waits(rule, r, f"host({r.actor}) ∈ V_B", f"its host {h} is not a node of the bigraph")
     return h
 
 
 def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨obs : a, q, B_obs⟩: B_obs = [[q]]^B_host(a) is defined; ⟨a ⇐ B_obs⟩ joins μ."""
-    for i, r in _pending(c, ObserveRequest, only):
+    for i, r in pending_requests(c, ObserveRequest, only):
         h = _hosted(c, r, "obs")
         if isinstance(h, Refusal):
             yield h
@@ -276,16 +276,16 @@ def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         try:
             observation = interpret(query, c.bigraph, h, c.hosted)
         except QueryUndefined as e:
-            yield _waits("obs", r, f"[[{query}]] at {h} is defined (q ∈ Q)", str(e))
+            yield waits("obs", r, f"[[{query}]] at {h} is defined (q ∈ Q)", str(e))
             continue
-        message = Message(r.actor, _observation_value(observation))
-        target = c.replace(requests=_without(c, i), messages=c.messages + (message,))
+        message = Message(r.actor, observation_value(observation))
+        target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         label = Label("obs", r.actor, (str(query), show(message.value)))
         event = {"rule": "obs", "actor": r.actor, "query": str(query), "observation": to_json(message.value)}
         yield Transition(label, target, event, served=r, message=message)
 
 
-def _observation_value(observation):
+def observation_value(observation):
     if isinstance(observation, tuple):  # HOSTED_AT: the names of bigActors
         return ListV(tuple(ActorName(a) for a in observation))
     return observation
@@ -295,24 +295,24 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
     """⟨ctr : a, u⟩: u = R → R' with HOST bound to host(a) now (D7), local to a's host,
     and B = C ∘ R ∘ d; then B' = C ∘ R' ∘ d.  Each occurrence is an instance."""
     assert system.model is not None
-    for i, r in _pending(c, ControlRequest, only):
+    for i, r in pending_requests(c, ControlRequest, only):
         h = _hosted(c, r, "ctr")
         if isinstance(h, Refusal):
             missing = [n for n in r.command.args if n not in c.bigraph and n not in c.bigraph.outer]
             if missing:  # say what else is wrong, for who reads why it waits
                 also = f"; and {', '.join(missing)} {'is not a node' if len(missing) == 1 else 'are not nodes'} of the bigraph"
-                h = _waits("ctr", r, h.premise, h.reason + also)
+                h = waits("ctr", r, h.premise, h.reason + also)
             yield h
             continue
         call = r.command.call
         try:
             rule = system.model.use(r.command.rule, r.command.args, c.bigraph, h)
         except RuleError as e:
-            yield _waits("ctr", r, f"u = {call} is a rule R → R'", str(e))
+            yield waits("ctr", r, f"u = {call} is a rule R → R'", str(e))
             continue
         found = list(occurrences(c.bigraph, rule.redex, rule.literal))
         if not found:
-            yield _waits(
+            yield waits(
                 "ctr", r, lambda rule=rule: f"B = C ∘ R ∘ d for R = {rule.redex}",
                 lambda rule=rule: why_no_occurrence(c.bigraph, rule),
             )
@@ -321,14 +321,14 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         for k, occurrence in enumerate(found):
             verdict = locality.check(rule, occurrence, c.bigraph, h)
             if not verdict.holds:
-                yield _waits("ctr", r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
+                yield waits("ctr", r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
                 continue
             try:
                 after = react(c.bigraph, rule, occurrence)
             except RuleError as e:
-                yield _waits("ctr", r, "B' = C ∘ R' ∘ d is a bigraph", str(e))
+                yield waits("ctr", r, "B' = C ∘ R' ∘ d is a bigraph", str(e))
                 continue
-            target = c.replace(requests=_without(c, i), bigraph=after)
+            target = c.replace(requests=without_request(c, i), bigraph=after)
             event = {"rule": "ctr", "actor": r.actor, "reaction": call, "match": k}
             yield Transition(Label("ctr", r.actor, (call,)), target, event, served=r, matched=occurrence.image)
 
@@ -365,34 +365,34 @@ def _where(place) -> str:
 
 def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨mgrt : a, h'⟩: h' ∈ V_B and a port of host(a) and a port of h' share a link."""
-    for i, r in _pending(c, MigrateRequest, only):
+    for i, r in pending_requests(c, MigrateRequest, only):
         h = _hosted(c, r, "mgrt")
         if isinstance(h, Refusal):
             yield h
             continue
         to = r.command.to
         if to not in c.bigraph:
-            yield _waits("mgrt", r, f"{to} ∈ V_B", f"{to} is not a node of the bigraph")
+            yield waits("mgrt", r, f"{to} ∈ V_B", f"{to} is not a node of the bigraph")
             continue
         if not _share_link(c.bigraph, h, to):
-            yield _waits(
+            yield waits(
                 "mgrt", r, f"a port of {h} and a port of {to} share a link",
                 lambda h=h, to=to: _links_text(c.bigraph, h, to),
             )
             continue
         hosts = dict(c.hosts)
         hosts[r.actor] = to
-        target = c.replace(requests=_without(c, i), hosts=hosts)
+        target = c.replace(requests=without_request(c, i), hosts=hosts)
         yield Transition(Label("mgrt", r.actor, (to,)), target, {"rule": "mgrt", "actor": r.actor, "to": to}, served=r)
 
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨snd : a, ⟨a' ⇐ m⟩⟩: a' is alive, and the hosts of a and a' share a link or are
     the same node; ⟨a' ⇐ m⟩ joins μ."""
-    for i, r in _pending(c, SendRequest, only):
+    for i, r in pending_requests(c, SendRequest, only):
         to = r.command.to
         if c.actor(to) is None:
-            yield _waits("snd", r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")
+            yield waits("snd", r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")
             continue
         h = _hosted(c, r, "snd")
         if isinstance(h, Refusal):
@@ -400,16 +400,16 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             continue
         h2 = c.host(to)
         if h2 is None or h2 not in c.bigraph:
-            yield _waits("snd", r, f"host({to}) ∈ V_B", f"{to} has no host in the bigraph")
+            yield waits("snd", r, f"host({to}) ∈ V_B", f"{to} has no host in the bigraph")
             continue
         if h != h2 and not _share_link(c.bigraph, h, h2):
-            yield _waits(
+            yield waits(
                 "snd", r, f"host({r.actor}) and host({to}) share a link or are equal",
                 _links_text(c.bigraph, h, h2),
             )
             continue
         message = Message(to, r.command.value)
-        target = c.replace(requests=_without(c, i), messages=c.messages + (message,))
+        target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         event = {"rule": "snd", "actor": r.actor, "to": to, "value": to_json(message.value)}
         yield Transition(Label("snd", r.actor, (str(message),)), target, event, served=r, message=message)
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .behaviour import Control, Observe, Ready
-from .bigactor import _observation_value, _pending, _waits, _without, actors_of, fun, request_command, why_no_occurrence
+from .bigactor import observation_value, pending_requests, waits, without_request, actors_of, fun, request_command, why_no_occurrence
 from .bigraph import Bigraph, Region, is_anonymous
 from .configuration import Actor, ControlRequest, Message, ObserveRequest, ReadyRequest, Request
 from .decomposition import react
@@ -134,33 +134,33 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
     # that names a location or connection of P (footnote 4)
     named = {n: n for n in logical_relations(c.bigraph).domain if n not in beta and n in c.physical.domain}
     view_beta = {**named, **beta}
-    for i, r in _pending(c, ObserveRequest, only):
+    for i, r in pending_requests(c, ObserveRequest, only):
         host = c.host(r.actor)
         label = Label("sense", r.actor, shown=f"OBS({r.actor}, {r.command.query})")
         if host is None:
-            yield _waits("sense", r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
+            yield waits("sense", r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
             continue
         try:
             view = physical_view(c.bigraph, c.physical, view_beta)
             observed = interpret(r.command.query, view, host, c.hosted)
         except BigraphError as e:
-            yield _waits("sense", r, "L as P says it is is a bigraph", str(e))
+            yield waits("sense", r, "L as P says it is is a bigraph", str(e))
             continue
         except QueryUndefined as e:
-            yield _waits("sense", r, f"[[{r.command.query}]] is defined at {host} (D3)", str(e))
+            yield waits("sense", r, f"[[{r.command.query}]] is defined at {host} (D3)", str(e))
             continue
         seen = frozenset(observed.nodes) if isinstance(observed, Bigraph) else frozenset()
         try:
             after = physical_view(c.bigraph, c.physical, view_beta, only=seen)
         except BigraphError as e:
-            yield _waits("sense", r, "L′ is a bigraph", str(e))
+            yield waits("sense", r, "L′ is a bigraph", str(e))
             continue
-        value = _observation_value(observed)
+        value = observation_value(observed)
         ready = Request(r.actor, ReadyRequest(value), f"READY({r.actor}, {value})")
         # β′ (Eq 5.5): the observed names, and their links, that β_q interpreted
         found = {v: named[v] for v in seen if v in named}
         found |= {l: named[l] for v in seen for l in after.ports(v) if l in named}
-        target = c.replace(requests=_joined(_without(c, i), ready), bigraph=after, beta={**beta, **found} if found else None)
+        target = c.replace(requests=_joined(without_request(c, i), ready), bigraph=after, beta={**beta, **found} if found else None)
         yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
                          message=Message(r.actor, value))
 
@@ -179,7 +179,7 @@ def rcv_obs(system: System, c: SpatialConfiguration, only: str | None = None) ->
             alpha = c.alpha
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
             label = Label("rcv_obs", a, (f"react({step.var})",))
-            yield Transition(label, c.replace(actors=alpha, requests=_without(c, i)), {"rule": "rcv_obs", "actor": a},
+            yield Transition(label, c.replace(actors=alpha, requests=without_request(c, i)), {"rule": "rcv_obs", "actor": a},
                              message=Message(a, r.command.value))
             break  # READYs for one agent are served in order: the first is the instance
 
@@ -229,22 +229,22 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
     assert system.model is not None
     beta = dict(c.beta)
     L, P = c.bigraph, c.physical
-    for i, r in _pending(c, ControlRequest, only):
+    for i, r in pending_requests(c, ControlRequest, only):
         call = r.command.call
         try:
             rule = system.model.use(r.command.rule, r.command.args, L, c.host(r.actor))
         except RuleError as e:
-            yield _waits("actuate", r, f"{call} is a rule R ⇒ R′", str(e))
+            yield waits("actuate", r, f"{call} is a rule R ⇒ R′", str(e))
             continue
         found = list(occurrences(L, rule.redex, rule.literal))
         if not found:
-            yield _waits("actuate", r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule))
+            yield waits("actuate", r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule))
             continue
         for k, occurrence in enumerate(found):
             try:
                 after = react(L, rule, occurrence)
             except RuleError as e:
-                yield _waits("actuate", r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
+                yield waits("actuate", r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
                 continue
             moved = actuated(P, beta, L, after)
             R, R2 = redex_relations(rule, occurrence, L), reactum_relations(rule, after)
@@ -257,9 +257,9 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
             failed = next(((name, part, whole) for name, part, whole in premises if not part <= whole), None)
             if failed is not None:
                 name, part, whole = failed
-                yield _waits("actuate", r, name, "; ".join(part.missing_from(whole)))
+                yield waits("actuate", r, name, "; ".join(part.missing_from(whole)))
                 continue
-            target = c.replace(requests=_without(c, i), bigraph=after, physical=moved)
+            target = c.replace(requests=without_request(c, i), bigraph=after, physical=moved)
             label = Label("actuate", r.actor, shown=f"CTR({r.actor}, {call})")
             yield Transition(label, target, {"rule": "actuate", "actor": r.actor, "reaction": call, "match": k},
                              served=r, matched=occurrence.image)
