@@ -12,9 +12,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .behaviour import Send
-from .bigactor import Outcome, actors_of, fun, new, nil, rcv, request_command
-from .configuration import Actor, Configuration, Message
-from .host_language import EvalError
+from .bigactor import Outcome, at_command, fun, new, nil, rcv
+from .configuration import Configuration, Message
 from .system import System
 from .transitions import Label, Refusal, Transition
 from .values import to_json
@@ -22,18 +21,12 @@ from .values import to_json
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨snd : a, ⟨a' ⇐ v⟩⟩: the message goes straight into μ (Fig 3.6)."""
-    for a, actor in actors_of(c, only):
-        step = actor.next
-        if not isinstance(step, Send):
+    for found in at_command(c, only, (Send,), "snd", "the message and its address have values"):
+        if isinstance(found, Refusal):
+            yield found
             continue
-        try:
-            command = request_command(step, actor.environment, a)
-        except EvalError as e:
-            yield Refusal("snd", a, f"{a} at {step}", "the message and its address have values", str(e))
-            continue
+        a, step, command, alpha = found
         message = Message(command.to, command.value)
-        alpha = c.alpha
-        alpha[a] = Actor.make(actor.environment, actor.continuation[1:], actor.created)
         target = c.replace(actors=alpha, messages=c.messages + (message,))
         event = {"rule": "snd", "actor": a, "to": command.to, "value": to_json(command.value)}
         yield Transition(Label("snd", a, (str(message),)), target, event, message=message)

@@ -193,21 +193,33 @@ def _distinct(messages: list[tuple[int, Message]]) -> list[tuple[int, Message]]:
 # ---- ⟨req⟩ ---------------------------------------------------------------------------
 
 
-def req(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
-    """⟨req : a, r⟩: a command's arguments are evaluated in E and (a, r) joins η."""
+def at_command(c: Configuration, only: str | None, kinds: tuple[type, ...], rule: str, premise: str):
+    """Each bigActor whose next statement is a command of ``kinds``: ``(a, step, command,
+    α′)`` — the command's arguments evaluated in E, α′ with a past the statement — or the
+    Refusal of ``rule`` when an argument has no value.  The rules that issue commands
+    (⟨req⟩ here, ⟨snd⟩ of Fig 3.6, ⟨req_obs⟩ and ⟨req_ctr⟩ of §5.5) differ only after it."""
     for a, actor in actors_of(c, only):
         step = actor.next
-        if not isinstance(step, (Send, Observe, Control, Migrate)):
+        if not isinstance(step, kinds):
             continue
         try:
             command = request_command(step, actor.environment, a)
         except EvalError as e:
-            yield Refusal("req", a, f"{a} at {step}", "the command's arguments have values", str(e))
+            yield Refusal(rule, a, f"{a} at {step}", premise, str(e))
             continue
-        request = Request(a, command, str(step))
         alpha = c.alpha
         alpha[a] = Actor.make(actor.environment, actor.continuation[1:], actor.created)
-        target = c.replace(actors=alpha, requests=c.requests + (request,))
+        yield a, step, command, alpha
+
+
+def req(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
+    """⟨req : a, r⟩: a command's arguments are evaluated in E and (a, r) joins η."""
+    for found in at_command(c, only, (Send, Observe, Control, Migrate), "req", "the command's arguments have values"):
+        if isinstance(found, Refusal):
+            yield found
+            continue
+        a, step, command, alpha = found
+        target = c.replace(actors=alpha, requests=c.requests + (Request(a, command, str(step)),))
         yield Transition(Label("req", a, (str(step),)), target, {"rule": "req", "actor": a, "cmd": str(step)})
 
 

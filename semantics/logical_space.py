@@ -23,12 +23,11 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .behaviour import Control, Observe, Ready
-from .bigactor import observation_value, pending_requests, waits, without_request, actors_of, fun, request_command, why_no_occurrence
+from .bigactor import actors_of, at_command, fun, observation_value, pending_requests, waits, why_no_occurrence, without_request
 from .bigraph import Bigraph, Region, is_anonymous
 from .configuration import Actor, ControlRequest, Message, ObserveRequest, ReadyRequest, Request
 from .decomposition import react
 from .errors import BigraphError, RuleError
-from .host_language import EvalError
 from .matching import Occurrence, occurrences
 from .physical import PhysicalModel
 from .queries import QueryUndefined, interpret
@@ -52,17 +51,11 @@ def _joined(requests: tuple[Request, ...], new: Request) -> tuple[Request, ...]:
 def _request(system: System, c: SpatialConfiguration, only: str | None, kind: type, rule: str) -> Iterator[Outcome]:
     """A request joins η; the event names it as the trace format does (``query`` for an
     observation, ``reaction`` for a control, as written)."""
-    for a, actor in actors_of(c, only):
-        step = actor.next
-        if not isinstance(step, kind):
+    for found in at_command(c, only, (kind,), rule, "the command's arguments have values"):
+        if isinstance(found, Refusal):
+            yield found
             continue
-        try:
-            command = request_command(step, actor.environment, a)
-        except EvalError as e:
-            yield Refusal(rule, a, f"{a} at {step}", "the command's arguments have values", str(e))
-            continue
-        alpha = c.alpha
-        alpha[a] = Actor.make(actor.environment, actor.continuation[1:], actor.created)
+        a, step, command, alpha = found
         target = c.replace(actors=alpha, requests=_joined(c.requests, Request(a, command, str(step))))
         named = {"query": str(step.query)} if isinstance(step, Observe) else {"reaction": command.call}
         yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named})
@@ -81,41 +74,47 @@ def req_ctr(system: System, c: SpatialConfiguration, only: str | None = None) ->
 # ---- ⟨sense⟩ ⟨rcv_obs⟩: observing --------------------------------------------------------
 
 
-def physical_view(L: Bigraph, P: PhysicalModel, beta: dict[str, str], only: frozenset[str] | None = None) -> Bigraph:
-    """L as P says it is (D12): each physically interpreted node (of ``only``, if given)
-    takes as parent the logical counterpart of its smallest containing region, and its
-    ports leave the links whose connection no longer lists it for the one that does.
-    Raises BigraphError if the result is not a place graph (a tree)."""
+def as_p_says(L: Bigraph, P: PhysicalModel, beta: dict[str, str]) -> dict[str, tuple]:
+    """Where P puts each physically interpreted node of L (D12): ``node ↦ (parent,
+    ports)`` for the nodes P places or links otherwise than L.  A node takes as parent the
+    logical counterpart of its smallest containing region, and its ports leave the links
+    whose connection no longer lists it for the one that does (an idle edge if none)."""
     logical_of: dict[str, list[str]] = {}
     for name, place in beta.items():
         logical_of.setdefault(place, []).append(name)
-    parent = {v: L.parent(v) for v in L.nodes}
-    ports = {v: list(L.ports(v)) for v in L.nodes}
-    edges = set(L.edges)
+    changes = {}
     for v in L.nodes:
-        if is_anonymous(v) or v not in beta or P.location(beta[v]) is None or (only is not None and v not in only):
+        if is_anonymous(v) or v not in beta or P.location(beta[v]) is None:
             continue
+        parent, ports = L.parent(v), list(L.ports(v))
         where = P.parent(beta[v])
         counterparts = logical_of.get(where, []) if where is not None else []
         if where is None:
-            parent[v] = _region(L, v)
+            parent = _region(L, v)
         elif len(counterparts) == 1 and counterparts[0] in L:
-            parent[v] = counterparts[0]
-        for i, link in enumerate(ports[v]):
+            parent = counterparts[0]
+        for i, link in enumerate(ports):
             connection = P.connection(beta[link]) if link in beta else None
             if connection is None or beta[v] in connection.locations:
                 continue
             joining = [l for l in sorted(L.outer) if l in beta and (k := P.connection(beta[l])) is not None
-                       and beta[v] in k.locations and l not in ports[v]]
-            if len(joining) == 1:
-                ports[v][i] = joining[0]
-            else:
-                ports[v][i] = f"/{v}_{i}"
-                edges.add(ports[v][i])
+                       and beta[v] in k.locations and l not in ports]
+            ports[i] = joining[0] if len(joining) == 1 else f"/{v}_{i}"
+        if parent != L.parent(v) or tuple(ports) != L.ports(v):
+            changes[v] = (parent, tuple(ports))
+    return changes
+
+
+def with_changes(L: Bigraph, changes: dict[str, tuple]) -> Bigraph:
+    """L with the given nodes placed and linked anew.  Raises BigraphError if the
+    result is not a place graph (a tree)."""
+    parent = {v: changes[v][0] if v in changes else L.parent(v) for v in L.nodes}
+    ports = {v: changes[v][1] if v in changes else L.ports(v) for v in L.nodes}
+    edges = set(L.edges) | {l for _, links in changes.values() for l in links if l.startswith("/")}
     return Bigraph(
-        L.signature, controls={v: L.control_name(v) for v in L.nodes}, parent=parent,
-        ports={v: tuple(p) for v, p in ports.items()}, site_parents=tuple(L.site_parent(j) for j in range(L.sites)),
-        regions=L.regions, outer=L.outer, edges=edges, inner=dict(L.inner),
+        L.signature, controls={v: L.control_name(v) for v in L.nodes}, parent=parent, ports=ports,
+        site_parents=tuple(L.site_parent(j) for j in range(L.sites)), regions=L.regions, outer=L.outer,
+        edges=edges, inner=dict(L.inner),
     )
 
 
@@ -133,25 +132,30 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
     # what the query interpretation may use (Eq 5.5's β_q): β, and every logical name
     # that names a location or connection of P (footnote 4)
     named = {n: n for n in logical_relations(c.bigraph).domain if n not in beta and n in c.physical.domain}
-    view_beta = {**named, **beta}
+    changes = as_p_says(c.bigraph, c.physical, {**named, **beta})
+    view = broken = None
     for i, r in pending_requests(c, ObserveRequest, only):
         host = c.host(r.actor)
         label = Label("sense", r.actor, shown=f"OBS({r.actor}, {r.command.query})")
         if host is None:
             yield waits("sense", r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
             continue
-        try:
-            view = physical_view(c.bigraph, c.physical, view_beta)
-            observed = interpret(r.command.query, view, host, c.hosted)
-        except BigraphError as e:
-            yield waits("sense", r, "L as P says it is is a bigraph", str(e))
+        if view is None and broken is None:  # one view for every pending observation
+            try:
+                view = with_changes(c.bigraph, changes)
+            except BigraphError as e:
+                broken = str(e)
+        if broken is not None:
+            yield waits("sense", r, "L as P says it is is a bigraph", broken)
             continue
+        try:
+            observed = interpret(r.command.query, view, host, c.hosted)
         except QueryUndefined as e:
             yield waits("sense", r, f"[[{r.command.query}]] is defined at {host} (D3)", str(e))
             continue
         seen = frozenset(observed.nodes) if isinstance(observed, Bigraph) else frozenset()
         try:
-            after = physical_view(c.bigraph, c.physical, view_beta, only=seen)
+            after = with_changes(c.bigraph, {v: changes[v] for v in seen if v in changes})
         except BigraphError as e:
             yield waits("sense", r, "L′ is a bigraph", str(e))
             continue
@@ -229,6 +233,7 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
     assert system.model is not None
     beta = dict(c.beta)
     L, P = c.bigraph, c.physical
+    logical, physical = logical_relations(L), physical_relations(P)
     for i, r in pending_requests(c, ControlRequest, only):
         call = r.command.call
         try:
@@ -249,9 +254,9 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
             moved = actuated(P, beta, L, after)
             R, R2 = redex_relations(rule, occurrence, L), reactum_relations(rule, after)
             premises = [
-                ("R ⊆L L", R, logical_relations(L)),
+                ("R ⊆L L", R, logical),
                 ("R′ ⊆L L′", R2, logical_relations(after)),
-                ("P_R ⊆P P", image(R, beta), physical_relations(P)),
+                ("P_R ⊆P P", image(R, beta), physical),
                 ("P_R′ ⊆P P′", image(R2, beta), physical_relations(moved)),
             ]
             failed = next(((name, part, whole) for name, part, whole in premises if not part <= whole), None)

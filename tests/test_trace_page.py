@@ -77,11 +77,11 @@ def test_the_page_steps_forward_in_a_browser(tmp_path, run_trace):
     chromium = shutil.which("chromium")
     if chromium is None:
         pytest.skip("Debian's chromium is not installed (apt-get install chromium): the page is not opened")
-    playwright = pytest.importorskip("playwright.sync_api")
+    from playwright.sync_api import sync_playwright  # a test dependency: always there
     trace, labels = run_trace
     page_file = tmp_path / "ex35.html"
     main(["render", APP, "--trace", str(trace), "-o", str(page_file)], stdout=io.StringIO())
-    with playwright.sync_playwright() as p:
+    with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium, args=["--headless", "--no-sandbox"])
         page = browser.new_page(viewport={"width": 1400, "height": 900})
         page.goto(page_file.as_uri())
