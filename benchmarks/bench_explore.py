@@ -58,9 +58,9 @@ P[lf,p,rf].F[rf] || Q[rf] -> P[lf,p,rf] || F[rf];
 OURS = r"""
 import json, resource, sys, time, tracemalloc
 sys.path.insert(0, {root!r})
-from checker.exploration import explore
-from checker.transition_systems import BigActorSystem, ReactiveSystem
-from semantics.model import read_model
+from checker.engine.explore import explore
+from checker.engine.model import BigActorSystem, ReactiveSystem
+from semantics.bigraphs.bgm import read_model
 from specs.language import read_spec
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 kind, text = {kind!r}, {text!r}

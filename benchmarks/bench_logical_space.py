@@ -22,9 +22,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from semantics.executions import successors  # noqa: E402
-from semantics.physical import PhysicalModel  # noqa: E402
-from semantics.spatial import SpatialStructure  # noqa: E402
+from semantics.bigactors.executions import successors  # noqa: E402
+from semantics.logical_space.physical import PhysicalModel  # noqa: E402
+from semantics.logical_space.spatial import SpatialStructure  # noqa: E402
 from specs.language import read_spec  # noqa: E402
 
 

@@ -19,10 +19,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from semantics.bigraph import Bigraph, Region  # noqa: E402
-from semantics.decomposition import react  # noqa: E402
-from semantics.matching import occurrences  # noqa: E402
-from semantics.model import read_model  # noqa: E402
+from semantics.bigraphs.bigraph import Bigraph, Region  # noqa: E402
+from semantics.bigraphs.decomposition import react  # noqa: E402
+from semantics.bigraphs.matching import occurrences  # noqa: E402
+from semantics.bigraphs.bgm import read_model  # noqa: E402
 
 CORPUS = ROOT.parent / "shared" / "corpus"
 

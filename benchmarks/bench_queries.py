@@ -17,9 +17,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from semantics.bigraph import Bigraph, Region  # noqa: E402
-from semantics.queries import interpret, parse_query  # noqa: E402
-from semantics.signature import Signature  # noqa: E402
+from semantics.bigraphs.bigraph import Bigraph, Region  # noqa: E402
+from semantics.bigraphs.queries import interpret, parse_query  # noqa: E402
+from semantics.bigraphs.signature import Signature  # noqa: E402
 
 K = Signature.of(Street=1, Thing=0, Smart=1, Wlan=1)
 QUERIES = ["HOST", "PARENT(HOST)", "CHILDREN(PARENT(HOST))", "LINKED_TO(HOST)", "PARENT(PARENT(PARENT(HOST)))"]

@@ -15,7 +15,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from semantics.executions import successors  # noqa: E402
+from semantics.bigactors.executions import successors  # noqa: E402
 from specs.language import load_spec, read_spec  # noqa: E402
 
 EXAMPLES = ["ex3_1_robots", "ex3_2_app_social", "ex3_4_app_social", "ex3_5_app2_social2", "ex3_10_grabber",

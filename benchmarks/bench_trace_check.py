@@ -25,10 +25,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from checker.trace_check import check_trace  # noqa: E402
-from checker.trace_reading import Event, Trace, read_trace  # noqa: E402
-from checker.traces import event  # noqa: E402
-from semantics.executions import successors  # noqa: E402
+from checker.traces.check import check_trace  # noqa: E402
+from checker.traces.reading import Event, Trace, read_trace  # noqa: E402
+from checker.traces.writing import event  # noqa: E402
+from semantics.bigactors.executions import successors  # noqa: E402
 from specs.language import load_spec  # noqa: E402
 
 EXAMPLES = ["thm3_3_grabbers", "ex4_2_oil_spill", "ex3_9_backchannel", "ex3_4_app_social"]

@@ -1,5 +1,5 @@
 """``python -m checker`` is the ``bigactor`` command."""
 
-from .cli import entry_point
+from checker.cli.main import entry_point
 
 entry_point()

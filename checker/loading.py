@@ -12,12 +12,12 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from semantics.bigraph import Bigraph
+from semantics.bigraphs.bigraph import Bigraph
 from semantics.errors import BigraphError, RuleError, SourceError
-from semantics.model import Model, read_model
-from semantics.signature import Signature
-from semantics.syntax import parse
-from semantics.terms import TermReader
+from semantics.bigraphs.bgm import Model, read_model
+from semantics.bigraphs.signature import Signature
+from semantics.bigraphs.syntax import parse
+from semantics.bigraphs.terms import TermReader
 
 
 class UserError(Exception):

@@ -7,13 +7,13 @@ from __future__ import annotations
 
 import pytest
 
-from semantics.decomposition import decompose, react
-from semantics.locality import Locality, changed_places
-from semantics.matching import occurrences
-from semantics.model import read_model
-from semantics.queries import interpret, parse_query
-from semantics.sorting import Atomic, ChildrenOf, PlaceSorting
-from semantics.terms import parse_term
+from semantics.bigraphs.decomposition import decompose, react
+from semantics.bigraphs.locality import Locality, changed_places
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.queries import interpret, parse_query
+from semantics.bigraphs.sorting import Atomic, ChildrenOf, PlaceSorting
+from semantics.bigraphs.terms import parse_term
 
 
 def only(model, call, agent=None, host=None):

@@ -6,11 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from conftest import eager, paper_model, paper_system, replay
-from semantics.bigraph import Region
-from semantics.configuration import Configuration
-from semantics.executions import explain, project_actors, project_bigraphs, successors
-from semantics.terms import parse_term
-from semantics.values import ListV, MapV, NodeName
+from semantics.bigraphs.bigraph import Region
+from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.executions import explain, project_actors, project_bigraphs, successors
+from semantics.bigraphs.terms import parse_term
+from semantics.bigactors.values import ListV, MapV, NodeName
 
 
 def env(c: Configuration, actor: str) -> dict:
@@ -207,7 +207,7 @@ def test_models_of_the_examples_read(city_model):
 def repl_transcript(spec: str, script: str) -> tuple[int, str]:
     import io
 
-    from checker.cli import main
+    from checker.cli.main import main
 
     out = io.StringIO()
     status = main(["repl", f"paper_examples/{spec}"], stdout=out, stderr=out, stdin=io.StringIO(script))
@@ -264,7 +264,7 @@ def test_the_fig_3_16_trace_renders_as_a_page(tmp_path):
     import json
     import re
 
-    from checker.cli import main
+    from checker.cli.main import main
 
     trace, page = tmp_path / "fig3_16.jsonl", tmp_path / "fig3_16.html"
     script = "".join(f"step {label}\n" for label in FIG_3_16) + f"save {trace}\n"

@@ -6,13 +6,13 @@ from __future__ import annotations
 import pytest
 
 from conftest import paper_model
-from semantics.decomposition import react
+from semantics.bigraphs.decomposition import react
 from semantics.errors import RuleError
-from semantics.locality import Locality
-from semantics.matching import occurrences
-from semantics.queries import parse_query
-from semantics.sorting import Atomic, LinkedTo, ParentsOf, PlaceSorting
-from semantics.terms import parse_term
+from semantics.bigraphs.locality import Locality
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.queries import parse_query
+from semantics.bigraphs.sorting import Atomic, LinkedTo, ParentsOf, PlaceSorting
+from semantics.bigraphs.terms import parse_term
 
 MODEL = paper_model("fig4_17_oil_spill.bgm")
 TABLE_4_1 = PlaceSorting(

@@ -8,12 +8,12 @@ import pytest
 
 from dataclasses import replace
 
-from checker.explore_command import explore_system
+from checker.cli.explore import explore_system
 from conftest import paper_system, replay
 from semantics.errors import SourceError
-from semantics.executions import explain, successors
-from semantics.physical import EnvironmentEvent
-from semantics.spatial import logical_relations
+from semantics.bigactors.executions import explain, successors
+from semantics.logical_space.physical import EnvironmentEvent
+from semantics.logical_space.spatial import logical_relations
 from specs.language import read_spec
 
 FIG_5_5 = [
@@ -169,7 +169,7 @@ def test_logical_space_traces_are_checked_complete_and_partial(tmp_path):
     import io
     import json
 
-    from checker.cli import main
+    from checker.cli.main import main
 
     spec = "paper_examples/ex5_4_oil_spill.bas"
     trace = tmp_path / "run.jsonl"
@@ -195,7 +195,7 @@ def test_logical_space_traces_are_checked_complete_and_partial(tmp_path):
 def test_diff_shows_what_changed_in_p_and_beta():
     import io
 
-    from checker.cli import main
+    from checker.cli.main import main
 
     script = "step req_ctr\nstep actuate\ndiff\nstep env\nstep req_obs\nstep sense\ndiff\n"
     out = io.StringIO()
@@ -254,7 +254,7 @@ def test_theorems_5_1_and_5_2_hold_in_every_reachable_configuration(spec):
 def test_a_theorem_check_reports_a_counterexample_when_the_conclusion_fails(monkeypatch):
     """The check is not vacuous: with local consistency made to fail, Thm 5.2's check
     finds the pending request that breaks it, at the shortest depth."""
-    from semantics.spatial import SpatialStructure
+    from semantics.logical_space.spatial import SpatialStructure
 
     monkeypatch.setattr(SpatialStructure, "is_locally_consistent", lambda self, part: False)
     _, found = explore_system(paper_system("ex5_4_oil_spill.bas"), ["thm5.2"])
@@ -265,10 +265,10 @@ def test_a_theorem_check_reports_a_counterexample_when_the_conclusion_fails(monk
 
 
 def test_theorem_5_4_holds_under_its_hypotheses_and_they_matter():
-    from checker.exploration import explore
-    from checker.spatial_properties import actuatable
-    from checker.theorems import check_theorem
-    from checker.transition_systems import BigActorSystem
+    from checker.engine.explore import explore
+    from checker.engine.spatial_properties import actuatable
+    from checker.engine.theorems import check_theorem
+    from checker.engine.model import BigActorSystem
 
     system = paper_system("ex5_4_oil_spill.bas")
     report = check_theorem("5.4", system)
@@ -298,7 +298,7 @@ def test_theorem_5_4_holds_under_its_hypotheses_and_they_matter():
 def test_theorem_5_4_is_vacuous_without_control_and_refused_for_bigactor_specs():
     import io
 
-    from checker.cli import main
+    from checker.cli.main import main
 
     out = io.StringIO()
     assert main(["explore", "paper_examples/ex5_5_handover.bas", "--theorem", "5.4"], stdout=out) == 3
@@ -309,7 +309,7 @@ def test_theorem_5_4_is_vacuous_without_control_and_refused_for_bigactor_specs()
 
 
 def test_theorem_5_3_finds_the_trajectory_and_says_when_there_is_none():
-    from checker.theorems import check_theorem
+    from checker.engine.theorems import check_theorem
 
     report = check_theorem("5.3", paper_system("ex5_4_oil_spill.bas"))
     assert report.verdict == "holds"

@@ -7,12 +7,12 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from checker.exploration import Bounds, explore
-from checker.explore_command import explore_system
-from checker.transition_systems import BigActorSystem
+from checker.engine.explore import Bounds, explore
+from checker.cli.explore import explore_system
+from checker.engine.model import BigActorSystem
 from conftest import paper_system
-from semantics.executions import explain
-from semantics.terms import parse_term
+from semantics.bigactors.executions import explain
+from semantics.bigraphs.terms import parse_term
 
 
 def verdicts(system, names, schedule="any"):
@@ -86,7 +86,7 @@ def test_fig_6_16_hands_uav0_over_and_loses_sight_of_it():
 
 
 def _transitions(space):
-    from semantics.executions import successors
+    from semantics.bigactors.executions import successors
 
     for c in space.configurations:
         yield from successors(space.ts.system, c)

@@ -7,10 +7,10 @@ from dataclasses import replace
 
 import pytest
 
-from checker.exploration import explore
-from checker.properties import CHECK_MONITORS, verdicts
-from checker.theorems import check_theorem
-from checker.transition_systems import BigActorSystem
+from checker.engine.explore import explore
+from checker.engine.properties import CHECK_MONITORS, verdicts
+from checker.engine.theorems import check_theorem
+from checker.engine.model import BigActorSystem
 from conftest import paper_system
 
 
@@ -86,7 +86,7 @@ def test_example_3_5_app2_is_not_feedback():
 
 
 def test_example_3_5_terminates_under_fcfs_when_ended_bigactors_keep_their_hosts():
-    from checker.monitors import FCFS
+    from checker.engine.monitors import FCFS
 
     system = replace(paper_system("ex3_5_app2_social2.bas"), keep_hosts=True)
     _, found = check(system, "progress", "terminates", restrict=[FCFS()])
@@ -134,7 +134,7 @@ def test_theorems_3_3_and_3_4():
 
 
 def test_without_atomic_read_write_the_feedback_grabbers_race():
-    from checker.monitors import FCFS
+    from checker.engine.monitors import FCFS
 
     _, found = check(paper_system("thm3_3_grabbers.bas"), "progress", "partitioning", restrict=[FCFS()])
     assert found["progress"].verdict == "violated" and found["partitioning"].verdict == "violated"
@@ -142,7 +142,7 @@ def test_without_atomic_read_write_the_feedback_grabbers_race():
 
 @pytest.mark.parametrize("name", ["thm3_2_feedback.bas", "thm3_4_grabbers.bas"])
 def test_loops_never_terminate(name):
-    from checker.monitors import FCFS
+    from checker.engine.monitors import FCFS
 
     # (under any schedule a looping grabber may pile up requests without bound)
     _, found = check(paper_system(name), "terminates", restrict=[FCFS()])

@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from .configuration import Configuration, Message, Request
+from semantics.bigactors.configuration import Configuration, Message, Request
 
 
 @dataclass(frozen=True)

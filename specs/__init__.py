@@ -1,4 +1,4 @@
 """The spec language (``.bas``: "BigActor system") and the specs users write.
 
-:func:`specs.language.load_spec` reads a spec file into a :class:`semantics.system.System`.
+:func:`specs.language.load_spec` reads a spec file into a :class:`semantics.bigactors.system.System`.
 """

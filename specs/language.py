@@ -1,4 +1,4 @@
-"""Reading ``.bas`` files ("BigActor system") into :class:`semantics.system.System`.
+"""Reading ``.bas`` files ("BigActor system") into :class:`semantics.bigactors.system.System`.
 
 The grammar is ``specs/bas.lark`` (it imports the query grammar).  Reading checks every
 name once, when the spec is loaded, so that a run never stops halfway on a typo:
@@ -34,8 +34,8 @@ from pathlib import Path
 
 from lark import Lark, Token, Tree
 
-import semantics.grammar
-from semantics.behaviour import (
+import semantics.bigraphs.grammar
+from semantics.bigactors.behaviour import (
     Apply,
     Assign,
     BinOp,
@@ -65,17 +65,17 @@ from semantics.behaviour import (
     While,
 )
 from semantics.errors import Position, RuleError, SourceError
-from semantics.host_language import BUILTINS, EvalError, evaluate
-from semantics.library import BARS
-from semantics.invariants import CONFIGURATION_FUNCTIONS, Invariant
-from semantics.locality import Locality
-from semantics.model import Model, read_model
-from semantics.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query, parse_query
-from semantics.syntax import parse, run_parser
-from semantics import sorting as formation
-from semantics.physical import Connection, EnvironmentEvent, Location, PhysicalModel
-from semantics.system import ActorSpec, System
-from semantics.values import ActorName, Atom, ControlName, NodeName
+from semantics.bigactors.host_language import BUILTINS, EvalError, evaluate
+from semantics.bigraphs.library import BARS
+from semantics.bigactors.invariants import CONFIGURATION_FUNCTIONS, Invariant
+from semantics.bigraphs.locality import Locality
+from semantics.bigraphs.bgm import Model, read_model
+from semantics.bigraphs.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query, parse_query
+from semantics.bigraphs.syntax import parse, run_parser
+from semantics.bigraphs import sorting as formation
+from semantics.logical_space.physical import Connection, EnvironmentEvent, Location, PhysicalModel
+from semantics.bigactors.system import ActorSpec, System
+from semantics.bigactors.values import ActorName, Atom, ControlName, NodeName
 
 HIGHER_ORDER = ("filter", "map", "any", "all")
 OPTIONS = ("keep_hosts",)
@@ -83,7 +83,7 @@ OPTIONS = ("keep_hosts",)
 
 @cache
 def _parser() -> Lark:
-    grammar_dir = str(Path(semantics.grammar.__file__).parent)
+    grammar_dir = str(Path(semantics.bigraphs.grammar.__file__).parent)
     grammar = resources.files("specs").joinpath("bas.lark")
     with resources.as_file(grammar) as path:
         return Lark.open(str(path), parser="lalr", import_paths=[grammar_dir], propagate_positions=True)

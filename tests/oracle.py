@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import itertools
 
-from semantics.algebra import compose, identity, rename, tensor
-from semantics.bigraph import Bigraph, Region, is_anonymous
+from semantics.bigraphs.algebra import compose, identity, rename, tensor
+from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
 from semantics.errors import BigraphError
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from semantics.bigraph import Bigraph, Region
-from semantics.signature import Control, Signature
+from semantics.bigraphs.bigraph import Bigraph, Region
+from semantics.bigraphs.signature import Control, Signature
 
 SIGNATURE = Signature([Control("A", 0), Control("B", 1), Control("C", 2), Control("P", 1, active=False)])
 NAMES = ["x", "y", "z", "w"]

@@ -6,10 +6,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from semantics.algebra import compose, identity, tensor
+from semantics.bigraphs.algebra import compose, identity, tensor
 from semantics.errors import BigraphError, InterfaceError
-from semantics.signature import Signature
-from semantics.terms import parse_term
+from semantics.bigraphs.signature import Signature
+from semantics.bigraphs.terms import parse_term
 from strategies import NAMES, SIGNATURE, bigraphs
 
 LAWS = settings(max_examples=150, suppress_health_check=list(HealthCheck), deadline=None)

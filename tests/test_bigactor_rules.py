@@ -7,8 +7,8 @@ import os
 import subprocess
 import sys
 
-from semantics.executions import explain, is_safe, successors
-from semantics.values import ActorName, ListV
+from semantics.bigactors.executions import explain, is_safe, successors
+from semantics.bigactors.values import ActorName, ListV
 from specs.language import read_spec
 
 MODEL = """model {
@@ -168,7 +168,7 @@ def test_configurations_are_values_with_stable_fingerprints():
     assert c == again and hash(c) == hash(again) and c != s.initial()
     code = (
         "from specs.language import read_spec;"
-        "from semantics.executions import successors;"
+        "from semantics.bigactors.executions import successors;"
         f"s = read_spec({MODEL + 'bigactor a hosted_at b0 { send(a, [1, ' + chr(39) + 'x, ' + chr(34) + 's' + chr(34) + ']); ready(m); }'!r}, 't.bas');"
         "c = s.initial()\n"
         "for _ in range(2): c = successors(s, c)[0].target\n"

@@ -10,11 +10,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from semantics.algebra import rename
-from semantics.bigraph import Bigraph, InnerName, Port, Region, Site
+from semantics.bigraphs.algebra import rename
+from semantics.bigraphs.bigraph import Bigraph, InnerName, Port, Region, Site
 from semantics.errors import BigraphError
-from semantics.signature import Control, Signature
-from semantics.terms import parse_term
+from semantics.bigraphs.signature import Control, Signature
+from semantics.bigraphs.terms import parse_term
 from strategies import SIGNATURE, bigraphs
 
 K = Signature.of(M=1, Q=2)
@@ -110,7 +110,7 @@ def test_fingerprint_is_the_same_in_every_process():
     here = parse_term(term, SIGNATURE).fingerprint()
     code = (
         "import sys; sys.path.insert(0, 'tests');"
-        "from strategies import SIGNATURE; from semantics.terms import parse_term;"
+        "from strategies import SIGNATURE; from semantics.bigraphs.terms import parse_term;"
         f"print(parse_term({term!r}, SIGNATURE).fingerprint())"
     )
     for seed in ("1", "2"):

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from checker.cli import main
+from checker.cli.main import main
 from paths import corpus_root
 
 CITY = "paper_examples/fig2_3_city.bgm"

@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from checker.cli import main
+from checker.cli.main import main
 from checker.loading import UserError, load_model, read_state_log
-from semantics.model import format_model, read_model
-from semantics.terms import format_term, parse_term
+from semantics.bigraphs.bgm import format_model, read_model
+from semantics.bigraphs.terms import format_term, parse_term
 from paths import corpus_root
 
 CORPUS = corpus_root()

@@ -10,17 +10,17 @@ import pytest
 
 from pathlib import Path
 
-from checker.bigmc_properties import check_properties
-from checker.cli import main
-from checker.exploration import Bounds, explore
-from checker.monitors import FCFS, AtomicReadWrite, FCFSPerActor
-from checker.transition_systems import BigActorSystem, ReactiveSystem
+from checker.engine.bigmc_properties import check_properties
+from checker.cli.main import main
+from checker.engine.explore import Bounds, explore
+from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor
+from checker.engine.model import BigActorSystem, ReactiveSystem
 from conftest import paper_system
 from paths import corpus_root
-from semantics import canonical
-from semantics.model import read_model
-from semantics.signature import Signature
-from semantics.terms import parse_term
+from semantics.bigraphs import canonical
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.signature import Signature
+from semantics.bigraphs.terms import parse_term
 
 # Every model of the corpus, explored to the end (or to 2 000 states): states,
 # transitions, terminal states, complete.  Anonymous nodes are identified up to

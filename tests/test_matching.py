@@ -7,14 +7,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from semantics.algebra import identity
-from semantics.bigraph import Region
-from semantics.decomposition import decompose, react
+from semantics.bigraphs.algebra import identity
+from semantics.bigraphs.bigraph import Region
+from semantics.bigraphs.decomposition import decompose, react
 from semantics.errors import RuleError
-from semantics.matching import occurrences
-from semantics.model import read_model
-from semantics.signature import Control, Signature
-from semantics.terms import parse_term
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.signature import Control, Signature
+from semantics.bigraphs.terms import parse_term
 from oracle import brute_occurrences, identical
 from strategies import SIGNATURE, bigraphs
 

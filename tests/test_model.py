@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from semantics.errors import RuleError, SourceError
-from semantics.model import read_model
+from semantics.bigraphs.bgm import read_model
 
 HEAD = "%active A : 0; %active B : 1; %name x;\n"
 

@@ -6,9 +6,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from semantics.decomposition import decompose
+from semantics.bigraphs.decomposition import decompose
 from semantics.errors import SourceError
-from semantics.queries import (
+from semantics.bigraphs.queries import (
     ChildrenOf,
     Host,
     LinkedTo,
@@ -19,7 +19,7 @@ from semantics.queries import (
     parse_query,
     size,
 )
-from semantics.terms import parse_term
+from semantics.bigraphs.terms import parse_term
 from oracle import identical
 from strategies import SIGNATURE, bigraphs
 

@@ -9,12 +9,12 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from checker import render
-from checker.cli import main
-from checker.drawing import bigraph_dot, configuration_dot
-from semantics.bigraph import is_anonymous
-from semantics.signature import Control, Signature
-from semantics.terms import parse_term
+from checker.pictures import render
+from checker.cli.main import main
+from checker.pictures.drawing import bigraph_dot, configuration_dot
+from semantics.bigraphs.bigraph import is_anonymous
+from semantics.bigraphs.signature import Control, Signature
+from semantics.bigraphs.terms import parse_term
 from specs.language import load_spec
 from conftest import paper_model
 
@@ -117,7 +117,7 @@ def test_every_paper_configuration_renders(spec):
 
 
 def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexample(tmp_path, monkeypatch):
-    from checker import explore_command
+    from checker.cli import explore as explore_command
 
     graph = tmp_path / "states.dot"
     err = io.StringIO()

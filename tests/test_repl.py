@@ -18,12 +18,12 @@ from prompt_toolkit.history import InMemoryHistory
 from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 
-from checker import scheduling
-from checker.cli import main
-from checker.repl import ReplCompleter, interactive
-from checker.repl_commands import Repl
-from checker.session import Session
-from semantics.executions import successors
+from checker.engine import scheduling
+from checker.cli.main import main
+from checker.repl.shell import ReplCompleter, interactive
+from checker.repl.commands import Repl
+from checker.repl.session import Session
+from semantics.bigactors.executions import successors
 from specs.language import load_spec
 
 APP = "paper_examples/ex3_5_app2_social2.bas"

@@ -13,10 +13,10 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, strategies as st
 
-from semantics.physical import Connection, Location, PhysicalModel
-from semantics.signature import Control, Signature
-from semantics.spatial import Relations, SpatialStructure, logical_relations, physical_relations
-from semantics.terms import parse_term
+from semantics.logical_space.physical import Connection, Location, PhysicalModel
+from semantics.bigraphs.signature import Control, Signature
+from semantics.logical_space.spatial import Relations, SpatialStructure, logical_relations, physical_relations
+from semantics.bigraphs.terms import parse_term
 
 SIGNATURE = Signature([Control("Loc", 0), Control("Uav", 0), Control("CS", 1), Control("Drone", 1)])
 
@@ -152,7 +152,7 @@ def test_lemma_5_1_a_logically_executable_redex_of_a_consistent_structure_is_phy
 
 def test_the_bigraph_driver_induces_a_consistent_logical_model():
     """§6.4: from P alone, the bigraph (parents from parent_P, a link per connection) and β."""
-    from semantics.spatial import induced_bigraph
+    from semantics.logical_space.spatial import induced_bigraph
 
     P = table_5_1("t3").with_connection(Connection("ais", frozenset({"uav0"})))
     L, beta = induced_bigraph(P, {"searchArea0": "Loc", "shore": "Loc", "oilSpill0": "Loc", "uav0": "Drone"}, SIGNATURE)

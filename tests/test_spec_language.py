@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from semantics.behaviour import If, Migrate, New, Ready, While
+from semantics.bigactors.behaviour import If, Migrate, New, Ready, While
 from semantics.errors import SourceError
-from semantics.host_language import EvalError, evaluate
-from semantics.values import Atom, ListV, MapV, NodeName, TupleV
+from semantics.bigactors.host_language import EvalError, evaluate
+from semantics.bigactors.values import Atom, ListV, MapV, NodeName, TupleV
 from specs.language import parse_expression, read_spec
 
 MODEL = """model {

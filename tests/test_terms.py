@@ -7,11 +7,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from semantics.errors import SourceError
-from semantics.model import read_model
-from semantics.queries import parse_query
-from semantics.signature import Signature
-from semantics.syntax import parse
-from semantics.terms import format_term, parse_term
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.queries import parse_query
+from semantics.bigraphs.signature import Signature
+from semantics.bigraphs.syntax import parse
+from semantics.bigraphs.terms import format_term, parse_term
 from strategies import SIGNATURE, bigraphs
 
 CITY = Signature.of(Street=1, Smart=1, Building=0)

@@ -11,17 +11,17 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from checker.cli import main
-from checker.exploration import explore
+from checker.cli.main import main
+from checker.engine.explore import explore
 from checker.loading import load_model, read_state_log
-from checker.state_logs import CorruptedLine, check_state_log, choose_model
-from checker.trace_check import check_trace
-from checker.trace_reading import Event, Trace
-from checker.transition_systems import BigActorSystem
-from checker.traces import events
+from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
+from checker.traces.check import check_trace
+from checker.traces.reading import Event, Trace
+from checker.engine.model import BigActorSystem
+from checker.traces.writing import events
 from conftest import paper_system
 from paths import corpus_root
-from semantics.executions import Execution, successors
+from semantics.bigactors.executions import Execution, successors
 
 LOGS = sorted((corpus_root() / "bars-scala" / "logs").glob("*.log"))
 

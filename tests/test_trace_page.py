@@ -12,7 +12,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from checker.cli import main
+from checker.cli.main import main
 
 APP = "paper_examples/ex3_5_app2_social2.bas"
 

@@ -1,0 +1,1 @@
+"""The ``bigactor`` command: one module per group of sub-commands."""

@@ -1,0 +1,105 @@
+"""``bigactor check-trace SPEC TRACE``: a recorded trace against the semantics.
+
+A JSON Lines trace is checked against a spec (``.bas``); a state log (one term per line,
+as the original runtime wrote them) against a BGM model — SPEC may then be a directory,
+and the model is chosen among its ``*.bgm`` by the controls the log uses.
+
+Exit status: 0 accepted, 1 rejected, 2 input error.
+"""
+
+from __future__ import annotations
+
+import json
+from argparse import Namespace
+from pathlib import Path
+
+from checker.loading import UserError, load_model, read_state_log, read_text
+from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
+from checker.cli.run import load_system
+from checker.traces.check import TraceVerdict, check_trace
+from checker.traces.reading import looks_like_state_log, read_trace
+
+
+def check_trace_command(args: Namespace) -> int:
+    text = read_text(args.trace)
+    form = args.format
+    if form == "auto":
+        form = "state-log" if looks_like_state_log(text) else "jsonl"
+    if form == "state-log":
+        return _state_log(args)
+    if Path(args.spec).suffix != ".bas":
+        raise UserError(f"{args.spec}: a JSON Lines trace is checked against a spec (.bas)")
+    system = load_system(args.spec, args.keep_hosts)
+    trace = read_trace(args.trace, None)
+    if trace.semantics != system.semantics:
+        raise UserError(f"{args.trace} is a {trace.semantics} trace, but {args.spec} has {system.semantics} semantics")
+    if args.max_inserted < 0:
+        raise UserError(f"--max-inserted {args.max_inserted}: must be 0 or more")
+    try:
+        verdict = check_trace(system, trace, partial=True if args.partial else None, max_inserted=args.max_inserted)
+    except ValueError as e:
+        raise UserError(f"{args.trace}: {e}") from None
+    out = args.stdout
+    if args.json:
+        print(json.dumps({"trace": args.trace, "spec": args.spec, **verdict.to_json()}, indent=2, ensure_ascii=False), file=out)
+        return 0 if verdict.verdict == "accepted" else 1
+    partial = (f" (partial: up to {args.max_inserted} unlogged steps inserted before an event, where it needs them)"
+               if (args.partial or not trace.complete) else "")
+    for line in verdict_lines(verdict, partial):
+        print(line, file=out)
+    return 0 if verdict.verdict == "accepted" else 1
+
+
+def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
+    """The verdict as ``check-trace`` prints it: the derivation, or the rejected event
+    and why no candidate configuration has its step."""
+    lines = []
+    if verdict.verdict == "accepted":
+        lines.append(f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
+                     f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once")
+        for step in verdict.derivation:
+            where = "   (inserted)" if step.event is None else f"line {step.event.line}"
+            lines.append(f"  {where}: {step.label}")
+    else:
+        event = verdict.rejected_at
+        lines.append(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}")
+        lines.append(f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
+                     "has a step the event describes:")
+        lines += [f"    {reason}" for reason in verdict.reasons]
+    for line, fields in verdict.unknown_fields:
+        lines.append(f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}")
+    return lines + [f"  {remark}" for remark in verdict.end]
+
+
+def _state_log(args: Namespace) -> int:
+    spec = Path(args.spec)
+    paths = sorted([*spec.glob("*.bgm"), *spec.glob("*.bmg")]) if spec.is_dir() else [spec]
+    candidates = []
+    for path in paths:
+        try:
+            candidates.append(load_model(str(path), bigmc=True))
+        except UserError:
+            if not spec.is_dir():
+                raise
+    states = read_state_log(args.trace)
+    model = choose_model(states, candidates)
+    if model is None:
+        used = sorted(set().union(*(s.bigraph.signature for s in states)))
+        raise UserError(f"{args.trace}: no model in {args.spec} has the controls this log uses ({', '.join(used)})")
+    try:
+        verdict = check_state_log(states, model, library=args.rules == "bars")
+    except CorruptedLine as e:
+        raise UserError(f"{args.trace}:{e.line}: {e}") from None
+    out = args.stdout
+    if args.json:
+        print(json.dumps({"trace": args.trace, **verdict.to_json()}, indent=2, ensure_ascii=False), file=out)
+    elif verdict.verdict == "accepted":
+        print(f"accepted against {model.source}: {verdict.states} states, each step one reaction", file=out)
+        for line, rule in verdict.derivation:
+            print(f"  line {line}: {rule}", file=out)
+    else:
+        print(f"rejected at line {verdict.rejected_line} against {model.source} "
+              f"({verdict.explained} of {verdict.states - 1} steps explained):", file=out)
+        for reason in verdict.reasons:
+            print(f"  {reason}", file=out)
+    return 0 if verdict.verdict == "accepted" else 1

@@ -1,0 +1,417 @@
+"""``bigactor explore``: every interleaving of a spec (or every reaction of a BGM model),
+with the properties and theorems it is asked to check.
+
+Exit status: 0 every checked property holds over the whole space; 1 a violation
+(its shortest counterexample is printed); 2 bad input; 3 a bound was reached, or the
+run was interrupted, before a verdict.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from argparse import Namespace
+from pathlib import Path
+
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.executions import Execution
+from semantics.bigraphs.bgm import Model
+from semantics.bigactors.system import System
+
+from checker.engine.bigmc_properties import check_properties
+from checker.engine.explore import Bounds, StateSpace, explore
+from checker.loading import UserError, load_model
+from checker.engine.monitors import Monitor
+from checker.reports.pretty import configuration_text, label_text
+from checker.engine.spatial_properties import SPATIAL_PROPERTIES, Lemmas, consistency, theorem_5_1, theorem_5_2
+from checker.engine.properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
+from checker.engine.scheduling import schedule_monitor
+from checker.cli.run import load_system
+from checker.engine.theorems import check_theorem
+from checker.traces.writing import trace_text, write_trace
+from checker.engine.model import BigActorSystem, ReactiveSystem
+
+EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
+
+
+def explore_command(args: Namespace) -> int:
+    bounds = Bounds(args.max_states, args.max_depth, args.timeout, args.max_memory)
+    order = "dfs" if args.dfs else "bfs"
+    progress = _progress(args) if args.stderr.isatty() else None
+    is_model = Path(args.file).suffix in (".bgm", ".bmg")
+    if is_model:
+        if args.theorem:
+            raise UserError("--theorem needs a BigActor spec (.bas), not a BGM model")
+        return _explore_model(args, load_model(args.file, bigmc=args.bigmc), bounds, order, progress)
+    system = load_system(args.file, args.keep_hosts)
+    if args.theorem:
+        return _theorem(args, system, bounds, order, progress)
+    names = _properties(args, system)
+    space, found = explore_system(
+        system, names, schedule=args.schedule, bounds=bounds, order=order, progress=progress,
+        keep_edges=args.dot is not None,
+    )
+    return report(args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system)
+
+
+def explore_system(
+    system: System,
+    names: list[str],
+    *,
+    schedule: str = "any",
+    bounds: Bounds = Bounds(),
+    order: str = "bfs",
+    progress=None,
+    keep_edges: bool = False,
+    start: Configuration | None = None,
+) -> tuple[StateSpace, list[Verdict]]:
+    """Explore from ``start`` (the initial configuration by default) and decide the
+    properties ``names`` (built-in ones and the spec's invariants)."""
+    restrict = [m] if (m := schedule_monitor(schedule)) else []
+    check: list[Monitor] = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
+    check += [Lemmas()] if "lemmas" in names else []
+    invariants = {i.name: i for i in system.invariants}
+    state_checks = [(n, invariants[n].check) for n in names if n in invariants]
+    state_checks += [("consistency", consistency)] if "consistency" in names else []
+    state_checks += [(n, f(system)) for n, f in (("thm5.1", theorem_5_1), ("thm5.2", theorem_5_2)) if n in names]
+    space = explore(
+        BigActorSystem(system, start), restrict=restrict, check=check, state_checks=state_checks, order=order,
+        bounds=bounds, keep_edges=keep_edges or "terminates" in names, progress=progress,
+        goals=frozenset(n for n in names if n != "terminates"),
+    )
+    found = verdicts(space, names)
+    extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}
+    for v in found:
+        v.details += extra.get(v.name, [])
+    return space, found
+
+
+def _properties(args: Namespace, system) -> list[str]:
+    return property_names(system, args.check, "--check ")
+
+
+def property_names(system: System, text: str | None, what: str = "") -> list[str]:
+    """The properties named in ``text`` (``P,…``); by default progress and the spec's invariants."""
+    spatial = SPATIAL_PROPERTIES if system.semantics == "logical-space" else ()
+    known = [*BIGACTOR_PROPERTIES, *spatial, *(i.name for i in system.invariants)]
+    if not text:
+        return ["progress", *(i.name for i in system.invariants)]
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise UserError(f"{what}{','.join(unknown)}: unknown property (known: {', '.join(known)})")
+    return names
+
+
+def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, progress) -> int:
+    if model.agent is None:
+        raise UserError(f"{args.file}: the model has no model term to start from")
+    if args.check or args.schedule != "any":
+        raise UserError("--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines")
+    space = explore(ReactiveSystem(model), order=order, bounds=bounds, keep_edges=True, progress=progress)
+    violations = check_properties(model, space)
+    found = []
+    for prop in model.properties:
+        violation = violations.get(prop.name)
+        if violation is not None:
+            found.append(Verdict(prop.name, "violated", violation.reason, space.path(violation.state), violation.state))
+        elif space.complete:
+            found.append(Verdict(prop.name, "holds"))
+        else:
+            found.append(Verdict(prop.name, "unknown", f"true in the {space.states} states explored ({space.stop})"))
+    return report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
+
+
+def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
+    spatial = system.semantics == "logical-space"
+    if spatial != args.theorem.startswith("5."):
+        raise UserError(f"Theorem {args.theorem} is about {'logical-space' if args.theorem.startswith('5.') else 'BigActor'} "
+                        f"specs; {args.file} has {system.semantics} semantics")
+    report = check_theorem(args.theorem, system, bounds, order, progress)
+    space = report.space
+    out = args.stdout
+    info = {
+        "theorem": report.theorem,
+        "hypotheses": report.hypotheses,
+        "initial": [{"hypothesis": h, "holds": ok} for h, ok in report.initial],
+        "verdict": report.verdict,
+        "details": report.details,
+        "violations": [
+            {"counterexample": [str(t.label) for t in v.counterexample],
+             "hypotheses": report.trail(system, v.counterexample), "details": v.details}
+            for v in report.violations
+        ],
+    }
+    if args.json:
+        data = _json(args, space, [report.conclusion], {"spec": args.file, "semantics": system.semantics})
+        data["theorem"] = info
+        print(json.dumps(data, indent=2, ensure_ascii=False), file=out)
+    else:
+        print(f"Theorem {report.theorem} on {args.file}", file=out)
+        print(f"  hypotheses on executions: {', '.join(report.hypotheses)}", file=out)
+        for h, ok in report.initial:
+            print(f"  {h}: {'yes' if ok else 'NO'}", file=out)
+        for line in report.details:
+            print(f"  {line}", file=out)
+        print(_statistics(space), file=out)
+        if space.pruned:
+            print("  executions leaving the hypotheses were cut at: "
+                  + ", ".join(f"{n} ({k})" for n, k in sorted(space.pruned.items())), file=out)
+        conclusion = report.conclusion
+        if report.verdict == "violated":
+            print("VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
+                  f"({conclusion.reason}); the theorem, as stated, is false for this system.", file=out)
+            _theorem_violations(args, report, system)
+        elif report.verdict == "vacuous":
+            print("WARNING: vacuous — " + (
+                "a hypothesis on c0 does not hold" if not all(ok for _, ok in report.initial)
+                else report.why_vacuous or "no execution step satisfies the hypotheses") + "; the theorem says nothing here.", file=out)
+        elif report.verdict == "holds":
+            print("holds: " + (report.summary or f"the conclusion is true in all {space.states} configurations reached "
+                                                  "under the hypotheses"), file=out)
+        else:
+            print(f"unknown: {conclusion.reason}", file=out)
+    _write_outputs(args, space, [report.conclusion], system)
+    return EXIT_FOR[report.verdict]
+
+
+SHOWN_VIOLATIONS = 5
+
+
+def _theorem_violations(args: Namespace, report, system) -> None:
+    """Every violation (up to a few; --json has them all), each a shortest execution with
+    the hypothesis monitors' state after each step."""
+    out = args.stdout
+    found = report.violations
+    print(f"  {len(found)} configuration{'s' if len(found) > 1 else ''} reached within the hypotheses "
+          f"{'break' if len(found) > 1 else 'breaks'} the conclusion; a shortest execution to each, with the hypotheses' state:",
+          file=out)
+    for i, v in enumerate(found[:SHOWN_VIOLATIONS], 1):
+        steps = v.counterexample
+        print(f"  violation {i} ({len(steps)} step{'' if len(steps) == 1 else 's'}):", file=out)
+        for k, (t, states) in enumerate(zip(steps, report.trail(system, steps)), 1):
+            print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
+            if states:
+                print(f"         [{'; '.join(states)}]", file=out)
+        if i == 1:
+            print("  reaching:", file=out)
+            state = report.space.configurations[v.state]
+            print("\n".join("    " + line for line in configuration_text(state, args.ascii).splitlines()), file=out)
+        for d in v.details:
+            print(f"  {d}", file=out)
+    if len(found) > SHOWN_VIOLATIONS:
+        print(f"  … and {len(found) - SHOWN_VIOLATIONS} more (--json lists them all)", file=out)
+
+
+def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system) -> int:
+    out = args.stdout
+    if args.json:
+        print(json.dumps(_json(args, space, found, header), indent=2, ensure_ascii=False), file=out)
+    else:
+        what = header.get("spec") or header.get("model")
+        extra = f", schedule {header['schedule']}" if header.get("schedule") else ""
+        print(f"explored {what} ({header['semantics']}{extra}, {'depth' if args.dfs else 'breadth'}-first)", file=out)
+        print(_statistics(space), file=out)
+        for v in found:
+            line = f"{v.name}: {v.verdict}"
+            if v.reason and v.verdict != "holds":
+                line += f" — {v.reason}"
+            print(line, file=out)
+            for d in v.details if v.verdict != "violated" else []:
+                print(f"  {d}", file=out)
+            if v.verdict == "violated":
+                _counterexample(args, space, v)
+        if not found:
+            print("no property to check", file=out)
+    _write_outputs(args, space, found, system)
+    verdict_set = {v.verdict for v in found}
+    if "violated" in verdict_set:
+        return 1
+    if "unknown" in verdict_set or not space.complete:
+        return 3
+    return 0
+
+
+def _counterexample(args: Namespace, space: StateSpace, v: Verdict) -> None:
+    out = args.stdout
+    steps = v.counterexample or []
+    count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
+    print(f"  {'counterexample' if args.dfs else 'shortest counterexample'} ({count}):", file=out)
+    for k, t in enumerate(steps, 1):
+        print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
+    if v.cycle:
+        print("  then for ever:", file=out)
+        for k, label in enumerate(v.cycle, 1):
+            print(f"    {k}. {label}", file=out)
+    state = space.configurations[v.state] if v.state is not None else None
+    if state is not None and v.name in ("progress", "terminates") and not isinstance(state, Bigraph):
+        print("  reaching:", file=out)
+        print("\n".join("    " + line for line in configuration_text(state, args.ascii).splitlines()), file=out)
+    elif isinstance(state, Bigraph):
+        print(f"  reaching: {state}", file=out)
+    for d in v.details:
+        print(f"  {d}", file=out)
+
+
+def _statistics(space: StateSpace) -> str:
+    rate = space.states / space.elapsed if space.elapsed > 0 else float("inf")
+    rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
+    lines = [
+        f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+        f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
+        f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
+    ]
+    if not space.complete:
+        lines.append(f"  incomplete: stopped at {space.stop}")
+    return "\n".join(lines)
+
+
+def _json(args: Namespace, space: StateSpace, found: list[Verdict], header: dict) -> dict:
+    return {
+        **header,
+        "order": "dfs" if args.dfs else "bfs",
+        "complete": space.complete,
+        "stopped": space.stop,
+        "statistics": {
+            "states": space.states,
+            "transitions": space.transitions,
+            "max_depth": space.max_depth,
+            "seconds": round(space.elapsed, 3),
+            "states_per_second": round(space.states / space.elapsed, 1) if space.elapsed else None,
+            "terminal": len(space.terminal),
+            "stuck": len(space.stuck),
+            "rules": dict(sorted(space.rules.items())),
+            "pruned": dict(sorted(space.pruned.items())),
+        },
+        "properties": [
+            {
+                "name": v.name,
+                "verdict": v.verdict,
+                "reason": v.reason or None,
+                "counterexample": [str(t.label) for t in v.counterexample] if v.counterexample is not None else None,
+                "cycle": v.cycle,
+                "details": v.details,
+            }
+            for v in found
+        ],
+    }
+
+
+def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], system) -> None:
+    if args.dot:
+        _write_dot(args.dot, space, found, args.stderr)
+    violated = [v for v in found if v.verdict == "violated" and v.counterexample is not None]
+    for option, path in (("--trace-out", args.trace_out), ("--html", getattr(args, "html", None))):
+        if not path:
+            continue
+        if not violated:
+            print(f"(no counterexample: {path} not written)", file=args.stderr)
+        elif system is None:
+            raise UserError(f"{option} is for BigActor specs; a BGM model's counterexample is printed instead")
+        elif option == "--trace-out":
+            execution = Execution(system.initial(), tuple(violated[0].counterexample))
+            write_trace(path, trace_text(system, args.file, execution))
+        else:
+            from checker.pictures.render import write_text
+            from checker.pictures.trace_page import trace_page
+
+            v = violated[0]
+            note = f"The shortest counterexample to {v.name}: {v.reason}."
+            write_text(path, trace_page(f"{system.name}: {v.name} violated", system.initial(), list(v.counterexample), note))
+
+
+DRAWN_STATES = 400
+"""A state graph larger than this is drawn around the counterexample (a picture of more
+states is not read)."""
+
+
+def _write_dot(path: str, space: StateSpace, found: list[Verdict], stderr) -> None:
+    """The state graph in Graphviz's DOT, the first counterexample's path in red; past
+    DRAWN_STATES states, only the path and its neighbours (or, with no counterexample,
+    the states nearest the start), and the file and stderr say so."""
+    on_path: set[tuple[int, int]] = set()
+    for v in found:
+        if v.verdict == "violated" and v.state is not None:
+            s = v.state
+            while space.parent[s] is not None:
+                p, _ = space.parent[s]
+                on_path.add((p, s))
+                s = p
+            break
+    kept: set[int] | None = None
+    if space.states > DRAWN_STATES:
+        path_states = {0} | {s for edge in on_path for s in edge}
+        if on_path:
+            kept = path_states | {d for src, _, d in space.edges if src in path_states} | \
+                {src for src, _, d in space.edges if d in path_states}
+        else:
+            kept = set(range(DRAWN_STATES))
+        what = "the counterexample's path and its neighbours" if on_path else "the states nearest the start"
+        print(f"({path}: the state graph has {space.states} states; drawn: {what}, {len(kept)} states)", file=stderr)
+    lines = ["digraph states {", '  node [shape=circle, label=""];']
+    if kept is not None:
+        lines.append(f"  // {len(kept)} of {space.states} states drawn")
+    for k in range(space.states):
+        if kept is not None and k not in kept:
+            continue
+        style = "doublecircle" if k in space.terminal else "circle"
+        color = ', color=red, style=filled, fillcolor="#ffdddd"' if k in space.stuck else ""
+        lines.append(f'  s{k} [shape={style}, tooltip="state {k}"{color}];')
+    for src, label, dst in space.edges:
+        if kept is not None and (src not in kept or dst not in kept):
+            continue
+        extra = ", color=red, penwidth=2" if (src, dst) in on_path else ""
+        lines.append(f"  s{src} -> s{dst} [label={json.dumps(label, ensure_ascii=False)}{extra}];")
+    lines.append("}")
+    try:
+        Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    except OSError as e:
+        raise UserError(f"{path}: cannot write the graph ({e.strerror})") from None
+
+
+def _progress(args: Namespace):
+    started = time.monotonic()
+
+    def show(space: StateSpace) -> None:
+        elapsed = time.monotonic() - started
+        rate = space.states / elapsed if elapsed else 0.0
+        print(f"\r  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+              f"{rate:,.0f} states/s   ", end="", file=args.stderr, flush=True)
+
+    return show
+
+
+def areas_command(args: Namespace) -> int:
+    """``bigactor areas SPEC``: Defs 3.5–3.8 at the initial configuration, and Thm 3.1's
+    condition pair by pair."""
+    from semantics.bigactors.areas import (
+        area_of_influence,
+        area_of_observation,
+        links_of,
+        reachable_influence,
+        reachable_observation,
+    )
+
+    system = load_system(args.spec)
+    if system.semantics != "bigactor":
+        raise UserError("areas are about bigActors: the spec's semantics is actor")
+    c0 = system.initial()
+    out = args.stdout
+
+    def nodes(s) -> str:
+        return "{" + ", ".join(sorted(s)) + "}"
+
+    for a, _ in c0.actors:
+        influence = area_of_influence(system, c0, a)
+        print(f"{a} at {c0.host(a)}", file=out)
+        print(f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}", file=out)
+        reach = reachable_influence(system, c0, a)
+        print(f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}", file=out)
+        print(f"  area of observation O (Def 3.7): {nodes(area_of_observation(system, c0, a))}", file=out)
+        reach = reachable_observation(system, c0, a)
+        print(f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}", file=out)
+    print("Theorem 3.1:", file=out)
+    for line in backchannel_condition(system):
+        print(f"  {line}", file=out)
+    return 0

@@ -1,0 +1,280 @@
+"""The ``bigactor`` command.
+
+    bigactor parse FILE…                          read and print normalised terms
+    bigactor query FILE --host NODE 'QUERY'       the observation [[QUERY]] at NODE
+    bigactor react FILE [--rule R] [--apply K]    every occurrence of each rule; apply one
+    bigactor show SPEC                            a spec's initial configuration
+    bigactor run SPEC [--seed N] [--schedule S]   one execution, chosen by a seeded scheduler
+    bigactor explore SPEC|FILE.bgm [--check P,…]  every interleaving; properties and theorems
+    bigactor areas SPEC                           areas of influence and observation (Defs 3.5–3.8)
+    bigactor check-trace SPEC TRACE               a recorded trace against the semantics
+    bigactor repl SPEC [--script FILE]            step configurations by hand
+    bigactor render FILE|SPEC [-o OUT.svg]        a picture of a bigraph or configuration
+    bigactor render SPEC --trace T -o OUT.html    a page that steps through a trace
+
+Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 70 an internal
+error (a bug: reported in one line; ``BIGACTOR_DEBUG=1`` shows the traceback).  Bad
+input is reported in one line (``FILE:LINE:COL: message`` for text), never as a
+traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+
+from checker.cli.explore import areas_command, explore_command
+from checker.loading import UserError, silence_stdout
+from checker.pictures.render import render_command
+from checker.repl.shell import repl_command
+from checker.engine.scheduling import SCHEDULES
+from checker.cli.run import run_command, show_command
+from checker.cli.terms import parse_command, query_command, react_command
+from checker.cli.check_trace import check_trace_command
+
+
+def _parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="bigactor",
+        description="BigActors over bigraphs: the reference semantics of Pereira's thesis.",
+        epilog="Exit status: 0 success, 1 a negative answer, 2 bad input or usage.",
+    )
+    commands = top.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    def reading(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--bigmc",
+            action="store_true",
+            help="BigMC's reading: a token id_Control is one control, not an id and a control (D1)",
+        )
+        p.add_argument("--bars", action="store_true", help="print identified nodes as id_Control")
+
+    p = commands.add_parser(
+        "parse",
+        help="read BGM files and print them normalised",
+        description="Read BGM model files (and state logs: *.log, one term per line) and print "
+        "them normalised: siblings sorted, nodes as id:Control.  A model reads with the "
+        "concrete reading (id_Control is an id and a control), a state log with BigMC's.",
+    )
+    p.add_argument("files", nargs="+", metavar="FILE")
+    reading(p)
+    p.add_argument("--state-log", action="store_true", help="read every FILE as a state log")
+    p.add_argument("--concrete", action="store_true", help="read state logs with the concrete reading")
+    p.set_defaults(run=parse_command)
+
+    p = commands.add_parser(
+        "query",
+        help="interpret a query at a host",
+        description="Print [[QUERY]] at NODE in FILE's model term (thesis §2.2), with its interface. "
+        "QUERY is HOST, PARENT(q), CHILDREN(q), LINKED_TO(q) or HOSTED_AT(q).",
+    )
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("query", metavar="QUERY")
+    p.add_argument("--host", required=True, metavar="NODE", help="the node the query is relative to")
+    p.add_argument(
+        "--actor", action="append", default=[], metavar="NAME=NODE",
+        help="a bigActor NAME hosted at NODE, for HOSTED_AT (repeatable)",
+    )
+    p.add_argument("--json", action="store_true", help="print a JSON object")
+    reading(p)
+    p.set_defaults(run=query_command)
+
+    p = commands.add_parser(
+        "react",
+        help="list the occurrences of reaction rules, or apply one",
+        description="List every occurrence (decomposition B = C∘(R⊗id)∘d) of each rule of FILE in "
+        "its model term, numbered from 1; with --apply K, print the result of the K-th.",
+    )
+    p.add_argument("file", metavar="FILE")
+    p.add_argument(
+        "--rule", metavar="RULE",
+        help="only this rule, with its arguments if it has parameters: 'MOVE_HOST_TO(street1)'",
+    )
+    p.add_argument("--host", metavar="NODE", help="the node HOST stands for in --rule")
+    p.add_argument("--apply", type=int, metavar="K", help="apply the K-th occurrence and print the result")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    reading(p)
+    p.set_defaults(run=react_command)
+
+    p = commands.add_parser(
+        "show",
+        help="print a spec's initial configuration",
+        description="Print the initial configuration ⟨α | host | μ | η | B⟩ of a .bas spec: the "
+        "bigActors with their next command and environment, μ, η in request order, the bigraph.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("--ascii", action="store_true", help="ASCII only (<, >, <=)")
+    p.set_defaults(run=show_command)
+
+    p = commands.add_parser(
+        "run",
+        help="one execution of a spec",
+        description="Run one execution of a .bas spec, each step chosen at random by a scheduler "
+        "seeded with --seed (same seed, same execution, in every process).  Prints each label and "
+        "the final configuration.  Exit 0: terminal; 1: stuck (not terminal, no rule applies: the "
+        "waiting premises are printed); 3: --max-steps reached.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("--seed", type=int, default=0, help="the scheduler's seed (default 0)")
+    p.add_argument("--schedule", choices=SCHEDULES, default="any", help="scheduling discipline (default any)")
+    p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
+    p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
+    p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
+    p.add_argument("--keep-hosts", action="store_true",
+                   help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served")
+    p.set_defaults(run=run_command)
+
+    p = commands.add_parser(
+        "explore",
+        help="explore every interleaving and check properties",
+        description="Explore every configuration a .bas spec can reach (or every state of a BGM "
+        "model's reactive system), breadth-first, and check properties over all of them; a violation "
+        "is reported with a shortest execution to it.  Exit 0: every checked property holds over the "
+        "whole space; 1: a violation; 2: bad input; 3: a bound was reached (or Ctrl-C) before a verdict.",
+    )
+    p.add_argument("file", metavar="SPEC|FILE.bgm")
+    p.add_argument("--schedule", choices=SCHEDULES, default="any",
+                   help="restrict the interleavings: fcfs (Def 3.4), fcfs-actor, atomic-rw (Def 3.13)")
+    p.add_argument("--check", metavar="P,…",
+                   help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), or an "
+                   "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)")
+    p.add_argument("--theorem", choices=["3.1", "3.2", "3.3", "3.4", "5.3", "5.4"],
+                   help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)")
+    order = p.add_mutually_exclusive_group()
+    order.add_argument("--bfs", action="store_true", help="breadth-first (the default: shortest counterexamples)")
+    order.add_argument("--dfs", action="store_true", help="depth-first")
+    p.add_argument("--max-states", type=_positive, metavar="N", help="stop after N states")
+    p.add_argument("--max-depth", type=_positive, metavar="N", help="do not expand states deeper than N")
+    p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    p.add_argument("--max-memory", type=_positive, default=_default_memory(), metavar="MB",
+                   help="stop when the process uses more than MB megabytes (default: 3/4 of this machine's memory)")
+    p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
+    p.add_argument("--trace-out", metavar="FILE", help="write the counterexample in the trace format")
+    p.add_argument("--html", metavar="FILE", help="write the counterexample as an HTML page that steps through it (pictures)")
+    p.add_argument("--ascii", action="store_true", help="ASCII labels")
+    p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
+    p.add_argument("--keep-hosts", action="store_true",
+                   help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served")
+    p.set_defaults(run=explore_command)
+
+    p = commands.add_parser(
+        "areas",
+        help="areas of influence and of observation of each bigActor",
+        description="Print, for each bigActor of a spec at its initial configuration, its area of influence "
+        "(Def 3.5) and reachable area (Def 3.6), its area of observation (Def 3.7) and reachable area "
+        "(Def 3.8), and Theorem 3.1's condition for every pair.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.set_defaults(run=areas_command)
+
+    p = commands.add_parser(
+        "check-trace",
+        help="check a recorded trace against the semantics",
+        description="Replay TRACE (the trace format, JSON Lines) from SPEC's initial configuration over "
+        "every candidate configuration, and accept it with a derivation or reject it at the first event "
+        "no rule explains, saying why.  A state log (one bigraph term per line, as the original runtime "
+        "wrote them) is checked against a BGM model instead: SPEC is then the model, or a directory whose "
+        "models are the candidates.  Exit 0 accepted, 1 rejected, 2 input error.",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("trace", metavar="TRACE")
+    p.add_argument("--format", choices=["auto", "jsonl", "state-log"], default="auto", help="the trace's format (default: auto)")
+    p.add_argument("--partial", action="store_true", help="the trace may leave out fun, rcv, req, new and nil steps")
+    p.add_argument("--max-inserted", type=int, default=2, metavar="N",
+                   help="for a partial trace (--partial, or complete: false in its header): at most N unlogged steps before an event (default 2)")
+    p.add_argument("--rules", choices=["bars"], help="state logs: also the original runtime's move/connect rules")
+    p.add_argument("--json", action="store_true", help="print the verdict as JSON")
+    p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
+    p.set_defaults(run=check_trace_command)
+
+    p = commands.add_parser(
+        "repl",
+        help="step a spec's configurations by hand",
+        description="An interactive session on a .bas spec: see every enabled transition with its label, take "
+        "one, go back and take another (the session is a tree: nothing visited is lost), inspect the bigraph, "
+        "the hosts, μ and η, ask why something waits, explore from here, save the path as a trace or replay "
+        "one.  `help` in the session lists the commands.  When stdin is not a terminal (or with --script) "
+        "it reads one command per line and prints the session's transcript.  Exit 0: every command was "
+        "carried out; 2: one was not (its error is printed, the session goes on).",
+    )
+    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
+    p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
+    p.set_defaults(run=repl_command)
+
+    p = commands.add_parser(
+        "render",
+        help="draw a bigraph or a configuration (SVG)",
+        description="Draw a BGM model's term, or a spec's initial configuration, as the thesis draws them: "
+        "regions as dashed rectangles, nodes as nested rounded shapes labelled id : Control, sites grey, "
+        "ports as dots, links as lines (outer names on top), each bigActor as a badge on its host and μ, η "
+        "beside.  Laid out by Graphviz's dot, or graphviz-pure (installed with this project).",
+    )
+    p.add_argument("file", metavar="FILE|SPEC")
+    p.add_argument("-o", "--output", metavar="OUT", help="where to write (default: FILE's name with .svg, or the trace's with .html, here)")
+    p.add_argument("--trace", metavar="TRACE",
+                   help="draw a trace of SPEC (JSON Lines: a run, a counterexample, a saved REPL path) as an HTML page that steps through it")
+    p.add_argument("--format", choices=["svg", "dot"], default="svg", help="svg (default) or the DOT text")
+    p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
+    p.set_defaults(run=render_command)
+    return top
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{text}: must be a positive number")
+    return value
+
+
+def _default_memory() -> int | None:
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") * 0.75 / 2**20)
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - not a POSIX system
+        return None
+
+
+def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None) -> int:
+    """Run the command line; returns the exit status."""
+    stdout = stdout or sys.stdout
+    stderr = stderr or sys.stderr
+    stdin = stdin or sys.stdin
+    parser = _parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # argparse has printed the usage error or the help
+        return int(e.code or 0)
+    args.stdout, args.stderr, args.stdin = stdout, stderr, stdin
+    # A spec's numbers are the user's, however long they grow (Python guards int↔text
+    # conversion at 4300 digits against hostile input; a spec is not that).
+    sys.set_int_max_str_digits(0)
+    try:
+        return args.run(args)
+    except UserError as e:
+        print(f"bigactor: {e}", file=stderr)
+        return 2
+    except RecursionError:
+        print("bigactor: the input nests deeper than this reader can follow (Python's recursion limit)", file=stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("bigactor: interrupted", file=stderr)
+        return 130
+    except BrokenPipeError:  # the reader of our output went away: entry_point's business
+        raise
+    except Exception as e:  # a bug: one line for the user, the traceback on request
+        if os.environ.get("BIGACTOR_DEBUG"):
+            raise
+        print(f"bigactor: internal error, please report it with the command that caused it "
+              f"(BIGACTOR_DEBUG=1 shows the traceback): {type(e).__name__}: {e}", file=stderr)
+        return 70
+
+
+def entry_point() -> None:
+    try:
+        sys.exit(main())
+    except BrokenPipeError:  # the reader of our output went away (`| head`)
+        silence_stdout()
+        sys.exit(0)

@@ -1,0 +1,225 @@
+"""Exhaustive exploration of a transition system: every interleaving, breadth-first by
+default so that the first violation found has a shortest execution.
+
+The explorer works on any :class:`TransitionSystem` (a BigActor system, or a plain BRS
+read from a BGM file).  States are kept in a visited table keyed by their stable
+fingerprints, with exact comparison behind (no two distinct states are merged), and a
+parent map, so that every reached state has an execution back to the start.  The
+state is the configuration together with the states of the monitors:
+
+* *restricting* monitors (a schedule) prune the steps that break them, counted per
+  monitor; a state none of whose steps the schedule allows is stuck;
+* *hypotheses* (a theorem's) prune the same way, but they choose executions, not the
+  relation: a state is stuck only if no step at all is enabled (Def 3.10);
+* *checking* monitors (feedback, partitioning) report the first step that breaks them.
+
+    >>> from specs.language import load_spec
+    >>> from checker.engine.model import BigActorSystem
+    >>> space = explore(BigActorSystem(load_spec("paper_examples/ex3_10_grabber.bas")))
+    >>> space.states, space.complete, len(space.stuck)
+    (12, True, 2)
+"""
+
+from __future__ import annotations
+
+import resource
+import time
+from collections import Counter, deque
+from collections.abc import Callable, Hashable
+from dataclasses import dataclass, field
+from typing import Any
+
+from checker.engine.monitors import Monitor
+from checker.engine.model import TransitionSystem
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """Where exploration stops without a verdict (None: no bound)."""
+
+    max_states: int | None = None
+    max_depth: int | None = None
+    timeout: float | None = None
+    max_memory_mb: int | None = None
+
+
+@dataclass(frozen=True)
+class Violation:
+    """A step (or a state) that breaks a property, and the execution that reaches it."""
+
+    what: str
+    """The property or monitor."""
+    state: int
+    """The state reached (for a step: its source)."""
+    reason: str
+    step: Any = None
+    """The breaking step, for monitors."""
+
+
+@dataclass
+class StateSpace:
+    """What an exploration found."""
+
+    ts: TransitionSystem
+    keys: list[Hashable] = field(default_factory=list)
+    configurations: list[Any] = field(default_factory=list)
+    parent: list[tuple[int, Any] | None] = field(default_factory=list)
+    depth: list[int] = field(default_factory=list)
+    edges: list[tuple[int, str, int]] = field(default_factory=list)
+    transitions: int = 0
+    rules: Counter = field(default_factory=Counter)
+    pruned: Counter = field(default_factory=Counter)
+    stuck: list[int] = field(default_factory=list)
+    terminal: list[int] = field(default_factory=list)
+    violations: dict[str, Violation] = field(default_factory=dict)
+    complete: bool = True
+    stop: str | None = None
+    """Why exploration stopped early: a bound, or an interruption."""
+    elapsed: float = 0.0
+
+    @property
+    def states(self) -> int:
+        return len(self.configurations)
+
+    @property
+    def max_depth(self) -> int:
+        return max(self.depth, default=0)
+
+    def path(self, state: int) -> list[Any]:
+        """The transitions of the execution from the start to ``state``."""
+        steps = []
+        while self.parent[state] is not None:
+            state, t = self.parent[state]
+            steps.append(t)
+        return steps[::-1]
+
+
+class Interrupted(Exception):
+    pass
+
+
+def explore(
+    ts: TransitionSystem,
+    *,
+    restrict: list[Monitor] = (),
+    hypotheses: list[Monitor] = (),
+    check: list[Monitor] = (),
+    state_checks: list[tuple[str, Callable[[Any], str | None]]] = (),
+    order: str = "bfs",
+    bounds: Bounds = Bounds(),
+    keep_edges: bool = False,
+    progress: Callable[[StateSpace], None] | None = None,
+    goals: frozenset[str] = frozenset(),
+    stop_early: bool = True,
+) -> StateSpace:
+    """Explore every state ``ts`` can reach under the restricting monitors.
+
+    ``state_checks`` are ``(name, f)`` with ``f(state)`` a reason when the state breaks
+    the property.  A stuck state (no step allowed, not terminal) is recorded in
+    ``stuck``, and, if ``"progress"`` is a goal, as a violation of progress.  When every
+    goal has a violation, there is nothing more to learn and exploration stops (unless
+    ``stop_early`` is false: then every stuck state is found).  Ctrl-C
+    stops cleanly: the space says ``stop = "interrupted"``."""
+    monitors = [*restrict, *hypotheses, *check]
+    pruning = [*restrict, *hypotheses]
+    space = StateSpace(ts)
+    started = time.monotonic()
+    c0 = ts.initial()
+    start = (c0, tuple(m.start(ts.system, c0) for m in monitors))
+    index: dict[Hashable, int] = {}
+
+    def add(key, config, parent, depth) -> int | None:
+        if key in index:
+            return None
+        if bounds.max_states is not None and len(space.configurations) >= bounds.max_states:
+            space.complete = False
+            space.stop = space.stop or f"--max-states {bounds.max_states}"
+            return None
+        index[key] = len(space.configurations)
+        space.keys.append(key)
+        space.configurations.append(config)
+        space.parent.append(parent)
+        space.depth.append(depth)
+        for name, f in state_checks:
+            if name not in space.violations:
+                reason = f(config)
+                if reason is not None:
+                    space.violations[name] = Violation(name, index[key], reason)
+        return index[key]
+
+    add(start, c0, None, 0)
+    frontier = deque([0])
+    try:
+        while frontier:
+            if stop_early and goals and goals <= space.violations.keys():
+                break
+            s = frontier.popleft() if order == "bfs" else frontier.pop()
+            if bounds.max_depth is not None and space.depth[s] >= bounds.max_depth:
+                space.complete = False
+                space.stop = space.stop or f"--max-depth {bounds.max_depth}"
+                continue
+            _check_resources(space, bounds, started)
+            c, states = space.keys[s]
+            enabled = 0
+            for t in ts.transitions(c):
+                new_states = []
+                broken = None
+                for k, m in enumerate(pruning):
+                    step = m.step(ts.system, states[k], c, t)
+                    if not step.ok:
+                        broken = m
+                        break
+                    new_states.append(step.state)
+                if broken is None or broken in hypotheses:
+                    enabled += 1  # the relation (the schedule) allows this step
+                if broken is not None:
+                    space.pruned[broken.name] += 1
+                    continue
+                for k, m in enumerate(check, start=len(pruning)):
+                    step = m.step(ts.system, states[k], c, t)
+                    if not step.ok and m.name not in space.violations:
+                        space.violations[m.name] = Violation(m.name, s, step.reason, t)
+                    new_states.append(step.state if step.ok else states[k])
+                space.transitions += 1
+                space.rules[t.label.rule] += 1
+                key = (t.target, tuple(new_states))
+                target = index.get(key)
+                if target is None:
+                    target = add(key, t.target, (s, t), space.depth[s] + 1)
+                    if target is not None:
+                        frontier.append(target)
+                if keep_edges and target is not None:
+                    space.edges.append((s, str(t.label), target))
+            if enabled == 0:
+                if ts.is_terminal(c):
+                    space.terminal.append(s)
+                else:
+                    space.stuck.append(s)
+                    if "progress" in goals and "progress" not in space.violations:
+                        space.violations["progress"] = Violation("progress", s, "no rule applies and the configuration is not terminal (Def 3.10)")
+            if progress is not None and len(space.configurations) % 500 == 0:
+                progress(space)
+    except (Interrupted, KeyboardInterrupt):
+        space.complete = False
+        space.stop = "interrupted"
+    except _Bound as e:
+        space.complete = False
+        space.stop = str(e)
+    if frontier and space.stop is None:
+        space.complete = False
+        space.stop = "every checked property was already violated"
+    space.elapsed = time.monotonic() - started
+    return space
+
+
+class _Bound(Exception):
+    pass
+
+
+def _check_resources(space: StateSpace, bounds: Bounds, started: float) -> None:
+    if bounds.timeout is not None and time.monotonic() - started > bounds.timeout:
+        raise _Bound(f"--timeout {bounds.timeout:g}s")
+    if bounds.max_memory_mb is not None and space.states % 256 == 0:
+        used = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        if used > bounds.max_memory_mb:
+            raise _Bound(f"--max-memory {bounds.max_memory_mb} MB")

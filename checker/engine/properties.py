@@ -1,0 +1,153 @@
+"""The properties ``explore --check`` decides over every reachable configuration, and
+their verdicts.
+
+* ``progress`` — every reachable configuration is safe (Defs 3.9, 3.10): terminal, or
+  some step (of the schedule) is allowed.  A stuck one comes with the premise each
+  waiting request or bigActor lacks;
+* ``terminates`` — a terminal configuration is reachable, and every maximal execution
+  ends in one (no stuck configuration, no cycle);
+* ``feedback`` — every bigActor is a feedback bigActor in every execution (Def 3.12);
+* ``partitioning`` — Def 3.14 in every execution;
+* ``no-backchannel`` — no bigActor's reaction changes a node another observes (the
+  conclusion of Thm 3.1), with Thm 3.1's sufficient condition reported beside;
+* ``fcfs``, ``fcfs-actor``, ``atomic-rw`` — every execution keeps the schedule (Defs 3.4,
+  3.13): the monitors ``--schedule`` imposes, only checking;
+* the spec's invariants, by name, in every reachable configuration.
+
+For a plain BRS (a BGM file) the properties are its ``%property`` lines (BigMC).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import networkx as nx
+
+from semantics.bigactors.areas import area_of_observation, reachable_influence, reachable_observation
+from semantics.errors import RuleError
+from semantics.bigraphs.locality import changed_places
+from semantics.bigraphs.matching import occurrences
+from semantics.bigactors.system import System
+
+from checker.engine.explore import StateSpace
+from checker.engine.monitors import SCHEDULE_MONITORS, Feedback, Monitor, Partitioning, Step
+
+BIGACTOR_PROPERTIES = ("progress", "terminates", "feedback", "partitioning", "no-backchannel", "fcfs", "fcfs-actor", "atomic-rw")
+
+
+@dataclass
+class Verdict:
+    """What exploration says of one property."""
+
+    name: str
+    verdict: str
+    """``holds``, ``violated`` or ``unknown`` (the space was not explored to the end)."""
+    reason: str = ""
+    counterexample: list | None = None
+    """The transitions of a shortest execution that breaks it (BFS)."""
+    state: int | None = None
+    cycle: list | None = None
+    """For ``terminates``: the transitions of a cycle the counterexample reaches."""
+    details: list[str] = field(default_factory=list)
+
+
+class NoBackchannel(Monitor):
+    """Thm 3.1's conclusion: no ⟨ctr⟩ of a changes a node that another bigActor a'
+    observes then (a node of O_{a'}, Def 3.7)."""
+
+    name = "no-backchannel"
+
+    def step(self, system: System, state, c, t):
+        if t.label.rule != "ctr":
+            return Step(True, state)
+        a = t.label.actor
+        try:
+            rule = system.model.use(t.served.command.rule, t.served.command.args, c.bigraph, c.host(a))
+        except RuleError:  # pragma: no cover - it was just served
+            return Step(True, state)
+        occurrence = list(occurrences(c.bigraph, rule.redex, rule.literal))[t.event["match"]]
+        changed = {p for p in changed_places(rule, occurrence) if isinstance(p, str)}
+        for other, _ in c.actors:
+            if other == a:
+                continue
+            seen = changed & area_of_observation(system, c, other)
+            if seen:
+                return Step(False, state, f"{t.label} changes {', '.join(sorted(seen))}, which {other} observes (Thm 3.1)")
+        return Step(True, state)
+
+
+CHECK_MONITORS = {
+    "feedback": Feedback, "partitioning": Partitioning, "no-backchannel": NoBackchannel,
+    **SCHEDULE_MONITORS,  # a schedule checked, not imposed: does every execution keep it?
+}
+
+
+def backchannel_condition(system: System) -> list[str]:
+    """Thm 3.1's hypothesis at c0, pair by pair: Â_a and Ô_a' disjoint."""
+    c0 = system.initial()
+    lines = []
+    names = [a for a, _ in c0.actors]
+    influence = {a: reachable_influence(system, c0, a) for a in names}
+    observation = {a: reachable_observation(system, c0, a) for a in names}
+    for a in names:
+        for b in names:
+            if a == b:
+                continue
+            shared = influence[a].nodes & observation[b].nodes
+            bound = "" if influence[a].complete and observation[b].complete else " (search bounded)"
+            if shared:
+                lines.append(f"Â({a}) ∩ Ô({b}) = {{{', '.join(sorted(shared))}}}: Thm 3.1 does not apply{bound}")
+            else:
+                lines.append(f"Â({a}) ∩ Ô({b}) = ∅: {a} cannot back-channel to {b}{bound}")
+    return lines
+
+
+def verdicts(space: StateSpace, names: list[str]) -> list[Verdict]:
+    found = []
+    for name in names:
+        if name == "terminates":
+            found.append(_terminates(space))
+            continue
+        violation = space.violations.get(name)
+        if violation is not None:
+            steps = space.path(violation.state)
+            if violation.step is not None:
+                steps = [*steps, violation.step]
+            details = []
+            if name == "progress":
+                details = [str(r) for r in space.ts.explain(space.configurations[violation.state])]
+            found.append(Verdict(name, "violated", violation.reason, steps, violation.state, details=details))
+        elif space.complete:
+            found.append(Verdict(name, "holds"))
+        else:
+            found.append(Verdict(name, "unknown", f"not violated in the {space.states} states explored ({space.stop})"))
+    return found
+
+
+def _terminates(space: StateSpace) -> Verdict:
+    if space.stuck:
+        s = space.stuck[0]
+        details = [str(r) for r in space.ts.explain(space.configurations[s])]
+        return Verdict("terminates", "violated", "an execution ends stuck, not terminal", space.path(s), s, details=details)
+    graph = nx.DiGraph()
+    graph.add_nodes_from(range(space.states))
+    labels = {}
+    for src, label, dst in space.edges:
+        graph.add_edge(src, dst)
+        labels[(src, dst)] = label
+    try:
+        cycle = nx.find_cycle(graph, source=0)
+    except nx.NetworkXNoCycle:
+        cycle = None
+    if cycle is not None:
+        entry = cycle[0][0]
+        return Verdict(
+            "terminates", "violated", "an execution never ends: it reaches a cycle",
+            space.path(entry), entry, cycle=[labels[(u, v)] for u, v in cycle],
+        )
+    if not space.terminal:
+        return Verdict("terminates", "violated" if space.complete else "unknown", "no terminal configuration is reachable")
+    if not space.complete:
+        return Verdict("terminates", "unknown", f"no cycle or stuck state in the {space.states} states explored ({space.stop})")
+    return Verdict("terminates", "holds", f"every maximal execution ends terminal ({len(space.terminal)} terminal configurations)")
+

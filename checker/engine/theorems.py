@@ -1,0 +1,180 @@
+"""Theorems 3.1–3.4 checked, not assumed (D11).
+
+A theorem's hypotheses on executions are monitors that restrict exploration to the
+executions satisfying them; its hypotheses on c0 are checked on c0; its conclusion is
+checked in every configuration those executions reach.  The report says how much was
+explored, whether anything satisfied the hypotheses (vacuity is a warning, not a
+pass), and any execution that satisfies them all but breaks the conclusion, shortest
+first: then the theorem, as stated, is false for this system.
+
+* 3.1 — Â_a ∩ Ô_a' = ∅ for all a ≠ a' ⇒ no back-channelling;
+* 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
+* 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 5.3 — an agent that observes and then requests a control has a trajectory from c0 in
+  which the request is made and actuated: searched for, the shortest one reported
+  (logical-space specs);
+* 5.4 — S0 consistent, the agents follow a partitioning control (Def 5.15), every
+  environmental action unobtrusive (Def 5.14) ⇒ every pending, logically executable
+  control request can be actuated (logical-space specs).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from semantics.bigactors.executions import is_safe
+from semantics.bigactors.system import System
+
+from checker.engine.explore import Bounds, StateSpace, explore
+from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
+from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
+from checker.engine.model import BigActorSystem
+
+THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
+
+
+@dataclass
+class TheoremReport:
+    theorem: str
+    hypotheses: list[str]
+    initial: list[tuple[str, bool]]
+    """The hypotheses on c0, each with whether it holds."""
+    space: StateSpace
+    conclusion: Verdict
+    vacuous: bool
+    details: list[str] = field(default_factory=list)
+    monitors: list[Monitor] = field(default_factory=list)
+    """The hypotheses on executions, as monitors."""
+    why_vacuous: str = ""
+    summary: str = ""
+    """What "holds" means, when it is not "true in every configuration reached" (5.3)."""
+    """Why nothing was tested, when the theorem has its own reason (5.4: no control request)."""
+    violations: list[Verdict] = field(default_factory=list)
+    """Every configuration reached within the hypotheses where the conclusion fails,
+    each with a shortest execution to it (the first is ``conclusion``'s)."""
+
+    def trail(self, system: System, steps: list) -> list[list[str]]:
+        """Each hypothesis monitor's state after each step of ``steps`` (from c0), in words."""
+        c = system.initial()
+        states = [m.start(system, c) for m in self.monitors]
+        trail = []
+        for t in steps:
+            states = [m.step(system, state, c, t).state for m, state in zip(self.monitors, states)]
+            trail.append([f"{m.name}: {text}" for m, state in zip(self.monitors, states) if (text := m.describe(state))])
+            c = t.target
+        return trail
+
+    @property
+    def verdict(self) -> str:
+        """``holds``, ``violated``, ``vacuous`` or ``unknown``."""
+        if self.conclusion.verdict == "violated" and not self.vacuous:
+            return "violated"
+        if self.vacuous:
+            return "vacuous"
+        return self.conclusion.verdict
+
+
+def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, order: str = "bfs", progress=None) -> TheoremReport:
+    bounds = bounds or Bounds()
+    if theorem not in THEOREMS:
+        raise ValueError(f"unknown theorem {theorem} (known: {', '.join(THEOREMS)})")
+    c0 = system.initial()
+    ts = BigActorSystem(system)
+    if theorem == "3.1":
+        details = backchannel_condition(system)
+        applies = all(": Thm 3.1 does not apply" not in line for line in details)
+        space = explore(ts, check=[NoBackchannel()], order=order, bounds=bounds, progress=progress,
+                        goals=frozenset({"no-backchannel"}))
+        (conclusion,) = verdicts(space, ["no-backchannel"])
+        return TheoremReport("3.1", ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"], [("Â_a ∩ Ô_a' = ∅", applies)],
+                             space, conclusion, vacuous=not applies, details=details)
+    if theorem == "5.4":
+        return _theorem_5_4(system, ts, bounds, order, progress)
+    if theorem == "5.3":
+        return _theorem_5_3(system, ts, bounds, order, progress)
+    monitors: list[Monitor] = {
+        "3.2": [SingleActor(), Feedback(), FCFS()],
+        "3.3": [FCFS(), AtomicReadWrite(), Feedback()],
+        "3.4": [FCFS(), Partitioning(), Feedback()],
+    }[theorem]
+    initial = [
+        ("η = μ = ∅ at c0", not c0.requests and not c0.messages),
+        ("c0 is safe", is_safe(system, c0)),
+    ]
+    if theorem == "3.2":
+        initial.append(("a single bigActor at c0", len(c0.actors) <= 1))
+    if theorem == "3.4":
+        problems = Partitioning().violations_at_start(system, c0)
+        initial.append(("partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems))
+    # every violation is wanted, not only the first: exploration goes on past it
+    space = explore(ts, hypotheses=monitors, order=order, bounds=bounds, progress=progress,
+                    goals=frozenset({"progress"}), stop_early=False)
+    (conclusion,) = verdicts(space, ["progress"])
+    vacuous = not all(ok for _, ok in initial) or space.transitions == 0
+    names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
+    return TheoremReport(theorem, names, initial, space, conclusion, vacuous,
+                         monitors=monitors, violations=_stuck(space, conclusion))
+
+
+def _theorem_5_3(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
+    """The trajectory Theorem 5.3 claims, for every agent that requests a control: the
+    shortest execution ending with the ⟨actuate⟩ of one of its requests."""
+    space = explore(ts, order=order, bounds=bounds, progress=progress)
+    requests = sorted({(t.label.actor, t.event["reaction"]) for _, (_, t) in _steps(space) if t.label.rule == "req_ctr"})
+    details, missing = [], []
+    for a, reaction in requests:
+        ends = [s for s, (_, t) in _steps(space)
+                if t.label.rule == "actuate" and t.label.actor == a and t.event["reaction"] == reaction]
+        if not ends:
+            missing.append(f"{a}'s {reaction}")
+            details.append(f"{a} requests {reaction}, and no execution actuates it")
+            continue
+        path = space.path(min(ends, key=lambda s: space.depth[s]))
+        details.append(f"{a}'s {reaction}: requested and actuated in {len(path)} steps: " + "; ".join(str(t.label) for t in path))
+    if missing and space.complete:
+        conclusion = Verdict("trajectory", "violated", f"no execution actuates {', '.join(missing)}")
+    elif missing:
+        conclusion = Verdict("trajectory", "unknown", f"none found for {', '.join(missing)} in {space.states} states ({space.stop})")
+    else:
+        conclusion = Verdict("trajectory", "holds")
+    return TheoremReport("5.3", ["none: a search for the trajectory, not a restriction"], [], space, conclusion,
+                         not requests, details, why_vacuous="no agent requests a control" if not requests else "",
+                         summary=f"every control request an agent makes ({len(requests)}) is actuated in some trajectory")
+
+
+def _steps(space: StateSpace):
+    """(state, (parent, transition)) for every state but the first: the step BFS reached it by."""
+    return ((s, p) for s, p in enumerate(space.parent) if p is not None)
+
+
+def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
+    from checker.engine.spatial_properties import PartitioningControl, UnobtrusiveEnvironment, actuatable
+
+    if system.semantics != "logical-space":
+        raise ValueError("Theorem 5.4 is about logical-space specs (semantics logical-space;)")
+    c0 = system.initial()
+    monitors: list[Monitor] = [PartitioningControl(), UnobtrusiveEnvironment()]
+    initial = [("S0 is consistent", c0.structure.is_consistent())]
+    space = explore(ts, hypotheses=monitors, state_checks=[("actuatable", actuatable(system))], order=order,
+                    bounds=bounds, progress=progress, goals=frozenset({"actuatable"}))
+    (conclusion,) = verdicts(space, ["actuatable"])
+    # with no control request made, the theorem has nothing to say
+    vacuous = not all(ok for _, ok in initial) or space.rules.get("req_ctr", 0) == 0
+    return TheoremReport("5.4", [m.name for m in monitors] + ["S0 consistent"], initial, space, conclusion, vacuous,
+                         monitors=monitors, violations=[conclusion] if conclusion.verdict == "violated" else [],
+                         why_vacuous="no agent makes a control request" if vacuous else "")
+
+
+def _stuck(space: StateSpace, first: Verdict) -> list[Verdict]:
+    """One violation per distinct stuck configuration, shortest first (breadth-first
+    numbering), ``first`` among them."""
+    if first.verdict != "violated":
+        return []
+    found: dict = {}
+    for s in sorted(space.stuck):
+        c = space.configurations[s]
+        if c not in found:
+            details = [str(r) for r in space.ts.explain(c)]
+            found[c] = Verdict("progress", "violated", first.reason, space.path(s), s, details=details)
+    return list(found.values())

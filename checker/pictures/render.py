@@ -1,0 +1,115 @@
+"""``bigactor render``: pictures of bigraphs and configurations, laid out by Graphviz.
+
+The layout program is Graphviz's ``dot`` if it is on the PATH, else ``graphviz-pure``
+(the PyPI package this project depends on, a ``dot``-compatible binary installed beside
+the Python that runs us).  Without either, the DOT text is written instead and the
+message says so.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from argparse import Namespace
+from pathlib import Path
+
+from semantics.bigraphs import display
+from semantics.bigactors.configuration import Configuration
+
+from checker.pictures.drawing import bigraph_dot, configuration_dot
+from checker.loading import UserError, load_model, read_text
+from checker.cli.run import load_system
+
+
+class NoLayout(UserError):
+    """No layout program: the DOT text is all there is."""
+
+
+def layout_program() -> str | None:
+    found = shutil.which("dot")
+    if found:
+        return found
+    beside = Path(sys.executable).parent / "graphviz-pure"
+    return str(beside) if beside.exists() else shutil.which("graphviz-pure")
+
+
+def svg(dot: str) -> str:
+    """Lay out DOT text as SVG; NoLayout if no layout program is installed."""
+    program = layout_program()
+    if program is None:
+        raise NoLayout("no layout program: install graphviz-pure (pip install graphviz-pure) or Graphviz's dot")
+    done = subprocess.run([program, "-Tsvg"], input=dot, capture_output=True, text=True, timeout=120)
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["(no message)"])[-1]
+        raise UserError(f"{Path(program).name} could not lay the picture out: {last}")
+    return done.stdout
+
+
+def picture(thing) -> str | None:
+    """The SVG of a bigraph or configuration, or None without a layout program (Jupyter then shows text)."""
+    dot = configuration_dot(thing) if isinstance(thing, Configuration) else bigraph_dot(thing)
+    try:
+        return svg(dot)
+    except UserError:
+        return None
+
+
+display.register(picture)
+
+
+def render_command(args: Namespace) -> int:
+    path = args.file
+    if args.trace:
+        return _trace_page(args)
+    if Path(path).suffix == ".dot":  # a DOT file, e.g. explore --dot's state graph: laid out as it is
+        dot = read_text(path)
+    elif Path(path).suffix == ".bas":
+        system = load_system(path)
+        dot = configuration_dot(system.initial(), system.name)
+    else:
+        model = load_model(path, bigmc=args.bigmc)
+        if model.agent is None:
+            raise UserError(f"{path}: the model has no model term to draw")
+        dot = bigraph_dot(model.agent, Path(path).stem)
+    out = args.output or str(Path(path).with_suffix(".svg").name)
+    if args.format == "dot" or out.endswith(".dot"):
+        write_text(out, dot)
+        print(f"wrote {out} (DOT)", file=args.stdout)
+        return 0
+    try:
+        text = svg(dot)
+    except NoLayout as e:
+        fallback = str(Path(out).with_suffix(".dot"))
+        write_text(fallback, dot)
+        raise UserError(f"{e}; the DOT text is in {fallback}") from None
+    write_text(out, text)
+    print(f"wrote {out}", file=args.stdout)
+    return 0
+
+
+def _trace_page(args: Namespace) -> int:
+    from checker.traces.check import derivation_steps, load_checked
+    from checker.pictures.trace_page import trace_page
+
+    if Path(args.file).suffix != ".bas":
+        raise UserError(f"{args.file}: --trace draws a trace of a spec (.bas)")
+    system = load_system(args.file)
+    verdict = load_checked(system, args.trace)
+    steps = derivation_steps(system, verdict)
+    note = ""
+    if verdict.verdict != "accepted":
+        event = verdict.rejected_at
+        note = (f"The trace is rejected at line {event.line}: {'; '.join(verdict.reasons) or 'no rule explains it'}. "
+                f"The page shows the {verdict.explained} events before it.")
+    out = args.output or str(Path(args.trace).with_suffix(".html").name)
+    write_text(out, trace_page(f"{system.name}: {args.trace}", system.initial(), steps, note))
+    print(f"wrote {out} ({len(steps)} steps{', the trace rejected' if note else ''})", file=args.stdout)
+    return 0 if not note else 1
+
+
+def write_text(path: str, text: str) -> None:
+    try:
+        Path(path).write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise UserError(f"{path}: cannot write it ({e.strerror})") from None

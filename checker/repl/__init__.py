@@ -1,0 +1,1 @@
+"""``bigactor repl``: stepping a spec's configurations by hand."""

@@ -1,0 +1,413 @@
+"""Checking a recorded trace against the semantics (../shared/TRACE_FORMAT.md).
+
+The trace is replayed over a *set* of candidate configurations — a log rarely pins one
+down — kept as a table keyed by configuration (its fingerprint, with exact comparison),
+so that two ways to the same configuration are one candidate: nondeterminism costs the
+width of the frontier, not a search over histories.  Each event keeps the candidates'
+successors that it describes: the rule, and whatever fields and state it gives (what it
+leaves out is unknown, not wrong).
+
+In a partial trace (``complete: false``, or ``--partial``) up to ``max_inserted`` steps the
+log does not show — ⟨fun⟩ ⟨rcv⟩ ⟨req⟩ ⟨new⟩ ⟨nil⟩ — may come before an event, only where
+they lead to a configuration in which that event happens, and as few as that needs.
+
+The verdict is ``accepted``, with a derivation (each event's rule instance, the
+inserted steps marked), or ``rejected`` at the first event no candidate explains, with
+what each candidate offered instead and why the event's rule could not fire.
+"""
+
+from __future__ import annotations
+
+import gc
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Any
+
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigactors.configuration import Configuration
+from semantics.errors import SourceError
+from semantics.bigactors.executions import explain, rule_named, rules, successors
+from semantics.bigraphs.queries import parse_query
+from semantics.bigactors.system import System
+from semantics.bigraphs.terms import parse_term
+from semantics.transitions import Label, Transition
+from semantics.bigactors.values import Value, canonical, from_json, show, to_json
+
+from checker.loading import UserError
+from checker.traces.reading import Event, Trace, read_trace
+
+INSERTABLE = ("fun", "rcv", "req", "new", "nil", "req_obs", "rcv_obs", "req_ctr")
+"""The kinds of step a partial trace may leave out (TRACE_FORMAT.md, "Partial traces")."""
+SERVING = {"obs": "observe", "ctr": "control", "mgrt": "migrate", "snd": "send"}
+
+
+@dataclass
+class Step:
+    """One step of a derivation: the event that explains it (None if inserted)."""
+
+    event: Event | None
+    label: str
+    instance: dict[str, Any]
+
+
+@dataclass
+class TraceVerdict:
+    verdict: str
+    """``accepted`` or ``rejected``."""
+    events: int
+    explained: int
+    """How many events (from the first) are explained."""
+    derivation: list[Step] = field(default_factory=list)
+    rejected_at: Event | None = None
+    reasons: list[str] = field(default_factory=list)
+    max_frontier: int = 1
+    inserted: int = 0
+    unknown_fields: list[tuple[int, dict]] = field(default_factory=list)
+    end: list[str] = field(default_factory=list)
+    """Remarks on the last configuration (requests never served, …)."""
+
+    def to_json(self) -> dict:
+        return {
+            "verdict": self.verdict,
+            "events": self.events,
+            "explained": self.explained,
+            "max_frontier": self.max_frontier,
+            "inserted": self.inserted,
+            "rejected_at": None if self.rejected_at is None else {"line": self.rejected_at.line, "event": self.rejected_at.data},
+            "reasons": self.reasons,
+            "derivation": [
+                {"line": s.event.line if s.event else None, "inserted": s.event is None, "label": s.label, "instance": s.instance}
+                for s in self.derivation
+            ],
+            "unknown_fields": [{"line": line, "fields": fields} for line, fields in self.unknown_fields],
+            "end": self.end,
+        }
+
+
+def _normal(text: str) -> str:
+    return "".join(text.split())
+
+
+class _Matcher:
+    """Whether a transition is an instance of an event, and if not, why not."""
+
+    def __init__(self, system: System) -> None:
+        self.system = system
+        self.values: dict[int, Value] = {}
+
+    def value(self, event: Event, name: str) -> Value:
+        key = (event.line, name)
+        found = self.values.get(key)
+        if found is None:
+            signature = self.system.model.signature if self.system.model else None
+            try:
+                found = from_json(event.data[name], signature)
+            except (ValueError, SourceError) as e:
+                raise _BadEvent(f"line {event.line}: {name} is not a value: {e}") from None
+            self.values[key] = found
+        return found
+
+    def same(self, event: Event, name: str, value: Value) -> bool:
+        """Whether the event's field denotes ``value``.  A field written as our writer
+        writes the value denotes it (printing round-trips); otherwise it is read."""
+        if event.data[name] == to_json(value):
+            return True
+        read = self.value(event, name)
+        return canonical(read) == canonical(value) and (not isinstance(read, Bigraph) or read == value)
+
+    def mismatch(self, event: Event, t: Transition) -> str | None:
+        d = event.data
+        e = t.event
+        if "actor" in d and d["actor"] != t.label.actor:
+            return f"the event's bigActor is {d['actor']}, this step's {t.label.actor}"
+        rule = event.rule
+        if rule == "new" and "child" in d and d["child"] != e["child"]:
+            return f"the event's new bigActor is {d['child']}, this step creates {e['child']}"
+        if rule == "req" and "cmd" in d:
+            evaluated = _evaluated(t)
+            if _normal(d["cmd"]) not in {_normal(e["cmd"]), _normal(evaluated)}:
+                values = f" ({evaluated})" if _normal(evaluated) != _normal(e["cmd"]) else ""
+                return f"the event requests {d['cmd']}; {t.label.actor} requests {e['cmd']}{values}"
+        if rule in ("req_obs", "sense") and "query" in d and _query_text(d["query"], event) != e["query"]:
+            return f"the event observes {d['query']}; this step observes {e['query']}"
+        if rule in ("sense", "rcv_obs") and ("observation" in d or "value" in d):
+            field = "observation" if "observation" in d else "value"
+            if not self.same(event, field, t.message.value):
+                return f"the event's {field} is {show(self.value(event, field))}, the semantics gives {show(t.message.value)}"
+        if rule == "env" and "event" in d and d["event"] != e["event"]:
+            return f"the event is {d['event']}; this step is {e['event']}"
+        if rule == "obs":
+            if "query" in d and _query_text(d["query"], event) != str(t.served.command.query):
+                return f"the event observes {d['query']}; the request is observe({t.served.command.query})"
+            if "observation" in d and not self.same(event, "observation", t.message.value):
+                return f"the event's observation is {show(self.value(event, 'observation'))}, the semantics gives {show(t.message.value)}"
+        if rule in ("rcv", "snd") and "value" in d and not self.same(event, "value", t.message.value):
+            return f"the event's value is {show(self.value(event, 'value'))}, this step's {show(t.message.value)}"
+        if rule in ("snd", "mgrt") and "to" in d and d["to"] != e["to"]:
+            return f"the event goes to {d['to']}, this step to {e['to']}"
+        if rule in ("ctr", "req_ctr", "actuate"):
+            if "reaction" in d and _normal(d["reaction"]) != _normal(e["reaction"]):
+                return f"the event's reaction is {d['reaction']}, this step's {e['reaction']}"
+            match = d.get("match") if rule != "req_ctr" else None
+            if isinstance(match, int) and match != e["match"]:
+                return f"the event names occurrence {match}, this step is occurrence {e['match']}"
+            if isinstance(match, list) and frozenset(match) != t.matched:
+                return f"the event's redex is at {', '.join(sorted(match))}, this step's at {', '.join(sorted(t.matched))}"
+        if "state" in d:
+            return self.state_mismatch(event, t.target)
+        return None
+
+    def state_mismatch(self, event: Event, c: Configuration) -> str | None:
+        state = event.data["state"]
+        if "bigraph" in state:
+            key = (event.line, "state.bigraph")
+            expected = self.values.get(key)
+            if expected is None:
+                try:
+                    expected = self.values[key] = parse_term(
+                        state["bigraph"], self.system.model.signature, names=self.system.model.names,
+                        ids=self.system.model.ids, source=f"line {event.line} state.bigraph")
+                except SourceError as e:
+                    raise _BadEvent(str(e)) from None
+            if expected != c.bigraph:
+                return f"the state's bigraph is {state['bigraph']}, the semantics gives {c.bigraph}"
+        for actor, node in (state.get("hosts") or {}).items():
+            if c.host(actor) != node:
+                return f"the state has {actor} at {node}, the semantics at {c.host(actor)}"
+        if "pending" in state and state["pending"] != len(c.requests):
+            return f"the state has {state['pending']} pending requests, the semantics {len(c.requests)}"
+        if "messages" in state and state["messages"] != len(c.messages):
+            return f"the state has {state['messages']} pending messages, the semantics {len(c.messages)}"
+        return None
+
+
+class _BadEvent(Exception):
+    """An event whose content cannot be read (an input error, not a rejection)."""
+
+
+@cache
+def _read_query(text: str) -> str:
+    return str(parse_query(text))
+
+
+def _query_text(text: str, event: Event) -> str:
+    try:
+        return _read_query(text)
+    except SourceError as e:
+        raise _BadEvent(f"line {event.line}: query: {e.message}") from None
+
+
+def _evaluated(t: Transition) -> str:
+    """A request as a runtime would log it: its arguments' values."""
+    r = t.target.requests[-1] if t.label.rule == "req" and t.target.requests else None
+    if r is None:
+        return ""
+    c = r.command
+    kind = r.kind
+    if kind == "send":
+        return f"send({c.to}, {show(c.value)})"
+    if kind == "observe":
+        return f"observe({c.query})"
+    if kind == "control":
+        return f"control({c.call})"
+    return f"migrate({c.to})"
+
+
+class _Candidates:
+    """The candidate configurations after an event, each once, with its derivation's
+    id.  A lone candidate — the common case for a complete trace — is never hashed."""
+
+    def __init__(self) -> None:
+        self._lone: tuple[Configuration, int] | None = None
+        self._table: dict[Configuration, int] = {}
+
+    def add(self, c: Configuration, tid: int) -> None:
+        if self._lone is None and not self._table:
+            self._lone = (c, tid)
+            return
+        if self._lone is not None:
+            self._table[self._lone[0]] = self._lone[1]
+            self._lone = None
+        self._table[c] = tid
+
+    def __contains__(self, c: Configuration) -> bool:
+        if self._lone is not None:
+            return self._lone[0] == c
+        return bool(self._table) and c in self._table
+
+    def items(self):
+        return (self._lone,) if self._lone is not None else self._table.items()
+
+    def __iter__(self):
+        return (c for c, _ in self.items())
+
+    def __len__(self) -> int:
+        return 1 if self._lone is not None else len(self._table)
+
+
+def check_trace(system: System, trace: Trace, *, partial: bool | None = None, max_inserted: int = 2) -> TraceVerdict:
+    """Replay ``trace`` from the system's initial configuration.  Raises ValueError for
+    an event whose content cannot be read (an input error)."""
+    # The trace and the system live as long as the replay: moved out of the collector's
+    # sight, they are not walked at every collection (a third of the time otherwise).
+    freezing = gc.get_freeze_count() == 0
+    if freezing:
+        gc.freeze()
+    try:
+        return _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted)
+    finally:
+        if freezing:
+            gc.unfreeze()
+
+
+def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> TraceVerdict:
+    matcher = _Matcher(system)
+    verdict = TraceVerdict("accepted", len(trace.events), 0)
+    verdict.unknown_fields = [(e.line, e.unknown) for e in trace.events if e.unknown]
+    c0 = system.initial()
+    back: list[tuple[int, list[tuple[Event | None, Label, dict]]] | None] = [None]
+    frontier = _Candidates()
+    frontier.add(c0, 0)
+    try:
+        for k, event in enumerate(trace.events):
+            rule = rule_named(system, event.rule)
+            if rule is None:
+                raise ValueError(f"line {event.line}: the {system.semantics} semantics has no rule {event.rule}")
+            following = _Candidates()
+            for c, cid in frontier.items():
+                for path, t in _instances(system, c, event, rule, matcher, max_inserted if partial else 0):
+                    target = t.target
+                    if target in following:
+                        continue
+                    # labels are printed only for the derivation that is reported
+                    tid = len(back)
+                    back.append((cid, [*((None, s.label, s.event) for s in path), (event, t.label, t.event)]))
+                    following.add(target, tid)
+            if not following:
+                verdict.verdict = "rejected"
+                verdict.explained = k
+                verdict.rejected_at = event
+                verdict.reasons = _reasons(system, frontier, event, rule, matcher)
+                break
+            frontier = following
+            verdict.max_frontier = max(verdict.max_frontier, len(frontier))
+            verdict.explained = k + 1
+    except _BadEvent as e:
+        raise ValueError(str(e)) from None
+    if verdict.verdict == "accepted":
+        last, tid = next(iter(frontier.items()))
+        verdict.derivation = _derivation(back, tid)
+        verdict.inserted = sum(1 for s in verdict.derivation if s.event is None)
+        if last.requests:
+            verdict.end.append(f"{len(last.requests)} request(s) are still pending at the end: "
+                               + ", ".join(str(r) for r in last.requests))
+    else:
+        _, tid = next(iter(frontier.items()))
+        verdict.derivation = _derivation(back, tid)
+    return verdict
+
+
+def derivation_steps(system: System, verdict: TraceVerdict) -> list[Transition]:
+    """The transitions of a verdict's derivation, from the initial configuration (each
+    step's instance names exactly one enabled transition)."""
+    c = system.initial()
+    steps = []
+    for step in verdict.derivation:
+        t = next(t for t in successors(system, c) if t.event == step.instance)
+        steps.append(t)
+        c = t.target
+    return steps
+
+
+def load_checked(system: System, path: str) -> TraceVerdict:
+    """Read a JSON Lines trace and check it against ``system``: a UserError for a trace
+    that cannot be read or is of another semantics."""
+    trace = read_trace(path)
+    if trace.semantics != system.semantics:
+        raise UserError(f"{path} is a {trace.semantics} trace; this spec has {system.semantics} semantics")
+    try:
+        return check_trace(system, trace)
+    except ValueError as e:
+        raise UserError(f"{path}: {e}") from None
+
+
+def _derivation(back, tid: int) -> list[Step]:
+    chunks = []
+    while back[tid] is not None:
+        tid, steps = back[tid]
+        chunks.append(steps)
+    return [Step(event, str(label), dict(instance)) for chunk in reversed(chunks) for event, label, instance in chunk]
+
+
+def _instances(system, c, event, rule, matcher, budget) -> Iterator[tuple[list[Transition], Transition]]:
+    """(inserted steps, the event's step) for every way the event happens from c after
+    as few inserted steps as possible (TRACE_FORMAT.md: only the steps *needed* to
+    enable it).  Steps the event does not need are left for a later event that does:
+    unlogged steps are a bigActor's own, so inserting them later reaches the same
+    configurations."""
+    layer = [(c, [])]
+    seen = {c} if budget else set()
+    for depth in range(budget + 1):
+        found = False
+        for here, path in layer:
+            for t in rule(system, here, event.data.get("actor")):
+                if isinstance(t, Transition) and matcher.mismatch(event, t) is None:
+                    found = True
+                    yield path, t
+        if found or depth == budget:
+            return
+        nxt = []
+        for here, path in layer:
+            for t in _unlogged(system, here):
+                if t.target not in seen:
+                    seen.add(t.target)
+                    nxt.append((t.target, [*path, t]))
+        layer = nxt
+
+
+def _unlogged(system: System, c: Configuration) -> Iterator[Transition]:
+    """The steps of the kinds a partial trace may leave out, in the order of
+    ``successors`` (only those rules are run: the others may be costly, ⟨ctr⟩ above all)."""
+    for rule in rules(system):
+        if rule.__name__ in INSERTABLE:
+            for t in rule(system, c):
+                if isinstance(t, Transition):
+                    yield t
+
+
+def _reasons(system, frontier, event, rule, matcher) -> list[str]:
+    """Why the event happens from no candidate: what each offered, and what stops the
+    event's rule (the first premise that fails, with its values)."""
+    lines = []
+    for n, c in enumerate(frontier):
+        if n == 3:
+            lines.append(f"(and {len(frontier) - 3} more candidate configurations)")
+            break
+        prefix = f"candidate {n + 1}: " if len(frontier) > 1 else ""
+        actor = event.data.get("actor")
+        if actor is not None and c.actor(actor) is None and not any(r.actor == actor for r in c.requests):
+            lines.append(f"{prefix}{actor} is not a live bigActor here (bigActors: {', '.join(a for a, _ in c.actors) or 'none'})")
+            continue
+        own = [t for t in rule(system, c, actor) if isinstance(t, Transition)]
+        for t in own:
+            lines.append(f"{prefix}{t.label} happens, but {matcher.mismatch(event, t)}")
+        if not own:
+            refusals = [r for r in explain(system, c) if r.rule == event.rule and (actor is None or r.actor == actor)]
+            if refusals:
+                lines += [f"{prefix}{r}" for r in refusals]
+            elif event.rule in SERVING:
+                pending = ", ".join(str(r) for r in c.requests) or "nothing"
+                who = f"{actor} has" if actor else "there is"
+                lines.append(f"{prefix}{who} no pending {SERVING[event.rule]} request to serve (η: {pending})")
+            elif actor is not None and c.actor(actor) is not None:
+                state = c.actor(actor)
+                nxt = state.next
+                lines.append(f"{prefix}{actor}'s next command is {nxt if nxt is not None else 'nil'}, "
+                             f"which is not a ⟨{event.rule}⟩ step")
+            else:
+                lines.append(f"{prefix}no ⟨{event.rule}⟩ step is possible")
+        enabled = [str(t.label) for t in successors(system, c)]
+        lines.append(f"{prefix}enabled here: {'; '.join(enabled) if enabled else 'nothing'}")
+    return lines
+

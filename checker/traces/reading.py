@@ -1,0 +1,136 @@
+"""Reading traces (../shared/TRACE_FORMAT.md, version 1): JSON Lines with an optional
+header, or a state log (one bigraph term per line, the original runtime's logs).
+
+A malformed line is an input error naming its line; unknown fields are kept.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+from checker.loading import UserError, read_text
+
+RULE_FIELDS = {
+    "bigactor": {
+        "nil": {"actor"},
+        "fun": {"actor"},
+        "new": {"actor", "child"},
+        "rcv": {"actor", "value"},
+        "req": {"actor", "cmd"},
+        "obs": {"actor", "query", "observation"},
+        "ctr": {"actor", "reaction", "match"},
+        "mgrt": {"actor", "to"},
+        "snd": {"actor", "to", "value"},
+    },
+    "logical-space": {
+        "fun": {"actor"},
+        "req_obs": {"actor", "query"},
+        "sense": {"actor", "query", "observation"},
+        "rcv_obs": {"actor", "value"},
+        "req_ctr": {"actor", "reaction"},
+        "actuate": {"actor", "reaction", "match"},
+        "env": {"event", "physical"},
+    },
+}
+RULE_FIELDS["actor"] = {r: RULE_FIELDS["bigactor"][r] for r in ("nil", "fun", "new", "rcv", "snd")}
+COMMON = {"rule", "state", "seq", "time"}
+
+
+@dataclass
+class Event:
+    line: int
+    data: dict[str, Any]
+    unknown: dict[str, Any] = field(default_factory=dict)
+    """Fields the format does not define: kept, reported back."""
+
+    @property
+    def rule(self) -> str:
+        return self.data["rule"]
+
+    def __str__(self) -> str:
+        shown = {k: v for k, v in self.data.items() if k not in ("seq", "time", "state")}
+        return json.dumps(shown, ensure_ascii=False)
+
+
+@dataclass
+class Trace:
+    source: str
+    header: dict[str, Any]
+    events: list[Event]
+
+    @property
+    def semantics(self) -> str:
+        return self.header.get("semantics", "bigactor")
+
+    @property
+    def complete(self) -> bool:
+        return bool(self.header.get("complete", True))
+
+
+def looks_like_state_log(text: str) -> bool:
+    for line in text.splitlines():
+        if line.strip():
+            return not line.lstrip().startswith("{")
+    return False
+
+
+def read_trace(path: str, semantics: str | None = None) -> Trace:
+    """A JSON Lines trace, checked line by line against the format."""
+    text = read_text(path)
+    header: dict[str, Any] = {}
+    events: list[Event] = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            data = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise UserError(f"{path}:{number}: not JSON ({e.msg}, column {e.colno})") from None
+        if not isinstance(data, dict):
+            raise UserError(f"{path}:{number}: an event is a JSON object, not {type(data).__name__}")
+        if "format" in data and not events and not header:
+            if data.get("format") != "bigactor-trace":
+                raise UserError(f"{path}:{number}: the header's format is {data.get('format')!r}, not 'bigactor-trace'")
+            if data.get("version") != 1:
+                raise UserError(f"{path}:{number}: trace format version {data.get('version')!r}; this checker reads version 1")
+            if data.get("semantics", "bigactor") not in RULE_FIELDS:
+                raise UserError(f"{path}:{number}: unknown semantics {data.get('semantics')!r} (known: bigactor, actor, logical-space)")
+            header = data
+            continue
+        events.append(_event(path, number, data, semantics or header.get("semantics", "bigactor")))
+    return Trace(path, header, events)
+
+
+def _check_state(path: str, number: int, state: Any) -> None:
+    """A ``state`` snapshot: ``bigraph`` a term, ``hosts`` names to nodes, counts as counts."""
+    if not isinstance(state, dict):
+        raise UserError(f"{path}:{number}: state must be an object")
+    if "bigraph" in state and not isinstance(state["bigraph"], str):
+        raise UserError(f"{path}:{number}: state.bigraph must be a term (a string)")
+    hosts = state.get("hosts")
+    if hosts is not None and not (isinstance(hosts, dict) and all(isinstance(v, str) for v in hosts.values())):
+        raise UserError(f"{path}:{number}: state.hosts must map bigActor names to node names")
+    for count in ("pending", "messages"):
+        if count in state and (not isinstance(state[count], int) or isinstance(state[count], bool) or state[count] < 0):
+            raise UserError(f"{path}:{number}: state.{count} must be a count (a whole number, 0 or more)")
+
+
+def _event(path: str, number: int, data: dict, semantics: str) -> Event:
+    rule = data.get("rule")
+    table = RULE_FIELDS[semantics]
+    if rule is None:
+        raise UserError(f"{path}:{number}: an event needs a rule")
+    if rule not in table:
+        raise UserError(f"{path}:{number}: unknown rule {rule!r} for the {semantics} semantics (rules: {', '.join(table)})")
+    if "state" in data:
+        _check_state(path, number, data["state"])
+    for name in ("actor", "child", "to", "cmd", "query", "reaction", "event"):
+        if name in data and not isinstance(data[name], str):
+            raise UserError(f"{path}:{number}: {name} must be a string")
+    if "match" in data and not (isinstance(data["match"], int) or (
+            isinstance(data["match"], list) and all(isinstance(n, str) for n in data["match"]))):
+        raise UserError(f"{path}:{number}: match must be an index or a list of node names")
+    known = table[rule] | COMMON
+    return Event(number, data, {k: v for k, v in data.items() if k not in known})

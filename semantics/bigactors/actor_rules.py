@@ -1,0 +1,36 @@
+"""The actor semantics of Fig 3.6, over the same machinery as the BigActor semantics:
+configurations ``⟨α | μ⟩`` (no host, no requests, no bigraph) and five rules.
+
+    ⟨nil : a⟩ ⟨fun : a⟩ ⟨new : a, a'⟩ ⟨rcv : a, ⟨a ⇐ v⟩⟩   as in Fig 3.13
+    ⟨snd : a, ⟨a' ⇐ v⟩⟩   [E ⊢ send(a', v); b]_a   →   [E ⊢ b]_a, μ with ⟨a' ⇐ v⟩
+
+Sending is direct: no request, no host, no link.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from semantics.bigactors.behaviour import Send
+from semantics.bigactors.rules import Outcome, at_command, fun, new, nil, rcv
+from semantics.bigactors.configuration import Configuration, Message
+from semantics.bigactors.system import System
+from semantics.transitions import Label, Refusal, Transition
+from semantics.bigactors.values import to_json
+
+
+def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
+    """⟨snd : a, ⟨a' ⇐ v⟩⟩: the message goes straight into μ (Fig 3.6)."""
+    for found in at_command(c, only, (Send,), "snd", "the message and its address have values"):
+        if isinstance(found, Refusal):
+            yield found
+            continue
+        a, step, command, alpha = found
+        message = Message(command.to, command.value)
+        target = c.replace(actors=alpha, messages=c.messages + (message,))
+        event = {"rule": "snd", "actor": a, "to": command.to, "value": to_json(command.value)}
+        yield Transition(Label("snd", a, (str(message),)), target, event, message=message)
+
+
+RULES = (nil, fun, new, snd, rcv)
+"""The rules of Fig 3.6."""

@@ -1,0 +1,103 @@
+"""Invariants a spec states about configurations (``invariant NAME = e;``): boolean
+expressions of the host language over the functions below, which read the
+configuration ``⟨α | host | μ | η | B⟩``.
+
+    observe(n, "Q")   [[Q]] at node n (a bigraph, or a list of bigActors for HOSTED_AT)
+    env(a, "x")       the value of bigActor a's variable x
+    alive(a)          a ∈ Dom(α)          host(a)   host(a), a node name
+    pending()         |η|   pending(a): a's requests     messages(): |μ|   messages(a)
+    terminal()        Def 3.9
+
+    e.g.  invariant t1_somewhere = contains(observe(room, "CHILDREN(HOST)"), t1) || pending() > 0;
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from semantics.bigactors.behaviour import Expr
+from semantics.bigactors.configuration import Configuration
+from semantics.errors import Position
+from semantics.bigactors.host_language import BUILTINS, EvalError, evaluate
+from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
+from semantics.bigactors.values import ActorName, ListV, NodeName, Value, show, type_name
+
+CONFIGURATION_FUNCTIONS = {
+    "observe": frozenset({2}),
+    "env": frozenset({2}),
+    "alive": frozenset({1}),
+    "host": frozenset({1}),
+    "pending": frozenset({0, 1}),
+    "messages": frozenset({0, 1}),
+    "terminal": frozenset({0}),
+}
+"""The functions an invariant may call besides the host language's, and their arities."""
+
+
+@dataclass(frozen=True)
+class Invariant:
+    name: str
+    expr: Expr
+    position: Position | None = None
+
+    def check(self, c: Configuration) -> str | None:
+        """None if the invariant holds at c; else why not."""
+        try:
+            value = evaluate(self.expr, {}, "invariant", functions_at(c))
+        except EvalError as e:
+            return f"{self.name} has no value here: {e}"
+        if value is not True:
+            if value is False:
+                return f"{self.name} is false: {self.expr}"
+            return f"{self.name} is {type_name(value)}, {show(value)}, not a boolean"
+        return None
+
+
+def _actor(value: Value, function: str) -> str:
+    if not isinstance(value, ActorName):
+        raise EvalError(f"{function}() needs a bigActor, got {type_name(value)} {show(value)}")
+    return value.name
+
+
+def functions_at(c: Configuration) -> dict[str, tuple[frozenset[int], Callable]]:
+    """The built-in functions, and those reading configuration c."""
+
+    def observe(node, query):
+        if not isinstance(node, NodeName) or node.name not in c.bigraph:
+            raise EvalError(f"observe() needs a node of the bigraph, got {show(node)}")
+        try:
+            result = interpret(parse_query(query), c.bigraph, node.name, c.hosted)
+        except QueryUndefined as e:
+            raise EvalError(str(e)) from None
+        return ListV(tuple(ActorName(a) for a in result)) if isinstance(result, tuple) else result
+
+    def env(actor, var):
+        a = _actor(actor, "env")
+        state = c.actor(a)
+        if state is None:
+            raise EvalError(f"{a} is not alive")
+        if var not in state.environment:
+            raise EvalError(f"{a} has no variable {var}")
+        return state.environment[var]
+
+    def host(actor):
+        h = c.host(_actor(actor, "host"))
+        if h is None:
+            raise EvalError(f"{show(actor)} has no host")
+        return NodeName(h)
+
+    def count(items, actor=None, field=None):
+        return len(items) if actor is None else sum(1 for x in items if getattr(x, field) == _actor(actor, "count"))
+
+    table = dict(BUILTINS)
+    table.update({
+        "observe": (CONFIGURATION_FUNCTIONS["observe"], observe),
+        "env": (CONFIGURATION_FUNCTIONS["env"], env),
+        "alive": (CONFIGURATION_FUNCTIONS["alive"], lambda a: c.actor(_actor(a, "alive")) is not None),
+        "host": (CONFIGURATION_FUNCTIONS["host"], host),
+        "pending": (CONFIGURATION_FUNCTIONS["pending"], lambda *a: count(c.requests, *a, "actor")),
+        "messages": (CONFIGURATION_FUNCTIONS["messages"], lambda *a: count(c.messages, *a, "to")),
+        "terminal": (CONFIGURATION_FUNCTIONS["terminal"], c.is_terminal),
+    })
+    return table

@@ -1,0 +1,444 @@
+"""Concrete bigraphs (thesis Def 2.1).
+
+``b = (V, E, ctrl, prnt, link) : ⟨m, X⟩ → ⟨n, Y⟩``: nodes V with controls from a
+signature, closed edges E, sites ``0..m-1``, regions ``0..n-1``, an acyclic parent map
+``prnt : m ⊎ V → V ⊎ n`` and a link map ``link : X ⊎ P → E ⊎ Y`` from inner names and
+ports to closed edges and outer names.
+
+A node has an identity and a control (D1).  Nodes written without an identity (BigMC's
+abstract nodes) get an internal id starting with ``#``; such ids, like the names of
+closed edges, are *support*: two bigraphs are equal when they differ only in them, and
+sibling order never matters (see :mod:`semantics.bigraphs.canonical`).
+
+    >>> K = Signature.of(Street=1, Smart=1)
+    >>> b = Bigraph(K, controls={"street2": "Street", "sp": "Smart"},
+    ...             parent={"street2": Region(0), "sp": "street2"},
+    ...             ports={"street2": ["road"], "sp": ["e"]}, outer={"road", "e"})
+    >>> b.parent("sp"), b.outer_face
+    ('street2', ⟨1, {e, road}⟩)
+
+Bigraphs are immutable.  Children and link points are indexed on construction, so that
+the queries of §2.2 cost O(1) per step (Thm 2.1).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from typing import NamedTuple, Union
+
+from semantics.errors import BigraphError
+from semantics.bigraphs.signature import Control, Signature, is_name
+
+
+class Region(NamedTuple):
+    """A root of the place graph (Milner's region), by index."""
+
+    index: int
+
+    def __repr__(self) -> str:
+        return f"Region({self.index})"
+
+
+class Site(NamedTuple):
+    """A hole of the place graph (Milner's site), by index."""
+
+    index: int
+
+    def __repr__(self) -> str:
+        return f"Site({self.index})"
+
+
+class Port(NamedTuple):
+    """Port ``index`` of ``node``: ``(v, i)`` with ``i < ar(ctrl(v))``."""
+
+    node: str
+    index: int
+
+
+class InnerName(NamedTuple):
+    """An inner name, as a point of the link graph."""
+
+    name: str
+
+
+Parent = Union[str, Region]
+"""What a node or site sits in: a node id or a region."""
+
+Place = Union[str, Site]
+"""What sits in a parent: a node id or a site."""
+
+Point = Union[Port, InnerName]
+
+
+class Interface(NamedTuple):
+    """A face ``⟨width, names⟩``: number of sites (or regions) and set of names."""
+
+    width: int
+    names: frozenset[str]
+
+    def __str__(self) -> str:
+        names = f"{{{', '.join(sorted(self.names))}}}" if self.names else "∅"
+        return f"⟨{self.width}, {names}⟩"
+
+    __repr__ = __str__
+
+
+ANONYMOUS = "#"
+"""Prefix of the internal ids of anonymous nodes; never valid in a term."""
+
+
+def is_anonymous(node: str) -> bool:
+    """Whether a node id is internal support rather than an identity the user gave."""
+    return node.startswith(ANONYMOUS)
+
+
+_set = object.__setattr__
+
+
+class Bigraph:
+    """An immutable concrete bigraph with its interface ``⟨m, X⟩ → ⟨n, Y⟩``."""
+
+    __slots__ = (
+        "signature",
+        "_control",
+        "_parent",
+        "_site_parent",
+        "_ports",
+        "_inner",
+        "outer",
+        "edges",
+        "regions",
+        "_children",
+        "_node_children",
+        "_points",
+        "_by_control",
+        "_canonical",
+        "_key",
+        "_hash",
+        "_text",
+    )
+
+    signature: Signature
+    outer: frozenset[str]
+    edges: frozenset[str]
+    regions: int
+
+    def __init__(
+        self,
+        signature: Signature,
+        *,
+        controls: Mapping[str, str],
+        parent: Mapping[str, Parent],
+        ports: Mapping[str, Sequence[str]] | None = None,
+        site_parents: Sequence[Parent] = (),
+        regions: int = 1,
+        outer: Iterable[str] = (),
+        edges: Iterable[str] = (),
+        inner: Mapping[str, str] | None = None,
+    ) -> None:
+        ports = ports or {}
+        port_table = {v: tuple(ports.get(v, ())) for v in controls}
+        _validate(
+            signature, controls, parent, port_table, site_parents, regions,
+            frozenset(outer), frozenset(edges), dict(inner or {}), set(ports) - set(controls),
+        )
+        self._setup(
+            signature, dict(controls), dict(parent), port_table, tuple(site_parents),
+            regions, frozenset(outer), frozenset(edges), dict(inner or {}),
+        )
+
+    @classmethod
+    def trusted(
+        cls,
+        signature: Signature,
+        controls: dict[str, str],
+        parent: dict[str, Parent],
+        ports: dict[str, tuple[str, ...]],
+        site_parents: tuple[Parent, ...],
+        regions: int,
+        outer: frozenset[str],
+        edges: frozenset[str],
+        inner: dict[str, str],
+    ) -> Bigraph:
+        """Build without validation, for operations whose result is well formed by
+        construction (composition, tensor, rewriting); the tests check that claim."""
+        b = cls.__new__(cls)
+        b._setup(signature, controls, parent, ports, site_parents, regions, outer, edges, inner)
+        return b
+
+    def _setup(
+        self,
+        signature: Signature,
+        controls: dict[str, str],
+        parent: dict[str, Parent],
+        ports: dict[str, tuple[str, ...]],
+        site_parents: tuple[Parent, ...],
+        regions: int,
+        outer: frozenset[str],
+        edges: frozenset[str],
+        inner: dict[str, str],
+    ) -> None:
+        points: dict[str, list[Point]] = {}
+        for v, links in ports.items():
+            for i, link in enumerate(links):
+                points.setdefault(link, []).append(Port(v, i))
+        for x, link in inner.items():
+            points.setdefault(link, []).append(InnerName(x))
+        # Lean support: an edge with no point is invisible, so it is not kept.
+        edges = frozenset(e for e in edges if e in points)
+        node_children: dict[Parent, list[str]] = {}
+        for v, p in parent.items():
+            node_children.setdefault(p, []).append(v)
+        site_children: dict[Parent, list[Site]] = {}
+        for j, p in enumerate(site_parents):
+            site_children.setdefault(p, []).append(Site(j))
+        by_control: dict[str, list[str]] = {}
+        for v, c in controls.items():
+            by_control.setdefault(c, []).append(v)
+        # (set past __setattr__, which refuses every change once the bigraph exists)
+        _set(self, "signature", signature)
+        _set(self, "_control", controls)
+        _set(self, "_parent", parent)
+        _set(self, "_site_parent", site_parents)
+        _set(self, "_ports", ports)
+        _set(self, "_inner", inner)
+        _set(self, "outer", outer)
+        _set(self, "edges", edges)
+        _set(self, "regions", regions)
+        # Children in a fixed order (node ids sorted, then sites), so that everything that
+        # walks a bigraph — matching, printing — does so the same way every time.
+        node_table = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
+        _set(self, "_node_children", node_table)
+        _set(self, "_children", {p: node_table.get(p, ()) + tuple(site_children.get(p, ()))
+                                 for p in node_children.keys() | site_children.keys()})
+        _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
+        _set(self, "_by_control", {c: tuple(sorted(vs)) for c, vs in by_control.items()})
+        for cache in ("_canonical", "_key", "_hash", "_text"):
+            _set(self, cache, None)
+
+    def __setattr__(self, name: str, value) -> None:
+        raise AttributeError(f"a bigraph is immutable: {name} cannot be set (build a new one)")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"a bigraph is immutable: {name} cannot be deleted")
+
+    def _cache(self, name: str, value):
+        """Remember a value computed from the bigraph (its canonical form, key, hash, text)."""
+        _set(self, name, value)
+        return value
+
+    # -- the five components and the interface --------------------------------------
+
+    @property
+    def nodes(self) -> Iterable[str]:
+        """V, the node ids."""
+        return self._control.keys()
+
+    def __contains__(self, node: object) -> bool:
+        return node in self._control
+
+    def __len__(self) -> int:
+        return len(self._control)
+
+    def control(self, node: str) -> Control:
+        """ctrl(v)."""
+        return self.signature[self._control[node]]
+
+    def control_name(self, node: str) -> str:
+        return self._control[node]
+
+    def parent(self, node: str) -> Parent:
+        """prnt(v) for a node."""
+        return self._parent[node]
+
+    def site_parent(self, site: int) -> Parent:
+        """prnt(j) for site j."""
+        return self._site_parent[site]
+
+    @property
+    def sites(self) -> int:
+        """m, the number of sites."""
+        return len(self._site_parent)
+
+    def ports(self, node: str) -> tuple[str, ...]:
+        """The link of each port of ``node``, in port order."""
+        return self._ports[node]
+
+    def link(self, node: str, port: int) -> str:
+        """link((v, i))."""
+        return self._ports[node][port]
+
+    @property
+    def inner(self) -> Mapping[str, str]:
+        """The link of each inner name."""
+        return self._inner
+
+    @property
+    def inner_face(self) -> Interface:
+        return Interface(self.sites, frozenset(self._inner))
+
+    @property
+    def outer_face(self) -> Interface:
+        return Interface(self.regions, self.outer)
+
+    # -- indexes ---------------------------------------------------------------------
+
+    def children(self, parent: Parent) -> tuple[Place, ...]:
+        """Nodes and sites whose parent is ``parent`` (a node id or a region)."""
+        return self._children.get(parent, ())
+
+    def node_children(self, parent: Parent) -> tuple[str, ...]:
+        return self._node_children.get(parent, ())
+
+    def points(self, link: str) -> tuple[Point, ...]:
+        """The ports and inner names linked to ``link`` (an edge or an outer name)."""
+        return self._points.get(link, ())
+
+    def links_of(self, node: str) -> frozenset[str]:
+        """Lks(v): the links of the ports of ``node`` (Def 3.14)."""
+        return frozenset(self._ports[node])
+
+    def nodes_of_control(self, control: str) -> tuple[str, ...]:
+        return self._by_control.get(control, ())
+
+    def ancestors(self, place: Parent) -> Iterable[Parent]:
+        """The parents of ``place`` up to its region, nearest first."""
+        while isinstance(place, str):
+            place = self._parent[place]
+            yield place
+
+    def descendants(self, parent: Parent) -> list[Place]:
+        """Everything below ``parent`` (nodes and sites), parents before children."""
+        found: list[Place] = []
+        stack = list(reversed(self.children(parent)))
+        while stack:
+            place = stack.pop()
+            found.append(place)
+            if isinstance(place, str):
+                stack.extend(reversed(self.children(place)))
+        return found
+
+    def is_ground(self) -> bool:
+        """No sites and no inner names: ``⟨0, ∅⟩ → ⟨n, Y⟩``."""
+        return not self._site_parent and not self._inner
+
+    @property
+    def anonymous(self) -> bool:
+        """Whether some node has no identity of its own (BigMC-style nodes)."""
+        return any(is_anonymous(v) for v in self._control)
+
+    # -- value semantics -------------------------------------------------------------
+
+    def fingerprint(self) -> str:
+        """A hex digest, the same in every process, equal for equal bigraphs."""
+        from semantics.bigraphs.canonical import canonical
+
+        return canonical(self).fingerprint
+
+    def __hash__(self) -> int:
+        found = self._hash
+        if found is None:
+            from semantics.bigraphs.canonical import canonical, exact_key
+
+            key = exact_key(self)
+            found = self._cache("_hash", hash(key) if key is not None else canonical(self).hash)
+        return found
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Bigraph):
+            return NotImplemented
+        from semantics.bigraphs.canonical import equal
+
+        return equal(self, other)
+
+    def _repr_svg_(self) -> str | None:
+        """Jupyter's picture of the bigraph (semantics.bigraphs.display: None until a renderer is registered)."""
+        from semantics.bigraphs.display import svg_of
+
+        return svg_of(self)
+
+    def __str__(self) -> str:
+        # Printed once: labels, traces and the trace checker all print the same values.
+        if self._text is None:
+            from semantics.bigraphs.terms import format_term
+
+            self._cache("_text", format_term(self))
+        return self._text
+
+    def __repr__(self) -> str:
+        return f"Bigraph({str(self)!r})"
+
+
+def _validate(
+    signature: Signature,
+    controls: Mapping[str, str],
+    parent: Mapping[str, Parent],
+    ports: Mapping[str, tuple[str, ...]],
+    site_parents: Sequence[Parent],
+    regions: int,
+    outer: frozenset[str],
+    edges: frozenset[str],
+    inner: Mapping[str, str],
+    stray_ports: set[str],
+) -> None:
+    if regions < 0:
+        raise BigraphError(f"a bigraph cannot have {regions} regions")
+    if stray_ports:
+        raise BigraphError(f"ports given for unknown nodes: {', '.join(sorted(stray_ports))}")
+    for v, c in controls.items():
+        if not (is_name(v) or is_anonymous(v)):
+            raise BigraphError(f"node id {v!r} is not a valid name")
+        if c not in signature:
+            raise BigraphError(f"node {v} has control {c}, which the signature does not declare")
+    for name in outer | set(inner):
+        if not is_name(name):
+            raise BigraphError(f"link name {name!r} is not a valid name")
+    if outer & edges:
+        raise BigraphError(
+            f"names used both as outer names and as closed edges: {', '.join(sorted(outer & edges))}"
+        )
+    links = outer | edges
+    for v, links_of_v in ports.items():
+        arity = signature[controls[v]].arity
+        if len(links_of_v) != arity:
+            raise BigraphError(
+                f"node {v} has control {controls[v]} of arity {arity} but {len(links_of_v)} links"
+            )
+        for i, link in enumerate(links_of_v):
+            if link not in links:
+                raise BigraphError(f"port {i} of node {v} is linked to {link}, which is neither an edge nor an outer name")
+    for x, link in inner.items():
+        if link not in links:
+            raise BigraphError(f"inner name {x} is linked to {link}, which is neither an edge nor an outer name")
+    missing = set(controls) - set(parent)
+    if missing:
+        raise BigraphError(f"nodes without a parent: {', '.join(sorted(missing))}")
+    extra = set(parent) - set(controls)
+    if extra:
+        raise BigraphError(f"parents given for unknown nodes: {', '.join(sorted(extra))}")
+
+    def check_parent(what: str, p: Parent) -> None:
+        if isinstance(p, Region):
+            if not 0 <= p.index < regions:
+                raise BigraphError(f"{what} is in region {p.index}, but there are {regions} regions")
+        elif p not in controls:
+            raise BigraphError(f"{what} has parent {p}, which is not a node")
+
+    for v, p in parent.items():
+        check_parent(f"node {v}", p)
+    for j, p in enumerate(site_parents):
+        check_parent(f"site {j}", p)
+    # prnt must be acyclic: every chain of parents ends in a region.
+    settled: set[str] = set()
+    for v in controls:
+        chain: list[str] = []
+        on_chain: set[str] = set()
+        p: Parent = v
+        while isinstance(p, str) and p not in settled:
+            if p in on_chain:
+                cycle = chain[chain.index(p):] + [p]
+                raise BigraphError("the parent map has a cycle: " + " → ".join(cycle))
+            chain.append(p)
+            on_chain.add(p)
+            p = parent[p]
+        settled.update(chain)

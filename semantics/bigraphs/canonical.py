@@ -1,0 +1,299 @@
+"""Equality of bigraphs and a fingerprint that is stable across processes.
+
+Two bigraphs are equal when one is the other up to a renaming of its *support*: the
+internal ids of anonymous nodes (D1) and the names of closed edges.  Node identities
+the user gave, outer and inner names, site and region indices are kept; sibling order
+never mattered, since the parent map is a map.
+
+The fingerprint is an isomorphism invariant computed by hashing (blake2b, never
+Python's salted ``hash``): subtree hashes bottom-up (Aho–Hopcroft–Ullman) with the
+links of each port, where closed edges are coloured by iterated refinement over the
+positions of their ports.  Equal fingerprints are confirmed by an exact check: an
+isomorphism is proposed by pairing nodes with equal hashes and verified; where that
+fails (hash ties between nodes that edges tell apart, or a collision) networkx's exact
+VF2 matcher decides.  So a visited set keyed by fingerprints never merges distinct
+states silently.
+
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> from semantics.bigraphs.signature import Signature
+    >>> K = Signature.of(a=0, b=0, c=0)
+    >>> parse_term("a | b.c", K) == parse_term("b.c | a", K)
+    True
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+
+import networkx as nx
+from networkx.algorithms.isomorphism import DiGraphMatcher
+
+from semantics.bigraphs.bigraph import Bigraph, InnerName, Parent, Place, Region, Site, is_anonymous
+
+
+def _h(*parts: object) -> bytes:
+    return hashlib.blake2b(repr(parts).encode(), digest_size=16).digest()
+
+
+_SITE_TOKENS: dict[int, bytes] = {}
+
+
+def _site_token(j: int) -> bytes:
+    token = _SITE_TOKENS.get(j)
+    if token is None:
+        token = _SITE_TOKENS[j] = _h("site", j)
+    return token
+
+
+@dataclass(frozen=True)
+class Canonical:
+    """The invariant hashes of one bigraph, kept with it (it is immutable)."""
+
+    fingerprint: str
+    hash: int
+    subtree: dict[str, bytes]
+    edge_color: dict[str, bytes]
+
+
+def canonical(b: Bigraph) -> Canonical:
+    """The invariant hashes of ``b``, computed once."""
+    found = b._canonical
+    if found is None:
+        key = exact_key(b)
+        if key is not None:
+            digest = _h("exact", key)
+            found = Canonical(digest.hex(), int.from_bytes(digest[:8], "big"), {}, {})
+        else:
+            found = _compute(b)
+        b._cache("_canonical", found)
+    return found
+
+
+_IDLE = "-"  # not a name, so it cannot be confused with one
+
+
+def exact_key(b: Bigraph) -> tuple | None:
+    """A complete description of ``b`` up to support, as nested tuples (AHU with the
+    labels themselves rather than their hashes): equal keys exactly when the bigraphs are
+    equal.  It exists when every closed edge is an idle port (one port, no inner name),
+    as in BigMC's and the original runtime's models; with other edges, None."""
+    found = b._key
+    if found is None:
+        found = b._cache("_key", _exact_key(b) or ())
+    return found or None
+
+
+def _exact_key(b: Bigraph) -> tuple | None:
+    for e in b.edges:
+        points = b.points(e)
+        if len(points) != 1 or isinstance(points[0], InnerName):
+            return None
+    idle = b.edges
+
+    def link(l: str):
+        return _IDLE if l in idle else l
+
+    subtree: dict[str, tuple] = {}
+    order = [v for i in range(b.regions) for v in b.descendants(Region(i)) if isinstance(v, str)]
+    for v in reversed(order):
+        children = b.children(v)
+        subtree[v] = (
+            "" if is_anonymous(v) else v,
+            b.control_name(v),
+            tuple(link(l) for l in b.ports(v)),
+            tuple(sorted(subtree[c] if isinstance(c, str) else ("$", c.index) for c in children)),
+        )
+    regions = tuple(
+        tuple(sorted(subtree[c] if isinstance(c, str) else ("$", c.index) for c in b.children(Region(i))))
+        for i in range(b.regions)
+    )
+    return ("bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), tuple(sorted(b.inner.items())))
+
+
+def _compute(b: Bigraph) -> Canonical:
+    edge_color = {
+        e: _h("edge", tuple(sorted(p.name for p in b.points(e) if isinstance(p, InnerName))))
+        for e in b.edges
+    }
+    classes = len(set(edge_color.values()))
+    order = [v for i in range(b.regions) for v in b.descendants(Region(i)) if isinstance(v, str)]
+    while True:
+        subtree = _subtrees(b, order, edge_color)
+        if not b.edges:
+            break
+        context = _contexts(b, order, subtree)
+        refined = {
+            e: _h(
+                edge_color[e],
+                tuple(sorted((context[p.node], p.index) for p in b.points(e) if not isinstance(p, InnerName))),
+            )
+            for e in b.edges
+        }
+        if len(set(refined.values())) == classes:
+            break
+        edge_color, classes = refined, len(set(refined.values()))
+    regions = tuple(
+        _h("region", tuple(sorted(_token(c, subtree) for c in b.children(Region(i)))))
+        for i in range(b.regions)
+    )
+    inner = tuple(sorted((x, _link_token(b, link, edge_color)) for x, link in b.inner.items()))
+    digest = _h(
+        "bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), inner,
+        tuple(sorted(edge_color.values())),
+    )
+    return Canonical(digest.hex(), int.from_bytes(digest[:8], "big"), subtree, edge_color)
+
+
+def _link_token(b: Bigraph, link: str, edge_color: dict[str, bytes]) -> tuple[str, object]:
+    return ("e", edge_color[link]) if link in b.edges else ("o", link)
+
+
+def _token(place: Place, subtree: dict[str, bytes]) -> bytes:
+    return _site_token(place.index) if isinstance(place, Site) else subtree[place]
+
+
+def _subtrees(b: Bigraph, order: list[str], edge_color: dict[str, bytes]) -> dict[str, bytes]:
+    subtree: dict[str, bytes] = {}
+    for v in reversed(order):  # children before parents
+        subtree[v] = _h(
+            "" if is_anonymous(v) else v,
+            b.control_name(v),
+            tuple(_link_token(b, link, edge_color) for link in b.ports(v)),
+            tuple(sorted(_token(c, subtree) for c in b.children(v))),
+        )
+    return subtree
+
+
+def _contexts(b: Bigraph, order: list[str], subtree: dict[str, bytes]) -> dict[str, bytes]:
+    context: dict[str, bytes] = {}
+    for v in order:  # parents before children
+        p = b.parent(v)
+        above = context[p] if isinstance(p, str) else _h("root", p.index)
+        context[v] = _h(above, subtree[v])
+    return context
+
+
+def equal(a: Bigraph, b: Bigraph) -> bool:
+    """Exact equality up to support (anonymous node ids and closed-edge names)."""
+    if a is b:
+        return True
+    if (
+        a.regions != b.regions
+        or a.sites != b.sites
+        or a.outer != b.outer
+        or a.inner.keys() != b.inner.keys()
+        or len(a) != len(b)
+        or len(a.edges) != len(b.edges)
+    ):
+        return False
+    ka, kb = exact_key(a), exact_key(b)
+    if ka is not None or kb is not None:
+        return ka == kb
+    ca, cb = canonical(a), canonical(b)
+    if ca.fingerprint != cb.fingerprint:
+        return False
+    proposal = _propose(a, b, ca, cb)
+    if proposal is not None and _verify(a, b, *proposal):
+        return True
+    return _vf2(a, b, ca, cb)
+
+
+def _propose(
+    a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical
+) -> tuple[dict[str, str], dict[str, str]] | None:
+    """Pair nodes top-down by equal subtree hash (ties in sorted order), and edges by
+    the ports the node pairing puts on them.  None if no such pairing exists."""
+    node_map: dict[str, str] = {}
+    stack: list[tuple[Parent, Parent]] = [(Region(i), Region(i)) for i in range(a.regions)]
+    while stack:
+        pa, pb = stack.pop()
+        groups: dict[bytes, list[str]] = {}
+        for c in a.node_children(pa):
+            groups.setdefault(ca.subtree[c], []).append(c)
+        targets: dict[bytes, list[str]] = {}
+        for c in b.node_children(pb):
+            targets.setdefault(cb.subtree[c], []).append(c)
+        if groups.keys() != targets.keys():
+            return None
+        for key, sources in groups.items():
+            if len(sources) != len(targets[key]):
+                return None
+            for v, w in zip(sources, targets[key]):
+                node_map[v] = w
+                stack.append((v, w))
+    edge_map: dict[str, str] = {}
+    for v, w in node_map.items():
+        for la, lb in zip(a.ports(v), b.ports(w)):
+            if la in a.edges:
+                if edge_map.setdefault(la, lb) != lb:
+                    return None
+    for x, la in a.inner.items():
+        if la in a.edges and edge_map.setdefault(la, b.inner[x]) != b.inner[x]:
+            return None
+    return node_map, edge_map
+
+
+def _verify(a: Bigraph, b: Bigraph, node_map: dict[str, str], edge_map: dict[str, str]) -> bool:
+    if len(node_map) != len(a) or len(set(node_map.values())) != len(b):
+        return False
+    if set(edge_map) != set(a.edges) or set(edge_map.values()) != set(b.edges):
+        return False
+
+    def place(p: Parent) -> Parent:
+        return p if isinstance(p, Region) else node_map[p]
+
+    def link(la: str) -> str:
+        return edge_map[la] if la in a.edges else la
+
+    for v, w in node_map.items():
+        if is_anonymous(v) != is_anonymous(w) or (not is_anonymous(v) and v != w):
+            return False
+        if a.control_name(v) != b.control_name(w) or place(a.parent(v)) != b.parent(w):
+            return False
+        if tuple(link(la) for la in a.ports(v)) != b.ports(w):
+            return False
+    if any(place(a.site_parent(j)) != b.site_parent(j) for j in range(a.sites)):
+        return False
+    return all(link(la) == b.inner[x] for x, la in a.inner.items())
+
+
+def _vf2(a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical) -> bool:
+    matcher = DiGraphMatcher(
+        _graph(a, ca), _graph(b, cb), node_match=lambda x, y: x["label"] == y["label"]
+    )
+    return matcher.is_isomorphic()
+
+
+def _graph(b: Bigraph, c: Canonical) -> nx.DiGraph:
+    """The bigraph as a labelled digraph whose isomorphisms are exactly the renamings
+    of support that preserve everything else."""
+    g = nx.DiGraph()
+    for i in range(b.regions):
+        g.add_node(("region", i), label=("region", i))
+    for name in b.outer:
+        g.add_node(("outer", name), label=("outer", name))
+    for e in b.edges:
+        g.add_node(("edge", e), label=("edge", c.edge_color[e]))
+
+    def link_vertex(link: str) -> tuple[str, str]:
+        return ("edge", link) if link in b.edges else ("outer", link)
+
+    def parent_vertex(p: Parent) -> tuple[str, object]:
+        return ("region", p.index) if isinstance(p, Region) else ("node", p)
+
+    for v in b.nodes:
+        g.add_node(("node", v), label=("node", "" if is_anonymous(v) else v, b.control_name(v), c.subtree[v]))
+    for v in b.nodes:
+        g.add_edge(("node", v), parent_vertex(b.parent(v)))
+        for i, link in enumerate(b.ports(v)):
+            g.add_node(("port", v, i), label=("port", i))
+            g.add_edge(("node", v), ("port", v, i))
+            g.add_edge(("port", v, i), link_vertex(link))
+    for j in range(b.sites):
+        g.add_node(("site", j), label=("site", j))
+        g.add_edge(("site", j), parent_vertex(b.site_parent(j)))
+    for x, link in b.inner.items():
+        g.add_node(("inner", x), label=("inner", x))
+        g.add_edge(("inner", x), link_vertex(link))
+    return g

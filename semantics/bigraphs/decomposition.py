@@ -1,0 +1,196 @@
+"""Decompositions ``B = C ∘ (R ⊗ id_Z) ∘ d`` and reaction ``B' = C ∘ (R' ⊗ id_Z) ∘ d``.
+
+An :class:`~semantics.bigraphs.matching.Occurrence` says where R sits in B; this module builds the
+three bigraphs of the decomposition from it — the context C, the redex R (with the
+agent's node identities), the parameter d — so that composing them gives B back, and
+performs a reaction by composing the reactum instead (thesis §2.1, Def 2.6).
+
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> from semantics.bigraphs.signature import Signature
+    >>> from semantics.bigraphs.matching import occurrences
+    >>> K = Signature.of(a=0, b=0, c=0)
+    >>> B, R = parse_term("c.(a.b)", K), parse_term("a.$0", K)
+    >>> parts = decompose(B, R, next(occurrences(B, R)))
+    >>> print(parts.context, "|", parts.parameter)
+    c.$0 | b
+    >>> parts.recompose() == B
+    True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from semantics.bigraphs.algebra import compose, fresh_ids, fresh_names, identity, rename, tensor, with_outer_names
+from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, is_anonymous
+from semantics.errors import RuleError
+from semantics.bigraphs.matching import Occurrence
+from semantics.bigraphs.rules import Rule
+
+
+@dataclass(frozen=True)
+class Decomposition:
+    """``B = context ∘ (redex ⊗ id_Z) ∘ parameter``."""
+
+    context: Bigraph
+    redex: Bigraph
+    parameter: Bigraph
+    through: dict[str, str]
+    """Each link of B that a parameter reaches → its name in Z."""
+
+    @property
+    def names(self) -> frozenset[str]:
+        """Z: the names through which the parameter's links reach the context."""
+        return frozenset(self.through.values())
+
+    def recompose(self) -> Bigraph:
+        return self.compose_with(self.redex, self.parameter)
+
+    def compose_with(self, middle: Bigraph, parameter: Bigraph) -> Bigraph:
+        """``context ∘ (middle ⊗ id_Z) ∘ parameter``."""
+        carried = tensor(middle, identity(middle.signature, 0, self.names))
+        return compose(self.context, compose(carried, with_outer_names(parameter, self.names)))
+
+
+def decompose(agent: Bigraph, redex: Bigraph, occurrence: Occurrence) -> Decomposition:
+    """The decomposition of ``agent`` that ``occurrence`` of ``redex`` describes."""
+    B = agent
+    image = occurrence.image
+    inside = _parameter_nodes(B, occurrence.parameters)
+    through = _z_names(B, inside, reserved=redex.outer)
+    parameter = _parameter(B, list(occurrence.parameters), through)
+    context_nodes = [v for v in B.nodes if v not in image and v not in inside]
+    edge_images = set(occurrence.edges.values())
+    inner = {y: occurrence.links[y] for y in redex.outer}
+    inner.update({z: link for link, z in through.items()})
+    context = Bigraph.trusted(
+        B.signature,
+        {v: B.control_name(v) for v in context_nodes},
+        {v: B.parent(v) for v in context_nodes},
+        {v: B.ports(v) for v in context_nodes},
+        occurrence.places,
+        B.regions,
+        B.outer,
+        frozenset(e for e in B.edges if e not in edge_images),
+        inner,
+    )
+    renamed = rename(redex, dict(occurrence.nodes), dict(occurrence.edges))
+    return Decomposition(context, renamed, parameter, through)
+
+
+def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
+    """``B' = C ∘ (R' ⊗ id_Z) ∘ d'`` where ``B = C ∘ (R ⊗ id_Z) ∘ d`` is the occurrence
+    and ``d'`` gives site k of R' the parameter of site ``η(k)`` of R.
+
+    Nodes of R' that correspond to nodes of R keep the identity of the agent's node;
+    created nodes get the identity written in the rule, or a fresh anonymous one.
+    Raises :class:`RuleError` if a created identity already exists.
+
+    The result is built in one pass — the context's nodes as they are, the reactum's
+    in the redex's places, each kept parameter under the reactum's site — which is the
+    composition (:func:`react_by_composition` computes it so, and the tests check that
+    both agree)."""
+    B, R1 = agent, rule.reactum
+    image = occurrence.image
+    inside = _parameter_nodes(B, occurrence.parameters)
+    kept = _parameter_nodes(B, tuple(occurrence.parameters[j] for j in rule.eta))
+    context = [v for v in B.nodes if v not in image and v not in inside]
+    identities = _identities(agent, rule, occurrence, set(context) | kept)
+
+    def place(p: Parent) -> Parent:
+        return occurrence.places[p.index] if isinstance(p, Region) else identities[p]
+
+    controls = {v: B.control_name(v) for v in (*context, *kept)}
+    parent: dict[str, Parent] = {v: B.parent(v) for v in (*context, *kept)}
+    ports = {v: B.ports(v) for v in (*context, *kept)}
+    for k, j in enumerate(rule.eta):
+        for root in occurrence.parameters[j]:
+            parent[root] = place(R1.site_parent(k))
+    edges = {e: name for e, name in zip(sorted(R1.edges), fresh_names("r", B.edges | B.outer))}
+    for v1 in R1.nodes:
+        w = identities[v1]
+        controls[w] = R1.control_name(v1)
+        parent[w] = place(R1.parent(v1))
+        ports[w] = tuple(edges[l] if l in edges else occurrence.links[l] for l in R1.ports(v1))
+    reactum_edges = frozenset(edges.values())
+    return Bigraph.trusted(
+        B.signature, controls, parent, ports, (), B.regions, B.outer,
+        (B.edges - set(occurrence.edges.values())) | reactum_edges, {},
+    )
+
+
+def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
+    """The same reaction, literally as a composition: ``C ∘ (R' ⊗ id_Z) ∘ d'``."""
+    parts = decompose(agent, rule.redex, occurrence)
+    remaining = set(parts.context.nodes) | set(parts.parameter.nodes)
+    identities = _identities(agent, rule, occurrence, remaining)
+    parameter = _parameter(agent, [occurrence.parameters[j] for j in rule.eta], parts.through)
+    return parts.compose_with(rename(rule.reactum, identities, {}), parameter)
+
+
+def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: set[str]) -> dict[str, str]:
+    """The node of B' each node of R' is: the agent's node it corresponds to, the id the
+    rule writes, or a fresh anonymous id."""
+    created = [v for v in rule.reactum.nodes if v not in rule.correspondence and not is_anonymous(v)]
+    clash = sorted(v for v in created if v in remaining)
+    if clash:
+        raise RuleError(
+            f"{rule.label} creates the node{'s' if len(clash) > 1 else ''} {', '.join(clash)}, "
+            "which the bigraph already has"
+        )
+    fresh = fresh_ids(agent.nodes)
+    return {
+        v: occurrence.nodes[rule.correspondence[v]] if v in rule.correspondence
+        else next(fresh) if is_anonymous(v) else v
+        for v in rule.reactum.nodes
+    }
+
+
+def _parameter_nodes(B: Bigraph, parameters: tuple[frozenset[Place], ...]) -> set[str]:
+    """Every node inside some parameter."""
+    found: set[str] = set()
+    for roots in parameters:
+        for root in roots:
+            if isinstance(root, str):
+                found.add(root)
+                found.update(p for p in B.descendants(root) if isinstance(p, str))
+    return found
+
+
+def _z_names(B: Bigraph, inside: set[str], reserved: frozenset[str]) -> dict[str, str]:
+    """A name in Z for each link of B that a parameter node's port reaches.
+
+    An outer name keeps its name, primed (``wifi'``) if the redex uses it too; edges
+    get fresh names ``z0, z1, …``."""
+    links = sorted({l for v in inside for l in B.ports(v)})
+    taken = set(reserved) | set(B.outer)
+    fresh = fresh_names("z", taken)
+    chosen: dict[str, str] = {}
+    for link in links:
+        if link in B.outer:
+            name = link
+            while name in reserved or (name != link and name in taken):
+                name += "'"
+            taken.add(name)
+            chosen[link] = name
+        else:
+            chosen[link] = next(fresh)
+    return chosen
+
+
+def _parameter(B: Bigraph, parameters: list[frozenset[Place]], z_names: dict[str, str]) -> Bigraph:
+    """The ground bigraph whose region j holds ``parameters[j]``, linked through Z."""
+    controls: dict[str, str] = {}
+    parent: dict[str, Parent] = {}
+    ports: dict[str, tuple[str, ...]] = {}
+    for j, roots in enumerate(parameters):
+        for root in roots:
+            parent[root] = Region(j)
+            for p in [root, *B.descendants(root)]:
+                controls[p] = B.control_name(p)
+                ports[p] = tuple(z_names[l] for l in B.ports(p))
+                if p != root:
+                    parent[p] = B.parent(p)
+    used = frozenset(l for ls in ports.values() for l in ls)
+    return Bigraph.trusted(B.signature, controls, parent, ports, (), len(parameters), used, frozenset(), {})
+

@@ -1,0 +1,274 @@
+"""Matching: every occurrence of a redex R in an agent B (thesis §2.1, *Dynamics*).
+
+An occurrence is a decomposition ``B = C ∘ (R ⊗ id_Z) ∘ d`` (Milner's form: the identity
+on Z carries the links of the parameters d through R).  It is found by a backtracking
+embedding that follows the definition:
+
+1. every node of R goes to a distinct node of B with the same control (and the same
+   identity, if the redex node has one — D1);
+2. a node's R-parent goes to its B-parent; the nodes of one region of R sit in one place
+   of B (that region's place in the context C);
+3. a node of R with no site below it has exactly the children R gives it; the other
+   children of a node go, all of them, into its sites; at a region, the children of the
+   place that R does not name stay in C or go into the region's sites — each way of
+   dealing them out is a distinct occurrence (every decomposition is a distinct reaction);
+4. each port of R is linked as in B: a name of the model (D2: declared, or a link of the
+   current bigraph) to that very outer name of B, any other name — a variable — to one
+   link of B, the same for all its ports; a closed edge of R to a closed edge of B with
+   no point outside the redex;
+5. the places of R's regions are in C, and every node around them is active (BigMC's
+   ``%passive``: no reaction inside a passive node).
+
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> from semantics.bigraphs.signature import Signature
+    >>> K = Signature.of(a=0, b=0)
+    >>> B = parse_term("a.b | a", K)
+    >>> len(list(occurrences(B, parse_term("a.$0", K))))
+    2
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass
+
+from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, Site, is_anonymous
+
+
+@dataclass(frozen=True)
+class Occurrence:
+    """Where R sits in B: ``B = C ∘ (R ⊗ id_Z) ∘ d``."""
+
+    nodes: Mapping[str, str]
+    """Each node of R → the node of B it is."""
+    places: tuple[Parent, ...]
+    """Region i of R → the place of B (node or region) it sits in, i.e. C's site i."""
+    parameters: tuple[frozenset[Place], ...]
+    """Site j of R → the children of B that its parameter d_j holds."""
+    links: Mapping[str, str]
+    """Each outer name of R → the link of B it is joined to."""
+    edges: Mapping[str, str]
+    """Each closed edge of R → the closed edge of B it is."""
+
+    def key(self) -> tuple:
+        """A hashable summary: equal keys, equal occurrences."""
+        return (
+            tuple(sorted(self.nodes.items())),
+            self.places,
+            tuple(tuple(sorted(map(repr, p))) for p in self.parameters),
+            tuple(sorted(self.links.items())),
+            tuple(sorted(self.edges.items())),
+        )
+
+    @property
+    def image(self) -> frozenset[str]:
+        """The nodes of B that the redex's nodes are."""
+        return frozenset(self.nodes.values())
+
+
+def occurrences(agent: Bigraph, redex: Bigraph, literal: Iterable[str] = ()) -> Iterator[Occurrence]:
+    """Every occurrence of ``redex`` in ``agent``, in a deterministic order.
+
+    ``literal``: the outer names of the redex that match only the outer name of the
+    agent with the same name (D2); the others are variables.  The agent must be ground
+    and the redex must have no inner names (a rule's redex never has)."""
+    if not agent.is_ground():
+        raise ValueError("matching needs a ground agent (no sites, no inner names)")
+    if redex.inner:
+        raise ValueError("a redex has no inner names")
+    return _Matcher(agent, redex, frozenset(literal)).run()
+
+
+class _Matcher:
+    def __init__(self, agent: Bigraph, redex: Bigraph, literal: frozenset[str]) -> None:
+        self.B = agent
+        self.R = redex
+        self.literal = literal
+        self.order = [
+            v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)
+        ]
+        self.f: dict[str, str] = {}
+        self.used: set[str] = set()
+        self.places: list[Parent | None] = [None] * redex.regions
+        self.links: dict[str, str] = {}
+        self.edges: dict[str, str] = {}
+        self.edge_images: set[str] = set()
+
+    def run(self) -> Iterator[Occurrence]:
+        for name in self.R.outer:
+            if name in self.literal:
+                # D2: a name of the model is joined to that very outer name of B.
+                if name not in self.B.outer:
+                    return
+                self.links[name] = name
+            elif not self.R.points(name):
+                return  # an idle variable would be joined to any link at all
+        yield from self._assign(0)
+
+    # -- 1, 2, 4: nodes, their places, their links ------------------------------------
+
+    def _candidates(self, v: str) -> Iterable[str]:
+        R, B = self.R, self.B
+        control = R.control_name(v)
+        parent = R.parent(v)
+        if not is_anonymous(v):
+            pool: Iterable[str] = (v,) if v in B else ()
+        elif isinstance(parent, str):
+            pool = B.node_children(self.f[parent])
+        elif self.places[parent.index] is not None:
+            pool = B.node_children(self.places[parent.index])
+        else:
+            pool = B.nodes_of_control(control)
+        for w in pool:
+            if w in self.used or B.control_name(w) != control:
+                continue
+            if isinstance(parent, str):
+                if B.parent(w) != self.f[parent]:
+                    continue
+            elif self.places[parent.index] is not None and B.parent(w) != self.places[parent.index]:
+                continue
+            yield w
+
+    def _assign(self, k: int) -> Iterator[Occurrence]:
+        if k == len(self.order):
+            yield from self._complete()
+            return
+        v = self.order[k]
+        parent = self.R.parent(v)
+        for w in self._candidates(v):
+            trail: list[tuple[str, str]] = []
+            fixed_place = isinstance(parent, Region) and self.places[parent.index] is None
+            if fixed_place:
+                self.places[parent.index] = self.B.parent(w)
+            if all(self._bind(lr, lb, trail) for lr, lb in zip(self.R.ports(v), self.B.ports(w))):
+                self.f[v] = w
+                self.used.add(w)
+                yield from self._assign(k + 1)
+                del self.f[v]
+                self.used.discard(w)
+            for kind, name in reversed(trail):
+                if kind == "edge":
+                    self.edge_images.discard(self.edges.pop(name))
+                else:
+                    del self.links[name]
+            if fixed_place:
+                self.places[parent.index] = None
+
+    def _bind(self, lr: str, lb: str, trail: list[tuple[str, str]]) -> bool:
+        if lr in self.R.edges:
+            if lr in self.edges:
+                return self.edges[lr] == lb
+            if lb not in self.B.edges or lb in self.edge_images:
+                return False
+            self.edges[lr] = lb
+            self.edge_images.add(lb)
+            trail.append(("edge", lr))
+            return True
+        if lr in self.links:
+            return self.links[lr] == lb
+        self.links[lr] = lb
+        trail.append(("name", lr))
+        return True
+
+    # -- 3, 5: parameters and the context ---------------------------------------------
+
+    def _complete(self) -> Iterator[Occurrence]:
+        R, B = self.R, self.B
+        image = set(self.f.values())
+        for e, b in self.edges.items():
+            # A closed edge of R is all of its image: no point of it outside the redex.
+            if len(B.points(b)) != len(R.points(e)):
+                return
+        for place in self.places:
+            if place is not None and not self._context_place(place, image, set()):
+                return
+        # What holds the redex stays out of every parameter.
+        pinned = {a for v in image for a in B.ancestors(v)}
+        # Inside a redex node, the children R does not name all go into its sites.
+        inner_choices = []
+        for u in self.order:
+            sites = [c.index for c in R.children(u) if isinstance(c, Site)]
+            named = {self.f[c] for c in R.node_children(u)}
+            extra = [c for c in B.children(self.f[u]) if c not in named]
+            if not sites:
+                if extra:
+                    return
+                continue
+            if any(c in pinned for c in extra):
+                return
+            inner_choices.append(_deal(extra, sites, keep_some=False))
+        for inner in itertools.product(*inner_choices):
+            parameters: dict[int, list[Place]] = {j: [] for j in range(R.sites)}
+            for dealt in inner:
+                for j, places in dealt.items():
+                    parameters[j].extend(places)
+            yield from self._regions(0, list(self.places), parameters, image, pinned)
+
+    def _regions(
+        self,
+        i: int,
+        places: list[Parent | None],
+        parameters: dict[int, list[Place]],
+        image: set[str],
+        pinned: set[Parent],
+    ) -> Iterator[Occurrence]:
+        """Place region i and deal out the children of its place: those R names are the
+        region's roots; the others stay in C or go into the region's sites — except
+        what is taken already, or holds the redex or another region (``pinned``)."""
+        R, B = self.R, self.B
+        if i == R.regions:
+            yield Occurrence(
+                dict(self.f),
+                tuple(places),  # type: ignore[arg-type]
+                tuple(frozenset(parameters[j]) for j in range(R.sites)),
+                dict(self.links),
+                dict(self.edges),
+            )
+            return
+        sites = [c.index for c in R.children(Region(i)) if isinstance(c, Site)]
+        taken = {p for ps in parameters.values() for p in ps}
+        if places[i] is None:
+            candidates: Iterable[Parent] = [Region(r) for r in range(B.regions)] + sorted(B.nodes)
+            candidates = [p for p in candidates if self._context_place(p, image, taken)]
+        else:
+            candidates = [places[i]]
+        for place in candidates:
+            holding = pinned | {place, *B.ancestors(place)}
+            free = [
+                c for c in B.children(place) if c not in image and c not in taken and c not in holding
+            ] if sites else []
+            for dealt in _deal(free, sites, keep_some=True):
+                for j, ps in dealt.items():
+                    parameters[j].extend(ps)
+                chosen = places[i]
+                places[i] = place
+                yield from self._regions(i + 1, places, parameters, image, holding)
+                places[i] = chosen
+                for j, ps in dealt.items():
+                    del parameters[j][len(parameters[j]) - len(ps):]
+
+    def _context_place(self, place: Parent, image: set[str], inside: set[Place]) -> bool:
+        """A place of C (not in the redex, not in a parameter) where reaction may happen."""
+        chain = [place, *self.B.ancestors(place)] if isinstance(place, str) else [place]
+        for p in chain:
+            if isinstance(p, str) and (p in image or p in inside or not self.B.control(p).active):
+                return False
+        return True
+
+
+def _deal(items: list[Place], sites: list[int], keep_some: bool) -> Iterator[dict[int, list[Place]]]:
+    """Every way to give each item to one of ``sites`` (or, if ``keep_some``, to none,
+    i.e. leave it in the context)."""
+    if not sites:
+        if items and not keep_some:
+            return
+        yield {}
+        return
+    slots: list[int | None] = [*sites, None] if keep_some else list(sites)
+    for choice in itertools.product(slots, repeat=len(items)):
+        dealt: dict[int, list[Place]] = {j: [] for j in sites}
+        for item, j in zip(items, choice):
+            if j is not None:
+                dealt[j].append(item)
+        yield dealt

@@ -1,0 +1,232 @@
+"""Queries: local observations of a bigraph around a host (thesis §2.2, §4.6).
+
+    query ::= node | CHILDREN(node) | LINKED_TO(node) | HOSTED_AT(query)
+    node  ::= HOST | PARENT(node)
+
+``[[q]]^B_h`` is a bigraph with exactly the interface of the definitions, built from the
+host outward, so its cost depends on the query and on what it observes, not on the size
+of B (Thm 2.1, Cor 2.1: the children and the points of each link are indexed):
+
+* ``[[HOST]]``, ``[[PARENT(n)]]``: one node in one region, with one site inside it, and
+  an outer name per link of the node (an edge e of B becomes the outer name ``y_e``);
+* ``[[CHILDREN(n)]]``: every child of n's node, in one region, a site inside each;
+* ``[[LINKED_TO(n)]]``: every other node sharing a link with n's node, each in its own
+  region with a site inside;
+* ``HOSTED_AT(q)``: the bigActors hosted at the nodes of ``[[q]]`` (§4.6).
+
+D3: ``PARENT(n)`` is undefined when the parent of n's node is a region, and so is any
+query built on it; :class:`QueryUndefined` says why.
+
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> B = parse_term("street1:Street[road].(sp:Smart[e] | b:Building)")
+    >>> print(interpret(parse_query("CHILDREN(PARENT(HOST))"), B, "sp"))
+    b:Building.$0 | sp:Smart[e].$1
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+from typing import Union
+
+from lark import Lark, Transformer
+
+from semantics.bigraphs.algebra import fresh_names
+from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region
+from semantics.bigraphs.matching import Occurrence
+from semantics.bigraphs.signature import is_name
+from semantics.bigraphs.syntax import run_parser
+
+
+@dataclass(frozen=True)
+class Host:
+    def __str__(self) -> str:
+        return "HOST"
+
+
+@dataclass(frozen=True)
+class ParentOf:
+    node: "NodeQuery"
+
+    def __str__(self) -> str:
+        return f"PARENT({self.node})"
+
+
+@dataclass(frozen=True)
+class ChildrenOf:
+    node: "NodeQuery"
+
+    def __str__(self) -> str:
+        return f"CHILDREN({self.node})"
+
+
+@dataclass(frozen=True)
+class LinkedTo:
+    node: "NodeQuery"
+
+    def __str__(self) -> str:
+        return f"LINKED_TO({self.node})"
+
+
+@dataclass(frozen=True)
+class HostedAt:
+    query: "Query"
+
+    def __str__(self) -> str:
+        return f"HOSTED_AT({self.query})"
+
+
+NodeQuery = Union[Host, ParentOf]
+Query = Union[Host, ParentOf, ChildrenOf, LinkedTo, HostedAt]
+
+Observation = Union[Bigraph, tuple[str, ...]]
+"""What a query gives: a bigraph, or (``HOSTED_AT``) the names of bigActors."""
+
+
+class QueryUndefined(Exception):
+    """``[[q]]^B_h`` is undefined (D3); the message says which part and why."""
+
+
+def size(query: Query) -> int:
+    """|q|, the number of terminal symbols of the query (Thm 2.1)."""
+    if isinstance(query, Host):
+        return 1
+    inner = query.query if isinstance(query, HostedAt) else query.node
+    return 1 + size(inner)
+
+
+@cache
+def _parser() -> Lark:
+    grammar = resources.files("semantics.bigraphs.grammar").joinpath("query.lark").read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr")
+
+
+class _ToQuery(Transformer):
+    def host(self, _):
+        return Host()
+
+    def parent(self, children):
+        return ParentOf(children[0])
+
+    def children(self, children):
+        return ChildrenOf(children[0])
+
+    def linked_to(self, children):
+        return LinkedTo(children[0])
+
+    def hosted_at(self, children):
+        return HostedAt(children[0])
+
+
+def parse_query(text: str, source: str = "<query>") -> Query:
+    """Read a query; a syntax error is a :class:`SourceError` with its column."""
+    return _ToQuery().transform(run_parser(_parser(), text, None, source))
+
+
+# ---- interpretation ----------------------------------------------------------------
+
+
+def observed_node(query: NodeQuery, B: Bigraph, host: str) -> str:
+    """The node that a ``node`` query denotes."""
+    if isinstance(query, Host):
+        if host not in B:
+            raise QueryUndefined(f"HOST is undefined: the host {host} is not a node of the bigraph")
+        return host
+    below = observed_node(query.node, B, host)
+    parent = B.parent(below)
+    if isinstance(parent, Region):
+        raise QueryUndefined(
+            f"{query} is undefined: the parent of {below} ({query.node}) is region {parent.index} (D3)"
+        )
+    return parent
+
+
+def observed_regions(query: Query, B: Bigraph, host: str) -> list[tuple[Parent, list[str]]]:
+    """The nodes of ``[[q]]`` region by region, each region with the place of B it sits
+    in (HOSTED_AT: those of its query)."""
+    if isinstance(query, HostedAt):
+        return observed_regions(query.query, B, host)
+    if isinstance(query, (Host, ParentOf)):
+        v = observed_node(query, B, host)
+        return [(B.parent(v), [v])]
+    n = observed_node(query.node, B, host)
+    if isinstance(query, ChildrenOf):
+        return [(n, list(B.node_children(n)))]
+    linked = sorted(
+        {p.node for link in B.ports(n) for p in B.points(link) if isinstance(p, Port) and p.node != n}
+    )
+    return [(B.parent(v), [v]) for v in linked]
+
+
+def interpret(
+    query: Query,
+    B: Bigraph,
+    host: str,
+    hosted: Mapping[str, Sequence[str]] | None = None,
+) -> Observation:
+    """``[[query]]^B_host``.  ``hosted`` maps nodes to the bigActors they host (needed by
+    ``HOSTED_AT`` only).  Raises :class:`QueryUndefined` (D3)."""
+    regions = observed_regions(query, B, host)
+    if isinstance(query, HostedAt):
+        hosted = hosted or {}
+        return tuple(sorted(a for _, nodes in regions for v in nodes for a in hosted.get(v, ())))
+    return observation(B, [nodes for _, nodes in regions])[0]
+
+
+def observation(B: Bigraph, regions: list[list[str]]) -> tuple[Bigraph, dict[str, str]]:
+    """The bigraph made of ``regions`` of nodes of B, with a site inside each node and
+    an outer name for each of their links: ``⟨#nodes, ∅⟩ → ⟨#regions, Y⟩``; and the
+    outer name given to each link of B."""
+    nodes = [v for region in regions for v in region]
+    links = sorted({l for v in nodes for l in B.ports(v)})
+    names = _outer_names(B, links)
+    observed = Bigraph.trusted(
+        B.signature,
+        {v: B.control_name(v) for v in nodes},
+        {v: Region(i) for i, region in enumerate(regions) for v in region},
+        {v: tuple(names[l] for l in B.ports(v)) for v in nodes},
+        tuple(nodes),
+        len(regions),
+        frozenset(names.values()),
+        frozenset(),
+        {},
+    )
+    return observed, names
+
+
+def _outer_names(B: Bigraph, links: list[str]) -> dict[str, str]:
+    """Outer names keep theirs; an edge e becomes ``y_e`` (or a fresh ``y…``)."""
+    names = {l: l for l in links if l in B.outer}
+    fresh = fresh_names("y", set(B.outer))
+    taken = set(B.outer)
+    for l in links:
+        if l in names:
+            continue
+        stem = l[1:].split("#", 1)[0] if l.startswith("/") else l
+        wanted = f"y_{stem}"
+        name = wanted if is_name(wanted) and wanted not in taken else next(fresh)
+        taken.add(name)
+        names[l] = name
+    return names
+
+
+def locate(query: Query, B: Bigraph, host: str) -> Occurrence | None:
+    """Where ``[[q]]`` sits in a ground B, as the matcher would say it (Def 2.7:
+    ``B = C ∘ [[q]] ∘ d``, with the identity on the parameters' names).  None when the
+    observed nodes nest in one another (``LINKED_TO`` may observe a node and its
+    child): then no such decomposition exists."""
+    regions = observed_regions(query, B, host)
+    nodes = [v for _, region in regions for v in region]
+    chosen = set(nodes)
+    if any(a in chosen for v in nodes for a in B.ancestors(v)):
+        return None
+    _, names = observation(B, [region for _, region in regions])
+    return Occurrence(
+        {v: v for v in nodes},
+        tuple(place for place, _ in regions),
+        tuple(frozenset(B.children(v)) for v in nodes),
+        {y: link for link, y in names.items()},
+        {},
+    )
