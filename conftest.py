@@ -36,7 +36,8 @@ def replay(system, script: list[str]):
     """The execution whose labels are ``script`` (each a prefix of the printed label,
     e.g. ``"⟨ctr : app2"``): at each step the one enabled transition whose label starts
     so.  Fails, saying what was enabled, if there is not exactly one."""
-    from semantics.bigactors.executions import Execution, successors
+    from semantics.bigactors.executions import successors
+    from semantics.transitions import Path as Execution
 
     c = system.initial()
     steps = []
@@ -57,7 +58,8 @@ def eager(system, until=None, max_steps: int = 2000):
     """A fair execution that serves requests as soon as they are made: a serving step
     (⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩) whenever one is enabled, else a step of the bigActor that
     moved least recently, ⟨nil⟩ last; until ``until(c)`` holds or nothing is enabled."""
-    from semantics.bigactors.executions import Execution, successors
+    from semantics.bigactors.executions import successors
+    from semantics.transitions import Path as Execution
 
     c = system.initial()
     steps = []

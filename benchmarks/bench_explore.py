@@ -59,7 +59,8 @@ OURS = r"""
 import json, resource, sys, time, tracemalloc
 sys.path.insert(0, {root!r})
 from checker.engine.explore import explore
-from checker.engine.model import BigActorSystem, ReactiveSystem
+from semantics.bigactors.executions import BigActorSystem
+from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigraphs.bgm import read_model
 from specs.language import read_spec
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from semantics.bigraphs.bigraph import Bigraph
@@ -18,6 +18,7 @@ from semantics.bigraphs.bgm import Model, read_model
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.syntax import parse
 from semantics.bigraphs.terms import TermReader
+from semantics.bigactors.system import System
 
 
 class UserError(Exception):
@@ -80,3 +81,14 @@ def read_state_log(
         except SourceError as e:
             raise UserError(str(e)) from None
     return states
+
+
+def load_system(path: str, keep_hosts: bool = False) -> System:
+    """Read a spec; ``keep_hosts`` switches on the spec's ``option keep_hosts``."""
+    from specs.language import load_spec
+
+    try:
+        system = load_spec(path)
+    except SourceError as e:
+        raise UserError(str(e)) from None
+    return replace(system, keep_hosts=True) if keep_hosts else system

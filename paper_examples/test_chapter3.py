@@ -7,7 +7,7 @@ from pathlib import Path
 
 from conftest import eager, paper_model, paper_system, replay
 from semantics.bigraphs.bigraph import Region
-from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.configuration import ActorConfiguration, Configuration
 from semantics.bigactors.executions import explain, project_actors, project_bigraphs, successors
 from semantics.bigraphs.terms import parse_term
 from semantics.bigactors.values import ListV, MapV, NodeName
@@ -40,7 +40,7 @@ def test_example_3_1_the_robots_gather_in_room0():
 
 def test_example_3_2_the_actor_trace_of_fig_3_8():
     system = paper_system("ex3_2_app_social.bas")
-    assert system.semantics == "actor" and system.initial().bigraph is None
+    assert system.semantics == "actor" and isinstance(system.initial(), ActorConfiguration)
     execution = replay(system, ["⟨snd : app", "⟨nil : app⟩", "⟨rcv : social", "⟨fun : social⟩", "⟨nil : social⟩"])
     assert [str(l) for l in execution.labels] == [
         '⟨snd : app, ⟨social ⇐ ("Nina", "Feeling good")⟩⟩',

@@ -268,7 +268,7 @@ def test_theorem_5_4_holds_under_its_hypotheses_and_they_matter():
     from checker.engine.explore import explore
     from checker.engine.spatial_properties import actuatable
     from checker.engine.theorems import check_theorem
-    from checker.engine.model import BigActorSystem
+    from semantics.bigactors.executions import BigActorSystem
 
     system = paper_system("ex5_4_oil_spill.bas")
     report = check_theorem("5.4", system)

@@ -9,7 +9,7 @@ from dataclasses import replace
 
 from checker.engine.explore import Bounds, explore
 from checker.cli.explore import explore_system
-from checker.engine.model import BigActorSystem
+from semantics.bigactors.executions import BigActorSystem
 from conftest import paper_system
 from semantics.bigactors.executions import explain
 from semantics.bigraphs.terms import parse_term

@@ -10,7 +10,7 @@ import pytest
 from checker.engine.explore import explore
 from checker.engine.properties import CHECK_MONITORS, verdicts
 from checker.engine.theorems import check_theorem
-from checker.engine.model import BigActorSystem
+from semantics.bigactors.executions import BigActorSystem
 from conftest import paper_system
 
 

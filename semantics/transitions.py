@@ -1,36 +1,93 @@
-"""Transitions and their labels, shared by the BigActor (Fig 3.13), actor (Fig 3.6)
-and, later, logical-space semantics: the one interface the explorer, the REPL and the
-trace checker use.
+"""What every semantics shares: the names of the rules, labels, transitions with their
+footprints, refusals, paths, and the :class:`Model` interface every checker runs on.
+
+A model (Stateright's ``Model``, for a semantics) has initial states, the transitions
+of a state, the reasons why what waits in a state waits, and the properties its
+source states.  The BigActor semantics (Fig 3.13), the actor semantics (Fig 3.6), the
+logical-space semantics (§5.5) and a plain bigraphical reactive system (Def 2.5) are
+all models; the explorer, the simulator, the REPL and the trace checker take any of
+them.
 
 Labels print as the thesis prints them (SEMANTICS.md §2)::
 
     ⟨req : app2, control(MOVE_HOST_TO(street1))⟩   ⟨ctr : app2, MOVE_HOST_TO(street1)⟩
     ⟨rcv : social2, ⟨social2 ⇐ photo⟩⟩               ⟨nil : app2⟩
 
-and in ASCII for terminals and files that want it (``<rcv : social2, <social2 <= …>>``).
+and in ASCII for terminals and files that want it:
+
+    >>> label = Label(RuleName.RCV, "social2", ("⟨social2 ⇐ photo⟩",))
+    >>> print(label, "|", label.ascii())
+    ⟨rcv : social2, ⟨social2 ⇐ photo⟩⟩ | <rcv : social2, <social2 <= photo>>
+    >>> label.rule is RuleName.RCV, label.rule in SERVING
+    (True, False)
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from enum import StrEnum
+from typing import TYPE_CHECKING, Any, Generic, Protocol, TypeVar, overload
 
-from semantics.bigactors.configuration import Configuration, Message, Request
+if TYPE_CHECKING:  # for annotations only: the bigraph layer imports this module
+    from semantics.bigraphs.decomposition import Reaction
+
+
+class RuleName(StrEnum):
+    """The rules of the thesis's semantics, by the names their labels carry."""
+
+    # Fig 3.13 (the actor semantics of Fig 3.6 uses nil, fun, new, rcv and snd)
+    NIL = "nil"
+    FUN = "fun"
+    NEW = "new"
+    RCV = "rcv"
+    REQ = "req"
+    OBS = "obs"
+    CTR = "ctr"
+    MGRT = "mgrt"
+    SND = "snd"
+    # §5.5, Eqs 5.2–5.10
+    REQ_OBS = "req_obs"
+    SENSE = "sense"
+    RCV_OBS = "rcv_obs"
+    REQ_CTR = "req_ctr"
+    ACTUATE = "actuate"
+    ENV = "env"
+    # Def 2.5: a reaction of a plain bigraphical reactive system
+    REACT = "react"
+
+
+SERVING = frozenset({RuleName.OBS, RuleName.CTR, RuleName.MGRT, RuleName.SND})
+"""The rules of Fig 3.13 that serve a request of η."""
+
+ACTING = frozenset({RuleName.CTR, RuleName.MGRT, RuleName.SND})
+"""Λθ of Def 3.13 for serving steps: the ones that act on the world or on others (D10:
+``req`` is not among them, as the prose under the definition says)."""
+
+COMMAND_OF = {RuleName.OBS: "observe", RuleName.CTR: "control", RuleName.MGRT: "migrate", RuleName.SND: "send"}
+"""The command whose request each serving rule serves."""
 
 
 @dataclass(frozen=True)
 class Label:
-    """``⟨rule : actor, parts…⟩``; ``parts`` are already printed."""
+    """``⟨rule : actor, parts…⟩``; ``parts`` are already printed.  A reaction of a plain
+    reactive system is labelled by its reaction rule's name alone, as BigMC prints it."""
 
-    rule: str
+    rule: RuleName
     actor: str
     parts: tuple[str, ...] = ()
     shown: str | None = field(default=None, compare=False)
     """What follows the rule's name when it is not ``actor, parts…`` (the logical-space
     semantics labels ⟨sense : OBS(a, q)⟩, ⟨env : P′⟩)."""
 
+    @property
+    def name(self) -> str:
+        """The rule as reports count it: the thesis's rule, or the reaction rule of a BRS."""
+        return self.parts[0] if self.rule is RuleName.REACT else str(self.rule)
+
     def __str__(self) -> str:
+        if self.rule is RuleName.REACT:
+            return self.parts[0]
         return "⟨" + f"{self.rule} : " + (self.shown or ", ".join((self.actor, *self.parts))) + "⟩"
 
     def ascii(self) -> str:
@@ -38,21 +95,80 @@ class Label:
 
 
 @dataclass(frozen=True)
-class Transition:
-    """``c —λ→ c'``, with what a trace records of it."""
+class Parts:
+    """Parts of a configuration ``⟨α | host | μ | η | B⟩`` (and of S = (L, P, β))."""
+
+    actors: frozenset[str] = frozenset()
+    """bigActors a whose α(a) (behaviour and environment, or liveness) is meant."""
+    hosts: frozenset[str] = frozenset()
+    """bigActors a whose host(a) is meant."""
+    places: frozenset[Hashable] = frozenset()
+    """Places of the bigraph (node names, and regions as :class:`~semantics.bigraphs.bigraph.Region`)."""
+    links: frozenset[str] = frozenset()
+    """Links of the bigraph (outer names and edges)."""
+    messages: frozenset[str] = frozenset()
+    """bigActors whose messages in μ are meant (the messages addressed to them)."""
+    requests: frozenset[str] = frozenset()
+    """bigActors whose requests in η are meant."""
+    physical: bool = False
+    """The physical model P and the interpretation β (Ch. 5)."""
+
+    def meets(self, other: Parts) -> bool:
+        """Whether the two name a common part."""
+        return bool(
+            self.actors & other.actors or self.hosts & other.hosts or self.places & other.places
+            or self.links & other.links or self.messages & other.messages or self.requests & other.requests
+            or (self.physical and other.physical)
+        )
+
+
+NOTHING = Parts()
+
+
+@dataclass(frozen=True)
+class Footprint:
+    """What a step reads and what it writes: the basis of independence (two steps whose
+    writes meet neither the other's reads nor its writes commute)."""
+
+    reads: Parts = NOTHING
+    writes: Parts = NOTHING
+
+    def touches(self, other: Footprint) -> bool:
+        """Whether one step writes what the other reads or writes."""
+        return self.writes.meets(other.reads) or self.writes.meets(other.writes) or other.writes.meets(self.reads)
+
+
+S = TypeVar("S")
+
+
+@dataclass(frozen=True)
+class Transition(Generic[S]):
+    """``c —λ→ c'``, with what a trace records of it and what the step touched."""
 
     label: Label
-    target: Configuration
+    target: S
     event: dict[str, Any] = field(compare=False)
     """The trace event (TRACE_FORMAT.md) that names this instance."""
-    served: Request | None = field(default=None, compare=False)
-    """The request of η that this transition consumes (⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩)."""
+    served: Any = field(default=None, compare=False)
+    """The request of η that this transition consumes (⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩ …)."""
     output: str | None = field(default=None, compare=False)
     """What a ``print`` step printed."""
-    message: Message | None = field(default=None, compare=False)
+    message: Any = field(default=None, compare=False)
     """The message this transition puts in μ (⟨obs⟩, ⟨snd⟩) or takes from it (⟨rcv⟩)."""
-    matched: frozenset[str] | None = field(default=None, compare=False)
-    """For ⟨ctr⟩: the nodes of B that the redex's nodes are."""
+    reaction: Reaction | None = field(default=None, compare=False)
+    """For the steps that react (⟨ctr⟩, ⟨actuate⟩, a BRS's reactions): the concrete rule
+    and its occurrence ``B = C ∘ R ∘ d``."""
+    footprint: Footprint = field(default=Footprint(), compare=False)
+    """The parts of the configuration the step reads and writes."""
+
+    @property
+    def rule(self) -> RuleName:
+        return self.label.rule
+
+    @property
+    def matched(self) -> frozenset[str]:
+        """The nodes of B that the redex's nodes are (empty for a step that does not react)."""
+        return self.reaction.occurrence.image if self.reaction is not None else frozenset()
 
 
 class Refusal:
@@ -65,12 +181,12 @@ class Refusal:
 
     def __init__(
         self,
-        rule: str,
+        rule: RuleName,
         actor: str,
         subject: str,
         premise: str | Callable[[], str],
         reason: str | Callable[[], str],
-        request: Request | None = None,
+        request: Any = None,
     ) -> None:
         self.rule = rule
         self.actor = actor
@@ -98,3 +214,82 @@ class Refusal:
 
     def __repr__(self) -> str:
         return f"Refusal({str(self)!r})"
+
+
+@dataclass(frozen=True)
+class Path(Sequence[Transition[S]]):
+    """An execution ``c0 —λ0→ c1 —λ1→ …`` (Def 3.3): where it starts and its steps.  It
+    is the sequence of its steps; what ``explore``, ``run``, the REPL, ``check-trace`` and
+    the theorem reports return and print."""
+
+    start: S
+    steps: tuple[Transition[S], ...] = ()
+
+    @property
+    def configurations(self) -> list[S]:
+        return [self.start, *(t.target for t in self.steps)]
+
+    @property
+    def labels(self) -> list[Label]:
+        return [t.label for t in self.steps]
+
+    @property
+    def last(self) -> S:
+        return self.steps[-1].target if self.steps else self.start
+
+    def then(self, t: Transition[S]) -> Path[S]:
+        """This path with one more step."""
+        return Path(self.start, (*self.steps, t))
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    @overload
+    def __getitem__(self, k: int) -> Transition[S]: ...
+
+    @overload
+    def __getitem__(self, k: slice) -> Sequence[Transition[S]]: ...
+
+    def __getitem__(self, k: int | slice) -> Transition[S] | Sequence[Transition[S]]:
+        return self.steps[k]
+
+    def __iter__(self) -> Iterator[Transition[S]]:
+        return iter(self.steps)
+
+
+@dataclass(frozen=True)
+class StateProperty(Generic[S]):
+    """A property a model's source states of its states: ``check(state)`` is None where
+    it holds, else the reason it does not."""
+
+    name: str
+    check: Callable[[S], str | None]
+
+
+class Model(Protocol[S]):
+    """A transition system to step, explore and check traces against."""
+
+    @property
+    def system(self) -> Any:
+        """What the model was built from (a spec's system, a BGM model), for monitors."""
+        ...
+
+    def initial_states(self) -> list[S]:
+        """Where executions start."""
+        ...
+
+    def transitions(self, state: S) -> list[Transition[S]]:
+        """Every enabled instance of every rule, in a deterministic order."""
+        ...
+
+    def explain(self, state: S) -> list[Refusal]:
+        """Why each thing that waits in ``state`` waits."""
+        ...
+
+    def is_terminal(self, state: S) -> bool:
+        """Whether a state with no transition has ended (Def 3.9) rather than got stuck."""
+        ...
+
+    def properties(self) -> tuple[StateProperty[S], ...]:
+        """The properties the model's source states (a spec's invariants)."""
+        ...

@@ -74,11 +74,24 @@ from semantics.bigraphs.queries import ChildrenOf, Host, HostedAt, LinkedTo, Par
 from semantics.bigraphs.syntax import parse, run_parser
 from semantics.bigraphs import sorting as formation
 from semantics.logical_space.physical import Connection, EnvironmentEvent, Location, PhysicalModel
-from semantics.bigactors.system import ActorSpec, System
+from semantics.bigactors.system import ActorSpec, Rule, System
+from semantics.logical_space.system import SpatialSystem
 from semantics.bigactors.values import ActorName, Atom, ControlName, NodeName
 
 HIGHER_ORDER = ("filter", "map", "any", "all")
 OPTIONS = ("keep_hosts",)
+
+
+def rules_of(semantics: str) -> tuple[Rule, ...]:
+    """The rules of the semantics a spec names (``semantics NAME;``), in its figure's
+    order; each imported only when a spec asks for it."""
+    if semantics == "actor":
+        from semantics.bigactors.actor_rules import RULES
+    elif semantics == "logical-space":
+        from semantics.logical_space.rules import RULES
+    else:
+        from semantics.bigactors.rules import RULES
+    return RULES
 
 
 @cache
@@ -207,9 +220,12 @@ class _Compiler:
                     raise self.error(f"unknown option {option} (known: {', '.join(OPTIONS)})", item)
                 options.add(option)
         physical, beta, environment = self.physical_space(items) if semantics == "logical-space" else (None, (), ())
-        return System(name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting,
-                      invariants, keep_hosts="keep_hosts" in options, physical=physical, beta=beta,
-                      environment=environment)
+        parts = (name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting, invariants)
+        keep_hosts = "keep_hosts" in options
+        if semantics == "logical-space":
+            return SpatialSystem(*parts, keep_hosts=keep_hosts, rules=rules_of(semantics), physical=physical or PhysicalModel(),
+                                 beta=beta, environment=environment)
+        return System(*parts, keep_hosts=keep_hosts, rules=rules_of(semantics))
 
     # -- the physical model (logical-space semantics) -----------------------------------
 

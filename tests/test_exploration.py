@@ -12,9 +12,10 @@ from pathlib import Path
 
 from checker.engine.bigmc_properties import check_properties
 from checker.cli.main import main
-from checker.engine.explore import Bounds, explore
+from checker.engine.explore import Bounds, Stop, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor
-from checker.engine.model import BigActorSystem, ReactiveSystem
+from semantics.bigactors.executions import BigActorSystem
+from semantics.bigraphs.reactive_system import ReactiveSystem
 from conftest import paper_system
 from paths import corpus_root
 from semantics.bigraphs import canonical
@@ -111,13 +112,13 @@ def test_distinct_states_are_never_merged_even_when_hashes_collide(monkeypatch):
 def test_bounds_stop_without_a_verdict():
     system = paper_system("ex3_4_app_social.bas")  # app loops for ever: infinitely many states
     space = explore(BigActorSystem(system), bounds=Bounds(max_states=50))
-    assert (space.states, space.complete, space.stop) == (50, False, "--max-states 50")
+    assert (space.states, space.complete, space.stop) == (50, False, Stop("max-states", 50))
     space = explore(BigActorSystem(system), bounds=Bounds(max_depth=3))
-    assert space.max_depth == 3 and space.stop == "--max-depth 3"
+    assert space.max_depth == 3 and space.stop == Stop("max-depth", 3)
     space = explore(BigActorSystem(system), bounds=Bounds(timeout=0.0))
-    assert space.stop == "--timeout 0s"
+    assert space.stop == Stop("timeout", 0.0)
     space = explore(BigActorSystem(system), bounds=Bounds(max_memory_mb=1))
-    assert space.stop == "--max-memory 1 MB"
+    assert space.stop == Stop("max-memory", 1)
 
 
 def test_an_interruption_keeps_what_was_found():
@@ -125,7 +126,7 @@ def test_an_interruption_keeps_what_was_found():
         raise KeyboardInterrupt
 
     space = explore(BigActorSystem(paper_system("ex3_4_app_social.bas")), progress=interrupt)
-    assert space.stop == "interrupted" and not space.complete and space.states >= 500
+    assert space.stop == Stop("interrupted") and not space.complete and space.states >= 500
 
 
 def test_depth_first_finds_a_violation_too():

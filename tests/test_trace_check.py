@@ -17,11 +17,12 @@ from checker.loading import load_model, read_state_log
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 from checker.traces.check import check_trace
 from checker.traces.reading import Event, Trace
-from checker.engine.model import BigActorSystem
+from semantics.bigactors.executions import BigActorSystem
 from checker.traces.writing import events
 from conftest import paper_system
 from paths import corpus_root
-from semantics.bigactors.executions import Execution, successors
+from semantics.bigactors.executions import successors
+from semantics.transitions import Path as Execution
 
 LOGS = sorted((corpus_root() / "bars-scala" / "logs").glob("*.log"))
 

@@ -15,9 +15,10 @@ from pathlib import Path
 
 from checker.loading import UserError, load_model, read_state_log, read_text
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
-from checker.cli.run import load_system
-from checker.traces.check import TraceVerdict, check_trace
+from checker.loading import load_system
+from checker.traces.check import check_trace
 from checker.traces.reading import looks_like_state_log, read_trace
+from checker.reports.trace_verdicts import verdict_lines
 
 
 def check_trace_command(args: Namespace) -> int:
@@ -48,27 +49,6 @@ def check_trace_command(args: Namespace) -> int:
     for line in verdict_lines(verdict, partial):
         print(line, file=out)
     return 0 if verdict.verdict == "accepted" else 1
-
-
-def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
-    """The verdict as ``check-trace`` prints it: the derivation, or the rejected event
-    and why no candidate configuration has its step."""
-    lines = []
-    if verdict.verdict == "accepted":
-        lines.append(f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
-                     f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once")
-        for step in verdict.derivation:
-            where = "   (inserted)" if step.event is None else f"line {step.event.line}"
-            lines.append(f"  {where}: {step.label}")
-    else:
-        event = verdict.rejected_at
-        lines.append(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}")
-        lines.append(f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
-                     "has a step the event describes:")
-        lines += [f"    {reason}" for reason in verdict.reasons]
-    for line, fields in verdict.unknown_fields:
-        lines.append(f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}")
-    return lines + [f"  {remark}" for remark in verdict.end]
 
 
 def _state_log(args: Namespace) -> int:

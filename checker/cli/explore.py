@@ -13,24 +13,20 @@ import time
 from argparse import Namespace
 from pathlib import Path
 
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigactors.configuration import Configuration
-from semantics.bigactors.executions import Execution
 from semantics.bigraphs.bgm import Model
+from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigactors.system import System
+from semantics.logical_space.system import SpatialSystem
 
 from checker.engine.bigmc_properties import check_properties
+from checker.engine.checking import UnknownProperty, explore_system, property_names
 from checker.engine.explore import Bounds, StateSpace, explore
-from checker.loading import UserError, load_model
-from checker.engine.monitors import Monitor
-from checker.reports.pretty import configuration_text, label_text
-from checker.engine.spatial_properties import SPATIAL_PROPERTIES, Lemmas, consistency, theorem_5_1, theorem_5_2
-from checker.engine.properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
-from checker.engine.scheduling import schedule_monitor
-from checker.cli.run import load_system
+from checker.engine.properties import Verdict, backchannel_condition
 from checker.engine.theorems import check_theorem
+from checker.loading import UserError, load_model, load_system
+from checker.reports.exploration import Shown, exit_status, print_report, report_json, statistics
+from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
-from checker.engine.model import BigActorSystem, ReactiveSystem
 
 EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
 
@@ -47,7 +43,10 @@ def explore_command(args: Namespace) -> int:
     system = load_system(args.file, args.keep_hosts)
     if args.theorem:
         return _theorem(args, system, bounds, order, progress)
-    names = _properties(args, system)
+    try:
+        names = property_names(system, args.check, "--check ")
+    except UnknownProperty as e:
+        raise UserError(str(e)) from None
     space, found = explore_system(
         system, names, schedule=args.schedule, bounds=bounds, order=order, progress=progress,
         keep_edges=args.dot is not None,
@@ -55,53 +54,11 @@ def explore_command(args: Namespace) -> int:
     return report(args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system)
 
 
-def explore_system(
-    system: System,
-    names: list[str],
-    *,
-    schedule: str = "any",
-    bounds: Bounds = Bounds(),
-    order: str = "bfs",
-    progress=None,
-    keep_edges: bool = False,
-    start: Configuration | None = None,
-) -> tuple[StateSpace, list[Verdict]]:
-    """Explore from ``start`` (the initial configuration by default) and decide the
-    properties ``names`` (built-in ones and the spec's invariants)."""
-    restrict = [m] if (m := schedule_monitor(schedule)) else []
-    check: list[Monitor] = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
-    check += [Lemmas()] if "lemmas" in names else []
-    invariants = {i.name: i for i in system.invariants}
-    state_checks = [(n, invariants[n].check) for n in names if n in invariants]
-    state_checks += [("consistency", consistency)] if "consistency" in names else []
-    state_checks += [(n, f(system)) for n, f in (("thm5.1", theorem_5_1), ("thm5.2", theorem_5_2)) if n in names]
-    space = explore(
-        BigActorSystem(system, start), restrict=restrict, check=check, state_checks=state_checks, order=order,
-        bounds=bounds, keep_edges=keep_edges or "terminates" in names, progress=progress,
-        goals=frozenset(n for n in names if n != "terminates"),
-    )
-    found = verdicts(space, names)
-    extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}
-    for v in found:
-        v.details += extra.get(v.name, [])
-    return space, found
-
-
-def _properties(args: Namespace, system) -> list[str]:
-    return property_names(system, args.check, "--check ")
-
-
-def property_names(system: System, text: str | None, what: str = "") -> list[str]:
-    """The properties named in ``text`` (``P,…``); by default progress and the spec's invariants."""
-    spatial = SPATIAL_PROPERTIES if system.semantics == "logical-space" else ()
-    known = [*BIGACTOR_PROPERTIES, *spatial, *(i.name for i in system.invariants)]
-    if not text:
-        return ["progress", *(i.name for i in system.invariants)]
-    names = [n.strip() for n in text.split(",") if n.strip()]
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        raise UserError(f"{what}{','.join(unknown)}: unknown property (known: {', '.join(known)})")
-    return names
+def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system: System | None) -> int:
+    """Print the report, write the files asked for, and say the exit status."""
+    print_report(Shown(args.stdout, args.json, args.dfs, args.ascii), space, found, header)
+    _write_outputs(args, space, found, system)
+    return exit_status(space, found)
 
 
 def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, progress) -> int:
@@ -124,7 +81,7 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
 
 
 def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
-    spatial = system.semantics == "logical-space"
+    spatial = isinstance(system, SpatialSystem)
     if spatial != args.theorem.startswith("5."):
         raise UserError(f"Theorem {args.theorem} is about {'logical-space' if args.theorem.startswith('5.') else 'BigActor'} "
                         f"specs; {args.file} has {system.semantics} semantics")
@@ -144,7 +101,8 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         ],
     }
     if args.json:
-        data = _json(args, space, [report.conclusion], {"spec": args.file, "semantics": system.semantics})
+        shown = Shown(out, True, args.dfs, args.ascii)
+        data = report_json(shown, space, [report.conclusion], {"spec": args.file, "semantics": system.semantics})
         data["theorem"] = info
         print(json.dumps(data, indent=2, ensure_ascii=False), file=out)
     else:
@@ -154,7 +112,7 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
             print(f"  {h}: {'yes' if ok else 'NO'}", file=out)
         for line in report.details:
             print(f"  {line}", file=out)
-        print(_statistics(space), file=out)
+        print(statistics(space), file=out)
         if space.pruned:
             print("  executions leaving the hypotheses were cut at: "
                   + ", ".join(f"{n} ({k})" for n, k in sorted(space.pruned.items())), file=out)
@@ -204,100 +162,6 @@ def _theorem_violations(args: Namespace, report, system) -> None:
         print(f"  … and {len(found) - SHOWN_VIOLATIONS} more (--json lists them all)", file=out)
 
 
-def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system) -> int:
-    out = args.stdout
-    if args.json:
-        print(json.dumps(_json(args, space, found, header), indent=2, ensure_ascii=False), file=out)
-    else:
-        what = header.get("spec") or header.get("model")
-        extra = f", schedule {header['schedule']}" if header.get("schedule") else ""
-        print(f"explored {what} ({header['semantics']}{extra}, {'depth' if args.dfs else 'breadth'}-first)", file=out)
-        print(_statistics(space), file=out)
-        for v in found:
-            line = f"{v.name}: {v.verdict}"
-            if v.reason and v.verdict != "holds":
-                line += f" — {v.reason}"
-            print(line, file=out)
-            for d in v.details if v.verdict != "violated" else []:
-                print(f"  {d}", file=out)
-            if v.verdict == "violated":
-                _counterexample(args, space, v)
-        if not found:
-            print("no property to check", file=out)
-    _write_outputs(args, space, found, system)
-    verdict_set = {v.verdict for v in found}
-    if "violated" in verdict_set:
-        return 1
-    if "unknown" in verdict_set or not space.complete:
-        return 3
-    return 0
-
-
-def _counterexample(args: Namespace, space: StateSpace, v: Verdict) -> None:
-    out = args.stdout
-    steps = v.counterexample or []
-    count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
-    print(f"  {'counterexample' if args.dfs else 'shortest counterexample'} ({count}):", file=out)
-    for k, t in enumerate(steps, 1):
-        print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
-    if v.cycle:
-        print("  then for ever:", file=out)
-        for k, label in enumerate(v.cycle, 1):
-            print(f"    {k}. {label}", file=out)
-    state = space.configurations[v.state] if v.state is not None else None
-    if state is not None and v.name in ("progress", "terminates") and not isinstance(state, Bigraph):
-        print("  reaching:", file=out)
-        print("\n".join("    " + line for line in configuration_text(state, args.ascii).splitlines()), file=out)
-    elif isinstance(state, Bigraph):
-        print(f"  reaching: {state}", file=out)
-    for d in v.details:
-        print(f"  {d}", file=out)
-
-
-def _statistics(space: StateSpace) -> str:
-    rate = space.states / space.elapsed if space.elapsed > 0 else float("inf")
-    rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
-    lines = [
-        f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
-        f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
-        f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
-    ]
-    if not space.complete:
-        lines.append(f"  incomplete: stopped at {space.stop}")
-    return "\n".join(lines)
-
-
-def _json(args: Namespace, space: StateSpace, found: list[Verdict], header: dict) -> dict:
-    return {
-        **header,
-        "order": "dfs" if args.dfs else "bfs",
-        "complete": space.complete,
-        "stopped": space.stop,
-        "statistics": {
-            "states": space.states,
-            "transitions": space.transitions,
-            "max_depth": space.max_depth,
-            "seconds": round(space.elapsed, 3),
-            "states_per_second": round(space.states / space.elapsed, 1) if space.elapsed else None,
-            "terminal": len(space.terminal),
-            "stuck": len(space.stuck),
-            "rules": dict(sorted(space.rules.items())),
-            "pruned": dict(sorted(space.pruned.items())),
-        },
-        "properties": [
-            {
-                "name": v.name,
-                "verdict": v.verdict,
-                "reason": v.reason or None,
-                "counterexample": [str(t.label) for t in v.counterexample] if v.counterexample is not None else None,
-                "cycle": v.cycle,
-                "details": v.details,
-            }
-            for v in found
-        ],
-    }
-
-
 def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], system) -> None:
     if args.dot:
         _write_dot(args.dot, space, found, args.stderr)
@@ -310,8 +174,7 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
         elif system is None:
             raise UserError(f"{option} is for BigActor specs; a BGM model's counterexample is printed instead")
         elif option == "--trace-out":
-            execution = Execution(system.initial(), tuple(violated[0].counterexample))
-            write_trace(path, trace_text(system, args.file, execution))
+            write_trace(path, trace_text(system, args.file, violated[0].counterexample))
         else:
             from checker.pictures.render import write_text
             from checker.pictures.trace_page import trace_page

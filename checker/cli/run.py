@@ -10,26 +10,17 @@ from __future__ import annotations
 import os
 import sys
 from argparse import Namespace
-from dataclasses import replace
 
-from semantics.errors import SourceError
-from semantics.bigactors.executions import Execution, explain, successors
+from semantics.bigactors.executions import BigActorSystem, explain
 from semantics.bigactors.system import System
-from specs.language import load_spec
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.transitions import Transition
 
-from checker.loading import UserError, silence_stdout
-from checker.reports.pretty import configuration_text, label_text
 from checker.engine.scheduling import SeededScheduler
+from checker.engine.simulate import simulate
+from checker.loading import UserError, load_system, silence_stdout
+from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
-
-
-def load_system(path: str, keep_hosts: bool = False) -> System:
-    """Read a spec; ``keep_hosts`` switches on the spec's ``option keep_hosts``."""
-    try:
-        system = load_spec(path)
-    except SourceError as e:
-        raise UserError(str(e)) from None
-    return replace(system, keep_hosts=True) if keep_hosts else system
 
 
 def show_command(args: Namespace) -> int:
@@ -40,9 +31,9 @@ def show_command(args: Namespace) -> int:
     return 0
 
 
-def _sorting_report(system: System, bigraph, args: Namespace) -> None:
+def _sorting_report(system: System, bigraph: Bigraph, args: Namespace) -> None:
     """The spec's sorting (Def 2.2) on a bigraph, when the spec has one."""
-    if system.sorting is None or bigraph is None:
+    if system.sorting is None:
         return
     found = system.sorting.violations(bigraph)
     if not found:
@@ -58,14 +49,34 @@ def run_command(args: Namespace) -> int:
     if args.max_steps < 0:
         raise UserError(f"--max-steps {args.max_steps}: must be 0 or more")
     scheduler = SeededScheduler(system, args.seed, args.schedule)
-    steps: list = []
-    try:
-        return _run(system, scheduler, steps, args)
-    finally:
-        # written whatever happens to stdout (``| head`` closes it) or to the run (Ctrl-C):
-        # the steps taken are an execution either way
-        if args.trace_out:
-            write_trace(args.trace_out, trace_text(system, args.spec, Execution(system.initial(), tuple(steps))))
+
+    def say(k: int, t: Transition) -> None:
+        line = f"{k}. {label_text(t.label, args.ascii)}"
+        if t.output is not None:
+            line += f"   printed: {t.output}"
+        _say(args, line)
+
+    run = simulate(BigActorSystem(system), scheduler.choose, max_steps=args.max_steps, on_step=say)
+    # written whatever happened to stdout (``| head`` closes it) or to the run (Ctrl-C):
+    # the steps taken are an execution either way
+    if args.trace_out:
+        write_trace(args.trace_out, trace_text(system, args.spec, run.path))
+    if run.status == "interrupted":
+        raise KeyboardInterrupt
+    c, steps = run.path.last, len(run.path)
+    print("", file=args.stdout)
+    print(configuration_text(c, args.ascii), file=args.stdout)
+    _sorting_report(system, c.bigraph, args)
+    if run.status == "terminal":
+        print(f"terminal after {steps} steps", file=args.stdout)
+        return 0
+    if run.status == "stuck":
+        print(f"stuck after {steps} steps: not terminal, and no rule applies", file=args.stdout)
+        for refusal in explain(system, c):
+            print(f"  {refusal}", file=args.stdout)
+        return 1
+    print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
+    return 3
 
 
 def _say(args: Namespace, line: str) -> None:
@@ -77,37 +88,3 @@ def _say(args: Namespace, line: str) -> None:
             silence_stdout()
         else:
             args.stdout = open(os.devnull, "w", encoding="utf-8")
-
-
-def _run(system: System, scheduler: SeededScheduler, steps: list, args: Namespace) -> int:
-    c = system.initial()
-    status = 3
-    while True:
-        enabled = successors(system, c)
-        if c.is_terminal() and not enabled:
-            status = 0
-            break
-        if len(steps) >= args.max_steps:
-            break
-        t = scheduler.choose(c, enabled)
-        if t is None:
-            status = 0 if c.is_terminal() else 1
-            break
-        steps.append(t)
-        line = f"{len(steps)}. {label_text(t.label, args.ascii)}"
-        if t.output is not None:
-            line += f"   printed: {t.output}"
-        _say(args, line)
-        c = t.target
-    print("", file=args.stdout)
-    print(configuration_text(c, args.ascii), file=args.stdout)
-    _sorting_report(system, c.bigraph, args)
-    if status == 0:
-        print(f"terminal after {len(steps)} steps", file=args.stdout)
-    elif status == 1:
-        print(f"stuck after {len(steps)} steps: not terminal, and no rule applies", file=args.stdout)
-        for refusal in explain(system, c):
-            print(f"  {refusal}", file=args.stdout)
-    else:
-        print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
-    return status

@@ -10,8 +10,8 @@ import json
 from argparse import Namespace
 from pathlib import Path
 
-from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
-from semantics.bigraphs.decomposition import decompose, react
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.decomposition import react
 from semantics.errors import RuleError, SourceError
 from semantics.bigraphs.matching import Occurrence, occurrences
 from semantics.bigraphs.bgm import Model, format_model
@@ -20,6 +20,7 @@ from semantics.bigraphs.rules import Rule
 from semantics.bigraphs.terms import format_term
 
 from checker.loading import UserError, load_model, read_state_log
+from checker.reports.occurrences import describe, occurrence_text
 from checker.traces.state_logs import truncated_line
 
 
@@ -129,12 +130,12 @@ def react_command(args: Namespace) -> int:
             print(e, file=args.stdout)
             return 1
         if args.json:
-            print(json.dumps({"rule": rule.label, "occurrence": args.apply, **_describe(agent, rule, occurrence, args.bars), "result": {"bigraph": format_term(result, bars=args.bars)}}, indent=2), file=args.stdout)
+            print(json.dumps({"rule": rule.label, "occurrence": args.apply, **describe(agent, rule, occurrence, args.bars), "result": {"bigraph": format_term(result, bars=args.bars)}}, indent=2), file=args.stdout)
         else:
             print(format_term(result, bars=args.bars), file=args.stdout)
         return 0
     if args.json:
-        listing = [{"index": k, "rule": r.label, **_describe(agent, r, o, args.bars)} for k, (r, o) in enumerate(found, 1)]
+        listing = [{"index": k, "rule": r.label, **describe(agent, r, o, args.bars)} for k, (r, o) in enumerate(found, 1)]
         print(json.dumps({"occurrences": listing}, indent=2), file=args.stdout)
     else:
         skipped = [t.signature_text() for t in model.templates if (t.parameters or t.uses_host) and not args.rule]
@@ -145,42 +146,3 @@ def react_command(args: Namespace) -> int:
         if not found:
             print("no occurrence", file=args.stdout)
     return 0 if found else 1
-
-
-def occurrence_text(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bool = False) -> str:
-    """One line: the rule, the nodes of the agent its redex's nodes are, where they sit,
-    the parameter d and the links."""
-    d = _describe(agent, rule, occurrence, bars)
-    nodes = ", ".join(f"{_redex_node(rule, r)}={b}" for r, b in d["nodes"].items()) or "no node"
-    links = ", ".join(f"{r}={b}" for r, b in d["links"].items())
-    parts = [f"{rule.label}: {nodes}", f"in {', '.join(d['places'])}"]
-    if rule.redex.sites:
-        parts.append(f"d = {d['parameter']}")
-    if links:
-        parts.append(f"links {links}")
-    return "  ".join(parts)
-
-
-def _describe(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bool) -> dict:
-    parts = decompose(agent, rule.redex, occurrence)
-    return {
-        "nodes": dict(sorted(occurrence.nodes.items())),
-        "places": [_show_parent(p) for p in occurrence.places],
-        "links": dict(sorted(occurrence.links.items())),
-        "context": format_term(parts.context, bars=bars),
-        "parameter": format_term(parts.parameter, bars=bars),
-    }
-
-
-def _redex_node(rule: Rule, node: str) -> str:
-    """A redex node as a reader knows it: its id, or its control (numbered if the redex
-    has several nodes of that control)."""
-    if not is_anonymous(node):
-        return node
-    control = rule.redex.control_name(node)
-    alike = sorted(v for v in rule.redex.nodes_of_control(control) if is_anonymous(v))
-    return control if len(alike) == 1 else f"{control}{node}"
-
-
-def _show_parent(place) -> str:
-    return f"region {place.index}" if isinstance(place, Region) else str(place)

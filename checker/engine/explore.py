@@ -1,8 +1,8 @@
-"""Exhaustive exploration of a transition system: every interleaving, breadth-first by
-default so that the first violation found has a shortest execution.
+"""Exhaustive exploration of a model: every interleaving, breadth-first by default so
+that the first violation found has a shortest execution, depth-first on request.
 
-The explorer works on any :class:`TransitionSystem` (a BigActor system, or a plain BRS
-read from a BGM file).  States are kept in a visited table keyed by their stable
+The explorer works on any :class:`~semantics.transitions.Model` (a BigActor, actor or
+logical-space system, or a plain BRS read from a BGM file).  States are kept in a visited table keyed by their stable
 fingerprints, with exact comparison behind (no two distinct states are merged), and a
 parent map, so that every reached state has an execution back to the start.  The
 state is the configuration together with the states of the monitors:
@@ -14,10 +14,12 @@ state is the configuration together with the states of the monitors:
 * *checking* monitors (feedback, partitioning) report the first step that breaks them.
 
     >>> from specs.language import load_spec
-    >>> from checker.engine.model import BigActorSystem
+    >>> from semantics.bigactors.executions import BigActorSystem
     >>> space = explore(BigActorSystem(load_spec("paper_examples/ex3_10_grabber.bas")))
     >>> space.states, space.complete, len(space.stuck)
     (12, True, 2)
+    >>> print(space.path(space.stuck[0]).labels[0])
+    ⟨req : grabber, observe(CHILDREN(PARENT(HOST)))⟩
 """
 
 from __future__ import annotations
@@ -29,8 +31,9 @@ from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any
 
+from semantics.transitions import Model, Path
+
 from checker.engine.monitors import Monitor
-from checker.engine.model import TransitionSystem
 
 
 @dataclass(frozen=True)
@@ -41,6 +44,28 @@ class Bounds:
     max_depth: int | None = None
     timeout: float | None = None
     max_memory_mb: int | None = None
+
+
+@dataclass(frozen=True)
+class Stop:
+    """Why exploration ended before it had seen the whole space."""
+
+    reason: str
+    """A bound (``max-states``, ``max-depth``, ``timeout``, ``max-memory``), ``interrupted``,
+    or ``violated`` (every property it was asked about already had a violation)."""
+    limit: float | None = None
+    """The bound's value."""
+
+    def __str__(self) -> str:
+        limit = f"{self.limit:g}" if self.limit is not None else ""
+        return {
+            "max-states": f"the bound of {limit} states",
+            "max-depth": f"the depth bound {limit}",
+            "timeout": f"the time bound of {limit} s",
+            "max-memory": f"the memory bound of {limit} MB",
+            "interrupted": "an interruption",
+            "violated": "every checked property was already violated",
+        }[self.reason]
 
 
 @dataclass(frozen=True)
@@ -60,7 +85,8 @@ class Violation:
 class StateSpace:
     """What an exploration found."""
 
-    ts: TransitionSystem
+    ts: Model
+    """The model explored."""
     keys: list[Hashable] = field(default_factory=list)
     configurations: list[Any] = field(default_factory=list)
     parent: list[tuple[int, Any] | None] = field(default_factory=list)
@@ -73,7 +99,7 @@ class StateSpace:
     terminal: list[int] = field(default_factory=list)
     violations: dict[str, Violation] = field(default_factory=dict)
     complete: bool = True
-    stop: str | None = None
+    stop: Stop | None = None
     """Why exploration stopped early: a bound, or an interruption."""
     elapsed: float = 0.0
 
@@ -85,13 +111,13 @@ class StateSpace:
     def max_depth(self) -> int:
         return max(self.depth, default=0)
 
-    def path(self, state: int) -> list[Any]:
-        """The transitions of the execution from the start to ``state``."""
+    def path(self, state: int) -> Path:
+        """The execution from the start to ``state``."""
         steps = []
-        while self.parent[state] is not None:
-            state, t = self.parent[state]
+        while (step := self.parent[state]) is not None:
+            state, t = step
             steps.append(t)
-        return steps[::-1]
+        return Path(self.configurations[state], tuple(steps[::-1]))
 
 
 class Interrupted(Exception):
@@ -99,7 +125,7 @@ class Interrupted(Exception):
 
 
 def explore(
-    ts: TransitionSystem,
+    ts: Model,
     *,
     restrict: list[Monitor] = (),
     hypotheses: list[Monitor] = (),
@@ -124,8 +150,6 @@ def explore(
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
     started = time.monotonic()
-    c0 = ts.initial()
-    start = (c0, tuple(m.start(ts.system, c0) for m in monitors))
     index: dict[Hashable, int] = {}
 
     def add(key, config, parent, depth) -> int | None:
@@ -133,7 +157,7 @@ def explore(
             return None
         if bounds.max_states is not None and len(space.configurations) >= bounds.max_states:
             space.complete = False
-            space.stop = space.stop or f"--max-states {bounds.max_states}"
+            space.stop = space.stop or Stop("max-states", bounds.max_states)
             return None
         index[key] = len(space.configurations)
         space.keys.append(key)
@@ -147,8 +171,11 @@ def explore(
                     space.violations[name] = Violation(name, index[key], reason)
         return index[key]
 
-    add(start, c0, None, 0)
-    frontier = deque([0])
+    frontier: deque[int] = deque()
+    for c0 in ts.initial_states():
+        s0 = add((c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
+        if s0 is not None:
+            frontier.append(s0)
     try:
         while frontier:
             if stop_early and goals and goals <= space.violations.keys():
@@ -156,7 +183,7 @@ def explore(
             s = frontier.popleft() if order == "bfs" else frontier.pop()
             if bounds.max_depth is not None and space.depth[s] >= bounds.max_depth:
                 space.complete = False
-                space.stop = space.stop or f"--max-depth {bounds.max_depth}"
+                space.stop = space.stop or Stop("max-depth", bounds.max_depth)
                 continue
             _check_resources(space, bounds, started)
             c, states = space.keys[s]
@@ -181,7 +208,7 @@ def explore(
                         space.violations[m.name] = Violation(m.name, s, step.reason, t)
                     new_states.append(step.state if step.ok else states[k])
                 space.transitions += 1
-                space.rules[t.label.rule] += 1
+                space.rules[t.label.name] += 1
                 key = (t.target, tuple(new_states))
                 target = index.get(key)
                 if target is None:
@@ -201,25 +228,26 @@ def explore(
                 progress(space)
     except (Interrupted, KeyboardInterrupt):
         space.complete = False
-        space.stop = "interrupted"
+        space.stop = Stop("interrupted")
     except _Bound as e:
         space.complete = False
-        space.stop = str(e)
+        space.stop = e.stop
     if frontier and space.stop is None:
         space.complete = False
-        space.stop = "every checked property was already violated"
+        space.stop = Stop("violated")
     space.elapsed = time.monotonic() - started
     return space
 
 
 class _Bound(Exception):
-    pass
+    def __init__(self, stop: Stop) -> None:
+        self.stop = stop
 
 
 def _check_resources(space: StateSpace, bounds: Bounds, started: float) -> None:
     if bounds.timeout is not None and time.monotonic() - started > bounds.timeout:
-        raise _Bound(f"--timeout {bounds.timeout:g}s")
+        raise _Bound(Stop("timeout", bounds.timeout))
     if bounds.max_memory_mb is not None and space.states % 256 == 0:
         used = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         if used > bounds.max_memory_mb:
-            raise _Bound(f"--max-memory {bounds.max_memory_mb} MB")
+            raise _Bound(Stop("max-memory", bounds.max_memory_mb))

@@ -24,16 +24,11 @@ from semantics.bigactors.behaviour import Control, Migrate, Send
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigactors.configuration import Configuration, Request
 from semantics.bigactors.executions import explain, successors
-from semantics.bigraphs.matching import occurrences
 from semantics.bigactors.rules import request_command
 from semantics.bigactors.host_language import EvalError
 from semantics.bigactors.system import System
-from semantics.transitions import Transition
+from semantics.transitions import ACTING, RuleName, Transition
 
-SERVING = frozenset({"obs", "ctr", "mgrt", "snd"})
-ACTING = frozenset({"ctr", "mgrt", "snd"})
-"""Λθ of Def 3.13 for serving steps: the ones that act on the world or on others (D10:
-``req`` is not among them, as the prose under the definition says)."""
 
 
 @dataclass(frozen=True)
@@ -96,7 +91,7 @@ class AtomicReadWrite(Monitor):
 
     def step(self, system, state, c, t):
         rule, a = t.label.rule, t.label.actor
-        if rule == "obs":
+        if rule is RuleName.OBS:
             return Step(True, state | {a})
         if rule in ACTING:
             others = sorted(state - {a})
@@ -151,12 +146,12 @@ class Feedback(Monitor):
         table = dict(state)
         rule, a = t.label.rule, t.label.actor
         mine = table.get(a, _Feedback(False, False))
-        if rule == "obs":
+        if rule is RuleName.OBS:
             value = t.message.value
             seen = frozenset(value.nodes) if isinstance(value, Bigraph) else frozenset()
             table[a] = _Feedback(mine.requested, True, seen, c.bigraph)
             return Step(True, frozenset(table.items()))
-        if rule != "req" or not isinstance(c.actor(a).next, (Control, Migrate, Send)):
+        if rule is not RuleName.REQ or not isinstance(c.actor(a).next, (Control, Migrate, Send)):
             return Step(True, state)
         command = c.actor(a).next
         if not mine.observed:
@@ -191,9 +186,7 @@ def _not_executable(system: System, c: Configuration, a: str, command, last: _Fe
     if not isinstance(command, Control):
         return None
     host = c.host(a)
-    rule = system.model.use(request.command.rule, request.command.args, last.then, host)
-    images = [o.image for o in occurrences(last.then, rule.redex, rule.literal)]
-    used = [images[t.event["match"]] - {host} for t in served]
+    used = [t.matched - {host} for t in served]
     if any(nodes <= last.seen for nodes in used):
         return None
     unseen = sorted(min(used, key=len) - last.seen)

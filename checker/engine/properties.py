@@ -24,10 +24,8 @@ from dataclasses import dataclass, field
 import networkx as nx
 
 from semantics.bigactors.areas import area_of_observation, reachable_influence, reachable_observation
-from semantics.errors import RuleError
-from semantics.bigraphs.locality import changed_places
-from semantics.bigraphs.matching import occurrences
 from semantics.bigactors.system import System
+from semantics.transitions import Path, RuleName
 
 from checker.engine.explore import StateSpace
 from checker.engine.monitors import SCHEDULE_MONITORS, Feedback, Monitor, Partitioning, Step
@@ -43,8 +41,8 @@ class Verdict:
     verdict: str
     """``holds``, ``violated`` or ``unknown`` (the space was not explored to the end)."""
     reason: str = ""
-    counterexample: list | None = None
-    """The transitions of a shortest execution that breaks it (BFS)."""
+    counterexample: Path | None = None
+    """A shortest execution that breaks it (BFS)."""
     state: int | None = None
     cycle: list | None = None
     """For ``terminates``: the transitions of a cycle the counterexample reaches."""
@@ -53,20 +51,16 @@ class Verdict:
 
 class NoBackchannel(Monitor):
     """Thm 3.1's conclusion: no ⟨ctr⟩ of a changes a node that another bigActor a'
-    observes then (a node of O_{a'}, Def 3.7)."""
+    observes then (a node of O_{a'}, Def 3.7).  What the step changes is its footprint's
+    written places (§2.3's changed places of the reaction)."""
 
     name = "no-backchannel"
 
     def step(self, system: System, state, c, t):
-        if t.label.rule != "ctr":
+        if t.rule is not RuleName.CTR:
             return Step(True, state)
         a = t.label.actor
-        try:
-            rule = system.model.use(t.served.command.rule, t.served.command.args, c.bigraph, c.host(a))
-        except RuleError:  # pragma: no cover - it was just served
-            return Step(True, state)
-        occurrence = list(occurrences(c.bigraph, rule.redex, rule.literal))[t.event["match"]]
-        changed = {p for p in changed_places(rule, occurrence) if isinstance(p, str)}
+        changed = {p for p in t.footprint.writes.places if isinstance(p, str)}
         for other, _ in c.actors:
             if other == a:
                 continue
@@ -112,7 +106,7 @@ def verdicts(space: StateSpace, names: list[str]) -> list[Verdict]:
         if violation is not None:
             steps = space.path(violation.state)
             if violation.step is not None:
-                steps = [*steps, violation.step]
+                steps = steps.then(violation.step)
             details = []
             if name == "progress":
                 details = [str(r) for r in space.ts.explain(space.configurations[violation.state])]

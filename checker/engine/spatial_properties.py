@@ -23,8 +23,8 @@ from semantics.logical_space.rules import reactum_relations, redex_relations
 from semantics.errors import RuleError
 from semantics.logical_space.spatial import logical_relations, physical_relations
 from semantics.logical_space.configuration import SpatialConfiguration
-from semantics.bigactors.system import System
-from semantics.transitions import Refusal
+from semantics.logical_space.system import SpatialSystem
+from semantics.transitions import Refusal, RuleName
 
 from checker.engine.monitors import Monitor, Step
 
@@ -37,7 +37,7 @@ def consistency(c: SpatialConfiguration) -> str | None:
     return f"S is not consistent (Def 5.4): {problems[0]}" if problems else None
 
 
-def _instances(system: System, c: SpatialConfiguration):
+def _instances(system: SpatialSystem, c: SpatialConfiguration):
     """(request, R) for every pending control request and every occurrence of its redex."""
     for r in c.requests:
         if r.kind != "control":
@@ -50,7 +50,7 @@ def _instances(system: System, c: SpatialConfiguration):
             yield r, redex_relations(use, occurrence, c.bigraph)
 
 
-def theorem_5_1(system: System):
+def theorem_5_1(system: SpatialSystem):
     def check(c: SpatialConfiguration) -> str | None:
         S = c.structure
         if not S.is_consistent():
@@ -63,7 +63,7 @@ def theorem_5_1(system: System):
     return check
 
 
-def theorem_5_2(system: System):
+def theorem_5_2(system: SpatialSystem):
     def check(c: SpatialConfiguration) -> str | None:
         S = c.structure
         beta = S.interpretation
@@ -79,17 +79,15 @@ def theorem_5_2(system: System):
 class Lemmas(Monitor):
     name = "lemmas"
 
-    def step(self, system: System, state, c, t) -> Step:
-        rule = t.label.rule
-        if rule == "sense":
+    def step(self, system: SpatialSystem, state, c, t) -> Step:
+        rule = t.rule
+        if rule is RuleName.SENSE:
             observation = t.message.value
             if isinstance(observation, Bigraph) and not t.target.structure.is_locally_consistent(logical_relations(observation)):
                 return Step(False, state, f"Lemma 5.2 fails: after {t.label}, S′ is not locally consistent with respect to "
                                           f"the observation {observation}")
-        if rule == "actuate":
-            request = t.served.command
-            use = system.model.use(request.rule, request.args, c.bigraph, c.host(t.served.actor))
-            occurrence = list(occurrences(c.bigraph, use.redex, use.literal))[t.event["match"]]
+        if rule is RuleName.ACTUATE:
+            use, occurrence = t.reaction.rule, t.reaction.occurrence
             if not c.structure.is_locally_consistent(redex_relations(use, occurrence, c.bigraph)):
                 return Step(False, state, f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R")
             if not t.target.structure.is_locally_consistent(reactum_relations(use, t.target.bigraph)):
@@ -110,12 +108,10 @@ class PartitioningControl(Monitor):
     def start(self, system, c0):
         return frozenset()
 
-    def step(self, system: System, state, c, t) -> Step:
-        if t.label.rule != "actuate":
+    def step(self, system: SpatialSystem, state, c, t) -> Step:
+        if t.rule is not RuleName.ACTUATE:
             return Step(True, state)
-        request = t.served.command
-        use = system.model.use(request.rule, request.args, c.bigraph, c.host(t.served.actor))
-        occurrence = list(occurrences(c.bigraph, use.redex, use.literal))[t.event["match"]]
+        use, occurrence = t.reaction.rule, t.reaction.occurrence
         used = redex_relations(use, occurrence, c.bigraph).domain | reactum_relations(use, t.target.bigraph).domain
         table = {a: set(names) for a, names in state}
         mine = table.setdefault(t.served.actor, set())
@@ -138,8 +134,8 @@ class UnobtrusiveEnvironment(Monitor):
 
     name = "unobtrusive environment"
 
-    def step(self, system: System, state, c, t) -> Step:
-        if t.label.rule != "env":
+    def step(self, system: SpatialSystem, state, c, t) -> Step:
+        if t.rule is not RuleName.ENV:
             return Step(True, state)
         after = physical_relations(t.target.physical)
         for r, R in _instances(system, c):
@@ -148,7 +144,7 @@ class UnobtrusiveEnvironment(Monitor):
         return Step(True, state)
 
 
-def actuatable(system: System):
+def actuatable(system: SpatialSystem):
     """Theorem 5.4's conclusion in one configuration: every pending control request that
     is logically executable (R ⊆L L) can be actuated (some ⟨actuate⟩ serves it)."""
     from semantics.logical_space.rules import actuate

@@ -25,11 +25,13 @@ from dataclasses import dataclass, field
 
 from semantics.bigactors.executions import is_safe
 from semantics.bigactors.system import System
+from semantics.logical_space.system import SpatialSystem
+from semantics.transitions import RuleName
 
 from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
 from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
-from checker.engine.model import BigActorSystem
+from semantics.bigactors.executions import BigActorSystem
 
 THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
 
@@ -121,11 +123,11 @@ def _theorem_5_3(system: System, ts, bounds: Bounds, order: str, progress) -> Th
     """The trajectory Theorem 5.3 claims, for every agent that requests a control: the
     shortest execution ending with the ⟨actuate⟩ of one of its requests."""
     space = explore(ts, order=order, bounds=bounds, progress=progress)
-    requests = sorted({(t.label.actor, t.event["reaction"]) for _, (_, t) in _steps(space) if t.label.rule == "req_ctr"})
+    requests = sorted({(t.label.actor, t.event["reaction"]) for _, (_, t) in _steps(space) if t.rule is RuleName.REQ_CTR})
     details, missing = [], []
     for a, reaction in requests:
         ends = [s for s, (_, t) in _steps(space)
-                if t.label.rule == "actuate" and t.label.actor == a and t.event["reaction"] == reaction]
+                if t.rule is RuleName.ACTUATE and t.label.actor == a and t.event["reaction"] == reaction]
         if not ends:
             missing.append(f"{a}'s {reaction}")
             details.append(f"{a} requests {reaction}, and no execution actuates it")
@@ -151,7 +153,7 @@ def _steps(space: StateSpace):
 def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
     from checker.engine.spatial_properties import PartitioningControl, UnobtrusiveEnvironment, actuatable
 
-    if system.semantics != "logical-space":
+    if not isinstance(system, SpatialSystem):
         raise ValueError("Theorem 5.4 is about logical-space specs (semantics logical-space;)")
     c0 = system.initial()
     monitors: list[Monitor] = [PartitioningControl(), UnobtrusiveEnvironment()]
@@ -160,7 +162,7 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> Th
                     bounds=bounds, progress=progress, goals=frozenset({"actuatable"}))
     (conclusion,) = verdicts(space, ["actuatable"])
     # with no control request made, the theorem has nothing to say
-    vacuous = not all(ok for _, ok in initial) or space.rules.get("req_ctr", 0) == 0
+    vacuous = not all(ok for _, ok in initial) or space.rules.get(RuleName.REQ_CTR, 0) == 0
     return TheoremReport("5.4", [m.name for m in monitors] + ["S0 consistent"], initial, space, conclusion, vacuous,
                          monitors=monitors, violations=[conclusion] if conclusion.verdict == "violated" else [],
                          why_vacuous="no agent makes a control request" if vacuous else "")

@@ -13,7 +13,7 @@ from __future__ import annotations
 from html import escape
 
 from semantics.bigraphs.bigraph import Bigraph, Port, Region, Site, is_anonymous
-from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.configuration import ActorConfiguration, Configuration
 
 FONT = 'fontname="Helvetica", fontsize=11'
 
@@ -109,7 +109,7 @@ def configuration_dot(c: Configuration, title: str = "configuration", changed: f
     unhosted = [a for a, _ in c.actors if c.host(a) is None]
     if unhosted:
         side.append("not hosted: " + ", ".join(unhosted))
-    if c.bigraph is None:
+    if isinstance(c, ActorConfiguration):
         lines = "".join(f"<TR><TD>{escape(line)}</TD></TR>" for line in [*(a for a, _ in c.actors), *side])
         return f'digraph {_quote(title)} {{ x0 [shape=plaintext, label=<<TABLE>{lines}</TABLE>>]; }}\n'
     return bigraph_dot(c.bigraph, title, c.hosted, side, changed)

@@ -19,7 +19,7 @@ from semantics.bigactors.configuration import Configuration
 
 from checker.pictures.drawing import bigraph_dot, configuration_dot
 from checker.loading import UserError, load_model, read_text
-from checker.cli.run import load_system
+from checker.loading import load_system
 
 
 class NoLayout(UserError):

@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import inspect
 import shlex
-from argparse import Namespace
 from collections.abc import Callable
 from typing import TextIO
 
+from semantics.bigactors.configuration import ActorConfiguration
 from semantics.bigactors.rules import why_no_occurrence
 from semantics.errors import RuleError, SourceError
-from semantics.bigactors.executions import explain
+from semantics.bigactors.executions import BigActorSystem, explain
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
 from semantics.bigactors.system import System
@@ -26,16 +26,18 @@ from semantics.transitions import Transition
 from checker.reports.configuration_diff import configuration_diff
 from checker.pictures.drawing import configuration_dot
 from checker.engine.explore import Bounds
-from checker.cli.explore import explore_system, property_names, report
+from checker.engine.checking import UnknownProperty, explore_system, property_names
+from checker.engine.simulate import simulate
+from checker.reports.exploration import Shown, print_report
 from checker.engine.properties import BIGACTOR_PROPERTIES
 from checker.loading import UserError
 from checker.pictures.render import svg, write_text
 from checker.reports.pretty import actors_lines, as_text, bigraph_lines, configuration_text, messages_lines, requests_lines
 from checker.engine.scheduling import SCHEDULES, SeededScheduler
 from checker.repl.session import Session
-from checker.cli.terms import occurrence_text
+from checker.reports.occurrences import occurrence_text
 from checker.traces.check import derivation_steps, load_checked
-from checker.cli.check_trace import verdict_lines
+from checker.reports.trace_verdicts import verdict_lines
 from checker.traces.writing import trace_text, write_trace
 
 
@@ -44,7 +46,7 @@ class CommandError(Exception):
 
 
 def _term_lines(c) -> list[str]:
-    return [format_term(c.bigraph)] if c.bigraph is not None else ["no bigraph (actor semantics)"]
+    return [format_term(c.bigraph)] if not isinstance(c, ActorConfiguration) else ["no bigraph (actor semantics)"]
 
 
 SECTIONS: dict[str, Callable] = {
@@ -224,7 +226,7 @@ class Repl:
         if len(words) < 2:
             raise CommandError("query NODE|ACTOR QUERY: say where and what, e.g. query app2 'CHILDREN(PARENT(HOST))'")
         c = self.session.configuration
-        if c.bigraph is None:
+        if isinstance(c, ActorConfiguration):
             raise CommandError("there is no bigraph to query (actor semantics)")
         where = self._node(words[0], "query")
         try:
@@ -262,7 +264,7 @@ class Repl:
         RULE, the model's rules."""
         c = self.session.configuration
         model = self.system.model
-        if model is None or c.bigraph is None:
+        if model is None or isinstance(c, ActorConfiguration):
             raise CommandError("there are no reaction rules here (actor semantics)")
         if not words:
             for template in model.templates:
@@ -359,18 +361,13 @@ class Repl:
             scheduler = SeededScheduler(self.system, options.get("--seed", 0), schedule, self.session.path())
         except ValueError as e:
             raise CommandError(f"cannot run with --schedule {schedule} from here: {e}") from None
-        taken, blocked = 0, False
-        try:
-            for _ in range(int(positional[0])):
-                t = scheduler.choose(self.session.configuration, self.session.enabled())
-                if t is None:
-                    blocked = bool(self.session.enabled())
-                    break
-                self._report_step(self.session.take(t))
-                taken += 1
-        except KeyboardInterrupt:
+        here = self.session.execution()
+        run = simulate(BigActorSystem(self.system), scheduler.choose, max_steps=int(positional[0]), start=here,
+                       on_step=lambda _, t: self._report_step(self.session.take(t)))
+        taken = len(run.path) - len(here)
+        if run.status == "interrupted":
             self.print(f"  interrupted after {_count(taken, 'step')}")
-        kept = f"; none of them keeps {schedule}" if blocked else ""
+        kept = f"; none of them keeps {schedule}" if run.blocked else ""
         self.print(f"  {_count(taken, 'step')} taken; {self.status()}{kept}")
 
     def do_back(self, words: list[str]) -> None:
@@ -438,7 +435,10 @@ class Repl:
         positional = options.pop("", [])
         if len(positional) > 1:
             raise CommandError("check [P,…]: the properties are one comma-separated word")
-        names = property_names(self.system, positional[0] if positional else None)
+        try:
+            names = property_names(self.system, positional[0] if positional else None)
+        except UnknownProperty as e:
+            raise CommandError(str(e)) from None
         schedule = options.get("--schedule", "any")
         if schedule not in SCHEDULES:
             raise CommandError(f"--schedule {schedule}: unknown (known: {', '.join(SCHEDULES)})")
@@ -446,9 +446,8 @@ class Repl:
         space, found = explore_system(
             self.system, names, schedule=schedule, bounds=bounds, start=self.session.configuration,
         )
-        shown = Namespace(stdout=self.out, stderr=self.out, json=False, dfs=False, ascii=False, dot=None, trace_out=None)
         header = {"spec": f"{self.spec} from #{self.session.here}", "semantics": self.system.semantics, "schedule": schedule}
-        report(shown, space, found, header, self.system)
+        print_report(Shown(self.out), space, found, header)
 
     def do_save(self, words: list[str]) -> None:
         """save FILE — write the execution from the start to here in the trace format (JSON Lines)."""
@@ -492,7 +491,7 @@ class Repl:
         c = self.session.configuration
         name = self.aliases().get(words[0], words[0])
         actors = [a for a, _ in c.actors]
-        nodes = sorted(v for v in c.bigraph.nodes if not v.startswith("#")) if c.bigraph is not None else []
+        nodes = sorted(v for v in c.bigraph.nodes if not v.startswith("#")) if not isinstance(c, ActorConfiguration) else []
         queries = ["HOST", "PARENT(", "CHILDREN(", "LINKED_TO(", "HOSTED_AT("]
         rules = [t.name for t in self.system.model.templates] if self.system.model is not None else []
         table = {

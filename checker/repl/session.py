@@ -12,7 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from semantics.bigactors.configuration import Configuration
-from semantics.bigactors.executions import Execution, successors
+from semantics.bigactors.executions import successors
+from semantics.transitions import Path
 from semantics.bigactors.system import System
 from semantics.transitions import Transition
 
@@ -99,8 +100,8 @@ class Session:
             visit = self.visits[visit.parent]
         return steps[::-1]
 
-    def execution(self) -> Execution:
-        return Execution(self.visits[0].configuration, tuple(self.path()))
+    def execution(self) -> Path:
+        return Path(self.visits[0].configuration, tuple(self.path()))
 
     def depth(self, number: int | None = None) -> int:
         return len(self.path(number))

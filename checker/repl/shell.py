@@ -23,7 +23,7 @@ from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
 from checker.loading import read_text
 from checker.repl.commands import Repl
-from checker.cli.run import load_system
+from checker.loading import load_system
 
 
 def repl_command(args: Namespace) -> int:

@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections import Counter
 
 from semantics.bigraphs.bigraph import Bigraph, Port, Region, is_anonymous
-from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.configuration import ActorConfiguration, Configuration
 from semantics.logical_space.physical import PhysicalModel
 from semantics.logical_space.configuration import SpatialConfiguration
 from semantics.bigactors.values import show
@@ -18,7 +18,7 @@ def configuration_diff(before: Configuration, after: Configuration) -> list[str]
     lines = _actors(before, after) + _hosts(before, after)
     lines += _multiset("μ", [str(m) for m in before.messages], [str(m) for m in after.messages])
     lines += _multiset("η", [str(r) for r in before.requests], [str(r) for r in after.requests])
-    if before.bigraph is not None and after.bigraph is not None:
+    if not isinstance(before, ActorConfiguration) and not isinstance(after, ActorConfiguration):
         lines += [f"B: {line}" for line in bigraph_diff(before.bigraph, after.bigraph)]
     if isinstance(before, SpatialConfiguration) and isinstance(after, SpatialConfiguration):
         lines += [f"P: {line}" for line in physical_diff(before.physical, after.physical)]

@@ -4,7 +4,7 @@ hosts, μ, η in request order, the bigraph as an indented tree and as a term.""
 from __future__ import annotations
 
 from semantics.bigraphs.bigraph import Bigraph, Region, Site
-from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.configuration import ActorConfiguration, Configuration
 from semantics.logical_space.configuration import SpatialConfiguration
 from semantics.bigraphs.terms import format_term
 from semantics.transitions import Label
@@ -50,7 +50,7 @@ def _link(b: Bigraph, link: str) -> str:
 
 def actors_lines(c: Configuration) -> list[str]:
     """α and host: each bigActor with its host, next command and environment."""
-    out = ["bigActors (α, host):" if c.bigraph is not None else "actors (α):"]
+    out = ["bigActors (α, host):" if not isinstance(c, ActorConfiguration) else "actors (α):"]
     if not c.actors:
         out.append("  none")
     width = max((len(a) for a, _ in c.actors), default=0)
@@ -79,7 +79,7 @@ def requests_lines(c: Configuration) -> list[str]:
 
 
 def bigraph_lines(c: Configuration) -> list[str]:
-    if c.bigraph is None:
+    if isinstance(c, ActorConfiguration):
         return ["bigraph (B): none (actor semantics)"]
     return ["bigraph (B):", *(f"  {line}" for line in bigraph_tree(c.bigraph)), f"  term: {format_term(c.bigraph)}"]
 
@@ -104,7 +104,7 @@ def physical_lines(c: Configuration) -> list[str]:
 def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
     """``⟨α | host | μ | η | B⟩`` (and P, β for ⟨α | S | η⟩), section by section."""
     out = actors_lines(c) + messages_lines(c)
-    if c.bigraph is not None:
+    if not isinstance(c, ActorConfiguration):
         out += requests_lines(c) + bigraph_lines(c) + physical_lines(c)
     return as_text(out, ascii_only)
 

@@ -27,11 +27,11 @@ from typing import Any
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigactors.configuration import Configuration
 from semantics.errors import SourceError
-from semantics.bigactors.executions import explain, rule_named, rules, successors
+from semantics.bigactors.executions import explain, rule_named, successors
 from semantics.bigraphs.queries import parse_query
 from semantics.bigactors.system import System
 from semantics.bigraphs.terms import parse_term
-from semantics.transitions import Label, Transition
+from semantics.transitions import COMMAND_OF, Label, RuleName, Transition
 from semantics.bigactors.values import Value, canonical, from_json, show, to_json
 
 from checker.loading import UserError
@@ -39,7 +39,6 @@ from checker.traces.reading import Event, Trace, read_trace
 
 INSERTABLE = ("fun", "rcv", "req", "new", "nil", "req_obs", "rcv_obs", "req_ctr")
 """The kinds of step a partial trace may leave out (TRACE_FORMAT.md, "Partial traces")."""
-SERVING = {"obs": "observe", "ctr": "control", "mgrt": "migrate", "snd": "send"}
 
 
 @dataclass
@@ -369,7 +368,7 @@ def _instances(system, c, event, rule, matcher, budget) -> Iterator[tuple[list[T
 def _unlogged(system: System, c: Configuration) -> Iterator[Transition]:
     """The steps of the kinds a partial trace may leave out, in the order of
     ``successors`` (only those rules are run: the others may be costly, ⟨ctr⟩ above all)."""
-    for rule in rules(system):
+    for rule in system.rules:
         if rule.__name__ in INSERTABLE:
             for t in rule(system, c):
                 if isinstance(t, Transition):
@@ -396,10 +395,10 @@ def _reasons(system, frontier, event, rule, matcher) -> list[str]:
             refusals = [r for r in explain(system, c) if r.rule == event.rule and (actor is None or r.actor == actor)]
             if refusals:
                 lines += [f"{prefix}{r}" for r in refusals]
-            elif event.rule in SERVING:
+            elif event.rule in COMMAND_OF:
                 pending = ", ".join(str(r) for r in c.requests) or "nothing"
                 who = f"{actor} has" if actor else "there is"
-                lines.append(f"{prefix}{who} no pending {SERVING[event.rule]} request to serve (η: {pending})")
+                lines.append(f"{prefix}{who} no pending {COMMAND_OF[RuleName(event.rule)]} request to serve (η: {pending})")
             elif actor is not None and c.actor(actor) is not None:
                 state = c.actor(actor)
                 nxt = state.next

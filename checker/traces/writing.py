@@ -4,10 +4,11 @@ a header, then one event per transition in execution order."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
+import pathlib
 from typing import Any
 
-from semantics.bigactors.executions import Execution
+from semantics.bigactors.configuration import ActorConfiguration
+from semantics.transitions import Path
 from semantics.bigactors.system import System
 from semantics.bigraphs.terms import format_term
 from semantics.transitions import Transition
@@ -25,7 +26,7 @@ def header(system: System, spec: str, complete: bool = True) -> dict[str, Any]:
     }
 
 
-def events(execution: Execution, *, states: bool = False) -> list[dict[str, Any]]:
+def events(execution: Path, *, states: bool = False) -> list[dict[str, Any]]:
     """The events of an execution; with ``states``, each carries the bigraph and the
     hosts after it (the part of the state a checker can compare)."""
     return [event(seq, t, states=states) for seq, t in enumerate(execution.steps, start=1)]
@@ -36,19 +37,19 @@ def event(seq: int, t: Transition, *, states: bool = False) -> dict[str, Any]:
     found = {**t.event, "seq": seq}
     if states:
         state: dict[str, Any] = {"hosts": dict(t.target.hosts), "pending": len(t.target.requests)}
-        if t.target.bigraph is not None:
+        if not isinstance(t.target, ActorConfiguration):
             state["bigraph"] = format_term(t.target.bigraph)
         found["state"] = state
     return found
 
 
-def trace_text(system: System, spec: str, execution: Execution, *, states: bool = False) -> str:
+def trace_text(system: System, spec: str, execution: Path, *, states: bool = False) -> str:
     lines = [header(system, spec), *events(execution, states=states)]
     return "".join(json.dumps(line, ensure_ascii=False) + "\n" for line in lines)
 
 
 def write_trace(path: str, text: str) -> None:
     try:
-        Path(path).write_text(text, encoding="utf-8")
+        pathlib.Path(path).write_text(text, encoding="utf-8")
     except OSError as e:
         raise UserError(f"{path}: cannot write the trace ({e.strerror})") from None

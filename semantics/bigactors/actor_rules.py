@@ -15,13 +15,13 @@ from semantics.bigactors.behaviour import Send
 from semantics.bigactors.rules import Outcome, at_command, fun, new, nil, rcv
 from semantics.bigactors.configuration import Configuration, Message
 from semantics.bigactors.system import System
-from semantics.transitions import Label, Refusal, Transition
+from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 from semantics.bigactors.values import to_json
 
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨snd : a, ⟨a' ⇐ v⟩⟩: the message goes straight into μ (Fig 3.6)."""
-    for found in at_command(c, only, (Send,), "snd", "the message and its address have values"):
+    for found in at_command(c, only, (Send,), RuleName.SND, "the message and its address have values"):
         if isinstance(found, Refusal):
             yield found
             continue
@@ -29,7 +29,8 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         message = Message(command.to, command.value)
         target = c.replace(actors=alpha, messages=c.messages + (message,))
         event = {"rule": "snd", "actor": a, "to": command.to, "value": to_json(command.value)}
-        yield Transition(Label("snd", a, (str(message),)), target, event, message=message)
+        footprint = Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), messages=frozenset({command.to})))
+        yield Transition(Label(RuleName.SND, a, (str(message),)), target, event, message=message, footprint=footprint)
 
 
 RULES = (nil, fun, new, snd, rcv)

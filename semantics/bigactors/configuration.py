@@ -10,8 +10,13 @@
 Configurations are immutable values.  Their fingerprint is the same in every process,
 and equality is exact (values compare by their canonical text and as values; the
 bigraph up to support), so a visited set never merges two distinct configurations.
-The plain actor configurations of Fig 3.6, ``⟨α | μ⟩``, are those with no host, no
-requests and no bigraph.
+The plain actor configurations of Fig 3.6, ``⟨α | μ⟩``, are
+:class:`ActorConfiguration` objects: no host, no requests, and the empty bigraph ε standing
+for the bigraph they do not have.
+
+    >>> c = ActorConfiguration.make({"a": Actor.make({}, ())}, {}, (), ())
+    >>> c.hosts, c.requests, len(c.bigraph), c.bigraph.regions
+    ((), (), 0, 0)
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ from typing import Union
 
 from semantics.bigactors.behaviour import Stmt, next_step, unfold
 from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.queries import Query
 from semantics.bigactors.values import Value, canonical, show
 
@@ -171,7 +177,7 @@ class Configuration:
     hosts: tuple[tuple[str, str], ...]
     messages: tuple[Message, ...]
     requests: tuple[Request, ...]
-    bigraph: Bigraph | None
+    bigraph: Bigraph
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
@@ -181,7 +187,7 @@ class Configuration:
         hosts: Mapping[str, str],
         messages: Iterable[Message],
         requests: Iterable[Request],
-        bigraph: Bigraph | None,
+        bigraph: Bigraph,
     ) -> Configuration:
         """A configuration; μ is sorted (it is a multiset), η keeps its order."""
         return cls(
@@ -274,9 +280,8 @@ class Configuration:
         """A hex digest, the same in every process, equal for equal configurations."""
         found = self._cache.get("fingerprint")
         if found is None:
-            bigraph = self.bigraph.fingerprint() if self.bigraph is not None else "-"
             found = self._cache["fingerprint"] = hashlib.blake2b(
-                repr((self.key(), bigraph)).encode(), digest_size=16
+                repr((self.key(), self.bigraph.fingerprint())).encode(), digest_size=16
             ).hexdigest()
         return found
 
@@ -302,4 +307,29 @@ class Configuration:
             and self.actors == other.actors
             and self.messages == other.messages
             and [r.command for r in self.requests] == [r.command for r in other.requests]
+        )
+
+
+NO_BIGRAPH = Bigraph(Signature(), controls={}, parent={}, regions=0)
+"""ε, the bigraph of Fig 3.6's configurations, which have none."""
+
+
+@dataclass(frozen=True, eq=False)
+class ActorConfiguration(Configuration):
+    """``⟨α | μ⟩`` (Fig 3.6): a configuration with no hosts, no requests and no bigraph."""
+
+    bigraph: Bigraph = NO_BIGRAPH
+
+    @classmethod
+    def make(cls, actors: Mapping[str, Actor], hosts: Mapping[str, str], messages: Iterable[Message],
+             requests: Iterable[Request], bigraph: Bigraph = NO_BIGRAPH) -> ActorConfiguration:
+        return cls(tuple(sorted(actors.items())), (), tuple(sorted(messages, key=Message.key)), ())
+
+    def replace(self, *, actors: Mapping[str, Actor] | None = None, messages: Iterable[Message] | None = None,
+                **_unchanged: object) -> ActorConfiguration:
+        return ActorConfiguration(
+            self.actors if actors is None else tuple(sorted(actors.items())),
+            (),
+            self.messages if messages is None else tuple(sorted(messages, key=Message.key)),
+            (),
         )

@@ -1,39 +1,34 @@
-"""Executions (Def 3.3) and their projections (Eqs 3.4–3.7), over whichever semantics
-the system chooses: Fig 3.13 (``bigactor``), Fig 3.6 (``actor``) or the seven rules of
-§5.5 (``logical-space``).
+"""Executions (Def 3.3), safety (Def 3.10) and the projections (Eqs 3.4–3.7), over the
+rules of whichever semantics the system has: Fig 3.13, Fig 3.6 or the seven rules of
+§5.5.  :class:`BigActorSystem` is that transition relation as a
+:class:`~semantics.transitions.Model`, the one every tool runs on.
 
-:func:`successors` and :func:`explain` are the interface every tool uses: the
-explorer, the REPL, ``run`` and the trace checker.
+    >>> from specs.language import load_spec
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> [str(t.label) for t in successors(system, system.initial())]
+    ['⟨req : app2, control(MOVE_HOST_TO(street1))⟩']
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Iterator
-from dataclasses import dataclass
 
-from semantics.bigactors import actor_rules as actor
-from semantics.bigactors import rules as bigactor
-from semantics.logical_space import rules as logical_space
 from semantics.bigactors.behaviour import Ready
-from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigactors.configuration import Configuration
-from semantics.bigactors.system import System
-from semantics.transitions import Label, Refusal, Transition
-
-
-def rules(system: System) -> tuple:
-    return {"bigactor": bigactor.RULES, "actor": actor.RULES, "logical-space": logical_space.RULES}[system.semantics]
+from semantics.bigactors.system import Rule, System
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.transitions import Label, Path, Refusal, RuleName, StateProperty, Transition
 
 
 def outcomes(system: System, c: Configuration) -> Iterator[Transition | Refusal]:
-    for rule in rules(system):
+    for rule in system.rules:
         yield from rule(system, c)
 
 
-def rule_named(system: System, name: str):
+def rule_named(system: System, name: str) -> Rule | None:
     """The rule of the system's semantics whose label is ``name`` (``ctr``…), or None."""
-    return next((r for r in rules(system) if r.__name__ == name), None)
+    return next((r for r in system.rules if r.__name__ == name), None)
 
 
 def successors(system: System, c: Configuration) -> list[Transition]:
@@ -51,7 +46,7 @@ def explain(system: System, c: Configuration) -> list[Refusal]:
     refusals = [o for o in found if isinstance(o, Refusal) and (o.request is None or id(o.request) not in served)]
     for a, state in c.actors:
         if isinstance(state.next, Ready) and not any(m.to == a for m in c.messages):
-            refusals.append(Refusal("rcv", a, f"{a} at {state.next}", f"⟨{a} ⇐ v⟩ ∈ μ", f"no message for {a} in μ"))
+            refusals.append(Refusal(RuleName.RCV, a, f"{a} at {state.next}", f"⟨{a} ⇐ v⟩ ∈ μ", f"no message for {a} in μ"))
     unique: dict[str, Refusal] = {}
     for refusal in refusals:
         unique.setdefault(str(refusal), refusal)
@@ -63,39 +58,48 @@ def is_safe(system: System, c: Configuration) -> bool:
     return c.is_terminal() or bool(successors(system, c))
 
 
-@dataclass(frozen=True)
-class Execution:
-    """``c0 —λ0→ c1 —λ1→ …`` (Def 3.3)."""
+class BigActorSystem:
+    """A spec's configurations and the rules of its semantics as a
+    :class:`~semantics.transitions.Model`, from its initial configuration or from
+    ``start`` (where a REPL session stands)."""
 
-    start: Configuration
-    steps: tuple[Transition, ...] = ()
+    def __init__(self, system: System, start: Configuration | None = None) -> None:
+        self.system = system
+        self.start = start
 
-    @property
-    def configurations(self) -> list[Configuration]:
-        return [self.start, *(t.target for t in self.steps)]
+    def initial(self) -> Configuration:
+        return self.system.initial() if self.start is None else self.start
 
-    @property
-    def labels(self) -> list[Label]:
-        return [t.label for t in self.steps]
+    def initial_states(self) -> list[Configuration]:
+        return [self.initial()]
 
-    @property
-    def last(self) -> Configuration:
-        return self.steps[-1].target if self.steps else self.start
+    def transitions(self, c: Configuration) -> list[Transition]:
+        return successors(self.system, c)
+
+    def explain(self, c: Configuration) -> list[Refusal]:
+        return explain(self.system, c)
+
+    def is_terminal(self, c: Configuration) -> bool:
+        return c.is_terminal()
+
+    def properties(self) -> tuple[StateProperty[Configuration], ...]:
+        """The spec's invariants (``invariant NAME = e;``)."""
+        return tuple(StateProperty(i.name, i.check) for i in self.system.invariants)
 
 
-def project_bigraphs(execution: Execution) -> tuple[list[Bigraph], list[str]]:
+def project_bigraphs(execution: Path[Configuration]) -> tuple[list[Bigraph], list[str]]:
     """Eqs 3.4–3.5, ``project_Bg``: the bigraph trace ``B0 —r0→ B1 —r1→ …`` of the
     reactions the ⟨ctr⟩ steps perform (the rules by their uses, ``MOVE_HOST_TO(street1)``)."""
     bigraphs = [execution.start.bigraph]
     reactions = []
     for t in execution.steps:
-        if t.label.rule == "ctr":
+        if t.rule is RuleName.CTR:
             bigraphs.append(t.target.bigraph)
             reactions.append(t.label.parts[0])
     return bigraphs, reactions
 
 
-def project_actors(execution: Execution) -> list[Label]:
+def project_actors(execution: Path[Configuration]) -> list[Label]:
     """Eqs 3.6–3.7, ``project_Act``: the actor trace's labels.  req, ctr, obs and mgrt
     go, and so does every rcv of a message an ⟨obs⟩ put in μ; fun, new, snd, rcv and
     nil stay.  (When a sent message equals a pending observation for the same
@@ -103,13 +107,13 @@ def project_actors(execution: Execution) -> list[Label]:
     observations: Counter = Counter()
     kept = []
     for t in execution.steps:
-        rule = t.label.rule
-        if rule == "obs":
+        rule = t.rule
+        if rule is RuleName.OBS:
             observations[t.message.key()] += 1
             continue
-        if rule in ("req", "ctr", "mgrt"):
+        if rule in (RuleName.REQ, RuleName.CTR, RuleName.MGRT):
             continue
-        if rule == "rcv":
+        if rule is RuleName.RCV:
             key = t.message.key()
             if observations[key]:
                 observations[key] -= 1

@@ -22,6 +22,7 @@ explanations of what waits, are in :mod:`semantics.bigactors.executions`.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 
 from semantics.bigactors.behaviour import (
     FUN_STATEMENTS,
@@ -49,13 +50,14 @@ from semantics.bigactors.configuration import (
     Request,
     SendRequest,
 )
-from semantics.bigraphs.decomposition import react
+from semantics.bigraphs.decomposition import Reaction, react
+from semantics.bigraphs.reactive_system import reaction_footprint
 from semantics.errors import RuleError
 from semantics.bigactors.host_language import EvalError, evaluate
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import QueryUndefined, interpret
 from semantics.bigactors.system import System
-from semantics.transitions import Label, Refusal, Transition
+from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 from semantics.bigactors.values import ActorName, Atom, ListV, NodeName, show, to_json, type_name
 
 Outcome = Transition | Refusal
@@ -85,7 +87,10 @@ def nil(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             hosts = dict(c.hosts)
             if not system.keep_hosts:
                 hosts.pop(a, None)
-            yield Transition(Label("nil", a), c.replace(actors=alpha, hosts=hosts), {"rule": "nil", "actor": a})
+            dropped = frozenset({a}) if not system.keep_hosts else frozenset()
+            footprint = Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), hosts=dropped))
+            yield Transition(Label(RuleName.NIL, a), c.replace(actors=alpha, hosts=hosts), {"rule": "nil", "actor": a},
+                             footprint=footprint)
 
 
 def fun(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -97,11 +102,12 @@ def fun(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         try:
             after, output = host_step(system, a, actor, step)
         except EvalError as e:
-            yield Refusal("fun", a, f"{a} at {step}", "E →λ E'", str(e))
+            yield Refusal(RuleName.FUN, a, f"{a} at {step}", "E →λ E'", str(e))
             continue
         alpha = c.alpha
         alpha[a] = after
-        yield Transition(Label("fun", a), c.replace(actors=alpha), {"rule": "fun", "actor": a}, output=output)
+        yield Transition(Label(RuleName.FUN, a), c.replace(actors=alpha), {"rule": "fun", "actor": a}, output=output,
+                         footprint=_own(a))
 
 
 def host_step(system: System, a: str, actor: Actor, step: Stmt) -> tuple[Actor, str | None]:
@@ -156,7 +162,10 @@ def new(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         if c.host(a) is not None:
             hosts[child] = c.host(a)
         target = c.replace(actors=alpha, hosts=hosts)
-        yield Transition(Label("new", a, (child,)), target, {"rule": "new", "actor": a, "child": child})
+        footprint = Footprint(Parts(actors=frozenset({a, child}), hosts=frozenset({a})),
+                              Parts(actors=frozenset({a, child}), hosts=frozenset({child})))
+        yield Transition(Label(RuleName.NEW, a, (child,)), target, {"rule": "new", "actor": a, "child": child},
+                         footprint=footprint)
 
 
 def rcv(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -174,8 +183,10 @@ def rcv(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             alpha = c.alpha
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
             target = c.replace(actors=alpha, messages=c.messages[:i] + c.messages[i + 1:])
-            label = Label("rcv", a, (str(m),))
-            yield Transition(label, target, {"rule": "rcv", "actor": a, "value": to_json(m.value)}, message=m)
+            label = Label(RuleName.RCV, a, (str(m),))
+            mailbox = Parts(actors=frozenset({a}), messages=frozenset({a}))
+            yield Transition(label, target, {"rule": "rcv", "actor": a, "value": to_json(m.value)}, message=m,
+                             footprint=Footprint(mailbox, mailbox))
 
 
 def _distinct(messages: list[tuple[int, Message]]) -> list[tuple[int, Message]]:
@@ -193,7 +204,7 @@ def _distinct(messages: list[tuple[int, Message]]) -> list[tuple[int, Message]]:
 # ---- ⟨req⟩ ---------------------------------------------------------------------------
 
 
-def at_command(c: Configuration, only: str | None, kinds: tuple[type, ...], rule: str, premise: str):
+def at_command(c: Configuration, only: str | None, kinds: tuple[type, ...], rule: RuleName, premise: str):
     """Each bigActor whose next statement is a command of ``kinds``: ``(a, step, command,
     α′)`` — the command's arguments evaluated in E, α′ with a past the statement — or the
     Refusal of ``rule`` when an argument has no value.  The rules that issue commands
@@ -214,13 +225,14 @@ def at_command(c: Configuration, only: str | None, kinds: tuple[type, ...], rule
 
 def req(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨req : a, r⟩: a command's arguments are evaluated in E and (a, r) joins η."""
-    for found in at_command(c, only, (Send, Observe, Control, Migrate), "req", "the command's arguments have values"):
+    for found in at_command(c, only, (Send, Observe, Control, Migrate), RuleName.REQ, "the command's arguments have values"):
         if isinstance(found, Refusal):
             yield found
             continue
         a, step, command, alpha = found
         target = c.replace(actors=alpha, requests=c.requests + (Request(a, command, str(step)),))
-        yield Transition(Label("req", a, (str(step),)), target, {"rule": "req", "actor": a, "cmd": str(step)})
+        yield Transition(Label(RuleName.REQ, a, (str(step),)), target, {"rule": "req", "actor": a, "cmd": str(step)},
+                         footprint=requesting(a))
 
 
 def request_command(step, env, a: str):
@@ -252,7 +264,7 @@ def _name(value, rule: str) -> str:
 # ---- ⟨obs⟩ ⟨ctr⟩ ⟨mgrt⟩ ⟨snd⟩: serving requests ------------------------------------------
 
 
-def waits(rule: str, r: Request, premise, reason) -> Refusal:
+def waits(rule: RuleName, r: Request, premise, reason) -> Refusal:
     """The request r stays in η (D8): ``premise`` is false, for ``reason``."""
     return Refusal(rule, r.actor, str(r), premise, reason, request=r)
 
@@ -267,7 +279,7 @@ def without_request(c: Configuration, i: int) -> tuple[Request, ...]:
     return c.requests[:i] + c.requests[i + 1:]
 
 
-def _hosted(c: Configuration, r: Request, rule: str) -> str | Refusal:
+def _hosted(c: Configuration, r: Request, rule: RuleName) -> str | Refusal:
     """host(a) for the requester, or the refusal saying it has none."""
     h = c.host(r.actor)
     if h is None:
@@ -280,7 +292,7 @@ def _hosted(c: Configuration, r: Request, rule: str) -> str | Refusal:
 def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨obs : a, q, B_obs⟩: B_obs = [[q]]^B_host(a) is defined; ⟨a ⇐ B_obs⟩ joins μ."""
     for i, r in pending_requests(c, ObserveRequest, only):
-        h = _hosted(c, r, "obs")
+        h = _hosted(c, r, RuleName.OBS)
         if isinstance(h, Refusal):
             yield h
             continue
@@ -288,13 +300,25 @@ def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         try:
             observation = interpret(query, c.bigraph, h, c.hosted)
         except QueryUndefined as e:
-            yield waits("obs", r, f"[[{query}]] at {h} is defined (q ∈ Q)", str(e))
+            yield waits(RuleName.OBS, r, f"[[{query}]] at {h} is defined (q ∈ Q)", str(e))
             continue
         message = Message(r.actor, observation_value(observation))
         target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
-        label = Label("obs", r.actor, (str(query), show(message.value)))
+        label = Label(RuleName.OBS, r.actor, (str(query), show(message.value)))
         event = {"rule": "obs", "actor": r.actor, "query": str(query), "observation": to_json(message.value)}
-        yield Transition(label, target, event, served=r, message=message)
+        yield Transition(label, target, event, served=r, message=message, footprint=observing(c, r.actor, h, observation))
+
+
+def observing(c: Configuration, a: str, h: str, observation) -> Footprint:
+    """⟨obs⟩ reads a's host, the observed places and their links (HOSTED_AT: every
+    host), and moves a request of a from η to a message for a in μ."""
+    if isinstance(observation, tuple):  # HOSTED_AT(q) reads the hosts of everyone
+        places, hosts = frozenset({h}), frozenset(a for a, _ in c.actors) | {a}
+    else:
+        places, hosts = frozenset(observation.nodes) | {h}, frozenset({a})
+    links = frozenset(link for n in places if n in c.bigraph for link in c.bigraph.ports(n))
+    reads = Parts(hosts=hosts, places=places, links=links, requests=frozenset({a}))
+    return Footprint(reads, Parts(requests=frozenset({a}), messages=frozenset({a})))
 
 
 def observation_value(observation):
@@ -308,24 +332,24 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
     and B = C ∘ R ∘ d; then B' = C ∘ R' ∘ d.  Each occurrence is an instance."""
     assert system.model is not None
     for i, r in pending_requests(c, ControlRequest, only):
-        h = _hosted(c, r, "ctr")
+        h = _hosted(c, r, RuleName.CTR)
         if isinstance(h, Refusal):
             missing = [n for n in r.command.args if n not in c.bigraph and n not in c.bigraph.outer]
             if missing:  # say what else is wrong, for who reads why it waits
                 also = f"; and {', '.join(missing)} {'is not a node' if len(missing) == 1 else 'are not nodes'} of the bigraph"
-                h = waits("ctr", r, h.premise, h.reason + also)
+                h = waits(RuleName.CTR, r, h.premise, h.reason + also)
             yield h
             continue
         call = r.command.call
         try:
             rule = system.model.use(r.command.rule, r.command.args, c.bigraph, h)
         except RuleError as e:
-            yield waits("ctr", r, f"u = {call} is a rule R → R'", str(e))
+            yield waits(RuleName.CTR, r, f"u = {call} is a rule R → R'", str(e))
             continue
         found = list(occurrences(c.bigraph, rule.redex, rule.literal))
         if not found:
             yield waits(
-                "ctr", r, lambda rule=rule: f"B = C ∘ R ∘ d for R = {rule.redex}",
+                RuleName.CTR, r, lambda rule=rule: f"B = C ∘ R ∘ d for R = {rule.redex}",
                 lambda rule=rule: why_no_occurrence(c.bigraph, rule),
             )
             continue
@@ -333,16 +357,18 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         for k, occurrence in enumerate(found):
             verdict = locality.check(rule, occurrence, c.bigraph, h)
             if not verdict.holds:
-                yield waits("ctr", r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
+                yield waits(RuleName.CTR, r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
                 continue
             try:
                 after = react(c.bigraph, rule, occurrence)
             except RuleError as e:
-                yield waits("ctr", r, "B' = C ∘ R' ∘ d is a bigraph", str(e))
+                yield waits(RuleName.CTR, r, "B' = C ∘ R' ∘ d is a bigraph", str(e))
                 continue
             target = c.replace(requests=without_request(c, i), bigraph=after)
             event = {"rule": "ctr", "actor": r.actor, "reaction": call, "match": k}
-            yield Transition(Label("ctr", r.actor, (call,)), target, event, served=r, matched=occurrence.image)
+            reaction = Reaction(rule, occurrence)
+            yield Transition(Label(RuleName.CTR, r.actor, (call,)), target, event, served=r, reaction=reaction,
+                             footprint=reacting(c.bigraph, after, reaction, r.actor))
 
 
 def why_no_occurrence(B: Bigraph, rule) -> str:
@@ -378,24 +404,28 @@ def _where(place) -> str:
 def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨mgrt : a, h'⟩: h' ∈ V_B and a port of host(a) and a port of h' share a link."""
     for i, r in pending_requests(c, MigrateRequest, only):
-        h = _hosted(c, r, "mgrt")
+        h = _hosted(c, r, RuleName.MGRT)
         if isinstance(h, Refusal):
             yield h
             continue
         to = r.command.to
         if to not in c.bigraph:
-            yield waits("mgrt", r, f"{to} ∈ V_B", f"{to} is not a node of the bigraph")
+            yield waits(RuleName.MGRT, r, f"{to} ∈ V_B", f"{to} is not a node of the bigraph")
             continue
         if not _share_link(c.bigraph, h, to):
             yield waits(
-                "mgrt", r, f"a port of {h} and a port of {to} share a link",
+                RuleName.MGRT, r, f"a port of {h} and a port of {to} share a link",
                 lambda h=h, to=to: _links_text(c.bigraph, h, to),
             )
             continue
         hosts = dict(c.hosts)
         hosts[r.actor] = to
         target = c.replace(requests=without_request(c, i), hosts=hosts)
-        yield Transition(Label("mgrt", r.actor, (to,)), target, {"rule": "mgrt", "actor": r.actor, "to": to}, served=r)
+        places = frozenset({h, to})
+        reads = Parts(hosts=frozenset({r.actor}), places=places, links=_links(c.bigraph, places), requests=frozenset({r.actor}))
+        footprint = Footprint(reads, Parts(hosts=frozenset({r.actor}), requests=frozenset({r.actor})))
+        yield Transition(Label(RuleName.MGRT, r.actor, (to,)), target, {"rule": "mgrt", "actor": r.actor, "to": to}, served=r,
+                         footprint=footprint)
 
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -404,26 +434,53 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
     for i, r in pending_requests(c, SendRequest, only):
         to = r.command.to
         if c.actor(to) is None:
-            yield waits("snd", r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")
+            yield waits(RuleName.SND, r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")
             continue
-        h = _hosted(c, r, "snd")
+        h = _hosted(c, r, RuleName.SND)
         if isinstance(h, Refusal):
             yield h
             continue
         h2 = c.host(to)
         if h2 is None or h2 not in c.bigraph:
-            yield waits("snd", r, f"host({to}) ∈ V_B", f"{to} has no host in the bigraph")
+            yield waits(RuleName.SND, r, f"host({to}) ∈ V_B", f"{to} has no host in the bigraph")
             continue
         if h != h2 and not _share_link(c.bigraph, h, h2):
             yield waits(
-                "snd", r, f"host({r.actor}) and host({to}) share a link or are equal",
+                RuleName.SND, r, f"host({r.actor}) and host({to}) share a link or are equal",
                 _links_text(c.bigraph, h, h2),
             )
             continue
         message = Message(to, r.command.value)
         target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         event = {"rule": "snd", "actor": r.actor, "to": to, "value": to_json(message.value)}
-        yield Transition(Label("snd", r.actor, (str(message),)), target, event, served=r, message=message)
+        places = frozenset({h, h2})
+        reads = Parts(actors=frozenset({to}), hosts=frozenset({r.actor, to}), places=places, links=_links(c.bigraph, places),
+                      requests=frozenset({r.actor}))
+        footprint = Footprint(reads, Parts(requests=frozenset({r.actor}), messages=frozenset({to})))
+        yield Transition(Label(RuleName.SND, r.actor, (str(message),)), target, event, served=r, message=message,
+                         footprint=footprint)
+
+
+def _own(a: str) -> Footprint:
+    """A step of a alone: it reads and writes α(a) and nothing else (⟨fun⟩)."""
+    mine = Parts(actors=frozenset({a}))
+    return Footprint(mine, mine)
+
+
+def requesting(a: str) -> Footprint:
+    """⟨req⟩ (and ⟨req_obs⟩, ⟨req_ctr⟩): a moves past its command, and η gains a's request."""
+    return Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), requests=frozenset({a})))
+
+
+def reacting(before: Bigraph, after: Bigraph, reaction: Reaction, a: str) -> Footprint:
+    """⟨ctr⟩ (and ⟨actuate⟩): the reaction's footprint, and a's host and request."""
+    on_b = reaction_footprint(before, after, reaction)
+    mine = frozenset({a})
+    return Footprint(replace(on_b.reads, hosts=mine, requests=mine), replace(on_b.writes, requests=mine))
+
+
+def _links(B: Bigraph, places) -> frozenset[str]:
+    return frozenset(link for n in places for link in B.ports(n))
 
 
 def _share_link(B: Bigraph, u: str, v: str) -> bool:

@@ -1,26 +1,36 @@
 """A BigActor system as a spec describes it: the model (signature, rules, initial
-bigraph), the bigActors with their hosts and behaviours, named behaviours, and the
-locality policy (D4).  Its :meth:`~System.initial` configuration is where executions
-start (``⟨α | host | ∅ | ∅ | B⟩``).
+bigraph), the bigActors with their hosts and behaviours, named behaviours, the
+locality policy (D4), and the rules of its semantics (Fig 3.13, or Fig 3.6 for plain
+actors).  Its :meth:`~System.initial` configuration is where executions start
+(``⟨α | host | ∅ | ∅ | B⟩``).
+
+    >>> from specs.language import load_spec
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> system.semantics, [r.__name__ for r in system.rules][:4], system.initial().host("app2")
+    ('bigactor', ['nil', 'fun', 'new', 'rcv'], 'sp')
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 from semantics.bigactors.behaviour import Definition, Stmt
-from semantics.bigactors.configuration import Actor, Configuration
-from semantics.errors import Position
-from semantics.bigraphs.locality import Locality
-from semantics.bigraphs.bgm import Model
-from semantics.logical_space.physical import EnvironmentEvent, PhysicalModel
-from semantics.logical_space.configuration import SpatialConfiguration
+from semantics.bigactors.configuration import Actor, ActorConfiguration, Configuration
 from semantics.bigactors.invariants import Invariant
-from semantics.bigraphs.sorting import PlaceSorting
 from semantics.bigactors.values import Value
+from semantics.bigraphs.bgm import Model
+from semantics.bigraphs.locality import Locality
+from semantics.bigraphs.sorting import PlaceSorting
+from semantics.errors import Position
 
-SEMANTICS = ("bigactor", "actor", "logical-space")
+if TYPE_CHECKING:  # for annotations only: the rules import this module
+    from semantics.transitions import Refusal, Transition
+
+Rule = Callable[..., Iterable["Transition[Any] | Refusal"]]
+"""A rule of a semantics: ``rule(system, c, only=None)`` yields, for every instance
+whose premises hold, a transition, and for every instance that waits, a refusal."""
 
 
 @dataclass(frozen=True)
@@ -39,7 +49,8 @@ class ActorSpec:
 class System:
     name: str
     semantics: str
-    """``bigactor`` (Fig 3.13), ``actor`` (Fig 3.6) or ``logical-space`` (Ch. 5)."""
+    """The name of the semantics the spec chose: ``bigactor`` (Fig 3.13), ``actor``
+    (Fig 3.6) or ``logical-space`` (Ch. 5), as reports and traces say it."""
     model: Model | None
     actors: tuple[ActorSpec, ...]
     definitions: Mapping[str, Definition] = field(default_factory=dict)
@@ -52,29 +63,21 @@ class System:
     keep_hosts: bool = False
     """A departure from D5, on request: after ⟨nil : a⟩, host(a) stays defined, so that
     a's pending requests can still be served."""
-    physical: PhysicalModel | None = None
-    """The logical-space semantics' physical model P at the start."""
-    beta: tuple[tuple[str, str], ...] = ()
-    """β at the start: logical name ↦ physical name."""
-    environment: tuple[EnvironmentEvent, ...] = ()
-    """The named environment events ⟨env⟩ can perform (D14)."""
+    rules: tuple[Rule, ...] = ()
+    """The rules of the semantics, in its figure's order."""
 
     @property
     def _specs(self) -> dict[str, ActorSpec]:
         return {a.name: a for a in self.actors}
 
     def initial(self) -> Configuration:
-        c = Configuration.make(
-            {a.name: Actor.make(dict(a.env), a.body) for a in self.actors},
-            {a.name: a.host for a in self.actors if a.host is not None},
-            (),
-            (),
-            self.model.agent if self.model is not None else None,
-        )
-        if self.semantics != "logical-space":
-            return c
-        return SpatialConfiguration(c.actors, c.hosts, c.messages, c.requests, c.bigraph,
-                                    physical=self.physical or PhysicalModel(), beta=self.beta)
+        """``⟨α | host | ∅ | ∅ | B⟩``; ``⟨α | ∅⟩`` for plain actors (no model, no bigraph)."""
+        alpha = {a.name: Actor.make(dict(a.env), a.body) for a in self.actors}
+        if self.model is None:
+            return ActorConfiguration.make(alpha, {}, (), ())
+        assert self.model.agent is not None, "a spec's model has an agent (the spec reader checks it)"
+        hosts = {a.name: a.host for a in self.actors if a.host is not None}
+        return Configuration.make(alpha, hosts, (), (), self.model.agent)
 
     def locality_of(self, actor: str) -> Locality:
         """The locality policy of a bigActor: its own, its creator's (``a.1`` is a's

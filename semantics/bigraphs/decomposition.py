@@ -29,6 +29,15 @@ from semantics.bigraphs.rules import Rule
 
 
 @dataclass(frozen=True)
+class Reaction:
+    """One instance of a reaction rule: the concrete rule ``R → R'`` and an occurrence of
+    R in the agent (``B = C ∘ R ∘ d``), from which ``B' = C ∘ R' ∘ d`` (Def 2.5)."""
+
+    rule: Rule
+    occurrence: Occurrence
+
+
+@dataclass(frozen=True)
 class Decomposition:
     """``B = context ∘ (redex ⊗ id_Z) ∘ parameter``."""
 

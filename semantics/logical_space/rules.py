@@ -21,20 +21,32 @@ Chapter 5 has no ⟨nil⟩: an agent whose behaviour is done stays, ended, in α
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 
 from semantics.bigactors.behaviour import Control, Observe, Ready
-from semantics.bigactors.rules import actors_of, at_command, fun, observation_value, pending_requests, waits, why_no_occurrence, without_request
+from semantics.bigactors.rules import (
+    actors_of,
+    at_command,
+    fun,
+    observation_value,
+    pending_requests,
+    reacting,
+    requesting,
+    waits,
+    why_no_occurrence,
+    without_request,
+)
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
 from semantics.bigactors.configuration import Actor, ControlRequest, Message, ObserveRequest, ReadyRequest, Request
-from semantics.bigraphs.decomposition import react
+from semantics.bigraphs.decomposition import Reaction, react
 from semantics.errors import BigraphError, RuleError
 from semantics.bigraphs.matching import Occurrence, occurrences
 from semantics.logical_space.physical import PhysicalModel
 from semantics.bigraphs.queries import QueryUndefined, interpret
 from semantics.logical_space.spatial import Relations, image, logical_relations, physical_relations
 from semantics.logical_space.configuration import SpatialConfiguration
-from semantics.bigactors.system import System
-from semantics.transitions import Label, Refusal, Transition
+from semantics.logical_space.system import SpatialSystem
+from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 
 Outcome = Transition | Refusal
 
@@ -48,7 +60,7 @@ def _joined(requests: tuple[Request, ...], new: Request) -> tuple[Request, ...]:
     return requests if any(r.key() == key for r in requests) else requests + (new,)
 
 
-def _request(system: System, c: SpatialConfiguration, only: str | None, kind: type, rule: str) -> Iterator[Outcome]:
+def _request(system: SpatialSystem, c: SpatialConfiguration, only: str | None, kind: type, rule: RuleName) -> Iterator[Outcome]:
     """A request joins η; the event names it as the trace format does (``query`` for an
     observation, ``reaction`` for a control, as written)."""
     for found in at_command(c, only, (kind,), rule, "the command's arguments have values"):
@@ -58,17 +70,17 @@ def _request(system: System, c: SpatialConfiguration, only: str | None, kind: ty
         a, step, command, alpha = found
         target = c.replace(actors=alpha, requests=_joined(c.requests, Request(a, command, str(step))))
         named = {"query": str(step.query)} if isinstance(step, Observe) else {"reaction": command.call}
-        yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named})
+        yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named}, footprint=requesting(a))
 
 
-def req_obs(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
+def req_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨req_obs : a, observe(q)⟩ (Eq 5.3): OBS(a, q) joins η."""
-    yield from _request(system, c, only, Observe, "req_obs")
+    yield from _request(system, c, only, Observe, RuleName.REQ_OBS)
 
 
-def req_ctr(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
+def req_ctr(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨req_ctr : a, control(R ⇒ R′)⟩ (Eq 5.7): CTR(a, R ⇒ R′) joins η."""
-    yield from _request(system, c, only, Control, "req_ctr")
+    yield from _request(system, c, only, Control, RuleName.REQ_CTR)
 
 
 # ---- ⟨sense⟩ ⟨rcv_obs⟩: observing --------------------------------------------------------
@@ -123,7 +135,7 @@ def _region(L: Bigraph, v: str) -> Region:
     return next(p for p in (L.parent(v), *L.ancestors(L.parent(v))) if isinstance(p, Region))
 
 
-def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
+def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨sense : OBS(a, q)⟩ (Eqs 5.4, 5.5; D12): (L_q, P_q, β_q) = [[q]](L, P, β) and
     L_q ⊆L L′; then ⟨α | (L′, P, β′) | η, READY(a, L_q)⟩, β′ giving each observed node
     without an interpretation the location of its name, if there is one, and each of
@@ -136,9 +148,9 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
     view = broken = None
     for i, r in pending_requests(c, ObserveRequest, only):
         host = c.host(r.actor)
-        label = Label("sense", r.actor, shown=f"OBS({r.actor}, {r.command.query})")
+        label = Label(RuleName.SENSE, r.actor, shown=f"OBS({r.actor}, {r.command.query})")
         if host is None:
-            yield waits("sense", r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
+            yield waits(RuleName.SENSE, r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
             continue
         if view is None and broken is None:  # one view for every pending observation
             try:
@@ -146,18 +158,18 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
             except BigraphError as e:
                 broken = str(e)
         if broken is not None:
-            yield waits("sense", r, "L as P says it is is a bigraph", broken)
+            yield waits(RuleName.SENSE, r, "L as P says it is is a bigraph", broken)
             continue
         try:
             observed = interpret(r.command.query, view, host, c.hosted)
         except QueryUndefined as e:
-            yield waits("sense", r, f"[[{r.command.query}]] is defined at {host} (D3)", str(e))
+            yield waits(RuleName.SENSE, r, f"[[{r.command.query}]] is defined at {host} (D3)", str(e))
             continue
         seen = frozenset(observed.nodes) if isinstance(observed, Bigraph) else frozenset()
         try:
             after = with_changes(c.bigraph, {v: changes[v] for v in seen if v in changes})
         except BigraphError as e:
-            yield waits("sense", r, "L′ is a bigraph", str(e))
+            yield waits(RuleName.SENSE, r, "L′ is a bigraph", str(e))
             continue
         value = observation_value(observed)
         ready = Request(r.actor, ReadyRequest(value), f"READY({r.actor}, {value})")
@@ -165,11 +177,15 @@ def sense(system: System, c: SpatialConfiguration, only: str | None = None) -> I
         found = {v: named[v] for v in seen if v in named}
         found |= {l: named[l] for v in seen for l in after.ports(v) if l in named}
         target = c.replace(requests=_joined(without_request(c, i), ready), bigraph=after, beta={**beta, **found} if found else None)
+        # ⟨sense⟩ reads P and β, a's host and the observed places; it writes the observed
+        # nodes of L (their relations, as P says they are), β, and a's requests
+        reads = Parts(hosts=frozenset({r.actor}), places=seen | {host}, requests=frozenset({r.actor}), physical=True)
+        writes = Parts(places=seen, requests=frozenset({r.actor}), physical=bool(found))
         yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
-                         message=Message(r.actor, value))
+                         message=Message(r.actor, value), footprint=Footprint(reads, writes))
 
 
-def rcv_obs(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
+def rcv_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨rcv_obs : a, react(x)⟩ (Eq 5.6): E′ = E[x/obs], READY(a, obs) leaves η."""
     for a, actor in actors_of(c, only):
         step = actor.next
@@ -182,9 +198,10 @@ def rcv_obs(system: System, c: SpatialConfiguration, only: str | None = None) ->
             env[step.var] = r.command.value
             alpha = c.alpha
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
-            label = Label("rcv_obs", a, (f"react({step.var})",))
+            label = Label(RuleName.RCV_OBS, a, (f"react({step.var})",))
+            mine = Parts(actors=frozenset({a}), requests=frozenset({a}))
             yield Transition(label, c.replace(actors=alpha, requests=without_request(c, i)), {"rule": "rcv_obs", "actor": a},
-                             message=Message(a, r.command.value))
+                             message=Message(a, r.command.value), footprint=Footprint(mine, mine))
             break  # READYs for one agent are served in order: the first is the instance
 
 
@@ -228,7 +245,7 @@ def actuated(P: PhysicalModel, beta: dict[str, str], before: Bigraph, after: Big
     return P
 
 
-def actuate(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
+def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨actuate : CTR(a, R ⇒ R′)⟩ (Eq 5.8; D13)."""
     assert system.model is not None
     beta = dict(c.beta)
@@ -239,17 +256,17 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
         try:
             rule = system.model.use(r.command.rule, r.command.args, L, c.host(r.actor))
         except RuleError as e:
-            yield waits("actuate", r, f"{call} is a rule R ⇒ R′", str(e))
+            yield waits(RuleName.ACTUATE, r, f"{call} is a rule R ⇒ R′", str(e))
             continue
         found = list(occurrences(L, rule.redex, rule.literal))
         if not found:
-            yield waits("actuate", r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule))
+            yield waits(RuleName.ACTUATE, r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule))
             continue
         for k, occurrence in enumerate(found):
             try:
                 after = react(L, rule, occurrence)
             except RuleError as e:
-                yield waits("actuate", r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
+                yield waits(RuleName.ACTUATE, r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
                 continue
             moved = actuated(P, beta, L, after)
             R, R2 = redex_relations(rule, occurrence, L), reactum_relations(rule, after)
@@ -262,15 +279,18 @@ def actuate(system: System, c: SpatialConfiguration, only: str | None = None) ->
             failed = next(((name, part, whole) for name, part, whole in premises if not part <= whole), None)
             if failed is not None:
                 name, part, whole = failed
-                yield waits("actuate", r, name, "; ".join(part.missing_from(whole)))
+                yield waits(RuleName.ACTUATE, r, name, "; ".join(part.missing_from(whole)))
                 continue
             target = c.replace(requests=without_request(c, i), bigraph=after, physical=moved)
-            label = Label("actuate", r.actor, shown=f"CTR({r.actor}, {call})")
+            label = Label(RuleName.ACTUATE, r.actor, shown=f"CTR({r.actor}, {call})")
+            reaction = Reaction(rule, occurrence)
+            on_l = reacting(L, after, reaction, r.actor)
+            footprint = Footprint(replace(on_l.reads, physical=True), replace(on_l.writes, physical=moved != P))
             yield Transition(label, target, {"rule": "actuate", "actor": r.actor, "reaction": call, "match": k},
-                             served=r, matched=occurrence.image)
+                             served=r, reaction=reaction, footprint=footprint)
 
 
-def env(system: System, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
+def env(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨env : P′⟩ (Eq 5.10; D14): a named event of the spec changes the physical model.
     An event that would change nothing is not a step."""
     if only is not None:
@@ -281,7 +301,9 @@ def env(system: System, c: SpatialConfiguration, only: str | None = None) -> Ite
         except ValueError:
             continue
         if after != c.physical:
-            yield Transition(Label("env", event.name), c.replace(physical=after), {"rule": "env", "event": event.name})
+            world = Parts(physical=True)
+            yield Transition(Label(RuleName.ENV, event.name), c.replace(physical=after), {"rule": "env", "event": event.name},
+                             footprint=Footprint(world, world))
 
 
 RULES = (fun, req_obs, sense, rcv_obs, req_ctr, actuate, env)

@@ -1,0 +1,150 @@
+"""An exploration's report, as ``explore`` and the REPL's ``check`` print it: what was
+explored, and each property's verdict with its shortest counterexample; or the same as
+JSON.
+
+    >>> import io
+    >>> from specs.language import load_spec
+    >>> from checker.engine.checking import explore_system
+    >>> space, found = explore_system(load_spec("paper_examples/ex3_10_grabber.bas"), ["progress"])
+    >>> out = io.StringIO()
+    >>> print_report(Shown(out), space, found, {"spec": "ex3_10", "semantics": "bigactor"})
+    >>> out.getvalue().splitlines()[3:5]
+    ['progress: violated — no rule applies and the configuration is not terminal (Def 3.10)', '  shortest counterexample (4 steps):']
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any, TextIO
+
+from semantics.bigraphs.bigraph import Bigraph
+
+from checker.engine.explore import StateSpace, Stop
+from checker.engine.properties import Verdict
+from checker.reports.pretty import configuration_text, label_text
+
+
+@dataclass(frozen=True)
+class Shown:
+    """How a report is printed."""
+
+    out: TextIO
+    json: bool = False
+    dfs: bool = False
+    """The space was explored depth-first (its counterexamples are not the shortest)."""
+    ascii: bool = False
+
+
+OPTION_OF = {"max-states": "--max-states", "max-depth": "--max-depth", "timeout": "--timeout", "max-memory": "--max-memory"}
+
+
+def stop_text(stop: Stop | None) -> str | None:
+    """Why exploration stopped, as the command line's user set it: the option of the
+    bound reached (``--max-states 40``), an interruption, or every property violated."""
+    if stop is None:
+        return None
+    if stop.reason == "timeout":
+        return f"--timeout {stop.limit:g}s"
+    if stop.reason == "max-memory":
+        return f"--max-memory {stop.limit:g} MB"
+    if stop.reason in OPTION_OF:
+        return f"{OPTION_OF[stop.reason]} {stop.limit:g}"
+    return "interrupted" if stop.reason == "interrupted" else str(stop)
+
+
+def print_report(shown: Shown, space: StateSpace, found: list[Verdict], header: dict[str, Any]) -> None:
+    out = shown.out
+    if shown.json:
+        print(json.dumps(report_json(shown, space, found, header), indent=2, ensure_ascii=False), file=out)
+        return
+    what = header.get("spec") or header.get("model")
+    extra = f", schedule {header['schedule']}" if header.get("schedule") else ""
+    print(f"explored {what} ({header['semantics']}{extra}, {'depth' if shown.dfs else 'breadth'}-first)", file=out)
+    print(statistics(space), file=out)
+    for v in found:
+        line = f"{v.name}: {v.verdict}"
+        if v.reason and v.verdict != "holds":
+            line += f" — {v.reason}"
+        print(line, file=out)
+        for d in v.details if v.verdict != "violated" else []:
+            print(f"  {d}", file=out)
+        if v.verdict == "violated":
+            _counterexample(shown, space, v)
+    if not found:
+        print("no property to check", file=out)
+
+
+def exit_status(space: StateSpace, found: list[Verdict]) -> int:
+    """0 every property holds over the whole space, 1 a violation, 3 no verdict yet."""
+    verdict_set = {v.verdict for v in found}
+    if "violated" in verdict_set:
+        return 1
+    if "unknown" in verdict_set or not space.complete:
+        return 3
+    return 0
+
+
+def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
+    out = shown.out
+    steps = v.counterexample or []
+    count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
+    print(f"  {'counterexample' if shown.dfs else 'shortest counterexample'} ({count}):", file=out)
+    for k, t in enumerate(steps, 1):
+        print(f"    {k}. {label_text(t.label, shown.ascii)}", file=out)
+    if v.cycle:
+        print("  then for ever:", file=out)
+        for k, label in enumerate(v.cycle, 1):
+            print(f"    {k}. {label}", file=out)
+    state = space.configurations[v.state] if v.state is not None else None
+    if state is not None and v.name in ("progress", "terminates") and not isinstance(state, Bigraph):
+        print("  reaching:", file=out)
+        print("\n".join("    " + line for line in configuration_text(state, shown.ascii).splitlines()), file=out)
+    elif isinstance(state, Bigraph):
+        print(f"  reaching: {state}", file=out)
+    for d in v.details:
+        print(f"  {d}", file=out)
+
+
+def statistics(space: StateSpace) -> str:
+    rate = space.states / space.elapsed if space.elapsed > 0 else float("inf")
+    rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
+    lines = [
+        f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+        f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
+        f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
+    ]
+    if not space.complete:
+        lines.append(f"  incomplete: stopped at {stop_text(space.stop)}")
+    return "\n".join(lines)
+
+
+def report_json(shown: Shown, space: StateSpace, found: list[Verdict], header: dict[str, Any]) -> dict[str, Any]:
+    return {
+        **header,
+        "order": "dfs" if shown.dfs else "bfs",
+        "complete": space.complete,
+        "stopped": stop_text(space.stop),
+        "statistics": {
+            "states": space.states,
+            "transitions": space.transitions,
+            "max_depth": space.max_depth,
+            "seconds": round(space.elapsed, 3),
+            "states_per_second": round(space.states / space.elapsed, 1) if space.elapsed else None,
+            "terminal": len(space.terminal),
+            "stuck": len(space.stuck),
+            "rules": dict(sorted(space.rules.items())),
+            "pruned": dict(sorted(space.pruned.items())),
+        },
+        "properties": [
+            {
+                "name": v.name,
+                "verdict": v.verdict,
+                "reason": v.reason or None,
+                "counterexample": [str(t.label) for t in v.counterexample] if v.counterexample is not None else None,
+                "cycle": v.cycle,
+                "details": v.details,
+            }
+            for v in found
+        ],
+    }

@@ -1,0 +1,81 @@
+"""A bigraphical reactive system ``Bg(K, R)`` (Def 2.5) read from a BGM file, as a
+:class:`~semantics.transitions.Model`: its agent, and every reaction of every rule
+(the rules without parameters; D2 against each state).  BigMC explores these.
+
+    >>> from semantics.bigraphs.bgm import read_model
+    >>> brs = ReactiveSystem(read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A;"))
+    >>> [(str(t.label), str(t.target)) for t in brs.transitions(brs.initial())]
+    [('r', 'A | B')]
+"""
+
+from __future__ import annotations
+
+from semantics.bigraphs.bgm import Model
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.decomposition import Reaction, react
+from semantics.bigraphs.locality import changed_places
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.rules import Rule
+from semantics.errors import RuleError
+from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, StateProperty, Transition
+
+
+def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> Footprint:
+    """A reaction reads the redex's image, the places it sits in and their links, and
+    writes the places it changes (§2.3's ``changed``) and their links before and after."""
+    occurrence = reaction.occurrence
+    changed = changed_places(reaction.rule, occurrence)
+    read = occurrence.image | frozenset(occurrence.places) | changed
+    links = frozenset(occurrence.links.values()) | frozenset(occurrence.edges.values())
+    written = frozenset(link for b in (before, after) for n in changed if isinstance(n, str) and n in b for link in b.ports(n))
+    return Footprint(Parts(places=read, links=links | written), Parts(places=changed, links=written))
+
+
+class ReactiveSystem:
+    """``Bg(K, R)``: the model's agent and its reactions."""
+
+    def __init__(self, model: Model) -> None:
+        if model.agent is None:
+            raise ValueError(f"{model.source} has no model term to start from")
+        self.system = model
+        self.agent: Bigraph = model.agent
+
+    def initial(self) -> Bigraph:
+        return self.agent
+
+    def initial_states(self) -> list[Bigraph]:
+        return [self.agent]
+
+    def rules(self, b: Bigraph) -> list[Rule]:
+        return [self.system.use(t.name, (), b, None) for t in self.system.templates if not t.parameters and not t.uses_host]
+
+    def transitions(self, b: Bigraph) -> list[Transition[Bigraph]]:
+        found = []
+        seen = set()
+        for rule in self.rules(b):
+            for k, occurrence in enumerate(occurrences(b, rule.redex, rule.literal)):
+                try:
+                    after = react(b, rule, occurrence)
+                except RuleError:
+                    continue
+                # every decomposition is a reaction; the state graph keeps one edge per result
+                key = (rule.name, after)
+                if key in seen:
+                    continue
+                seen.add(key)
+                reaction = Reaction(rule, occurrence)
+                found.append(Transition(Label(RuleName.REACT, "", (rule.name,)), after, {"rule": rule.name, "match": k},
+                                        reaction=reaction, footprint=reaction_footprint(b, after, reaction)))
+        return found
+
+    def explain(self, b: Bigraph) -> list[Refusal]:
+        return []  # a reaction has no premise beyond its occurrence: nothing waits
+
+    def is_terminal(self, b: Bigraph) -> bool:
+        return True  # a BRS state where no rule applies is terminal (BigMC's terminal())
+
+    def properties(self) -> tuple[StateProperty[Bigraph], ...]:
+        """None per state: BigMC's ``%property`` lines may read the state a reaction came
+        from (``$pred``), so they are decided over the explored graph
+        (:mod:`checker.engine.bigmc_properties`)."""
+        return ()
