@@ -44,7 +44,9 @@ def replay(system, script: list[str]):
     for k, wanted in enumerate(script, 1):
         enabled = successors(system, c)
         chosen = {str(t.label): t for t in enabled if str(t.label).startswith(wanted)}
-        assert len(chosen) == 1, f"step {k}: {wanted!r} matches {sorted(chosen)} among {[str(t.label) for t in enabled]}"
+        assert len(chosen) == 1, (
+            f"step {k}: {wanted!r} matches {sorted(chosen)} among {[str(t.label) for t in enabled]}"
+        )
         (t,) = chosen.values()
         steps.append(t)
         c = t.target
@@ -68,7 +70,9 @@ def eager(system, until=None, max_steps: int = 2000):
         enabled = successors(system, c)
         if not enabled:
             break
-        t = min(enabled, key=lambda t: (t.label.rule not in SERVING, t.label.rule == "nil", moved.get(t.label.actor, -1)))
+        t = min(
+            enabled, key=lambda t: (t.label.rule not in SERVING, t.label.rule == "nil", moved.get(t.label.actor, -1))
+        )
         moved[t.label.actor] = len(steps)
         steps.append(t)
         c = t.target

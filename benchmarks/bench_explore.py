@@ -167,8 +167,10 @@ def row(name, our, peer) -> str:
         return f"| {name} | {our['states']} | {rate:,.0f} | {per_state} | – | – | – |"
     same = "" if peer["states"] == our["states"] else f" (Maude: {peer['states']})"
     ratio = our["seconds"] / peer["seconds"] if peer["seconds"] else float("inf")
-    return (f"| {name} | {our['states']}{same} | {rate:,.0f} | {per_state} | "
-            f"{peer['states'] / peer['seconds']:,.0f} | {ratio:,.0f}× | {our['seconds']:.2f} s / {peer['seconds']:.3f} s |")
+    return (
+        f"| {name} | {our['states']}{same} | {rate:,.0f} | {per_state} | "
+        f"{peer['states'] / peer['seconds']:,.0f} | {ratio:,.0f}× | {our['seconds']:.2f} s / {peer['seconds']:.3f} s |"
+    )
 
 
 def main() -> None:
@@ -179,8 +181,9 @@ def main() -> None:
         actors = " ".join(f"a({i}, 0)" for i in range(n))
         hosts = " ".join(f"h({i})" for i in range(n))
         tokens = " ".join(f"room({j})" for j in range(m))
-        peer = maude_count(MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >",
-                           extra=f"  eq M = {m} .")
+        peer = maude_count(
+            MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >", extra=f"  eq M = {m} ."
+        )
         print(row(f"grabbers N={n} M={m}", our, peer))
     for n in [3, 4, 5, 6, 7, 8, 9]:
         our = ours("bgm", dining_model(n))

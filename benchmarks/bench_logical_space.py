@@ -29,7 +29,7 @@ from specs.language import read_spec  # noqa: E402
 
 
 def spec(n: int) -> str:
-    side = max(1, int(n ** 0.5 + 0.999))
+    side = max(1, int(n**0.5 + 0.999))
     areas, nodes = [], []
     for k in range(n):
         x, y = divmod(k, side)
@@ -39,8 +39,8 @@ def spec(n: int) -> str:
     big = side + 1.0
     return f"""
 semantics logical-space;
-model "{ROOT / 'paper_examples' / 'fig4_17_oil_spill.bgm'}";
-bigraph {{ sea:Loc.({' | '.join(nodes)}) }}
+model "{ROOT / "paper_examples" / "fig4_17_oil_spill.bgm"}";
+bigraph {{ sea:Loc.({" | ".join(nodes)}) }}
 physical {{
   sea: polygon (-1.0, -1.0), ({big}, -1.0), ({big}, {big}), (-1.0, {big});
 {chr(10).join(areas)}
@@ -84,8 +84,12 @@ def main() -> None:
         moved = step(system, controlled, "actuate")
         assert moved.physical.parent("uav0") == "a1" and moved.structure.is_consistent()
         # a fresh P each time: its relations are computed as part of the check
-        checking = timed(lambda: SpatialStructure(moved.bigraph, PhysicalModel.make(
-            moved.physical.locations, moved.physical.connections), moved.beta).inconsistencies(), args.repeat)
+        checking = timed(
+            lambda: SpatialStructure(
+                moved.bigraph, PhysicalModel.make(moved.physical.locations, moved.physical.connections), moved.beta
+            ).inconsistencies(),
+            args.repeat,
+        )
         print(f"| {n + 1} | {sensing * 1000:,.1f} | {acting * 1000:,.1f} | {checking * 1000:,.1f} | {reading:,.2f} |")
         n *= 10
 

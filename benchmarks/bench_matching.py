@@ -19,10 +19,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from semantics.bigraphs.bgm import read_model  # noqa: E402
 from semantics.bigraphs.bigraph import Bigraph, Region  # noqa: E402
 from semantics.bigraphs.decomposition import react  # noqa: E402
 from semantics.bigraphs.matching import occurrences  # noqa: E402
-from semantics.bigraphs.bgm import read_model  # noqa: E402
 
 CORPUS = ROOT.parent / "shared" / "corpus"
 
@@ -50,7 +50,9 @@ def corpus_table() -> None:
         found = [(r, o) for r in rules for o in occurrences(model.agent, r.redex, r.literal)]
         match_ms = timed(lambda: [list(occurrences(model.agent, r.redex, r.literal)) for r in rules]) * 1e3
         react_ms = timed(lambda: [react(model.agent, r, o) for r, o in found], repeat=3) * 1e3
-        print(f"| {path.parent.name}/{path.name} | {len(model.agent)} | {len(rules)} | {len(found)} | {match_ms:.2f} | {match_ms + react_ms:.2f} |")
+        print(
+            f"| {path.parent.name}/{path.name} | {len(model.agent)} | {len(rules)} | {len(found)} | {match_ms:.2f} | {match_ms + react_ms:.2f} |"
+        )
 
 
 CITY_RULES = """
@@ -75,7 +77,9 @@ def city(n: int) -> Bigraph:
 
 
 def generated_table() -> None:
-    print("| nodes | MOVE_HOST_TO(street1) at sp (ms) | MOVE, all occurrences (ms) | occurrences | 10 non-matching rules (ms) | 100 non-matching rules (ms) |")
+    print(
+        "| nodes | MOVE_HOST_TO(street1) at sp (ms) | MOVE, all occurrences (ms) | occurrences | 10 non-matching rules (ms) | 100 non-matching rules (ms) |"
+    )
     print("|---:|---:|---:|---:|---:|---:|")
     for n in [10, 100, 1_000, 10_000]:
         model, agent = city(n)

@@ -18,8 +18,16 @@ sys.path.insert(0, str(ROOT))
 from semantics.bigactors.executions import successors  # noqa: E402
 from specs.language import load_spec, read_spec  # noqa: E402
 
-EXAMPLES = ["ex3_1_robots", "ex3_2_app_social", "ex3_4_app_social", "ex3_5_app2_social2", "ex3_10_grabber",
-            "ex3_11_grabbers", "ex4_2_oil_spill", "fig4_26_broadcast"]
+EXAMPLES = [
+    "ex3_1_robots",
+    "ex3_2_app_social",
+    "ex3_4_app_social",
+    "ex3_5_app2_social2",
+    "ex3_10_grabber",
+    "ex3_11_grabbers",
+    "ex4_2_oil_spill",
+    "fig4_26_broadcast",
+]
 
 
 def walk_rate(system, steps: int = 3000, seed: int = 0) -> tuple[float, float]:

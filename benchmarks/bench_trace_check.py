@@ -86,7 +86,9 @@ def rate(name: str, trace: Trace, repeat: int, **options) -> tuple[float, int, i
 
 def reading_rate(name: str, events: list[dict]) -> float:
     with tempfile.NamedTemporaryFile("w", suffix=".jsonl", delete=False) as f:
-        f.write(json.dumps({"format": "bigactor-trace", "version": 1, "semantics": "bigactor", "complete": True}) + "\n")
+        f.write(
+            json.dumps({"format": "bigactor-trace", "version": 1, "semantics": "bigactor", "complete": True}) + "\n"
+        )
         for e in events:
             f.write(json.dumps(e, ensure_ascii=False) + "\n")
     start = time.perf_counter()
@@ -103,7 +105,9 @@ def main() -> None:
     parser.add_argument("--examples", nargs="*", default=EXAMPLES)
     args = parser.parse_args()
     lengths = [n for n in (10, 100, 1_000, 10_000, 100_000, 1_000_000) if n <= args.max]
-    print("| example | events | complete (events/s) | partial: logged events | max inserted | partial (events/s) | frontier (partial) |")
+    print(
+        "| example | events | complete (events/s) | partial: logged events | max inserted | partial (events/s) | frontier (partial) |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|")
     for name in args.examples:
         longest = run(name, lengths[-1])
@@ -114,8 +118,14 @@ def main() -> None:
             logged, budget, dropped = partial(name, events)
             part_rate, width, inserted = rate(name, logged, repeat, max_inserted=budget)
             assert inserted <= dropped, (inserted, dropped)  # a dropped step no event needs stays out
-            print(f"| {name} | {n} | {full_rate:,.0f} | {len(logged.events)} | {budget} | {part_rate:,.0f} | {width} |", flush=True)
-        print(f"\n{name}: reading {lengths[-1]} events from JSON Lines: {reading_rate(name, longest):,.0f} events/s\n", flush=True)
+            print(
+                f"| {name} | {n} | {full_rate:,.0f} | {len(logged.events)} | {budget} | {part_rate:,.0f} | {width} |",
+                flush=True,
+            )
+        print(
+            f"\n{name}: reading {lengths[-1]} events from JSON Lines: {reading_rate(name, longest):,.0f} events/s\n",
+            flush=True,
+        )
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"peak resident memory: {peak:,.0f} MiB")
 

@@ -12,13 +12,13 @@ import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.errors import BigraphError, RuleError, SourceError
+from semantics.bigactors.system import System
 from semantics.bigraphs.bgm import Model, read_model
+from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.syntax import parse
 from semantics.bigraphs.terms import TermReader
-from semantics.bigactors.system import System
+from semantics.errors import BigraphError, RuleError, SourceError
 
 
 class UserError(Exception):

@@ -7,12 +7,12 @@ from __future__ import annotations
 
 import pytest
 
+from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.decomposition import decompose, react
 from semantics.bigraphs.locality import Locality, changed_places
 from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.queries import interpret, parse_query
-from semantics.bigraphs.sorting import Atomic, ChildrenOf, PlaceSorting
+from semantics.bigraphs.sorting import Atomic, MayContain, PlaceSorting
 from semantics.bigraphs.terms import parse_term
 
 
@@ -40,7 +40,7 @@ def test_example_2_3_the_city_is_well_sorted(city):
     (a computing device, inside a w-node as 'all children of a w-node have sort p' asks)."""
     sorting = PlaceSorting(
         {"Street": "s", "Wlan": "w", "Smart": "p", "Server": "p", "Building": "b"},
-        [Atomic({"p"}), ChildrenOf({"s"}, {"w", "p", "b"}), ChildrenOf({"b"}, {"p", "w"}), ChildrenOf({"w"}, {"p"})],
+        [Atomic({"p"}), MayContain({"s"}, {"w", "p", "b"}), MayContain({"b"}, {"p", "w"}), MayContain({"w"}, {"p"})],
         roots=["s"],
     )
     assert sorting.violations(city) == []
@@ -81,7 +81,9 @@ B1 = (
     " | sp:Smart[e]) | street2:Street[road] | street3:Street[road].wlan0:Wlan[network] | street4:Street[road].wlan1:Wlan[network]"
     " | street5:Street[e0].wlan2:Wlan[network].srv:Server[network]"
 )
-B2 = B1.replace(" | sp:Smart[e])", ")").replace("street3:Street[road].wlan0:Wlan[network]", "street3:Street[road].(sp:Smart[e] | wlan0:Wlan[network])")
+B2 = B1.replace(" | sp:Smart[e])", ")").replace(
+    "street3:Street[road].wlan0:Wlan[network]", "street3:Street[road].(sp:Smart[e] | wlan0:Wlan[network])"
+)
 B3 = B2.replace("sp:Smart[e]", "sp:Smart[network]") + " | e/"
 
 
@@ -93,7 +95,11 @@ def test_fig_2_7_the_trace_of_move_move_connect(city_model):
     expected = [parse_term(t, K) for t in (B1, B2, B3)]
     B = city_model.agent
     abstract = []
-    moves = [("MOVE", {"street2", "sp", "street1"}), ("MOVE", {"street1", "sp", "street3"}), ("CONNECT", {"sp", "wlan0"})]
+    moves = [
+        ("MOVE", {"street2", "sp", "street1"}),
+        ("MOVE", {"street1", "sp", "street3"}),
+        ("CONNECT", {"sp", "wlan0"}),
+    ]
     for call, target in moves:
         rule = city_model.instantiate(call, B)
         chosen = [o for o in occurrences(B, rule.redex, rule.literal) if set(o.nodes.values()) == target]

@@ -6,11 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from conftest import eager, paper_model, paper_system, replay
-from semantics.bigraphs.bigraph import Region
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
 from semantics.bigactors.executions import explain, project_actors, project_bigraphs, successors
-from semantics.bigraphs.terms import parse_term
 from semantics.bigactors.values import ListV, MapV, NodeName
+from semantics.bigraphs.bigraph import Region
+from semantics.bigraphs.terms import parse_term
 
 
 def env(c: Configuration, actor: str) -> dict:
@@ -22,11 +22,27 @@ def env(c: Configuration, actor: str) -> dict:
 
 def test_example_3_1_the_robots_gather_in_room0():
     system = paper_system("ex3_1_robots.bas")
-    execution = replay(system, [
-        "⟨req : a0, observe", "⟨obs : a0", "⟨rcv : a0", "⟨req : a0, send", "⟨snd : a0",
-        "⟨new : a0, a0.1", "⟨req : a0.1, migrate", "⟨mgrt : a0.1, robot2", "⟨req : a0.1, control",
-        "⟨ctr : a0.1", "⟨rcv : a1", "⟨req : a1, control", "⟨ctr : a1", "⟨nil : a0⟩", "⟨nil : a0.1⟩", "⟨nil : a1⟩",
-    ])
+    execution = replay(
+        system,
+        [
+            "⟨req : a0, observe",
+            "⟨obs : a0",
+            "⟨rcv : a0",
+            "⟨req : a0, send",
+            "⟨snd : a0",
+            "⟨new : a0, a0.1",
+            "⟨req : a0.1, migrate",
+            "⟨mgrt : a0.1, robot2",
+            "⟨req : a0.1, control",
+            "⟨ctr : a0.1",
+            "⟨rcv : a1",
+            "⟨req : a1, control",
+            "⟨ctr : a1",
+            "⟨nil : a0⟩",
+            "⟨nil : a0.1⟩",
+            "⟨nil : a1⟩",
+        ],
+    )
     end = execution.last
     assert end.is_terminal() and not end.actors
     assert {end.bigraph.parent(r) for r in ("robot0", "robot1", "robot2")} == {"room0"}
@@ -59,12 +75,27 @@ def test_example_3_2_the_actor_trace_of_fig_3_8():
 
 def test_example_3_4_app_moves_connects_then_sends():
     system = paper_system("ex3_4_app_social.bas")
-    execution = replay(system, [
-        "⟨req : app, observe", "⟨obs : app", "⟨rcv : app", "⟨fun : app⟩",  # srv not linked: move, connect
-        "⟨req : app, control(MOVE", "⟨ctr : app", "⟨req : app, control(CONNECT", "⟨ctr : app",
-        "⟨req : app, observe", "⟨obs : app", "⟨rcv : app", "⟨fun : app⟩",  # now srv is linked: send
-        "⟨req : app, send", "⟨snd : app", "⟨rcv : social", "⟨fun : social⟩",
-    ])
+    execution = replay(
+        system,
+        [
+            "⟨req : app, observe",
+            "⟨obs : app",
+            "⟨rcv : app",
+            "⟨fun : app⟩",  # srv not linked: move, connect
+            "⟨req : app, control(MOVE",
+            "⟨ctr : app",
+            "⟨req : app, control(CONNECT",
+            "⟨ctr : app",
+            "⟨req : app, observe",
+            "⟨obs : app",
+            "⟨rcv : app",
+            "⟨fun : app⟩",  # now srv is linked: send
+            "⟨req : app, send",
+            "⟨snd : app",
+            "⟨rcv : social",
+            "⟨fun : social⟩",
+        ],
+    )
     first, second = [t for t in execution.steps if t.label.rule == "obs"]
     assert first.message.value.regions == 0  # LINKED_TO(HOST) at street2: nothing shares sp's link
     assert "srv" in second.message.value  # after CONNECT_HOST_TO(wlan0)
@@ -127,7 +158,11 @@ def test_example_3_6_the_bigraph_projection_is_fig_2_7(city_model):
 def test_example_3_7_the_actor_projection_has_five_labels():
     execution = replay(paper_system("ex3_5_app2_social2.bas"), FIG_3_16)
     assert [(l.rule, l.actor) for l in project_actors(execution)] == [
-        ("snd", "app2"), ("rcv", "social2"), ("fun", "social2"), ("nil", "app2"), ("nil", "social2"),
+        ("snd", "app2"),
+        ("rcv", "social2"),
+        ("fun", "social2"),
+        ("nil", "app2"),
+        ("nil", "social2"),
     ]
 
 
@@ -136,11 +171,15 @@ def test_example_3_7_the_actor_projection_has_five_labels():
 
 def test_example_3_10_the_grabber_reaches_an_unsafe_configuration():
     system = paper_system("ex3_10_grabber.bas")
-    execution = replay(system, ["⟨req : grabberBA, control(GRAB(t0))", "⟨ctr : grabberBA", "⟨req : grabberBA, control(GRAB(t1))"])
+    execution = replay(
+        system, ["⟨req : grabberBA, control(GRAB(t0))", "⟨ctr : grabberBA", "⟨req : grabberBA, control(GRAB(t1))"]
+    )
     waiting = execution.last
     assert [str(r) for r in waiting.requests] == ["(grabberBA, control(GRAB(t1)))"]
     (why,) = [r for r in explain(system, waiting) if r.rule == "ctr"]
-    assert why.premise == "u = GRAB(t1) is a rule R → R'" and "t is t1, which is not a node of the bigraph" in why.reason
+    assert (
+        why.premise == "u = GRAB(t1) is a rule R → R'" and "t is t1, which is not a node of the bigraph" in why.reason
+    )
     # once grabberBA has ended, nothing can move and the configuration is not terminal
     stuck = replay(system, [*(str(l) for l in execution.labels), "⟨nil : grabberBA⟩"]).last
     assert not successors(system, stuck) and not stuck.is_terminal()
@@ -148,11 +187,16 @@ def test_example_3_10_the_grabber_reaches_an_unsafe_configuration():
 
 def test_example_3_11_the_grabbers_race_for_t1():
     system = paper_system("ex3_11_grabbers.bas")
-    execution = replay(system, [
-        "⟨req : grabberBA0, control(GRAB(t0))", "⟨ctr : grabberBA0",
-        "⟨req : grabberBA1, control(GRAB(t1))", "⟨ctr : grabberBA1",
-        "⟨req : grabberBA0, control(GRAB(t1))",
-    ])
+    execution = replay(
+        system,
+        [
+            "⟨req : grabberBA0, control(GRAB(t0))",
+            "⟨ctr : grabberBA0",
+            "⟨req : grabberBA1, control(GRAB(t1))",
+            "⟨ctr : grabberBA1",
+            "⟨req : grabberBA0, control(GRAB(t1))",
+        ],
+    )
     c = execution.last
     assert c.bigraph.parent("t0") == "bag0" and c.bigraph.parent("t1") == "bag1"
     (why,) = [r for r in explain(system, c) if r.actor == "grabberBA0"]
@@ -190,8 +234,16 @@ def test_fig_4_26_broadcast_reaches_every_bigactor_linked_to_the_host():
 
 
 def test_every_paper_example_reads():
-    for name in ["ex3_1_robots.bas", "ex3_2_app_social.bas", "ex3_4_app_social.bas", "ex3_5_app2_social2.bas",
-                 "ex3_10_grabber.bas", "ex3_11_grabbers.bas", "ex4_2_oil_spill.bas", "fig4_26_broadcast.bas"]:
+    for name in [
+        "ex3_1_robots.bas",
+        "ex3_2_app_social.bas",
+        "ex3_4_app_social.bas",
+        "ex3_5_app2_social2.bas",
+        "ex3_10_grabber.bas",
+        "ex3_11_grabbers.bas",
+        "ex4_2_oil_spill.bas",
+        "fig4_26_broadcast.bas",
+    ]:
         system = paper_system(name)
         assert successors(system, system.initial())
 
@@ -269,8 +321,13 @@ def test_the_fig_3_16_trace_renders_as_a_page(tmp_path):
     trace, page = tmp_path / "fig3_16.jsonl", tmp_path / "fig3_16.html"
     script = "".join(f"step {label}\n" for label in FIG_3_16) + f"save {trace}\n"
     assert repl_transcript("ex3_5_app2_social2.bas", script)[0] == 0
-    assert main(["render", "paper_examples/ex3_5_app2_social2.bas", "--trace", str(trace), "-o", str(page)],
-                stdout=io.StringIO()) == 0
+    assert (
+        main(
+            ["render", "paper_examples/ex3_5_app2_social2.bas", "--trace", str(trace), "-o", str(page)],
+            stdout=io.StringIO(),
+        )
+        == 0
+    )
     html = page.read_text()
     steps = json.loads(re.search(r"const steps = (.*);\n", html).group(1).replace("<\\/", "</"))
     assert [s["label"] for s in steps] == FIG_3_16

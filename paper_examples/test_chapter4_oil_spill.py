@@ -7,21 +7,21 @@ import pytest
 
 from conftest import paper_model
 from semantics.bigraphs.decomposition import react
-from semantics.errors import RuleError
 from semantics.bigraphs.locality import Locality
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import parse_query
-from semantics.bigraphs.sorting import Atomic, LinkedTo, ParentsOf, PlaceSorting
+from semantics.bigraphs.sorting import Atomic, MayBeIn, MustLink, PlaceSorting
 from semantics.bigraphs.terms import parse_term
+from semantics.errors import RuleError
 
 MODEL = paper_model("fig4_17_oil_spill.bgm")
 TABLE_4_1 = PlaceSorting(
     {c: c for c in ("Loc", "Tanker", "Vessel", "Auv", "Uav", "HQ", "Sample")},
     [
-        ParentsOf({"Uav", "Vessel", "Tanker"}, {"Loc"}),
-        ParentsOf({"Auv"}, {"Loc", "Vessel"}),
+        MayBeIn({"Uav", "Vessel", "Tanker"}, {"Loc"}),
+        MayBeIn({"Auv"}, {"Loc", "Vessel"}),
         Atomic({"Uav", "Auv", "Tanker", "HQ"}),
-        LinkedTo({"Auv"}, "Vessel", 1),
+        MustLink({"Auv"}, "Vessel", 1),
     ],
 )
 

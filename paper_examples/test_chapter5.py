@@ -4,14 +4,14 @@ and their refusals, ⟨sense⟩ bringing L back in line with P (D12, Lemma 5.2).
 
 from __future__ import annotations
 
-import pytest
-
 from dataclasses import replace
+
+import pytest
 
 from checker.cli.explore import explore_system
 from conftest import paper_system, replay
-from semantics.errors import SourceError
 from semantics.bigactors.executions import explain, successors
+from semantics.errors import SourceError
 from semantics.logical_space.physical import EnvironmentEvent
 from semantics.logical_space.spatial import logical_relations
 from specs.language import read_spec
@@ -58,7 +58,10 @@ def test_example_5_4_every_interleaving_is_safe_and_ends():
     # (then it saw only itself); physically too, unless the spill had no polygon yet
     assert {c.bigraph.parent("uav0") for c in ends} == {"oilSpill0", "searchArea0"}
     assert {(c.bigraph.parent("uav0"), c.physical.parent("uav0")) for c in ends} == {
-        ("oilSpill0", "oilSpill0"), ("oilSpill0", "searchArea0"), ("searchArea0", "searchArea0")}
+        ("oilSpill0", "oilSpill0"),
+        ("oilSpill0", "searchArea0"),
+        ("searchArea0", "searchArea0"),
+    }
     assert all(c.structure.is_consistent() for c in space.configurations)
 
 
@@ -105,8 +108,10 @@ def test_the_centroid_can_land_in_a_nested_region_and_the_reactum_premise_fails(
     """D13's actuator sends uav0 to searchArea0's centroid, which is inside the island:
     P_R′ ⊆P P′ fails (parent_P′(uav0) = island, not searchArea0)."""
     system = spatial("control(MOVE_HOST_TO(searchArea0));")
-    ashore = NESTED.replace("searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
-                            "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]")
+    ashore = NESTED.replace(
+        "searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
+        "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]",
+    )
     system = read_spec(ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));"), "t.bas")
     c = system.initial()
     assert c.structure.is_consistent()
@@ -140,10 +145,13 @@ def test_environment_events_change_only_p():
         EnvironmentEvent("x", "move", target="nowhere", to=(0, 0)).apply(P)
 
 
-@pytest.mark.parametrize("physical, message", [
-    ("p: polygon (0, 0), (1, 1);", "location p: a polygon needs at least 3 vertices, not 2"),
-    ("c: circle (0, 0) radius 0;", "location c: a circle needs a positive radius"),
-])
+@pytest.mark.parametrize(
+    "physical, message",
+    [
+        ("p: polygon (0, 0), (1, 1);", "location p: a polygon needs at least 3 vertices, not 2"),
+        ("c: circle (0, 0) radius 0;", "location c: a circle needs a positive radius"),
+    ],
+)
 def test_a_bad_physical_model_is_refused_where_it_is_written(physical, message):
     text = f'semantics logical-space;\nmodel "fig4_17_oil_spill.bgm";\nphysical {{\n  {physical}\n}}\n'
     from pathlib import Path
@@ -156,8 +164,10 @@ def test_a_bad_physical_model_is_refused_where_it_is_written(physical, message):
 def test_beta_names_what_it_interprets():
     from pathlib import Path
 
-    text = ('semantics logical-space;\nmodel "fig4_17_oil_spill.bgm";\nphysical { x: point (0, 0); }\n'
-            "beta { nowhere -> x; }\n")
+    text = (
+        'semantics logical-space;\nmodel "fig4_17_oil_spill.bgm";\nphysical { x: point (0, 0); }\n'
+        "beta { nowhere -> x; }\n"
+    )
     with pytest.raises(SourceError, match="beta: nowhere is neither a node nor a link name of the initial bigraph"):
         read_spec(text, "t.bas", base=Path("paper_examples"))
 
@@ -201,7 +211,10 @@ def test_diff_shows_what_changed_in_p_and_beta():
     out = io.StringIO()
     assert main(["repl", "paper_examples/ex5_4_oil_spill.bas"], stdout=out, stderr=out, stdin=io.StringIO(script)) == 0
     text = out.getvalue()
-    assert "    P: uav0 moved to (36.99, -8.69) (was (37.15, -8.58))\n    P: uav0 is in searchArea0 (was in shore)\n" in text
+    assert (
+        "    P: uav0 moved to (36.99, -8.69) (was (37.15, -8.58))\n    P: uav0 is in searchArea0 (was in shore)\n"
+        in text
+    )
     assert "    β: oilSpill0 ↦ oilSpill0 (new)\n" in text
 
 
@@ -229,14 +242,28 @@ def test_example_5_5_the_handover_and_the_failed_one():
     system = paper_system("ex5_5_handover.bas")
     c0 = system.initial()
     assert c0.structure.is_consistent() and "ch1" not in dict(c0.beta)  # ch1: no physical interpretation yet
-    switched = replay(system, ["⟨fun : bob⟩", "⟨req_obs : bob", "⟨env : alice_switches⟩", "⟨env : uav_on_channel1⟩"]).last
+    switched = replay(
+        system, ["⟨fun : bob⟩", "⟨req_obs : bob", "⟨env : alice_switches⟩", "⟨env : uav_on_channel1⟩"]
+    ).last
     # physically on channel 1, logically still under Alice (on ch0): L and P disagree until Bob looks
     assert switched.bigraph.ports("uav0") == ("ch0",)
     assert switched.structure.inconsistencies() == [
-        "linking: uav0 is on ch0 in the logical model, but β(ch0) = ch0 does not join β(uav0) = uav0"]
-    execution = replay(system, ["⟨fun : bob⟩", "⟨req_obs : bob", "⟨env : alice_switches⟩", "⟨env : uav_on_channel1⟩",
-                                "⟨sense : OBS(bob, LINKED_TO(HOST))⟩", "⟨rcv_obs : bob", "⟨fun : bob⟩", "⟨fun : bob⟩",
-                                "⟨fun : bob⟩"])
+        "linking: uav0 is on ch0 in the logical model, but β(ch0) = ch0 does not join β(uav0) = uav0"
+    ]
+    execution = replay(
+        system,
+        [
+            "⟨fun : bob⟩",
+            "⟨req_obs : bob",
+            "⟨env : alice_switches⟩",
+            "⟨env : uav_on_channel1⟩",
+            "⟨sense : OBS(bob, LINKED_TO(HOST))⟩",
+            "⟨rcv_obs : bob",
+            "⟨fun : bob⟩",
+            "⟨fun : bob⟩",
+            "⟨fun : bob⟩",
+        ],
+    )
     done = execution.last
     assert done.bigraph.ports("uav0") == ("ch1",) and dict(done.beta)["ch1"] == "ch1"
     assert done.structure.is_consistent() and execution.steps[-1].output == '"handover successful"'
@@ -260,7 +287,8 @@ def test_a_theorem_check_reports_a_counterexample_when_the_conclusion_fails(monk
     _, found = explore_system(paper_system("ex5_4_oil_spill.bas"), ["thm5.2"])
     (v,) = found
     assert v.verdict == "violated" and [str(t.label) for t in v.counterexample] == [
-        "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩"]
+        "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩"
+    ]
     assert v.reason.startswith("Theorem 5.2 fails for (uav, control(MOVE_HOST_TO(searchArea0)))")
 
 
@@ -286,13 +314,22 @@ def test_theorem_5_4_holds_under_its_hypotheses_and_they_matter():
     # proof assumes the environment unobtrusive with respect to R from c0 on).
     assert report.verdict == "violated"
     assert [str(t.label) for t in report.conclusion.counterexample] == [
-        "⟨env : erase⟩", "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩"]
-    assert report.conclusion.reason == ("(uav, control(MOVE_HOST_TO(searchArea0))) cannot be actuated: "
-                                        "searchArea0 is not in the model")
+        "⟨env : erase⟩",
+        "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩",
+    ]
+    assert report.conclusion.reason == (
+        "(uav, control(MOVE_HOST_TO(searchArea0))) cannot be actuated: searchArea0 is not in the model"
+    )
     # and the hypothesis matters: without it, the request pending when the area goes is stuck too
-    space = explore(BigActorSystem(obtrusive), state_checks=[("actuatable", actuatable(obtrusive))],
-                    goals=frozenset({"actuatable"}), stop_early=False)
-    assert space.violations["actuatable"].reason.startswith("(uav, control(MOVE_HOST_TO(searchArea0))) cannot be actuated")
+    space = explore(
+        BigActorSystem(obtrusive),
+        state_checks=[("actuatable", actuatable(obtrusive))],
+        goals=frozenset({"actuatable"}),
+        stop_early=False,
+    )
+    assert space.violations["actuatable"].reason.startswith(
+        "(uav, control(MOVE_HOST_TO(searchArea0))) cannot be actuated"
+    )
 
 
 def test_theorem_5_4_is_vacuous_without_control_and_refused_for_bigactor_specs():
@@ -304,7 +341,10 @@ def test_theorem_5_4_is_vacuous_without_control_and_refused_for_bigactor_specs()
     assert main(["explore", "paper_examples/ex5_5_handover.bas", "--theorem", "5.4"], stdout=out) == 3
     assert "WARNING: vacuous — no agent makes a control request" in out.getvalue()
     err = io.StringIO()
-    assert main(["explore", "paper_examples/ex3_11_grabbers.bas", "--theorem", "5.4"], stdout=io.StringIO(), stderr=err) == 2
+    assert (
+        main(["explore", "paper_examples/ex3_11_grabbers.bas", "--theorem", "5.4"], stdout=io.StringIO(), stderr=err)
+        == 2
+    )
     assert "Theorem 5.4 is about logical-space specs" in err.getvalue()
 
 
@@ -314,15 +354,23 @@ def test_theorem_5_3_finds_the_trajectory_and_says_when_there_is_none():
     report = check_theorem("5.3", paper_system("ex5_4_oil_spill.bas"))
     assert report.verdict == "holds"
     (to_spill, to_area) = report.details
-    assert to_area == ("uav's MOVE_HOST_TO(searchArea0): requested and actuated in 2 steps: "
-                       "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩; ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩")
+    assert to_area == (
+        "uav's MOVE_HOST_TO(searchArea0): requested and actuated in 2 steps: "
+        "⟨req_ctr : uav, control(MOVE_HOST_TO(searchArea0))⟩; ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩"
+    )
     assert to_spill.startswith("uav's MOVE_HOST_TO(oilSpill0): requested and actuated in 8 steps: ")
     assert "⟨sense : OBS(uav, CHILDREN(PARENT(HOST)))⟩" in to_spill  # it observes, then controls
     # a request whose reactum premise can never hold (the centroid lands in the island)
-    ashore = NESTED.replace("searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
-                            "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]")
-    system = read_spec(ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));").replace(
-        "environment { drift: move uav0 to (37.0, -8.62); }", ""), "t.bas")
+    ashore = NESTED.replace(
+        "searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
+        "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]",
+    )
+    system = read_spec(
+        ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));").replace(
+            "environment { drift: move uav0 to (37.0, -8.62); }", ""
+        ),
+        "t.bas",
+    )
     report = check_theorem("5.3", system)
     assert report.verdict == "violated"
     assert report.conclusion.reason == "no execution actuates uav's MOVE_HOST_TO(searchArea0)"

@@ -7,11 +7,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from checker.engine.explore import Bounds, explore
 from checker.cli.explore import explore_system
-from semantics.bigactors.executions import BigActorSystem
+from checker.engine.explore import Bounds, explore
 from conftest import paper_system
-from semantics.bigactors.executions import explain
+from semantics.bigactors.executions import BigActorSystem, explain
 from semantics.bigraphs.terms import parse_term
 
 
@@ -26,15 +25,21 @@ def test_fig_5_10_is_a_feedback_controller_that_moves_only_on_what_it_saw():
     system = paper_system("fig5_10_feedback.bas")
     space, found = verdicts(system, ["progress", "consistency", "lemmas"])
     assert found == {"progress": "holds", "consistency": "holds", "lemmas": "holds"}
-    assert any(c.bigraph.parent("uav0") == "oilSpill0" and c.physical.parent("uav0") == "oilSpill0"
-               for c in space.configurations)
+    assert any(
+        c.bigraph.parent("uav0") == "oilSpill0" and c.physical.parent("uav0") == "oilSpill0"
+        for c in space.configurations
+    )
     # η is a set (Def 5.9): observing again before the move is served asks for nothing new
     assert max(sum(r.kind == "control" for r in c.requests) for c in space.configurations) == 1
     # "executes MOVE_HOST_TO(oilSpill0) only if it observes oilSpill0": with the spill on
     # the shore (logically, and no polygon saying otherwise), it never moves
     far = parse_term("searchArea0:Loc.uav0:Uav[3G,ais0] | shore:Loc.oilSpill0:Loc", system.model.signature)
-    blind = replace(system, model=replace(system.model, agent=far), physical=system.physical.without("oilSpill0"),
-                    beta=tuple(p for p in system.beta if p[0] != "oilSpill0"))
+    blind = replace(
+        system,
+        model=replace(system.model, agent=far),
+        physical=system.physical.without("oilSpill0"),
+        beta=tuple(p for p in system.beta if p[0] != "oilSpill0"),
+    )
     space = explore(BigActorSystem(blind), keep_edges=True)
     assert space.complete and "actuate" not in space.rules and "sense" in space.rules
 
@@ -58,8 +63,9 @@ def test_fig_6_15_the_tracker_ends_on_the_oil_spill():
     # its react for an observation nobody asked for; physically on it too once the spill
     # had its polygon when the UAV was sent there
     ends = [space.configurations[k] for k in space.terminal]
-    assert ends and all(c.bigraph.parent("uav0") == "oilSpill0" and str(c.actor("tracker").next) == "ready(obs)"
-                        for c in ends)
+    assert ends and all(
+        c.bigraph.parent("uav0") == "oilSpill0" and str(c.actor("tracker").next) == "ready(obs)" for c in ends
+    )
     assert {c.physical.parent("uav0") for c in ends} == {"oilSpill0", "searchArea0"}
 
 
@@ -75,8 +81,12 @@ def test_fig_6_16_hands_uav0_over_and_loses_sight_of_it():
     assert {controller(c) for c in space.configurations} == {"gcs0", "gcs1", "gcs2"}
     # once uav0 is handed over, gcs2 is no longer linked to it: the other hand-over is
     # not local to the station any more (D4), and waits for ever
-    after = [c for c in space.configurations if controller(c) == "gcs0" and
-             any(r.command.call == "HANDOVER(uav0, gcs1)" for r in c.requests if r.kind == "control")]
+    after = [
+        c
+        for c in space.configurations
+        if controller(c) == "gcs0"
+        and any(r.command.call == "HANDOVER(uav0, gcs1)" for r in c.requests if r.kind == "control")
+    ]
     assert after
     reasons = [r for r in explain(system, after[0]) if r.rule == "ctr"]
     assert reasons and all(r.premise.startswith("local(HANDOVER(uav0, gcs1)) at gcs2") for r in reasons)

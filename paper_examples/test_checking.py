@@ -10,14 +10,19 @@ import pytest
 from checker.engine.explore import explore
 from checker.engine.properties import CHECK_MONITORS, verdicts
 from checker.engine.theorems import check_theorem
-from semantics.bigactors.executions import BigActorSystem
 from conftest import paper_system
+from semantics.bigactors.executions import BigActorSystem
 
 
 def check(system, *names, restrict=()):
     monitors = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
-    space = explore(BigActorSystem(system), restrict=list(restrict), check=monitors,
-                    keep_edges="terminates" in names, goals=frozenset(n for n in names if n != "terminates"))
+    space = explore(
+        BigActorSystem(system),
+        restrict=list(restrict),
+        check=monitors,
+        keep_edges="terminates" in names,
+        goals=frozenset(n for n in names if n != "terminates"),
+    )
     return space, {v.name: v for v in verdicts(space, list(names))}
 
 
@@ -37,8 +42,10 @@ def test_example_3_10_progress_fails_at_the_grab_of_the_missing_token():
     v = found["progress"]
     assert v.verdict == "violated"
     assert labels(v) == [
-        "⟨req : grabberBA, control(GRAB(t0))⟩", "⟨req : grabberBA, control(GRAB(t1))⟩",
-        "⟨nil : grabberBA⟩", "⟨ctr : grabberBA, GRAB(t0)⟩",
+        "⟨req : grabberBA, control(GRAB(t0))⟩",
+        "⟨req : grabberBA, control(GRAB(t1))⟩",
+        "⟨nil : grabberBA⟩",
+        "⟨ctr : grabberBA, GRAB(t0)⟩",
     ]
     assert v.details == [
         "⟨ctr⟩ (grabberBA, control(GRAB(t1))) waits: “u = GRAB(t1) is a rule R → R'” does not hold — "
@@ -50,7 +57,11 @@ def test_example_3_10_progress_fails_at_the_grab_of_the_missing_token():
 def test_example_3_10_under_d5_the_request_also_loses_its_host():
     _, found = check(paper_system("ex3_10_grabber.bas"), "progress")
     v = found["progress"]
-    assert labels(v) == ["⟨req : grabberBA, control(GRAB(t0))⟩", "⟨req : grabberBA, control(GRAB(t1))⟩", "⟨nil : grabberBA⟩"]
+    assert labels(v) == [
+        "⟨req : grabberBA, control(GRAB(t0))⟩",
+        "⟨req : grabberBA, control(GRAB(t1))⟩",
+        "⟨nil : grabberBA⟩",
+    ]
     assert any("t1 is not a node of the bigraph" in d for d in v.details)
 
 
@@ -81,8 +92,10 @@ def test_example_3_5_app2_is_not_feedback():
     _, found = check(paper_system("ex3_5_app2_social2.bas"), "feedback")
     v = found["feedback"]
     assert v.verdict == "violated" and labels(v) == ["⟨req : app2, control(MOVE_HOST_TO(street1))⟩"]
-    assert v.reason == ("app2 is not feedback: ⟨req : app2, control(MOVE_HOST_TO(street1))⟩ with "
-                        "(1) no ⟨obs⟩ of it before its first request (Def 3.12)")
+    assert v.reason == (
+        "app2 is not feedback: ⟨req : app2, control(MOVE_HOST_TO(street1))⟩ with "
+        "(1) no ⟨obs⟩ of it before its first request (Def 3.12)"
+    )
 
 
 def test_example_3_5_terminates_under_fcfs_when_ended_bigactors_keep_their_hosts():
@@ -128,8 +141,11 @@ def test_theorems_3_3_and_3_4():
     racing = paper_system("thm3_3_grabbers.bas")
     assert check_theorem("3.3", racing).verdict == "holds"
     vacuous = check_theorem("3.4", racing)
-    assert vacuous.verdict == "vacuous" and ("partitioned at c0 (the areas of influence of grabber0 and "
-                                             "grabber1 share bag0, bag1, t0, t1)", False) in vacuous.initial
+    assert (
+        vacuous.verdict == "vacuous"
+        and ("partitioned at c0 (the areas of influence of grabber0 and grabber1 share bag0, bag1, t0, t1)", False)
+        in vacuous.initial
+    )
     assert check_theorem("3.4", paper_system("thm3_4_grabbers.bas")).verdict == "holds"
 
 

@@ -116,8 +116,12 @@ class Parts:
     def meets(self, other: Parts) -> bool:
         """Whether the two name a common part."""
         return bool(
-            self.actors & other.actors or self.hosts & other.hosts or self.places & other.places
-            or self.links & other.links or self.messages & other.messages or self.requests & other.requests
+            self.actors & other.actors
+            or self.hosts & other.hosts
+            or self.places & other.places
+            or self.links & other.links
+            or self.messages & other.messages
+            or self.requests & other.requests
             or (self.physical and other.physical)
         )
 

@@ -40,7 +40,7 @@ from semantics.bigactors.behaviour import (
     Assign,
     BinOp,
     CallDef,
-    Control,
+    ControlCommand,
     Definition,
     Expr,
     If,
@@ -64,19 +64,19 @@ from semantics.bigactors.behaviour import (
     Var,
     While,
 )
-from semantics.errors import Position, RuleError, SourceError
 from semantics.bigactors.host_language import BUILTINS, EvalError, evaluate
-from semantics.bigraphs.library import BARS
 from semantics.bigactors.invariants import CONFIGURATION_FUNCTIONS, Invariant
-from semantics.bigraphs.locality import Locality
+from semantics.bigactors.system import ActorSpec, Rule, System
+from semantics.bigactors.values import ActorName, Atom, ControlName, NodeName
+from semantics.bigraphs import sorting as formation
 from semantics.bigraphs.bgm import Model, read_model
+from semantics.bigraphs.library import BARS
+from semantics.bigraphs.locality import Locality
 from semantics.bigraphs.queries import ChildrenOf, Host, HostedAt, LinkedTo, ParentOf, Query, parse_query
 from semantics.bigraphs.syntax import parse, run_parser
-from semantics.bigraphs import sorting as formation
+from semantics.errors import Position, RuleError, SourceError
 from semantics.logical_space.physical import Connection, EnvironmentEvent, Location, PhysicalModel
-from semantics.bigactors.system import ActorSpec, Rule, System
 from semantics.logical_space.system import SpatialSystem
-from semantics.bigactors.values import ActorName, Atom, ControlName, NodeName
 
 HIGHER_ORDER = ("filter", "map", "any", "all")
 OPTIONS = ("keep_hosts",)
@@ -160,10 +160,18 @@ class _Compiler:
         seen: dict[str, Tree] = {}
         for item in items:
             kind = item.data
-            if kind in ("system_decl", "semantics_decl", "locality_decl", "agent_decl", "sorting_decl") or kind.startswith("model_"):
+            if kind in (
+                "system_decl",
+                "semantics_decl",
+                "locality_decl",
+                "agent_decl",
+                "sorting_decl",
+            ) or kind.startswith("model_"):
                 key = "model" if kind.startswith("model_") else kind
                 if key in seen:
-                    raise self.error(f"a second {key.replace('_decl', '')} line (the first is at {self.pos(seen[key])})", item)
+                    raise self.error(
+                        f"a second {key.replace('_decl', '')} line (the first is at {self.pos(seen[key])})", item
+                    )
                 seen[key] = item
             if kind == "system_decl":
                 name = str(item.children[0])
@@ -201,7 +209,9 @@ class _Compiler:
                     if item.data == kind:
                         raise self.error(f"{kind.replace('_decl', '')} {{ … }} is for semantics logical-space", item)
         if semantics in ("bigactor", "logical-space") and self.model is None:
-            raise SourceError("a bigActor system needs a model (model \"file.bgm\"; or model { … })", Position(self.source, 1, 1))
+            raise SourceError(
+                'a bigActor system needs a model (model "file.bgm"; or model { … })', Position(self.source, 1, 1)
+            )
         if self.model is not None:
             self.nodes |= set(self.model.agent.nodes if self.model.agent else ()) | set(self.model.ids)
         if "locality_decl" in seen:
@@ -223,8 +233,14 @@ class _Compiler:
         parts = (name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting, invariants)
         keep_hosts = "keep_hosts" in options
         if semantics == "logical-space":
-            return SpatialSystem(*parts, keep_hosts=keep_hosts, rules=rules_of(semantics), physical=physical or PhysicalModel(),
-                                 beta=beta, environment=environment)
+            return SpatialSystem(
+                *parts,
+                keep_hosts=keep_hosts,
+                rules=rules_of(semantics),
+                physical=physical or PhysicalModel(),
+                beta=beta,
+                environment=environment,
+            )
         return System(*parts, keep_hosts=keep_hosts, rules=rules_of(semantics))
 
     # -- the physical model (logical-space semantics) -----------------------------------
@@ -269,8 +285,12 @@ class _Compiler:
         coords = [c for c in rest if isinstance(c, Tree)]
         radius = [float(t) for t in rest if isinstance(t, Token)]
         try:
-            return Location(str(name), str(shape), tuple((float(a), float(b)) for a, b in (c.children for c in coords)),
-                            radius[0] if radius else 0.0)
+            return Location(
+                str(name),
+                str(shape),
+                tuple((float(a), float(b)) for a, b in (c.children for c in coords)),
+                radius[0] if radius else 0.0,
+            )
         except ValueError as e:
             raise self.error(str(e), part) from None
 
@@ -322,13 +342,13 @@ class _Compiler:
             elif part.data == "atomic":
                 rules.append(formation.Atomic(lists[0]))
             elif part.data == "children_of":
-                rules.append(formation.ChildrenOf(lists[0], lists[1]))
+                rules.append(formation.MayContain(lists[0], lists[1]))
             elif part.data == "parents_of":
                 places = lists[1]
-                rules.append(formation.ParentsOf(lists[0], [p for p in places if p != "region"], root="region" in places))
+                rules.append(formation.MayBeIn(lists[0], [p for p in places if p != "region"], root="region" in places))
             elif part.data == "linked_to":
                 count, target = part.children[1], part.children[2]
-                rules.append(formation.LinkedTo(lists[0], str(target), int(count)))
+                rules.append(formation.MustLink(lists[0], str(target), int(count)))
             else:  # roots
                 roots = [frozenset(lists[0])]
         unsorted = sorted(set(self.model.signature) - set(sort_of))
@@ -417,7 +437,7 @@ class _Compiler:
             return [Observe(self.point(), self.query(c[0]), pos=at)]
         if kind == "control":
             rule, args = self.rule_call(c[0], scope)
-            return [Control(self.point(), rule, args, pos=at)]
+            return [ControlCommand(self.point(), rule, args, pos=at)]
         if kind == "migrate":
             return [Migrate(self.point(), self.expr(c[0], scope), pos=at)]
         if kind == "ready":
@@ -437,7 +457,14 @@ class _Compiler:
             bind = str(c[0]) if kind == "spawn_bound" else None
             where = c[-2]
             body = self.block(c[-1], scope | _assigned(c[-1]))
-            return [New(self.point(), (Migrate(self.point(), self.expr(where, scope), pos=self.pos(where)), *body), bind, pos=at)]
+            return [
+                New(
+                    self.point(),
+                    (Migrate(self.point(), self.expr(where, scope), pos=self.pos(where)), *body),
+                    bind,
+                    pos=at,
+                )
+            ]
         if kind == "if_stmt":
             return [self.if_(tree, scope)]
         if kind == "while_":
@@ -499,7 +526,9 @@ class _Compiler:
             raise self.error(f"unknown behaviour {name}() (defined: {known})", tree)
         params = self.definitions[name][0]
         if len(args) != len(params):
-            raise self.error(f"{name} takes {len(params)} argument{'s' if len(params) != 1 else ''}, {len(args)} given", tree)
+            raise self.error(
+                f"{name} takes {len(params)} argument{'s' if len(params) != 1 else ''}, {len(args)} given", tree
+            )
         return CallDef(self.point(), name, tuple(self.expr(a, scope) for a in args), pos=self.pos(tree))
 
     def rule_call(self, tree: Tree, scope: set[str]) -> tuple[str, tuple[Expr, ...]]:
@@ -521,8 +550,13 @@ class _Compiler:
             )
         links = template.link_parameters
         compiled = []
-        for parameter, arg in zip(template.parameters, args):
-            if parameter in links and isinstance(arg, Tree) and arg.data == "name" and str(arg.children[0]) not in scope:
+        for parameter, arg in zip(template.parameters, args, strict=False):
+            if (
+                parameter in links
+                and isinstance(arg, Tree)
+                and arg.data == "name"
+                and str(arg.children[0]) not in scope
+            ):
                 compiled.append(Lit(str(arg.children[0]), self.pos(arg)))  # a link name
             else:
                 compiled.append(self.expr(arg, scope))
@@ -602,7 +636,9 @@ class _Compiler:
                 raise self.error(f"observe(): {e.message}", query) from None
         if len(args) not in arity:
             wanted = " or ".join(str(n) for n in sorted(arity))
-            raise self.error(f"{name}() takes {wanted} argument{'s' if max(arity) != 1 else ''}, {len(args)} given", tree)
+            raise self.error(
+                f"{name}() takes {wanted} argument{'s' if max(arity) != 1 else ''}, {len(args)} given", tree
+            )
         compiled = []
         for k, arg in enumerate(args):
             if name in HIGHER_ORDER and k == 1:

@@ -17,7 +17,7 @@ def brute_occurrences(B: Bigraph, R: Bigraph, literal: frozenset[str]) -> set[tu
     r_nodes = sorted(R.nodes)
     places = [Region(i) for i in range(B.regions)] + sorted(B.nodes)
     for image in itertools.permutations(sorted(B.nodes), len(r_nodes)):
-        f = dict(zip(r_nodes, image))
+        f = dict(zip(r_nodes, image, strict=False))
         if any(R.control_name(v) != B.control_name(w) for v, w in f.items()):
             continue
         if any(not is_anonymous(v) and v != w for v, w in f.items()):
@@ -32,7 +32,7 @@ def brute_occurrences(B: Bigraph, R: Bigraph, literal: frozenset[str]) -> set[tu
             if any(not _active_context(B, p) for p in chosen):
                 continue
             for owner in itertools.product(owners, repeat=len(rest)):
-                own = dict(zip(rest, owner))
+                own = dict(zip(rest, owner, strict=False))
                 params = tuple(
                     frozenset(v for v in rest if own[v] == j and own.get(B.parent(v), "image") != j)
                     for j in range(R.sites)
@@ -58,7 +58,7 @@ def _links(B: Bigraph, R: Bigraph, f: dict[str, str], literal: frozenset[str]):
     names: dict[str, str] = {}
     edges: dict[str, str] = {}
     for v, w in f.items():
-        for lr, lb in zip(R.ports(v), B.ports(w)):
+        for lr, lb in zip(R.ports(v), B.ports(w), strict=False):
             table = edges if lr in R.edges else names
             if table.setdefault(lr, lb) != lb:
                 return None

@@ -5,12 +5,12 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from strategies import NAMES, SIGNATURE, bigraphs
 
 from semantics.bigraphs.algebra import compose, identity, tensor
-from semantics.errors import BigraphError, InterfaceError
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.terms import parse_term
-from strategies import NAMES, SIGNATURE, bigraphs
+from semantics.errors import BigraphError, InterfaceError
 
 LAWS = settings(max_examples=150, suppress_health_check=list(HealthCheck), deadline=None)
 names = st.frozensets(st.sampled_from(NAMES), max_size=2)
@@ -25,8 +25,16 @@ def composable(draw, count: int):
         if faces[k][0] == 0 and faces[k + 1][0] > 0:
             faces[k] = (1, faces[k][1])  # a bigraph with sites has a region to put them in
     return [
-        draw(bigraphs(sites=faces[k + 1][0], inner=faces[k + 1][1], regions=faces[k][0], outer=faces[k][1],
-                      prefix=f"p{k}_", max_nodes=4))
+        draw(
+            bigraphs(
+                sites=faces[k + 1][0],
+                inner=faces[k + 1][1],
+                regions=faces[k][0],
+                outer=faces[k][1],
+                prefix=f"p{k}_",
+                max_nodes=4,
+            )
+        )
         for k in range(count)
     ]
 

@@ -67,17 +67,16 @@ def test_fun_waits_when_the_expression_has_no_value():
 
 
 def test_new_names_children_deterministically_d9_and_hosts_them_at_the_creator_d6():
-    s = system("bigactor a hosted_at b0 with v = 7 { x = new { nil; }; y = new { ready(m); } }".replace("; }; ", "; } "))
+    s = system(
+        "bigactor a hosted_at b0 with v = 7 { x = new { nil; }; y = new { ready(m); } }".replace("; }; ", "; } ")
+    )
     c = run(s, "⟨new : a, a.1⟩", "⟨new : a, a.2⟩")
     assert c.host("a.1") == c.host("a.2") == "b0"
     assert c.actor("a").environment["x"] == ActorName("a.1") and c.actor("a.2").environment["v"] == 7
 
 
 def test_rcv_takes_any_message_addressed_to_the_actor():
-    s = system(
-        "bigactor a hosted_at b0 { ready(x); } "
-        "bigactor b hosted_at b0 { send(a, 1); send(a, 2); send(a, 1); }"
-    )
+    s = system("bigactor a hosted_at b0 { ready(x); } bigactor b hosted_at b0 { send(a, 1); send(a, 2); send(a, 1); }")
     c = run(s, "⟨req : b, send(a, 1)", "⟨req : b, send(a, 2)", "⟨req : b, send(a, 1)", "⟨snd", "⟨snd", "⟨snd")
     assert [str(m) for m in c.messages] == ["⟨a ⇐ 1⟩", "⟨a ⇐ 1⟩", "⟨a ⇐ 2⟩"]  # a multiset
     assert [l for l in labels(s, c) if "rcv" in l] == ["⟨rcv : a, ⟨a ⇐ 1⟩⟩", "⟨rcv : a, ⟨a ⇐ 2⟩⟩"]
@@ -89,13 +88,18 @@ def test_req_appends_in_request_order():
     s = system("bigactor a hosted_at b0 { observe(HOST); control(GO(r1)); migrate(b1); send(a, 3); }")
     c = run(s, "⟨req", "⟨req", "⟨req", "⟨req")
     assert [str(r) for r in c.requests] == [
-        "(a, observe(HOST))", "(a, control(GO(r1)))", "(a, migrate(b1))", "(a, send(a, 3))",
+        "(a, observe(HOST))",
+        "(a, control(GO(r1)))",
+        "(a, migrate(b1))",
+        "(a, send(a, 3))",
     ]
 
 
 def test_obs_waits_on_an_undefined_query_d3_and_hosted_at_gives_actors():
-    s = system("bigactor a hosted_at b0 { observe(PARENT(PARENT(HOST))); observe(HOSTED_AT(LINKED_TO(HOST))); } "
-               "bigactor b hosted_at b1 { ready(x); }")
+    s = system(
+        "bigactor a hosted_at b0 { observe(PARENT(PARENT(HOST))); observe(HOSTED_AT(LINKED_TO(HOST))); } "
+        "bigactor b hosted_at b1 { ready(x); }"
+    )
     c = run(s, "⟨req : a, observe(PARENT", "⟨req : a, observe(HOSTED")
     assert [l.split(",")[0] for l in labels(s, c) if "obs" in l] == ["⟨obs : a"]  # only the defined one
     assert "[[PARENT(PARENT(HOST))]] at b0 is defined (q ∈ Q) | PARENT(PARENT(HOST)) is undefined" in why(s, c)[0]
@@ -108,7 +112,9 @@ def test_ctr_binds_host_when_served_d7():
     c = run(s, "⟨req : a, control(PACK)", "⟨req : a, migrate(b1)", "⟨mgrt : a, b1⟩")
     # HOST is b1 now, and nothing is beside b1 to pack
     assert labels(s, c) == ["⟨nil : a⟩"]
-    assert why(s, c) == [f"B = C ∘ R ∘ d for R = Box | b1:Bot[_b1_0].$0 | the redex Box | b1:Bot[_b1_0].$0 does not occur in {c.bigraph}"]
+    assert why(s, c) == [
+        f"B = C ∘ R ∘ d for R = Box | b1:Bot[_b1_0].$0 | the redex Box | b1:Bot[_b1_0].$0 does not occur in {c.bigraph}"
+    ]
 
 
 def test_ctr_each_occurrence_is_an_instance():
@@ -131,7 +137,9 @@ def test_mgrt_needs_a_node_sharing_a_link():
     s = system("bigactor a hosted_at b0 { migrate(b2); migrate(b1); }")
     c = run(s, "⟨req : a, migrate(b2)", "⟨req : a, migrate(b1)")
     assert [l for l in labels(s, c) if "mgrt" in l] == ["⟨mgrt : a, b1⟩"]
-    assert why(s, c) == ["a port of b0 and a port of b2 share a link | b0 and b2 share no link; b0's links: {w}, b2's: {lan}"]
+    assert why(s, c) == [
+        "a port of b0 and a port of b2 share a link | b0 and b2 share no link; b0's links: {w}, b2's: {lan}"
+    ]
 
 
 def test_snd_needs_a_live_receiver_and_a_link_or_the_same_host():
@@ -162,7 +170,7 @@ def test_terminal_configurations_def_3_9():
 
 
 def test_configurations_are_values_with_stable_fingerprints():
-    s = system("bigactor a hosted_at b0 { send(a, [1, 'x, \"s\"]); ready(m); }")
+    s = system('bigactor a hosted_at b0 { send(a, [1, \'x, "s"]); ready(m); }')
     c = run(s, "⟨req", "⟨snd")
     again = run(s, "⟨req", "⟨snd")
     assert c == again and hash(c) == hash(again) and c != s.initial()
@@ -175,8 +183,13 @@ def test_configurations_are_values_with_stable_fingerprints():
         "print(c.fingerprint())"
     )
     prints = {
-        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                       env={**os.environ, "PYTHONHASHSEED": seed}).stdout.strip()
+        subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={**os.environ, "PYTHONHASHSEED": seed},
+        ).stdout.strip()
         for seed in ("1", "2")
     }
     assert prints == {c.fingerprint()}

@@ -9,13 +9,13 @@ import sys
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from strategies import SIGNATURE, bigraphs
 
 from semantics.bigraphs.algebra import rename
 from semantics.bigraphs.bigraph import Bigraph, InnerName, Port, Region, Site
-from semantics.errors import BigraphError
 from semantics.bigraphs.signature import Control, Signature
 from semantics.bigraphs.terms import parse_term
-from strategies import SIGNATURE, bigraphs
+from semantics.errors import BigraphError
 
 K = Signature.of(M=1, Q=2)
 
@@ -44,7 +44,15 @@ def test_example_2_1_components_and_interface():
     assert set(b.points("e")) == {InnerName("x"), Port("m0", 0), Port("m1", 0), Port("q0", 0), Port("q1", 0)}
     assert set(b.points("y")) == {Port("q0", 1), Port("q1", 1), Port("m2", 0)}  # Eq 2.5
     ports = {Port(v, i) for v in b.nodes for i in range(b.control(v).arity)}
-    assert ports == {Port("m0", 0), Port("m1", 0), Port("m2", 0), Port("q0", 0), Port("q0", 1), Port("q1", 0), Port("q1", 1)}  # Eq 2.6
+    assert ports == {
+        Port("m0", 0),
+        Port("m1", 0),
+        Port("m2", 0),
+        Port("q0", 0),
+        Port("q0", 1),
+        Port("q1", 0),
+        Port("q1", 1),
+    }  # Eq 2.6
     assert str(b.inner_face) == "⟨1, {x}⟩" and str(b.outer_face) == "⟨1, {y}⟩"
 
 
@@ -78,8 +86,10 @@ def _parts(**change):
         (_parts(ports={"m2": ["nowhere"]}), "port 0 of node m2 is linked to nowhere"),
         (_parts(outer={"y", "e"}), "names used both as outer names and as closed edges: e"),
         (_parts(site_parents=["ghost"]), "site 0 has parent ghost, which is not a node"),
-        (dict(controls={"bad id": "M"}, parent={"bad id": Region(0)}, ports={"bad id": ["y"]}, outer={"y"}),
-         "node id 'bad id' is not a valid name"),
+        (
+            dict(controls={"bad id": "M"}, parent={"bad id": Region(0)}, ports={"bad id": ["y"]}, outer={"y"}),
+            "node id 'bad id' is not a valid name",
+        ),
     ],
 )
 def test_construction_is_validated(parts, message):
@@ -126,7 +136,7 @@ def test_renaming_support_keeps_equality_and_fingerprint(b, random):
     fresh = [f"#fresh{i}" for i in range(len(anonymous))]
     random.shuffle(fresh)
     edges = sorted(b.edges)
-    renamed = rename(b, dict(zip(anonymous, fresh)), {e: f"e_{i}" for i, e in enumerate(reversed(edges))})
+    renamed = rename(b, dict(zip(anonymous, fresh, strict=False)), {e: f"e_{i}" for i, e in enumerate(reversed(edges))})
     assert renamed == b and renamed.fingerprint() == b.fingerprint() and hash(renamed) == hash(b)
 
 

@@ -9,9 +9,9 @@ import sys
 from pathlib import Path
 
 import pytest
+from paths import corpus_root
 
 from checker.cli.main import main
-from paths import corpus_root
 
 CITY = "paper_examples/fig2_3_city.bgm"
 
@@ -25,7 +25,9 @@ def run(*argv: str) -> tuple[int, str, str]:
 def test_parse_prints_a_normalised_model_that_reads_back(tmp_path):
     status, out, _ = run("parse", CITY)
     assert status == 0
-    assert "%rule MOVE_HOST_TO(loc) Street[r].(HOST.$0 | $1) || loc[r].$2 -> Street[r].$1 || loc[r].(HOST.$0 | $2);" in out
+    assert (
+        "%rule MOVE_HOST_TO(loc) Street[r].(HOST.$0 | $1) || loc[r].$2 -> Street[r].$1 || loc[r].(HOST.$0 | $2);" in out
+    )
     again = tmp_path / "again.bgm"
     again.write_text(out)
     assert run("parse", str(again))[1] == out
@@ -92,7 +94,9 @@ def test_bad_input_is_one_line_and_status_2(argv, message):
 def test_react_lists_every_occurrence_and_applies_one():
     status, out, _ = run("react", CITY, "--rule", "MOVE")
     assert status == 0 and len(out.splitlines()) == 4  # street5 is not on road
-    assert out.splitlines()[1].startswith("2. MOVE: Street#0=street2, Smart=sp, Street#2=street1  in region 0, region 0")
+    assert out.splitlines()[1].startswith(
+        "2. MOVE: Street#0=street2, Smart=sp, Street#2=street1  in region 0, region 0"
+    )
     status, out, _ = run("react", CITY, "--rule", "MOVE_HOST_TO(street1)", "--host", "sp", "--apply", "1")
     assert status == 0 and "street1:Street[road].(build2:Building | build3:Building | sp:Smart[e])" in out
     status, out, _ = run("react", CITY, "--rule", "CONNECT_HOST_TO(wlan0)", "--host", "sp")
@@ -115,7 +119,8 @@ def test_usage_errors_are_status_2(capsys):
 def test_the_installed_command_runs():
     done = subprocess.run(
         [sys.executable, "-m", "checker", "query", CITY, "--host", "sp", "PARENT(HOST)"],
-        capture_output=True, text=True,
+        capture_output=True,
+        text=True,
     )
     assert done.returncode == 0 and done.stdout.startswith("street2:Street[road].$0")
 
@@ -137,7 +142,9 @@ def test_run_is_the_same_for_the_same_seed_in_every_process(tmp_path):
         out = tmp_path / f"t{k}.jsonl"
         done = subprocess.run(
             [sys.executable, "-m", "checker", "run", EX35, "--seed", "7", "--trace-out", str(out)],
-            capture_output=True, text=True, env={**__import__("os").environ, "PYTHONHASHSEED": hashseed},
+            capture_output=True,
+            text=True,
+            env={**__import__("os").environ, "PYTHONHASHSEED": hashseed},
         )
         traces.append((done.returncode, done.stdout, out.read_text()))
     assert traces[0] == traces[1]
@@ -178,8 +185,10 @@ def test_input_nested_too_deep_or_numbers_too_long_are_input_errors(tmp_path):
     assert status == 2 and "nests deeper" in err
     # a spec's numbers may grow past Python's 4300-digit guard on int-to-text conversion
     big = tmp_path / "big.bas"
-    big.write_text(f'model "{Path(CITY).resolve()}";\n'
-                   "bigactor a hosted_at sp { x = 10; while x > 0 { x = x * 99999999999; } }\n")
+    big.write_text(
+        f'model "{Path(CITY).resolve()}";\n'
+        "bigactor a hosted_at sp { x = 10; while x > 0 { x = x * 99999999999; } }\n"
+    )
     status, out, err = run("run", str(big), "--max-steps", "2000")
     assert status == 3 and err == "" and "stopped at --max-steps 2000" in out
 
@@ -190,7 +199,7 @@ def test_a_malformed_state_snapshot_is_an_input_error(tmp_path):
         ('{"hosts": 5}', "state.hosts must map bigActor names to node names"),
         ('{"bigraph": 3}', "state.bigraph must be a term (a string)"),
         ('{"pending": -1}', "state.pending must be a count"),
-        ('[]', "state must be an object"),
+        ("[]", "state must be an object"),
     ]:
         trace.write_text('{"rule": "req", "actor": "app2", "state": ' + state + "}\n")
         status, _, err = run("check-trace", "paper_examples/ex3_5_app2_social2.bas", str(trace))
@@ -199,8 +208,10 @@ def test_a_malformed_state_snapshot_is_an_input_error(tmp_path):
 
 def test_run_writes_its_whole_trace_even_when_the_reader_of_its_output_leaves(tmp_path):
     trace = tmp_path / "run.jsonl"
-    command = (f"{sys.executable} -m checker run paper_examples/ex3_9_backchannel.bas --max-steps 300 "
-               f"--trace-out {trace} | head -1")
+    command = (
+        f"{sys.executable} -m checker run paper_examples/ex3_9_backchannel.bas --max-steps 300 "
+        f"--trace-out {trace} | head -1"
+    )
     done = subprocess.run(command, shell=True, capture_output=True, text=True, timeout=120)
     assert done.stdout == "1. ⟨req : a2, observe(HOST)⟩\n" and done.stderr == ""
     assert len(trace.read_text().splitlines()) == 301  # the header and 300 events

@@ -7,12 +7,12 @@ import io
 from pathlib import Path
 
 import pytest
+from paths import corpus_root
 
 from checker.cli.main import main
 from checker.loading import UserError, load_model, read_state_log
 from semantics.bigraphs.bgm import format_model, read_model
 from semantics.bigraphs.terms import format_term, parse_term
-from paths import corpus_root
 
 CORPUS = corpus_root()
 MODELS = sorted(CORPUS.glob("*/*.bgm")) + sorted(CORPUS.glob("*/*.bmg"))
@@ -97,10 +97,7 @@ def test_the_line_the_corpus_calls_corrupted():
     first, second = read_state_log(str(log))
     assert (first.line, second.line) == (1, 2)
     assert "room_Room" in first.bigraph.signature and "oom_Room" in second.bigraph.signature
-    truncated = [
-        p.name for p in LOGS
-        if any(line.startswith("oom") for line in p.read_text().splitlines())
-    ]
+    truncated = [p.name for p in LOGS if any(line.startswith("oom") for line in p.read_text().splitlines())]
     assert len(truncated) == 17 and log.name in truncated
     rejected = []
     for path in LOGS:
@@ -113,4 +110,6 @@ def test_the_line_the_corpus_calls_corrupted():
     assert sorted(rejected) == sorted(truncated)
     out, err = io.StringIO(), io.StringIO()
     assert main(["parse", str(log)], stdout=out, stderr=err) == 2
-    assert err.getvalue() == f"{log}:2: oom_Room is room_Room of line 1 without its first letter: this line is corrupted\n"
+    assert (
+        err.getvalue() == f"{log}:2: oom_Room is room_Room of line 1 without its first letter: this line is corrupted\n"
+    )

@@ -35,8 +35,14 @@ def test_rendezvous_brings_every_robot_to_l0(name):
 def test_rendezvous2_spawns_one_bigactor_per_linked_robot():
     steps = eager(spec("rendezvous2")).steps
     assert sorted(str(t.label) for t in steps if t.label.rule in ("new", "mgrt")) == [
-        "⟨mgrt : leader.1, r1⟩", "⟨mgrt : leader.2, r2⟩", "⟨mgrt : leader.3, r3⟩", "⟨mgrt : leader.4, r4⟩",
-        "⟨new : leader, leader.1⟩", "⟨new : leader, leader.2⟩", "⟨new : leader, leader.3⟩", "⟨new : leader, leader.4⟩",
+        "⟨mgrt : leader.1, r1⟩",
+        "⟨mgrt : leader.2, r2⟩",
+        "⟨mgrt : leader.3, r3⟩",
+        "⟨mgrt : leader.4, r4⟩",
+        "⟨new : leader, leader.1⟩",
+        "⟨new : leader, leader.2⟩",
+        "⟨new : leader, leader.3⟩",
+        "⟨new : leader, leader.4⟩",
     ]
 
 

@@ -5,21 +5,20 @@ from __future__ import annotations
 
 import io
 import json
-
-import pytest
-
 from pathlib import Path
 
-from checker.engine.bigmc_properties import check_properties
+import pytest
+from paths import corpus_root
+
 from checker.cli.main import main
+from checker.engine.bigmc_properties import check_properties
 from checker.engine.explore import Bounds, Stop, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor
-from semantics.bigactors.executions import BigActorSystem
-from semantics.bigraphs.reactive_system import ReactiveSystem
 from conftest import paper_system
-from paths import corpus_root
+from semantics.bigactors.executions import BigActorSystem
 from semantics.bigraphs import canonical
 from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.terms import parse_term
 
@@ -140,7 +139,12 @@ def test_depth_first_finds_a_violation_too():
 def test_schedules_restrict_the_interleavings():
     system = paper_system("ex3_11_grabbers.bas")
     counts = {}
-    for name, monitors in [("any", []), ("fcfs-actor", [FCFSPerActor()]), ("fcfs", [FCFS()]), ("atomic-rw", [AtomicReadWrite()])]:
+    for name, monitors in [
+        ("any", []),
+        ("fcfs-actor", [FCFSPerActor()]),
+        ("fcfs", [FCFS()]),
+        ("atomic-rw", [AtomicReadWrite()]),
+    ]:
         space = explore(BigActorSystem(system), restrict=monitors)
         counts[name] = (space.states, space.transitions)
         assert space.complete
@@ -157,12 +161,25 @@ def run(*argv: str) -> tuple[int, str, str]:
 def test_explore_json_report_and_exit_status():
     status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--keep-hosts", "--json")
     report = json.loads(out)
-    assert status == 1 and report["complete"] is False and report["stopped"] == "every checked property was already violated"
+    assert (
+        status == 1
+        and report["complete"] is False
+        and report["stopped"] == "every checked property was already violated"
+    )
     (progress,) = report["properties"]
     assert progress["name"] == "progress" and progress["verdict"] == "violated"
     assert progress["counterexample"][0] == "⟨req : grabberBA0, control(GRAB(t0))⟩"
-    assert set(report["statistics"]) == {"states", "transitions", "max_depth", "seconds", "states_per_second",
-                                         "terminal", "stuck", "rules", "pruned"}
+    assert set(report["statistics"]) == {
+        "states",
+        "transitions",
+        "max_depth",
+        "seconds",
+        "states_per_second",
+        "terminal",
+        "stuck",
+        "rules",
+        "pruned",
+    }
     status, out, _ = run("explore", "paper_examples/thm3_4_grabbers.bas", "--schedule", "fcfs", "--json")
     assert status == 0 and json.loads(out)["properties"][0]["verdict"] == "holds"
     status, out, _ = run("explore", "paper_examples/ex3_4_app_social.bas", "--max-states", "40")
@@ -174,7 +191,11 @@ def test_explore_writes_the_counterexample_and_the_state_graph(tmp_path):
     status, out, _ = run("explore", "paper_examples/ex3_10_grabber.bas", "--trace-out", str(trace), "--dot", str(dot))
     assert status == 1
     header, *events = [json.loads(line) for line in trace.read_text().splitlines()]
-    assert header["spec"] == "paper_examples/ex3_10_grabber.bas" and [e["rule"] for e in events] == ["req", "req", "nil"]
+    assert header["spec"] == "paper_examples/ex3_10_grabber.bas" and [e["rule"] for e in events] == [
+        "req",
+        "req",
+        "nil",
+    ]
     text = dot.read_text()
     assert text.startswith("digraph states {") and text.count("->") == 6 and "color=red, penwidth=2" in text
 
@@ -201,7 +222,10 @@ def test_explore_theorem_report():
     [
         (("explore", "paper_examples/ex3_5_app2_social2.bas", "--check", "liveness"), "--check liveness: unknown"),
         (("explore", "paper_examples/fig2_3_city.bgm", "--theorem", "3.2"), "--theorem needs a BigActor spec"),
-        (("explore", "paper_examples/fig2_3_city.bgm", "--check", "progress"), "a BGM model is checked against its %property"),
+        (
+            ("explore", "paper_examples/fig2_3_city.bgm", "--check", "progress"),
+            "a BGM model is checked against its %property",
+        ),
     ],
 )
 def test_explore_refuses_bad_usage(argv, message):
@@ -236,10 +260,14 @@ def test_a_schedule_can_be_checked_instead_of_imposed():
     Ex 3.11 serves GRAB(t1) before the older GRAB(t0); under ``--schedule fcfs`` none does."""
     status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs")
     assert status == 1
-    assert ("fcfs: violated — ⟨ctr : grabberBA0, GRAB(t1)⟩ serves (grabberBA0, control(GRAB(t1))) before the older "
-            "(grabberBA0, control(GRAB(t0))) (Def 3.4)") in out
+    assert (
+        "fcfs: violated — ⟨ctr : grabberBA0, GRAB(t1)⟩ serves (grabberBA0, control(GRAB(t1))) before the older "
+        "(grabberBA0, control(GRAB(t0))) (Def 3.4)"
+    ) in out
     assert "    3. ⟨ctr : grabberBA0, GRAB(t1)⟩" in out
-    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--schedule", "fcfs", "--check", "fcfs,fcfs-actor")
+    status, out, _ = run(
+        "explore", "paper_examples/ex3_11_grabbers.bas", "--schedule", "fcfs", "--check", "fcfs,fcfs-actor"
+    )
     assert status == 0 and "fcfs: holds" in out and "fcfs-actor: holds" in out
     status, out, _ = run("explore", "paper_examples/ex3_5_app2_social2.bas", "--check", "atomic-rw")
     assert status == 0 and "atomic-rw: holds" in out  # a single bigActor observes: no one can interfere
@@ -253,8 +281,11 @@ def test_a_theorem_violation_shows_the_hypotheses_along_it_and_every_violation_i
     assert steps[0] == "    1. ⟨req : grabber, observe(CHILDREN(PARENT(HOST)))⟩"
     assert steps[1] == "         [feedback: nobody has observed yet]"
     assert steps[3] == "         [feedback: grabber observed since its last request]"
-    assert steps[-3:] == ["         [feedback: grabber must observe before it requests]",
-                          "    7. ⟨nil : grabber⟩", "         [feedback: grabber must observe before it requests]"]
+    assert steps[-3:] == [
+        "         [feedback: grabber must observe before it requests]",
+        "    7. ⟨nil : grabber⟩",
+        "         [feedback: grabber must observe before it requests]",
+    ]
     status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2", "--json")
     (violation,) = json.loads(out)["theorem"]["violations"]
     assert violation["counterexample"][-1] == "⟨nil : grabber⟩" and len(violation["hypotheses"]) == 7

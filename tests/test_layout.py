@@ -43,8 +43,12 @@ def imports(path: Path) -> list[tuple[int, str]]:
     reactions so, which import them)."""
     package = ".".join(path.relative_to(ROOT).with_suffix("").parts[:-1])
     tree = ast.parse(path.read_text(encoding="utf-8"))
-    typing_only = {id(n) for block in ast.walk(tree) if isinstance(block, ast.If) and ast.unparse(block.test) == "TYPE_CHECKING"
-                   for n in ast.walk(block)}
+    typing_only = {
+        id(n)
+        for block in ast.walk(tree)
+        if isinstance(block, ast.If) and ast.unparse(block.test) == "TYPE_CHECKING"
+        for n in ast.walk(block)
+    }
     found = []
     for node in ast.walk(tree):
         if id(node) in typing_only:
@@ -56,8 +60,17 @@ def imports(path: Path) -> list[tuple[int, str]]:
             else:
                 module = node.module or ""
             names = [f"{module}.{a.name}" for a in node.names]
-            found += [(node.lineno, n if layer_of(n) is not None and n.count(".") > module.count(".") and
-                       (ROOT / n.replace(".", "/")).with_suffix(".py").exists() else module) for n in names]
+            found += [
+                (
+                    node.lineno,
+                    n
+                    if layer_of(n) is not None
+                    and n.count(".") > module.count(".")
+                    and (ROOT / n.replace(".", "/")).with_suffix(".py").exists()
+                    else module,
+                )
+                for n in names
+            ]
         elif isinstance(node, ast.Import):
             found += [(node.lineno, a.name) for a in node.names]
     return [(line, m) for line, m in found if layer_of(m) is not None]
@@ -67,8 +80,11 @@ MODULES = sorted(p for top in ("semantics", "specs", "checker") for p in (ROOT /
 
 
 def test_every_module_has_a_layer():
-    orphans = [str(p.relative_to(ROOT)) for p in MODULES
-               if p.name != "__init__.py" and layer_of(".".join(p.relative_to(ROOT).with_suffix("").parts)) is None]
+    orphans = [
+        str(p.relative_to(ROOT))
+        for p in MODULES
+        if p.name != "__init__.py" and layer_of(".".join(p.relative_to(ROOT).with_suffix("").parts)) is None
+    ]
     assert orphans == []
 
 

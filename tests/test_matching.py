@@ -6,25 +6,23 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-from semantics.bigraphs.algebra import identity
-from semantics.bigraphs.bigraph import Region
-from semantics.bigraphs.decomposition import decompose, react
-from semantics.errors import RuleError
-from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.bgm import read_model
-from semantics.bigraphs.signature import Control, Signature
-from semantics.bigraphs.terms import parse_term
 from oracle import brute_occurrences, identical
 from strategies import SIGNATURE, bigraphs
+
+from semantics.bigraphs.algebra import identity
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.bigraph import Region
+from semantics.bigraphs.decomposition import decompose, react
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.signature import Control, Signature
+from semantics.bigraphs.terms import parse_term
+from semantics.errors import RuleError
 
 
 @st.composite
 def agent_and_redex(draw):
     agent = draw(bigraphs(ground=True, max_nodes=4, regions=draw(st.integers(1, 2)), prefix="b"))
-    redex = draw(
-        bigraphs(max_nodes=3, inner=frozenset(), regions=draw(st.integers(1, 2)), prefix="r", anonymous=True)
-    )
+    redex = draw(bigraphs(max_nodes=3, inner=frozenset(), regions=draw(st.integers(1, 2)), prefix="r", anonymous=True))
     literal = draw(st.frozensets(st.sampled_from(sorted(redex.outer)))) if redex.outer else frozenset()
     return agent, redex, literal
 
@@ -125,7 +123,9 @@ def test_anonymous_rules_keep_the_identities_of_a_concrete_agent():
     "the rule must be concretized"): sp keeps its identity."""
     K = Signature([Control("Street", 1), Control("Smart", 1)])
     agent = parse_term("s1:Street[r].sp:Smart[e] | s2:Street[r]", K)
-    model = read_model("%active Street : 1; %active Smart : 1; %rule MOVE Smart[x].$0 || Street[y].$1 -> nil || Street[y].(Smart[x].$0 | $1); s1:Street[r].sp:Smart[e] | s2:Street[r];")
+    model = read_model(
+        "%active Street : 1; %active Smart : 1; %rule MOVE Smart[x].$0 || Street[y].$1 -> nil || Street[y].(Smart[x].$0 | $1); s1:Street[r].sp:Smart[e] | s2:Street[r];"
+    )
     rule = model.instantiate("MOVE")
     results = {str(react(agent, rule, o)) for o in occurrences(agent, rule.redex, rule.literal)}
     assert results == {"s1:Street[r] | s2:Street[r].sp:Smart[e]"}

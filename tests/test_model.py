@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from semantics.errors import RuleError, SourceError
 from semantics.bigraphs.bgm import read_model
+from semantics.errors import RuleError, SourceError
 
 HEAD = "%active A : 0; %active B : 1; %name x;\n"
 
@@ -21,10 +21,18 @@ HEAD = "%active A : 0; %active B : 1; %name x;\n"
         (HEAD + "A; %rule r A.$0 -> A.$1;", (2, 22), "the reactum's site $1 is not a site of the redex"),
         (HEAD + "A; %rule r A.($0 | $0) -> A;", (2, 20), "site $0 occurs twice"),
         (HEAD + "A; %rule r A || A -> A;", (2, 4), "the redex of r has 2 regions but its reactum 1"),
-        (HEAD + "A; %rule r A -> B[y];", (2, 4), "the reactum's name y is neither linked in the redex nor a name of the model"),
+        (
+            HEAD + "A; %rule r A -> B[y];",
+            (2, 4),
+            "the reactum's name y is neither linked in the redex nor a name of the model",
+        ),
         (HEAD + "A; %rule r(t) t -> B;", (2, 20), "node B has control B of arity 1: give its 1 link"),
         (HEAD + "A; %rule r(t) t:C -> t;", (2, 15), "control C is not declared"),
-        (HEAD + "%active A : 1; A;", (2, 9), "control A is declared as %active A : 1 here but as %active A : 0 at <string>:1:9"),
+        (
+            HEAD + "%active A : 1; A;",
+            (2, 9),
+            "control A is declared as %active A : 1 here but as %active A : 0 at <string>:1:9",
+        ),
         (HEAD + "A; %property p !stuck();", (2, 17), "unknown property function stuck()"),
         (HEAD + "A; %property p matches();", (2, 16), "matches() takes a term"),
         (HEAD + "A; %property p matches(Q);", (2, 24), "Q is not a declared control"),
@@ -67,7 +75,9 @@ def test_a_rule_use_is_refused_with_the_values(city_model, call, host, message):
 
 
 def test_typed_parameters_check_the_argument_s_control():
-    m = read_model("%active S : 0; %active L : 0; %rule GO(l) HOST.$0 || l:L.$1 -> nil || l.(HOST.$0 | $1); s:S | a:L | b:S;")
+    m = read_model(
+        "%active S : 0; %active L : 0; %rule GO(l) HOST.$0 || l:L.$1 -> nil || l.(HOST.$0 | $1); s:S | a:L | b:S;"
+    )
     assert m.instantiate("GO(a)", host="s").label == "GO(a)"
     with pytest.raises(RuleError, match="l is b, a node of control S, not L"):
         m.instantiate("GO(b)", host="s")

@@ -5,9 +5,10 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from oracle import identical
+from strategies import SIGNATURE, bigraphs
 
 from semantics.bigraphs.decomposition import decompose
-from semantics.errors import SourceError
 from semantics.bigraphs.queries import (
     ChildrenOf,
     Host,
@@ -20,8 +21,7 @@ from semantics.bigraphs.queries import (
     size,
 )
 from semantics.bigraphs.terms import parse_term
-from oracle import identical
-from strategies import SIGNATURE, bigraphs
+from semantics.errors import SourceError
 
 
 def node_queries(depth: int = 3):
@@ -33,8 +33,17 @@ def queries():
     return st.one_of(node, node.map(ChildrenOf), node.map(LinkedTo))
 
 
-@pytest.mark.parametrize("text", ["HOST", "PARENT(HOST)", "CHILDREN(PARENT(HOST))", "LINKED_TO(HOST)",
-                                  "HOSTED_AT(LINKED_TO(PARENT(HOST)))", " PARENT ( PARENT(HOST) ) "])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "HOST",
+        "PARENT(HOST)",
+        "CHILDREN(PARENT(HOST))",
+        "LINKED_TO(HOST)",
+        "HOSTED_AT(LINKED_TO(PARENT(HOST)))",
+        " PARENT ( PARENT(HOST) ) ",
+    ],
+)
 def test_queries_read_and_print(text):
     assert str(parse_query(text)) == text.replace(" ", "")
 
@@ -91,7 +100,10 @@ def test_every_defined_observation_composes_back_into_the_bigraph(B, query, data
 def test_d3_parent_of_a_root_node_is_undefined(city):
     with pytest.raises(QueryUndefined) as undefined:
         interpret(parse_query("CHILDREN(PARENT(PARENT(HOST)))"), city, "sp")
-    assert str(undefined.value) == "PARENT(PARENT(HOST)) is undefined: the parent of street2 (PARENT(HOST)) is region 0 (D3)"
+    assert (
+        str(undefined.value)
+        == "PARENT(PARENT(HOST)) is undefined: the parent of street2 (PARENT(HOST)) is region 0 (D3)"
+    )
     with pytest.raises(QueryUndefined, match="the host ghost is not a node"):
         interpret(parse_query("HOST"), city, "ghost")
 

@@ -9,14 +9,14 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from checker.pictures import render
 from checker.cli.main import main
+from checker.pictures import render
 from checker.pictures.drawing import bigraph_dot, configuration_dot
+from conftest import paper_model
 from semantics.bigraphs.bigraph import is_anonymous
 from semantics.bigraphs.signature import Control, Signature
 from semantics.bigraphs.terms import parse_term
 from specs.language import load_spec
-from conftest import paper_model
 
 CITY = "paper_examples/fig2_3_city.bgm"
 APP = "paper_examples/ex3_5_app2_social2.bas"
@@ -81,8 +81,10 @@ def test_without_a_layout_program_the_dot_text_is_written_and_the_message_says_s
     out, err = io.StringIO(), io.StringIO()
     status = main(["render", CITY, "-o", str(tmp_path / "city.svg")], stdout=out, stderr=err)
     assert status == 2
-    assert err.getvalue() == (f"bigactor: no layout program: install graphviz-pure (pip install graphviz-pure) or "
-                              f"Graphviz's dot; the DOT text is in {tmp_path / 'city.dot'}\n")
+    assert err.getvalue() == (
+        f"bigactor: no layout program: install graphviz-pure (pip install graphviz-pure) or "
+        f"Graphviz's dot; the DOT text is in {tmp_path / 'city.dot'}\n"
+    )
     assert (tmp_path / "city.dot").read_text().startswith("digraph")
     # and Jupyter falls back to text
     assert load_spec(APP).initial()._repr_svg_() is None
@@ -121,7 +123,10 @@ def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexampl
 
     graph = tmp_path / "states.dot"
     err = io.StringIO()
-    assert main(["explore", "paper_examples/ex3_11_grabbers.bas", "--dot", str(graph)], stdout=io.StringIO(), stderr=err) == 1
+    assert (
+        main(["explore", "paper_examples/ex3_11_grabbers.bas", "--dot", str(graph)], stdout=io.StringIO(), stderr=err)
+        == 1
+    )
     assert err.getvalue() == "" and "color=red, penwidth=2" in graph.read_text()
     picture = tmp_path / "states.svg"
     assert main(["render", str(graph), "-o", str(picture)], stdout=io.StringIO()) == 0
@@ -131,6 +136,9 @@ def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexampl
     err = io.StringIO()
     main(["explore", "paper_examples/ex3_11_grabbers.bas", "--dot", str(graph)], stdout=io.StringIO(), stderr=err)
     text = graph.read_text()
-    drawn = text.count("tooltip=\"state ")
-    assert err.getvalue().startswith(f"({graph}: the state graph has ") and f"drawn: the counterexample's path and its neighbours, {drawn} states)" in err.getvalue()
+    drawn = text.count('tooltip="state ')
+    assert (
+        err.getvalue().startswith(f"({graph}: the state graph has ")
+        and f"drawn: the counterexample's path and its neighbours, {drawn} states)" in err.getvalue()
+    )
     assert f"// {drawn} of " in text and text.count("color=red, penwidth=2") == 6

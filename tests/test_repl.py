@@ -10,7 +10,8 @@ import threading
 import time
 from pathlib import Path
 
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from prompt_toolkit import PromptSession
 from prompt_toolkit.completion import CompleteEvent
 from prompt_toolkit.document import Document
@@ -18,11 +19,11 @@ from prompt_toolkit.history import InMemoryHistory
 from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 
-from checker.engine import scheduling
 from checker.cli.main import main
-from checker.repl.shell import ReplCompleter, interactive
+from checker.engine import scheduling
 from checker.repl.commands import Repl
 from checker.repl.session import Session
+from checker.repl.shell import ReplCompleter, interactive
 from semantics.bigactors.executions import successors
 from specs.language import load_spec
 
@@ -48,13 +49,17 @@ def test_a_script_is_echoed_after_the_prompt_and_each_step_is_numbered():
     lines = out.splitlines()
     assert lines[0] == f"ex3_11_grabbers (bigactor semantics, {GRABBERS})"
     assert "ex3_11_grabbers #0> enabled" in lines
-    assert "  1. ⟨req : grabberBA0, control(GRAB(t0))⟩" in lines and "  2. ⟨req : grabberBA1, control(GRAB(t1))⟩" in lines
+    assert (
+        "  1. ⟨req : grabberBA0, control(GRAB(t0))⟩" in lines and "  2. ⟨req : grabberBA1, control(GRAB(t1))⟩" in lines
+    )
     assert "  #1: ⟨req : grabberBA1, control(GRAB(t1))⟩" in lines
     assert "ex3_11_grabbers #2> " in out or lines[-1] == "  2 transitions enabled"
 
 
 def test_errors_are_one_line_and_the_session_goes_on():
-    script = "bogus\nstep 9\nstep 'unclosed\nstep req\nshow nothing\ngoto 7\nback\nforward\nrun\nrun 2 --seed x\nstep 1\n"
+    script = (
+        "bogus\nstep 9\nstep 'unclosed\nstep req\nshow nothing\ngoto 7\nback\nforward\nrun\nrun 2 --seed x\nstep 1\n"
+    )
     status, out = transcript(GRABBERS, script)
     assert status == 2
     errors = [line for line in out.splitlines() if line.startswith("error: ")]
@@ -131,9 +136,11 @@ def test_history_draws_the_branches():
 
 
 def test_show_diff_query_and_matches():
-    script = ("step req app2\nstep ctr app2\ndiff\nshow requests\nshow term\nquery app2 'CHILDREN(PARENT(HOST))'\n"
-              "query app2 'PARENT(PARENT(PARENT(HOST)))'\nquery nowhere HOST\nmatches MOVE_HOST_TO(street3) at app2\n"
-              "matches MOVE_HOST_TO(street3)\nmatches CONNECT_HOST_TO(wlan1) at app2\nmatches\n")
+    script = (
+        "step req app2\nstep ctr app2\ndiff\nshow requests\nshow term\nquery app2 'CHILDREN(PARENT(HOST))'\n"
+        "query app2 'PARENT(PARENT(PARENT(HOST)))'\nquery nowhere HOST\nmatches MOVE_HOST_TO(street3) at app2\n"
+        "matches MOVE_HOST_TO(street3)\nmatches CONNECT_HOST_TO(wlan1) at app2\nmatches\n"
+    )
     status, out = transcript(APP, script)
     assert status == 2
     assert "    η: − (app2, control(MOVE_HOST_TO(street1)))\n    B: moved sp into street1 (was in street2)\n" in out
@@ -152,7 +159,10 @@ def test_diff_shows_variables_messages_and_hosts():
     assert status == 0
     photo = "build2:Building.$0 | build3:Building.$1 | sp:Smart[e].$2"
     assert f"    μ: + ⟨app2 ⇐ {photo}⟩\n    η: − (app2, observe(CHILDREN(PARENT(HOST))))\n" in out
-    assert f"    α: app2 next: control(MOVE_HOST_TO(street3)) (was ready(photo))\n    α: app2: photo = {photo} (new)\n" in out
+    assert (
+        f"    α: app2 next: control(MOVE_HOST_TO(street3)) (was ready(photo))\n    α: app2: photo = {photo} (new)\n"
+        in out
+    )
     assert f"    μ: − ⟨app2 ⇐ {photo}⟩\n" in out
     assert "    B: relinked sp: [network] (was [e])\n" in out  # CONNECT_HOST_TO(wlan0)
 
@@ -161,8 +171,13 @@ def test_why_on_a_request_that_can_be_served_and_on_a_waiting_actor():
     status, out = transcript(APP, "step req app2\nwhy 1\nwhy social2\nwhy app2\nwhy 5\nwhy nobody\n")
     assert status == 2
     assert "  (app2, control(MOVE_HOST_TO(street1))) can be served: 2. ⟨ctr : app2, MOVE_HOST_TO(street1)⟩" in out
-    assert "  ⟨rcv⟩ social2 at ready(photo) waits: “⟨social2 ⇐ v⟩ ∈ μ” does not hold — no message for social2 in μ" in out
-    assert "  app2 does not wait: 1. ⟨req : app2, observe(CHILDREN(PARENT(HOST)))⟩, 2. ⟨ctr : app2, MOVE_HOST_TO(street1)⟩" in out
+    assert (
+        "  ⟨rcv⟩ social2 at ready(photo) waits: “⟨social2 ⇐ v⟩ ∈ μ” does not hold — no message for social2 in μ" in out
+    )
+    assert (
+        "  app2 does not wait: 1. ⟨req : app2, observe(CHILDREN(PARENT(HOST)))⟩, 2. ⟨ctr : app2, MOVE_HOST_TO(street1)⟩"
+        in out
+    )
     assert "error: why 5: 1 request pending (numbered from 1)" in out
     assert "error: why nobody: neither a bigActor nor a request number here" in out
 
@@ -179,9 +194,11 @@ def test_run_takes_the_steps_bigactor_run_takes_for_the_same_seed():
 def test_run_keeps_a_schedule_from_the_start(monkeypatch):
     status, out = transcript(GRABBERS, "step 1\nstep 2\nstep ctr grabberBA1\nrun 3 --schedule fcfs\n")
     assert status == 2
-    assert ("error: cannot run with --schedule fcfs from here: step 3, ⟨ctr : grabberBA1, GRAB(t1)⟩, does not keep "
-            "fcfs: ⟨ctr : grabberBA1, GRAB(t1)⟩ serves (grabberBA1, control(GRAB(t1))) before the older "
-            "(grabberBA0, control(GRAB(t0))) (Def 3.4)") in out
+    assert (
+        "error: cannot run with --schedule fcfs from here: step 3, ⟨ctr : grabberBA1, GRAB(t1)⟩, does not keep "
+        "fcfs: ⟨ctr : grabberBA1, GRAB(t1)⟩ serves (grabberBA1, control(GRAB(t1))) before the older "
+        "(grabberBA0, control(GRAB(t0))) (Def 3.4)"
+    ) in out
 
 
 def test_ctrl_c_interrupts_a_run_and_keeps_its_steps(monkeypatch):
@@ -214,7 +231,9 @@ def test_check_explores_from_where_the_session_stands():
 
 def test_save_writes_the_path_and_load_replays_it(tmp_path):
     saved = tmp_path / "path.jsonl"
-    status, out = transcript(GRABBERS, f"step 1\nstep 2\nstep ctr grabberBA1\nsave {saved}\nback 3\nstep 2\nload {saved}\nhistory\n")
+    status, out = transcript(
+        GRABBERS, f"step 1\nstep 2\nstep ctr grabberBA1\nsave {saved}\nback 3\nstep 2\nload {saved}\nhistory\n"
+    )
     assert status == 0
     assert f"  wrote 3 events to {saved}" in out
     lines = [json.loads(line) for line in saved.read_text().splitlines()]
@@ -277,8 +296,13 @@ def test_the_terminal_session_completes_and_recalls_commands():
     out = io.StringIO()
     repl = Repl(load_spec(GRABBERS), GRABBERS, out)
     with create_pipe_input() as keys:
-        session = PromptSession(input=keys, output=DummyOutput(), completer=ReplCompleter(repl),
-                                history=InMemoryHistory(), complete_while_typing=False)
+        session = PromptSession(
+            input=keys,
+            output=DummyOutput(),
+            completer=ReplCompleter(repl),
+            history=InMemoryHistory(),
+            complete_while_typing=False,
+        )
 
         def until(condition) -> None:
             deadline = time.monotonic() + 20

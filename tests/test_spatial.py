@@ -11,19 +11,21 @@ completed here with two vertices to the south so that it holds uav0's position a
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
-from semantics.logical_space.physical import Connection, Location, PhysicalModel
 from semantics.bigraphs.signature import Control, Signature
-from semantics.logical_space.spatial import Relations, SpatialStructure, logical_relations, physical_relations
 from semantics.bigraphs.terms import parse_term
+from semantics.logical_space.physical import Connection, Location, PhysicalModel
+from semantics.logical_space.spatial import Relations, SpatialStructure, logical_relations, physical_relations
 
 SIGNATURE = Signature([Control("Loc", 0), Control("Uav", 0), Control("CS", 1), Control("Drone", 1)])
 
 SEARCH_AREA = Location("searchArea0", "polygon", ((37.04, -8.59), (37.04, -8.79), (36.94, -8.79), (36.94, -8.59)))
 SHORE = Location("shore", "polygon", ((37.17, -8.61), (37.17, -8.56), (37.11, -8.56), (37.11, -8.61)))
-OIL_SPILL = Location("oilSpill0", "polygon",
-                     ((36.99, -8.63), (36.98, -8.60), (36.96, -8.61), (36.96, -8.66), (36.99, -8.67)))
+OIL_SPILL = Location(
+    "oilSpill0", "polygon", ((36.99, -8.63), (36.98, -8.60), (36.96, -8.61), (36.96, -8.66), (36.99, -8.67))
+)
 UAV = {"t0": (37.15, -8.58), "t1": (37.01, -8.62), "t2": (37.01, -8.62), "t3": (36.97, -8.64)}
 
 
@@ -60,7 +62,10 @@ def test_example_5_4_uav0_s_physical_parent_changes_and_oil_spill0_gets_its_poly
     parents = [table_5_1(t).parent("uav0") for t in ("t0", "t1", "t2", "t3")]
     assert parents == ["shore", "searchArea0", "searchArea0", "oilSpill0"]
     # β0(oilSpill0) is undefined, β0(searchArea0) is defined; from t2 oilSpill0 has one
-    assert "oilSpill0" not in structure("t0").interpretation and structure("t0").interpretation["searchArea0"] == "searchArea0"
+    assert (
+        "oilSpill0" not in structure("t0").interpretation
+        and structure("t0").interpretation["searchArea0"] == "searchArea0"
+    )
     assert structure("t2").interpretation["oilSpill0"] == "oilSpill0"
     assert table_5_1("t2").parent("oilSpill0") == "searchArea0"
 
@@ -103,7 +108,10 @@ def test_parent_p_is_the_smallest_region_that_totally_contains():
     assert P.parent("corner") is None and P.parent("searchArea0") is None
     assert P.overlaps == []
     crossing = Location("crossing", "polygon", ((37.03, -8.6), (37.13, -8.6), (37.13, -8.5), (37.03, -8.5)))
-    assert PhysicalModel.make([SEARCH_AREA, SHORE, crossing]).overlaps == [("crossing", "searchArea0"), ("crossing", "shore")]
+    assert PhysicalModel.make([SEARCH_AREA, SHORE, crossing]).overlaps == [
+        ("crossing", "searchArea0"),
+        ("crossing", "shore"),
+    ]
 
 
 def test_bad_locations_are_refused():
@@ -130,17 +138,22 @@ def test_canonical_interpretation_and_executability():
 def sub_relations(R: Relations):
     """Every sub-model of R: a subset of its pairs, with their names (and maybe more names)."""
     pairs = sorted(R.parent) + sorted(R.linking)
-    return st.tuples(st.sets(st.sampled_from(pairs)) if pairs else st.just(set()),
-                     st.sets(st.sampled_from(sorted(R.domain)))).map(
+    return st.tuples(
+        st.sets(st.sampled_from(pairs)) if pairs else st.just(set()), st.sets(st.sampled_from(sorted(R.domain)))
+    ).map(
         lambda chosen: Relations(
             frozenset(chosen[1]) | frozenset(n for p in chosen[0] for n in p),
             frozenset(p for p in chosen[0] if p in R.parent),
             frozenset(p for p in chosen[0] if p in R.linking),
-        ))
+        )
+    )
 
 
-@given(st.sampled_from(["t0", "t1", "t2", "t3"]).flatmap(
-    lambda t: st.tuples(st.just(t), sub_relations(logical_relations(structure(t).logical)))))
+@given(
+    st.sampled_from(["t0", "t1", "t2", "t3"]).flatmap(
+        lambda t: st.tuples(st.just(t), sub_relations(logical_relations(structure(t).logical)))
+    )
+)
 def test_lemma_5_1_a_logically_executable_redex_of_a_consistent_structure_is_physically_executable(case):
     """Lemma 5.1 (and Thm 5.1): S consistent and R ⊆L L ⇒ P_R ⊆P P."""
     t, R = case

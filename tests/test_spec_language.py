@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from semantics.bigactors.behaviour import If, Migrate, New, Ready, While
-from semantics.errors import SourceError
 from semantics.bigactors.host_language import EvalError, evaluate
 from semantics.bigactors.values import Atom, ListV, MapV, NodeName, TupleV
+from semantics.errors import SourceError
 from specs.language import parse_expression, read_spec
 
 MODEL = """model {
@@ -28,22 +28,38 @@ def spec(body: str):
     [
         ("bigactor a hosted_at b0 { control(FLY(r1)); }", (7, 35), "unknown rule FLY (rules: GO(r), JOIN(link, x))"),
         ("bigactor a hosted_at b0 { control(GO(r1, r0)); }", (7, 35), "GO(r) takes 1 argument, 2 given"),
-        ("bigactor a hosted_at b0 { control(GO(nowhere)); }", (7, 38), "unknown name nowhere: not a variable, bigActor, node or control"),
+        (
+            "bigactor a hosted_at b0 { control(GO(nowhere)); }",
+            (7, 38),
+            "unknown name nowhere: not a variable, bigActor, node or control",
+        ),
         ("bigactor a hosted_at b0 { send(nobody, 1); }", (7, 32), "unknown name nobody"),
         ("bigactor a hosted_at b0 { x = y + 1; }", (7, 31), "unknown name y"),
         ("bigactor a hosted_at b0 { x = sizes(1); }", (7, 31), "unknown function sizes()"),
         ("bigactor a hosted_at b0 { x = size(1, 2); }", (7, 31), "size() takes 1 argument, 2 given"),
-        ("bigactor a hosted_at b0 { x = filter([1], 2); }", (7, 43), "filter()'s second argument is a function: x => …"),
+        (
+            "bigactor a hosted_at b0 { x = filter([1], 2); }",
+            (7, 43),
+            "filter()'s second argument is a function: x => …",
+        ),
         ("bigactor a hosted_at b0 { x = y => 1; }", (7, 31), "a function x => … can only be the second argument"),
         ("bigactor a hosted_at b0 { walk(1); }", (7, 27), "unknown behaviour walk() (defined: none)"),
         ("def walk(n) { nil; } bigactor a hosted_at b0 { walk(); }", (7, 48), "walk takes 1 argument, 0 given"),
-        ("bigactor a hosted_at nowhere { nil; }", (7, 1), "a is hosted at nowhere, which is not a node of the initial bigraph"),
+        (
+            "bigactor a hosted_at nowhere { nil; }",
+            (7, 1),
+            "a is hosted at nowhere, which is not a node of the initial bigraph",
+        ),
         ("bigactor a { nil; }", (7, 1), "bigActor a needs a host"),
         ("actor a { nil; }", (7, 1), "in semantics bigactor, a must be a `bigactor … hosted_at NODE`"),
         ("bigactor a hosted_at b0 { nil; } bigactor a hosted_at b1 { nil; }", (7, 34), "bigActor a is declared twice"),
         ("bigactor a hosted_at b0 { loop { loop { } } }", (7, 34), "a loop needs a statement in its body"),
         ("bigactor a hosted_at b0 with x = 1 / 0 { nil; }", (7, 30), "x = (1 / 0): 1 / 0 has no value"),
-        ("bigactor a hosted_at b0 { receive m { case _ => nil; case 1 => nil; } }", (7, 39), "case _ matches every message"),
+        (
+            "bigactor a hosted_at b0 { receive m { case _ => nil; case 1 => nil; } }",
+            (7, 39),
+            "case _ matches every message",
+        ),
         ("bigactor a hosted_at b0 { observe(CHILDREN(CHILDREN(HOST))); }", (7, 44), "unexpected 'CHILDREN'"),
         ("bigactor a hosted_at b0 { ready(x) }", (7, 36), "unexpected '}'; expected ';'"),
         ("physical { p: point (0, 0); }", (7, 1), "physical { … } is for semantics logical-space"),
@@ -159,7 +175,9 @@ def test_maps_are_values():
 def test_a_sorting_in_a_spec_is_def_2_2():
     system = spec("sorting { Room: r; Bot: b; atomic b; parents b: r; roots r; }")
     assert system.sorting.violations(system.initial().bigraph) == []
-    broken = read_spec(MODEL.replace("r1:Room.b1:Bot[w]", "b1:Bot[w].r2:Room") + "sorting { Room: r; Bot: b; atomic b; roots r; }")
+    broken = read_spec(
+        MODEL.replace("r1:Room.b1:Bot[w]", "b1:Bot[w].r2:Room") + "sorting { Room: r; Bot: b; atomic b; roots r; }"
+    )
     assert broken.sorting.violations(broken.initial().bigraph) == [
         "node b1 (sort b) breaks 'a b-node is atomic': it has the child r2",
         "node b1 (sort b) breaks 'all children of a r-root have sort r': it is in region 0",

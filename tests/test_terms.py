@@ -5,14 +5,14 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from strategies import SIGNATURE, bigraphs
 
-from semantics.errors import SourceError
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.queries import parse_query
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.syntax import parse
 from semantics.bigraphs.terms import format_term, parse_term
-from strategies import SIGNATURE, bigraphs
+from semantics.errors import SourceError
 
 CITY = Signature.of(Street=1, Smart=1, Building=0)
 

@@ -10,18 +10,17 @@ import random
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from paths import corpus_root
 
 from checker.cli.main import main
 from checker.engine.explore import explore
 from checker.loading import load_model, read_state_log
-from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 from checker.traces.check import check_trace
 from checker.traces.reading import Event, Trace
-from semantics.bigactors.executions import BigActorSystem
+from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 from checker.traces.writing import events
 from conftest import paper_system
-from paths import corpus_root
-from semantics.bigactors.executions import successors
+from semantics.bigactors.executions import BigActorSystem, successors
 from semantics.transitions import Path as Execution
 
 LOGS = sorted((corpus_root() / "bars-scala" / "logs").glob("*.log"))
@@ -54,7 +53,25 @@ REJECTED = {
 }
 # Lines that are not states of any model: the identifier room_Room (room0_Room) lost its first
 # letter.  The corpus README names LOG_2013-05-09_22-13-50.log; the same run wrote it in these.
-CORRUPTED = {"LOG_2013-05-09_21-59-08.log", "LOG_2013-05-09_22-01-39.log", "LOG_2013-05-09_22-03-41.log", "LOG_2013-05-09_22-08-06.log", "LOG_2013-05-09_22-09-49.log", "LOG_2013-05-09_22-13-50.log", "LOG_2013-05-09_22-15-07.log", "LOG_2013-05-09_22-16-11.log", "LOG_2013-05-09_22-17-22.log", "LOG_2013-05-09_22-18-01.log", "LOG_2013-05-09_22-19-43.log", "LOG_2013-05-09_22-20-20.log", "LOG_2013-05-09_22-52-01.log", "LOG_2013-05-09_22-52-54.log", "LOG_2013-05-09_22-54-18.log", "LOG_2013-05-15_11-22-10.log", "LOG_2013-05-15_11-26-44.log"}
+CORRUPTED = {
+    "LOG_2013-05-09_21-59-08.log",
+    "LOG_2013-05-09_22-01-39.log",
+    "LOG_2013-05-09_22-03-41.log",
+    "LOG_2013-05-09_22-08-06.log",
+    "LOG_2013-05-09_22-09-49.log",
+    "LOG_2013-05-09_22-13-50.log",
+    "LOG_2013-05-09_22-15-07.log",
+    "LOG_2013-05-09_22-16-11.log",
+    "LOG_2013-05-09_22-17-22.log",
+    "LOG_2013-05-09_22-18-01.log",
+    "LOG_2013-05-09_22-19-43.log",
+    "LOG_2013-05-09_22-20-20.log",
+    "LOG_2013-05-09_22-52-01.log",
+    "LOG_2013-05-09_22-52-54.log",
+    "LOG_2013-05-09_22-54-18.log",
+    "LOG_2013-05-15_11-22-10.log",
+    "LOG_2013-05-15_11-26-44.log",
+}
 CHOSEN = {"simple.bgm": 225, "REP13.bgm": 37, "qualsEx1.bgm": 42, "qualsEx2.bgm": 5, "ICCPS.bgm": 9}
 
 
@@ -95,8 +112,13 @@ def test_the_rep13_run_is_explained_by_its_model_and_the_runtime_s_moves(models)
     verdict = check_state_log(states, model, library=True)
     assert verdict.verdict == "accepted"
     assert [rule for _, rule in verdict.derivation] == [
-        "search0", "genTanker0", "MOVE(u0_UAV, airfield_Location)", "connVessel0", "navVessel0",
-        "deployDrifter0", "deployDrifter1",
+        "search0",
+        "genTanker0",
+        "MOVE(u0_UAV, airfield_Location)",
+        "connVessel0",
+        "navVessel0",
+        "deployDrifter0",
+        "deployDrifter1",
     ]
     # Without the runtime's moves, u0's return is not a reaction of REP13.bgm's rth0: with
     # D2, x is a link of the current bigraph (vessel0's), so rth0's u0_UAV[x] is literal,
@@ -108,7 +130,11 @@ def test_the_rep13_run_is_explained_by_its_model_and_the_runtime_s_moves(models)
 def test_the_corrupted_line_is_an_input_error_with_its_file_and_line():
     log = corpus_root() / "bars-scala" / "logs" / "LOG_2013-05-09_22-13-50.log"
     err = io.StringIO()
-    status = main(["check-trace", str(corpus_root() / "bars-scala"), str(log), "--rules", "bars"], stdout=io.StringIO(), stderr=err)
+    status = main(
+        ["check-trace", str(corpus_root() / "bars-scala"), str(log), "--rules", "bars"],
+        stdout=io.StringIO(),
+        stderr=err,
+    )
     assert status == 2
     assert err.getvalue().startswith(f"bigactor: {log}:2: oom_Room: a control neither ")
     assert "this line is corrupted (oom_Room for room_Room of line 1?)" in err.getvalue()
@@ -125,7 +151,9 @@ def test_the_persons_come_from_a_rule_the_models_lack(tmp_path, models):
     persons = [name for name, (_, why) in REJECTED.items() if why.startswith("appearing: p")]
     assert len(persons) == 13
     for name in persons:
-        verdict = check_state_log(read_state_log(str(corpus_root() / "bars-scala" / "logs" / name)), model, library=True)
+        verdict = check_state_log(
+            read_state_log(str(corpus_root() / "bars-scala" / "logs" / name)), model, library=True
+        )
         assert verdict.verdict == "accepted", (name, verdict.reasons)
         assert any(rule.startswith("enter") for _, rule in verdict.derivation)
 
@@ -149,8 +177,16 @@ def as_trace(system, execution: Execution, states: bool = False, complete: bool 
     return Trace("<test>", {"semantics": system.semantics, "complete": complete}, found)
 
 
-EXAMPLES = ["ex3_1_robots.bas", "ex3_2_app_social.bas", "ex3_4_app_social.bas", "ex3_5_app2_social2.bas",
-            "ex3_10_grabber.bas", "ex3_11_grabbers.bas", "ex4_2_oil_spill.bas", "fig4_26_broadcast.bas"]
+EXAMPLES = [
+    "ex3_1_robots.bas",
+    "ex3_2_app_social.bas",
+    "ex3_4_app_social.bas",
+    "ex3_5_app2_social2.bas",
+    "ex3_10_grabber.bas",
+    "ex3_11_grabbers.bas",
+    "ex4_2_oil_spill.bas",
+    "fig4_26_broadcast.bas",
+]
 SYSTEMS = {name: paper_system(name) for name in EXAMPLES}
 
 
@@ -205,9 +241,15 @@ def test_mutated_traces_are_rejected_unless_they_are_executions(name, seed, data
         del events_[i]
     else:
         event = events_[i]
-        field = data.draw(st.sampled_from(sorted(k for k in event.data if k not in ("rule", "seq"))) if len(event.data) > 2 else st.just("actor"))
+        field = data.draw(
+            st.sampled_from(sorted(k for k in event.data if k not in ("rule", "seq")))
+            if len(event.data) > 2
+            else st.just("actor")
+        )
         changed = dict(event.data)
-        changed[field] = "nobody" if field in ("actor", "to", "child") else {"atom": "mutated"} if field == "value" else "mutated"
+        changed[field] = (
+            "nobody" if field in ("actor", "to", "child") else {"atom": "mutated"} if field == "value" else "mutated"
+        )
         if field == "match":
             changed[field] = 99
         events_[i] = Event(event.line, changed)
@@ -234,8 +276,11 @@ def test_partial_traces_insert_only_what_the_next_event_needs():
     system = paper_system("ex3_5_app2_social2.bas")
     execution = run_trace(system, 11, 40)
     full = as_trace(system, execution)
-    logged = Trace("<partial>", {"semantics": "bigactor", "complete": False},
-                   [e for e in full.events if e.data["rule"] not in ("req", "fun")])
+    logged = Trace(
+        "<partial>",
+        {"semantics": "bigactor", "complete": False},
+        [e for e in full.events if e.data["rule"] not in ("req", "fun")],
+    )
     verdict = check_trace(system, logged)
     assert verdict.verdict == "accepted" and verdict.inserted == len(full.events) - len(logged.events)
     assert check_trace(system, logged, partial=False).verdict == "rejected"
@@ -243,27 +288,49 @@ def test_partial_traces_insert_only_what_the_next_event_needs():
 
 
 @settings(max_examples=30, suppress_health_check=list(HealthCheck), deadline=None)
-@given(st.sampled_from(EXAMPLES), st.integers(0, 10_000), st.sets(st.sampled_from(["fun", "req", "rcv", "new", "nil"]), min_size=1))
+@given(
+    st.sampled_from(EXAMPLES),
+    st.integers(0, 10_000),
+    st.sets(st.sampled_from(["fun", "req", "rcv", "new", "nil"]), min_size=1),
+)
 def test_a_partial_trace_s_derivation_is_an_execution(name, seed, dropped):
     """Whatever kinds are left out, the derivation, inserted steps included, is itself
     a complete trace the checker accepts, and inserts no more steps than were dropped."""
     system = SYSTEMS[name]
     full = as_trace(system, run_trace(system, seed, 30))
-    logged = Trace("<partial>", {"semantics": system.semantics, "complete": False},
-                   [e for e in full.events if e.rule not in dropped])
+    logged = Trace(
+        "<partial>",
+        {"semantics": system.semantics, "complete": False},
+        [e for e in full.events if e.rule not in dropped],
+    )
     verdict = check_trace(system, logged, max_inserted=len(full.events))
     assert verdict.verdict == "accepted"
     assert verdict.inserted <= len(full.events) - len(logged.events)
-    derived = Trace("<derived>", {"semantics": system.semantics, "complete": True},
-                    [Event(k + 2, step.instance) for k, step in enumerate(verdict.derivation)])
+    derived = Trace(
+        "<derived>",
+        {"semantics": system.semantics, "complete": True},
+        [Event(k + 2, step.instance) for k, step in enumerate(verdict.derivation)],
+    )
     replay = check_trace(system, derived)
     assert replay.verdict == "accepted" and replay.max_frontier == 1
 
 
 def test_check_trace_command(tmp_path):
     trace = tmp_path / "t.jsonl"
-    main(["run", "paper_examples/ex3_5_app2_social2.bas", "--seed", "6", "--schedule", "fcfs", "--trace-out", str(trace)],
-         stdout=io.StringIO(), stderr=io.StringIO())
+    main(
+        [
+            "run",
+            "paper_examples/ex3_5_app2_social2.bas",
+            "--seed",
+            "6",
+            "--schedule",
+            "fcfs",
+            "--trace-out",
+            str(trace),
+        ],
+        stdout=io.StringIO(),
+        stderr=io.StringIO(),
+    )
     out = io.StringIO()
     assert main(["check-trace", "paper_examples/ex3_5_app2_social2.bas", str(trace), "--json"], stdout=out) == 0
     report = json.loads(out.getvalue())
@@ -273,7 +340,10 @@ def test_check_trace_command(tmp_path):
     lines.insert(5, "{not json")
     trace.write_text("\n".join(lines) + "\n")
     err = io.StringIO()
-    assert main(["check-trace", "paper_examples/ex3_5_app2_social2.bas", str(trace)], stdout=io.StringIO(), stderr=err) == 2
+    assert (
+        main(["check-trace", "paper_examples/ex3_5_app2_social2.bas", str(trace)], stdout=io.StringIO(), stderr=err)
+        == 2
+    )
     assert f"{trace}:6: not JSON" in err.getvalue()
     del lines[5]
     trace.write_text("\n".join(lines) + "\n")
@@ -282,7 +352,9 @@ def test_check_trace_command(tmp_path):
     assert 'line 4: fields the format does not define, kept: {"note": "kept"}' in out.getvalue()
 
 
-@pytest.mark.parametrize("name, seed", [("ex3_11_grabbers.bas", 4), ("thm3_3_grabbers.bas", 2), ("ex4_2_oil_spill.bas", 3)])
+@pytest.mark.parametrize(
+    "name, seed", [("ex3_11_grabbers.bas", 4), ("thm3_3_grabbers.bas", 2), ("ex4_2_oil_spill.bas", 3)]
+)
 def test_the_frontier_is_the_set_of_configurations_the_prefix_allows(name, seed):
     """Events that give only their rule pin nothing down: the frontier after each is
     every configuration some history of those rules reaches, each once, however many

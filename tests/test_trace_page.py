@@ -78,6 +78,7 @@ def test_the_page_steps_forward_in_a_browser(tmp_path, run_trace):
     if chromium is None:
         pytest.skip("Debian's chromium is not installed (apt-get install chromium): the page is not opened")
     from playwright.sync_api import sync_playwright  # a test dependency: always there
+
     trace, labels = run_trace
     page_file = tmp_path / "ex35.html"
     main(["render", APP, "--trace", str(trace), "-o", str(page_file)], stdout=io.StringIO())

@@ -13,12 +13,11 @@ import json
 from argparse import Namespace
 from pathlib import Path
 
-from checker.loading import UserError, load_model, read_state_log, read_text
-from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
-from checker.loading import load_system
+from checker.loading import UserError, load_model, load_system, read_state_log, read_text
+from checker.reports.trace_verdicts import verdict_lines
 from checker.traces.check import check_trace
 from checker.traces.reading import looks_like_state_log, read_trace
-from checker.reports.trace_verdicts import verdict_lines
+from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 
 
 def check_trace_command(args: Namespace) -> int:
@@ -42,10 +41,16 @@ def check_trace_command(args: Namespace) -> int:
         raise UserError(f"{args.trace}: {e}") from None
     out = args.stdout
     if args.json:
-        print(json.dumps({"trace": args.trace, "spec": args.spec, **verdict.to_json()}, indent=2, ensure_ascii=False), file=out)
+        print(
+            json.dumps({"trace": args.trace, "spec": args.spec, **verdict.to_json()}, indent=2, ensure_ascii=False),
+            file=out,
+        )
         return 0 if verdict.verdict == "accepted" else 1
-    partial = (f" (partial: up to {args.max_inserted} unlogged steps inserted before an event, where it needs them)"
-               if (args.partial or not trace.complete) else "")
+    partial = (
+        f" (partial: up to {args.max_inserted} unlogged steps inserted before an event, where it needs them)"
+        if (args.partial or not trace.complete)
+        else ""
+    )
     for line in verdict_lines(verdict, partial):
         print(line, file=out)
     return 0 if verdict.verdict == "accepted" else 1
@@ -78,8 +83,11 @@ def _state_log(args: Namespace) -> int:
         for line, rule in verdict.derivation:
             print(f"  line {line}: {rule}", file=out)
     else:
-        print(f"rejected at line {verdict.rejected_line} against {model.source} "
-              f"({verdict.explained} of {verdict.states - 1} steps explained):", file=out)
+        print(
+            f"rejected at line {verdict.rejected_line} against {model.source} "
+            f"({verdict.explained} of {verdict.states - 1} steps explained):",
+            file=out,
+        )
         for reason in verdict.reasons:
             print(f"  {reason}", file=out)
     return 0 if verdict.verdict == "accepted" else 1

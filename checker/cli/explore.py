@@ -13,11 +13,6 @@ import time
 from argparse import Namespace
 from pathlib import Path
 
-from semantics.bigraphs.bgm import Model
-from semantics.bigraphs.reactive_system import ReactiveSystem
-from semantics.bigactors.system import System
-from semantics.logical_space.system import SpatialSystem
-
 from checker.engine.bigmc_properties import check_properties
 from checker.engine.checking import UnknownProperty, explore_system, property_names
 from checker.engine.explore import Bounds, StateSpace, explore
@@ -27,6 +22,10 @@ from checker.loading import UserError, load_model, load_system
 from checker.reports.exploration import Shown, exit_status, print_report, report_json, statistics
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
+from semantics.bigactors.system import System
+from semantics.bigraphs.bgm import Model
+from semantics.bigraphs.reactive_system import ReactiveSystem
+from semantics.logical_space.system import SpatialSystem
 
 EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
 
@@ -48,10 +47,17 @@ def explore_command(args: Namespace) -> int:
     except UnknownProperty as e:
         raise UserError(str(e)) from None
     space, found = explore_system(
-        system, names, schedule=args.schedule, bounds=bounds, order=order, progress=progress,
+        system,
+        names,
+        schedule=args.schedule,
+        bounds=bounds,
+        order=order,
+        progress=progress,
         keep_edges=args.dot is not None,
     )
-    return report(args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system)
+    return report(
+        args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system
+    )
 
 
 def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system: System | None) -> int:
@@ -65,7 +71,9 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
     if model.agent is None:
         raise UserError(f"{args.file}: the model has no model term to start from")
     if args.check or args.schedule != "any":
-        raise UserError("--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines")
+        raise UserError(
+            "--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines"
+        )
     space = explore(ReactiveSystem(model), order=order, bounds=bounds, keep_edges=True, progress=progress)
     violations = check_properties(model, space)
     found = []
@@ -83,8 +91,10 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
 def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> int:
     spatial = isinstance(system, SpatialSystem)
     if spatial != args.theorem.startswith("5."):
-        raise UserError(f"Theorem {args.theorem} is about {'logical-space' if args.theorem.startswith('5.') else 'BigActor'} "
-                        f"specs; {args.file} has {system.semantics} semantics")
+        raise UserError(
+            f"Theorem {args.theorem} is about {'logical-space' if args.theorem.startswith('5.') else 'BigActor'} "
+            f"specs; {args.file} has {system.semantics} semantics"
+        )
     report = check_theorem(args.theorem, system, bounds, order, progress)
     space = report.space
     out = args.stdout
@@ -95,8 +105,11 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         "verdict": report.verdict,
         "details": report.details,
         "violations": [
-            {"counterexample": [str(t.label) for t in v.counterexample],
-             "hypotheses": report.trail(system, v.counterexample), "details": v.details}
+            {
+                "counterexample": [str(t.label) for t in v.counterexample],
+                "hypotheses": report.trail(system, v.counterexample),
+                "details": v.details,
+            }
             for v in report.violations
         ],
     }
@@ -114,20 +127,39 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
             print(f"  {line}", file=out)
         print(statistics(space), file=out)
         if space.pruned:
-            print("  executions leaving the hypotheses were cut at: "
-                  + ", ".join(f"{n} ({k})" for n, k in sorted(space.pruned.items())), file=out)
+            print(
+                "  executions leaving the hypotheses were cut at: "
+                + ", ".join(f"{n} ({k})" for n, k in sorted(space.pruned.items())),
+                file=out,
+            )
         conclusion = report.conclusion
         if report.verdict == "violated":
-            print("VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
-                  f"({conclusion.reason}); the theorem, as stated, is false for this system.", file=out)
+            print(
+                "VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
+                f"({conclusion.reason}); the theorem, as stated, is false for this system.",
+                file=out,
+            )
             _theorem_violations(args, report, system)
         elif report.verdict == "vacuous":
-            print("WARNING: vacuous — " + (
-                "a hypothesis on c0 does not hold" if not all(ok for _, ok in report.initial)
-                else report.why_vacuous or "no execution step satisfies the hypotheses") + "; the theorem says nothing here.", file=out)
+            print(
+                "WARNING: vacuous — "
+                + (
+                    "a hypothesis on c0 does not hold"
+                    if not all(ok for _, ok in report.initial)
+                    else report.why_vacuous or "no execution step satisfies the hypotheses"
+                )
+                + "; the theorem says nothing here.",
+                file=out,
+            )
         elif report.verdict == "holds":
-            print("holds: " + (report.summary or f"the conclusion is true in all {space.states} configurations reached "
-                                                  "under the hypotheses"), file=out)
+            print(
+                "holds: "
+                + (
+                    report.summary
+                    or f"the conclusion is true in all {space.states} configurations reached under the hypotheses"
+                ),
+                file=out,
+            )
         else:
             print(f"unknown: {conclusion.reason}", file=out)
     _write_outputs(args, space, [report.conclusion], system)
@@ -142,13 +174,15 @@ def _theorem_violations(args: Namespace, report, system) -> None:
     the hypothesis monitors' state after each step."""
     out = args.stdout
     found = report.violations
-    print(f"  {len(found)} configuration{'s' if len(found) > 1 else ''} reached within the hypotheses "
-          f"{'break' if len(found) > 1 else 'breaks'} the conclusion; a shortest execution to each, with the hypotheses' state:",
-          file=out)
+    print(
+        f"  {len(found)} configuration{'s' if len(found) > 1 else ''} reached within the hypotheses "
+        f"{'break' if len(found) > 1 else 'breaks'} the conclusion; a shortest execution to each, with the hypotheses' state:",
+        file=out,
+    )
     for i, v in enumerate(found[:SHOWN_VIOLATIONS], 1):
         steps = v.counterexample
         print(f"  violation {i} ({len(steps)} step{'' if len(steps) == 1 else 's'}):", file=out)
-        for k, (t, states) in enumerate(zip(steps, report.trail(system, steps)), 1):
+        for k, (t, states) in enumerate(zip(steps, report.trail(system, steps), strict=False), 1):
             print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
             if states:
                 print(f"         [{'; '.join(states)}]", file=out)
@@ -181,7 +215,9 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
 
             v = violated[0]
             note = f"The shortest counterexample to {v.name}: {v.reason}."
-            write_text(path, trace_page(f"{system.name}: {v.name} violated", system.initial(), list(v.counterexample), note))
+            write_text(
+                path, trace_page(f"{system.name}: {v.name} violated", system.initial(), list(v.counterexample), note)
+            )
 
 
 DRAWN_STATES = 400
@@ -206,8 +242,11 @@ def _write_dot(path: str, space: StateSpace, found: list[Verdict], stderr) -> No
     if space.states > DRAWN_STATES:
         path_states = {0} | {s for edge in on_path for s in edge}
         if on_path:
-            kept = path_states | {d for src, _, d in space.edges if src in path_states} | \
-                {src for src, _, d in space.edges if d in path_states}
+            kept = (
+                path_states
+                | {d for src, _, d in space.edges if src in path_states}
+                | {src for src, _, d in space.edges if d in path_states}
+            )
         else:
             kept = set(range(DRAWN_STATES))
         what = "the counterexample's path and its neighbours" if on_path else "the states nearest the start"
@@ -239,8 +278,13 @@ def _progress(args: Namespace):
     def show(space: StateSpace) -> None:
         elapsed = time.monotonic() - started
         rate = space.states / elapsed if elapsed else 0.0
-        print(f"\r  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
-              f"{rate:,.0f} states/s   ", end="", file=args.stderr, flush=True)
+        print(
+            f"\r  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+            f"{rate:,.0f} states/s   ",
+            end="",
+            file=args.stderr,
+            flush=True,
+        )
 
     return show
 
@@ -268,12 +312,21 @@ def areas_command(args: Namespace) -> int:
     for a, _ in c0.actors:
         influence = area_of_influence(system, c0, a)
         print(f"{a} at {c0.host(a)}", file=out)
-        print(f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}", file=out)
+        print(
+            f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}",
+            file=out,
+        )
         reach = reachable_influence(system, c0, a)
-        print(f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}", file=out)
+        print(
+            f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
+            file=out,
+        )
         print(f"  area of observation O (Def 3.7): {nodes(area_of_observation(system, c0, a))}", file=out)
         reach = reachable_observation(system, c0, a)
-        print(f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}", file=out)
+        print(
+            f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
+            file=out,
+        )
     print("Theorem 3.1:", file=out)
     for line in backchannel_condition(system):
         print(f"  {line}", file=out)

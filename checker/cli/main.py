@@ -25,14 +25,14 @@ import os
 import sys
 from collections.abc import Sequence
 
+from checker.cli.check_trace import check_trace_command
 from checker.cli.explore import areas_command, explore_command
+from checker.cli.run import run_command, show_command
+from checker.cli.terms import parse_command, query_command, react_command
+from checker.engine.scheduling import SCHEDULES
 from checker.loading import UserError, silence_stdout
 from checker.pictures.render import render_command
 from checker.repl.shell import repl_command
-from checker.engine.scheduling import SCHEDULES
-from checker.cli.run import run_command, show_command
-from checker.cli.terms import parse_command, query_command, react_command
-from checker.cli.check_trace import check_trace_command
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -74,7 +74,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("query", metavar="QUERY")
     p.add_argument("--host", required=True, metavar="NODE", help="the node the query is relative to")
     p.add_argument(
-        "--actor", action="append", default=[], metavar="NAME=NODE",
+        "--actor",
+        action="append",
+        default=[],
+        metavar="NAME=NODE",
         help="a bigActor NAME hosted at NODE, for HOSTED_AT (repeatable)",
     )
     p.add_argument("--json", action="store_true", help="print a JSON object")
@@ -89,7 +92,8 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("file", metavar="FILE")
     p.add_argument(
-        "--rule", metavar="RULE",
+        "--rule",
+        metavar="RULE",
         help="only this rule, with its arguments if it has parameters: 'MOVE_HOST_TO(street1)'",
     )
     p.add_argument("--host", metavar="NODE", help="the node HOST stands for in --rule")
@@ -122,8 +126,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
     p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
     p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
-    p.add_argument("--keep-hosts", action="store_true",
-                   help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served")
+    p.add_argument(
+        "--keep-hosts",
+        action="store_true",
+        help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served",
+    )
     p.set_defaults(run=run_command)
 
     p = commands.add_parser(
@@ -135,29 +142,49 @@ def _parser() -> argparse.ArgumentParser:
         "whole space; 1: a violation; 2: bad input; 3: a bound was reached (or Ctrl-C) before a verdict.",
     )
     p.add_argument("file", metavar="SPEC|FILE.bgm")
-    p.add_argument("--schedule", choices=SCHEDULES, default="any",
-                   help="restrict the interleavings: fcfs (Def 3.4), fcfs-actor, atomic-rw (Def 3.13)")
-    p.add_argument("--check", metavar="P,…",
-                   help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), or an "
-                   "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)")
-    p.add_argument("--theorem", choices=["3.1", "3.2", "3.3", "3.4", "5.3", "5.4"],
-                   help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)")
+    p.add_argument(
+        "--schedule",
+        choices=SCHEDULES,
+        default="any",
+        help="restrict the interleavings: fcfs (Def 3.4), fcfs-actor, atomic-rw (Def 3.13)",
+    )
+    p.add_argument(
+        "--check",
+        metavar="P,…",
+        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), or an "
+        "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)",
+    )
+    p.add_argument(
+        "--theorem",
+        choices=["3.1", "3.2", "3.3", "3.4", "5.3", "5.4"],
+        help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)",
+    )
     order = p.add_mutually_exclusive_group()
     order.add_argument("--bfs", action="store_true", help="breadth-first (the default: shortest counterexamples)")
     order.add_argument("--dfs", action="store_true", help="depth-first")
     p.add_argument("--max-states", type=_positive, metavar="N", help="stop after N states")
     p.add_argument("--max-depth", type=_positive, metavar="N", help="do not expand states deeper than N")
     p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
-    p.add_argument("--max-memory", type=_positive, default=_default_memory(), metavar="MB",
-                   help="stop when the process uses more than MB megabytes (default: 3/4 of this machine's memory)")
+    p.add_argument(
+        "--max-memory",
+        type=_positive,
+        default=_default_memory(),
+        metavar="MB",
+        help="stop when the process uses more than MB megabytes (default: 3/4 of this machine's memory)",
+    )
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
     p.add_argument("--trace-out", metavar="FILE", help="write the counterexample in the trace format")
-    p.add_argument("--html", metavar="FILE", help="write the counterexample as an HTML page that steps through it (pictures)")
+    p.add_argument(
+        "--html", metavar="FILE", help="write the counterexample as an HTML page that steps through it (pictures)"
+    )
     p.add_argument("--ascii", action="store_true", help="ASCII labels")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
-    p.add_argument("--keep-hosts", action="store_true",
-                   help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served")
+    p.add_argument(
+        "--keep-hosts",
+        action="store_true",
+        help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served",
+    )
     p.set_defaults(run=explore_command)
 
     p = commands.add_parser(
@@ -181,10 +208,17 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("spec", metavar="SPEC")
     p.add_argument("trace", metavar="TRACE")
-    p.add_argument("--format", choices=["auto", "jsonl", "state-log"], default="auto", help="the trace's format (default: auto)")
+    p.add_argument(
+        "--format", choices=["auto", "jsonl", "state-log"], default="auto", help="the trace's format (default: auto)"
+    )
     p.add_argument("--partial", action="store_true", help="the trace may leave out fun, rcv, req, new and nil steps")
-    p.add_argument("--max-inserted", type=int, default=2, metavar="N",
-                   help="for a partial trace (--partial, or complete: false in its header): at most N unlogged steps before an event (default 2)")
+    p.add_argument(
+        "--max-inserted",
+        type=int,
+        default=2,
+        metavar="N",
+        help="for a partial trace (--partial, or complete: false in its header): at most N unlogged steps before an event (default 2)",
+    )
     p.add_argument("--rules", choices=["bars"], help="state logs: also the original runtime's move/connect rules")
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
@@ -214,9 +248,17 @@ def _parser() -> argparse.ArgumentParser:
         "beside.  Laid out by Graphviz's dot, or graphviz-pure (installed with this project).",
     )
     p.add_argument("file", metavar="FILE|SPEC")
-    p.add_argument("-o", "--output", metavar="OUT", help="where to write (default: FILE's name with .svg, or the trace's with .html, here)")
-    p.add_argument("--trace", metavar="TRACE",
-                   help="draw a trace of SPEC (JSON Lines: a run, a counterexample, a saved REPL path) as an HTML page that steps through it")
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="OUT",
+        help="where to write (default: FILE's name with .svg, or the trace's with .html, here)",
+    )
+    p.add_argument(
+        "--trace",
+        metavar="TRACE",
+        help="draw a trace of SPEC (JSON Lines: a run, a counterexample, a saved REPL path) as an HTML page that steps through it",
+    )
     p.add_argument("--format", choices=["svg", "dot"], default="svg", help="svg (default) or the DOT text")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     p.set_defaults(run=render_command)
@@ -267,8 +309,11 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     except Exception as e:  # a bug: one line for the user, the traceback on request
         if os.environ.get("BIGACTOR_DEBUG"):
             raise
-        print(f"bigactor: internal error, please report it with the command that caused it "
-              f"(BIGACTOR_DEBUG=1 shows the traceback): {type(e).__name__}: {e}", file=stderr)
+        print(
+            f"bigactor: internal error, please report it with the command that caused it "
+            f"(BIGACTOR_DEBUG=1 shows the traceback): {type(e).__name__}: {e}",
+            file=stderr,
+        )
         return 70
 
 

@@ -11,16 +11,15 @@ import os
 import sys
 from argparse import Namespace
 
-from semantics.bigactors.executions import BigActorSystem, explain
-from semantics.bigactors.system import System
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.transitions import Transition
-
 from checker.engine.scheduling import SeededScheduler
 from checker.engine.simulate import simulate
 from checker.loading import UserError, load_system, silence_stdout
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
+from semantics.bigactors.executions import BigActorSystem, explain
+from semantics.bigactors.system import System
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.transitions import Transition
 
 
 def show_command(args: Namespace) -> int:

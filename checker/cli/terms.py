@@ -10,18 +10,17 @@ import json
 from argparse import Namespace
 from pathlib import Path
 
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigraphs.decomposition import react
-from semantics.errors import RuleError, SourceError
-from semantics.bigraphs.matching import Occurrence, occurrences
-from semantics.bigraphs.bgm import Model, format_model
-from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
-from semantics.bigraphs.rules import Rule
-from semantics.bigraphs.terms import format_term
-
 from checker.loading import UserError, load_model, read_state_log
 from checker.reports.occurrences import describe, occurrence_text
 from checker.traces.state_logs import truncated_line
+from semantics.bigraphs.bgm import Model, format_model
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.decomposition import react
+from semantics.bigraphs.matching import Occurrence, occurrences
+from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
+from semantics.bigraphs.rules import Rule
+from semantics.bigraphs.terms import format_term
+from semantics.errors import RuleError, SourceError
 
 
 def is_state_log(path: str, forced: bool) -> bool:
@@ -78,7 +77,10 @@ def query_command(args: Namespace) -> int:
         result = interpret(query, agent, args.host, hosted)
     except QueryUndefined as e:
         if args.json:
-            print(json.dumps({"query": str(query), "host": args.host, "defined": False, "reason": str(e)}), file=args.stdout)
+            print(
+                json.dumps({"query": str(query), "host": args.host, "defined": False, "reason": str(e)}),
+                file=args.stdout,
+            )
         else:
             print(e, file=args.stdout)
         return 1
@@ -130,12 +132,25 @@ def react_command(args: Namespace) -> int:
             print(e, file=args.stdout)
             return 1
         if args.json:
-            print(json.dumps({"rule": rule.label, "occurrence": args.apply, **describe(agent, rule, occurrence, args.bars), "result": {"bigraph": format_term(result, bars=args.bars)}}, indent=2), file=args.stdout)
+            print(
+                json.dumps(
+                    {
+                        "rule": rule.label,
+                        "occurrence": args.apply,
+                        **describe(agent, rule, occurrence, args.bars),
+                        "result": {"bigraph": format_term(result, bars=args.bars)},
+                    },
+                    indent=2,
+                ),
+                file=args.stdout,
+            )
         else:
             print(format_term(result, bars=args.bars), file=args.stdout)
         return 0
     if args.json:
-        listing = [{"index": k, "rule": r.label, **describe(agent, r, o, args.bars)} for k, (r, o) in enumerate(found, 1)]
+        listing = [
+            {"index": k, "rule": r.label, **describe(agent, r, o, args.bars)} for k, (r, o) in enumerate(found, 1)
+        ]
         print(json.dumps({"occurrences": listing}, indent=2), file=args.stdout)
     else:
         skipped = [t.signature_text() for t in model.templates if (t.parameters or t.uses_host) and not args.rule]

@@ -12,12 +12,11 @@ A property holds when it is true in every reachable state.
 
 from __future__ import annotations
 
+from checker.engine.explore import StateSpace, Violation
+from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.syntax import PBinary, PCall, PInt, PNot, PPred, PropertyDecl, format_property
-
-from checker.engine.explore import StateSpace, Violation
 
 
 class _Evaluation:
@@ -49,8 +48,14 @@ class _Evaluation:
             if expr.op == "&&":
                 return self.value(expr.left, state, pred) and self.value(expr.right, state, pred)
             left, right = self.value(expr.left, state, pred), self.value(expr.right, state, pred)
-            return {"==": left == right, "!=": left != right, "<": left < right, "<=": left <= right,
-                    ">": left > right, ">=": left >= right}[expr.op]
+            return {
+                "==": left == right,
+                "!=": left != right,
+                "<": left < right,
+                "<=": left <= right,
+                ">": left > right,
+                ">=": left >= right,
+            }[expr.op]
         b: Bigraph = self.space.configurations[state]
         name = expr.function
         if name == "terminal":
@@ -93,4 +98,3 @@ def _holds(evaluation: _Evaluation, prop: PropertyDecl, state: int, pred: int | 
         return bool(evaluation.value(prop.expr, state, pred))
     except _NoPredecessor:
         return True
-

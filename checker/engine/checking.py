@@ -13,16 +13,15 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from semantics.bigactors.configuration import Configuration
-from semantics.bigactors.executions import BigActorSystem
-from semantics.bigactors.system import System
-from semantics.logical_space.system import SpatialSystem
-
-from checker.engine.explore import Bounds, StateSpace, explore
+from checker.engine.explore import UNBOUNDED, Bounds, StateSpace, explore
 from checker.engine.monitors import Monitor
 from checker.engine.properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
 from checker.engine.scheduling import schedule_monitor
 from checker.engine.spatial_properties import SPATIAL_PROPERTIES, Lemmas, consistency, theorem_5_1, theorem_5_2
+from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.executions import BigActorSystem
+from semantics.bigactors.system import System
+from semantics.logical_space.system import SpatialSystem
 
 
 class UnknownProperty(ValueError):
@@ -34,7 +33,7 @@ def explore_system(
     names: list[str],
     *,
     schedule: str = "any",
-    bounds: Bounds = Bounds(),
+    bounds: Bounds = UNBOUNDED,
     order: str = "bfs",
     progress: Callable[[StateSpace], None] | None = None,
     keep_edges: bool = False,
@@ -53,8 +52,14 @@ def explore_system(
     if isinstance(system, SpatialSystem):
         state_checks += [(n, f(system)) for n, f in (("thm5.1", theorem_5_1), ("thm5.2", theorem_5_2)) if n in names]
     space = explore(
-        model, restrict=restrict, check=check, state_checks=state_checks, order=order,
-        bounds=bounds, keep_edges=keep_edges or "terminates" in names, progress=progress,
+        model,
+        restrict=restrict,
+        check=check,
+        state_checks=state_checks,
+        order=order,
+        bounds=bounds,
+        keep_edges=keep_edges or "terminates" in names,
+        progress=progress,
         goals=frozenset(n for n in names if n != "terminates"),
     )
     found = verdicts(space, names)

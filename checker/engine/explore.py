@@ -31,9 +31,8 @@ from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any
 
-from semantics.transitions import Model, Path
-
 from checker.engine.monitors import Monitor
+from semantics.transitions import Model, Path
 
 
 @dataclass(frozen=True)
@@ -44,6 +43,9 @@ class Bounds:
     max_depth: int | None = None
     timeout: float | None = None
     max_memory_mb: int | None = None
+
+
+UNBOUNDED = Bounds()
 
 
 @dataclass(frozen=True)
@@ -132,7 +134,7 @@ def explore(
     check: list[Monitor] = (),
     state_checks: list[tuple[str, Callable[[Any], str | None]]] = (),
     order: str = "bfs",
-    bounds: Bounds = Bounds(),
+    bounds: Bounds = UNBOUNDED,
     keep_edges: bool = False,
     progress: Callable[[StateSpace], None] | None = None,
     goals: frozenset[str] = frozenset(),
@@ -223,7 +225,9 @@ def explore(
                 else:
                     space.stuck.append(s)
                     if "progress" in goals and "progress" not in space.violations:
-                        space.violations["progress"] = Violation("progress", s, "no rule applies and the configuration is not terminal (Def 3.10)")
+                        space.violations["progress"] = Violation(
+                            "progress", s, "no rule applies and the configuration is not terminal (Def 3.10)"
+                        )
             if progress is not None and len(space.configurations) % 500 == 0:
                 progress(space)
     except (Interrupted, KeyboardInterrupt):

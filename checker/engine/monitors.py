@@ -20,19 +20,18 @@ from collections.abc import Hashable
 from dataclasses import dataclass
 
 from semantics.bigactors.areas import area_of_influence, links_of
-from semantics.bigactors.behaviour import Control, Migrate, Send
-from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigactors.behaviour import ControlCommand, Migrate, Send
 from semantics.bigactors.configuration import Configuration, Request
 from semantics.bigactors.executions import explain, successors
-from semantics.bigactors.rules import request_command
 from semantics.bigactors.host_language import EvalError
+from semantics.bigactors.rules import request_command
 from semantics.bigactors.system import System
+from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import ACTING, RuleName, Transition
 
 
-
 @dataclass(frozen=True)
-class Step:
+class MonitorStep:
     """What a monitor says of one transition: within the discipline or not, its new state."""
 
     ok: bool
@@ -46,7 +45,7 @@ class Monitor:
     def start(self, system: System, c0: Configuration) -> Hashable:
         return None
 
-    def step(self, system: System, state: Hashable, c: Configuration, t: Transition) -> Step:
+    def step(self, system: System, state: Hashable, c: Configuration, t: Transition) -> MonitorStep:
         raise NotImplementedError
 
     def describe(self, state: Hashable) -> str:
@@ -62,8 +61,8 @@ class FCFS(Monitor):
 
     def step(self, system, state, c, t):
         if t.served is None or t.served is c.requests[0]:
-            return Step(True, state)
-        return Step(False, state, f"{t.label} serves {t.served} before the older {c.requests[0]} (Def 3.4)")
+            return MonitorStep(True, state)
+        return MonitorStep(False, state, f"{t.label} serves {t.served} before the older {c.requests[0]} (Def 3.4)")
 
 
 class FCFSPerActor(Monitor):
@@ -73,11 +72,11 @@ class FCFSPerActor(Monitor):
 
     def step(self, system, state, c, t):
         if t.served is None:
-            return Step(True, state)
+            return MonitorStep(True, state)
         oldest = next(r for r in c.requests if r.actor == t.served.actor)
         if t.served is oldest:
-            return Step(True, state)
-        return Step(False, state, f"{t.label} serves {t.served} before {t.served.actor}'s older {oldest}")
+            return MonitorStep(True, state)
+        return MonitorStep(False, state, f"{t.label} serves {t.served} before {t.served.actor}'s older {oldest}")
 
 
 class AtomicReadWrite(Monitor):
@@ -92,13 +91,15 @@ class AtomicReadWrite(Monitor):
     def step(self, system, state, c, t):
         rule, a = t.label.rule, t.label.actor
         if rule is RuleName.OBS:
-            return Step(True, state | {a})
+            return MonitorStep(True, state | {a})
         if rule in ACTING:
             others = sorted(state - {a})
             if others:
-                return Step(False, state, f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)")
-            return Step(True, state - {a})
-        return Step(True, state)
+                return MonitorStep(
+                    False, state, f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)"
+                )
+            return MonitorStep(True, state - {a})
+        return MonitorStep(True, state)
 
     def describe(self, state) -> str:
         return f"read, not yet written: {', '.join(sorted(state))}" if state else "no read-write window open"
@@ -114,8 +115,8 @@ class SingleActor(Monitor):
 
     def step(self, system, state, c, t):
         if len(t.target.actors) > 1:
-            return Step(False, state, f"{t.label} makes {len(t.target.actors)} bigActors")
-        return Step(True, state)
+            return MonitorStep(False, state, f"{t.label} makes {len(t.target.actors)} bigActors")
+        return MonitorStep(True, state)
 
 
 @dataclass(frozen=True)
@@ -150,18 +151,26 @@ class Feedback(Monitor):
             value = t.message.value
             seen = frozenset(value.nodes) if isinstance(value, Bigraph) else frozenset()
             table[a] = _Feedback(mine.requested, True, seen, c.bigraph)
-            return Step(True, frozenset(table.items()))
-        if rule is not RuleName.REQ or not isinstance(c.actor(a).next, (Control, Migrate, Send)):
-            return Step(True, state)
+            return MonitorStep(True, frozenset(table.items()))
+        if rule is not RuleName.REQ or not isinstance(c.actor(a).next, (ControlCommand, Migrate, Send)):
+            return MonitorStep(True, state)
         command = c.actor(a).next
         if not mine.observed:
-            which = "(2) no ⟨obs⟩ of it since its previous request" if mine.requested else "(1) no ⟨obs⟩ of it before its first request"
-            return Step(False, state, f"{a} is not feedback: {t.label} with {which} (Def 3.12)")
+            which = (
+                "(2) no ⟨obs⟩ of it since its previous request"
+                if mine.requested
+                else "(1) no ⟨obs⟩ of it before its first request"
+            )
+            return MonitorStep(False, state, f"{a} is not feedback: {t.label} with {which} (Def 3.12)")
         reason = _not_executable(system, c, a, command, mine)
         if reason:
-            return Step(False, state, f"{a} is not feedback: (3) {command} is not executable on its last observation — {reason} (Def 3.12)")
+            return MonitorStep(
+                False,
+                state,
+                f"{a} is not feedback: (3) {command} is not executable on its last observation — {reason} (Def 3.12)",
+            )
         table[a] = _Feedback(True, False, mine.seen, mine.then)
-        return Step(True, frozenset(table.items()))
+        return MonitorStep(True, frozenset(table.items()))
 
     def describe(self, state) -> str:
         if not state:
@@ -183,7 +192,7 @@ def _not_executable(system: System, c: Configuration, a: str, command, last: _Fe
     if not served:
         reasons = [r.reason for r in explain(system, probe) if r.request is not None]
         return reasons[0] if reasons else "nothing serves it there"
-    if not isinstance(command, Control):
+    if not isinstance(command, ControlCommand):
         return None
     host = c.host(a)
     used = [t.matched - {host} for t in served]
@@ -213,7 +222,7 @@ class Partitioning(Monitor):
         problems = []
         names = sorted(table)
         for i, a in enumerate(names):
-            for b in names[i + 1:]:
+            for b in names[i + 1 :]:
                 shared = table[a][0] & table[b][0]
                 if shared:
                     problems.append(f"the areas of influence of {a} and {b} share {', '.join(sorted(shared))}")
@@ -227,15 +236,16 @@ class Partitioning(Monitor):
     def step(self, system, state, c, t):
         problems, new_state = self._update(system, t.target, state)
         if problems:
-            return Step(False, state, f"after {t.label}: {problems[0]} (Def 3.14)")
-        return Step(True, new_state)
+            return MonitorStep(False, state, f"after {t.label}: {problems[0]} (Def 3.14)")
+        return MonitorStep(True, new_state)
 
     def describe(self, state) -> str:
-        return "; ".join(f"{a}'s areas so far: {{{', '.join(sorted(nodes))}}}" for a, nodes, _ in sorted(state, key=lambda x: x[0]))
+        return "; ".join(
+            f"{a}'s areas so far: {{{', '.join(sorted(nodes))}}}" for a, nodes, _ in sorted(state, key=lambda x: x[0])
+        )
 
     def violations_at_start(self, system, c0) -> list[str]:
         return self._update(system, c0, frozenset())[0]
 
 
 SCHEDULE_MONITORS = {"fcfs": FCFS, "fcfs-actor": FCFSPerActor, "atomic-rw": AtomicReadWrite}
-

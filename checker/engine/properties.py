@@ -23,14 +23,22 @@ from dataclasses import dataclass, field
 
 import networkx as nx
 
+from checker.engine.explore import StateSpace
+from checker.engine.monitors import SCHEDULE_MONITORS, Feedback, Monitor, MonitorStep, Partitioning
 from semantics.bigactors.areas import area_of_observation, reachable_influence, reachable_observation
 from semantics.bigactors.system import System
 from semantics.transitions import Path, RuleName
 
-from checker.engine.explore import StateSpace
-from checker.engine.monitors import SCHEDULE_MONITORS, Feedback, Monitor, Partitioning, Step
-
-BIGACTOR_PROPERTIES = ("progress", "terminates", "feedback", "partitioning", "no-backchannel", "fcfs", "fcfs-actor", "atomic-rw")
+BIGACTOR_PROPERTIES = (
+    "progress",
+    "terminates",
+    "feedback",
+    "partitioning",
+    "no-backchannel",
+    "fcfs",
+    "fcfs-actor",
+    "atomic-rw",
+)
 
 
 @dataclass
@@ -58,7 +66,7 @@ class NoBackchannel(Monitor):
 
     def step(self, system: System, state, c, t):
         if t.rule is not RuleName.CTR:
-            return Step(True, state)
+            return MonitorStep(True, state)
         a = t.label.actor
         changed = {p for p in t.footprint.writes.places if isinstance(p, str)}
         for other, _ in c.actors:
@@ -66,12 +74,16 @@ class NoBackchannel(Monitor):
                 continue
             seen = changed & area_of_observation(system, c, other)
             if seen:
-                return Step(False, state, f"{t.label} changes {', '.join(sorted(seen))}, which {other} observes (Thm 3.1)")
-        return Step(True, state)
+                return MonitorStep(
+                    False, state, f"{t.label} changes {', '.join(sorted(seen))}, which {other} observes (Thm 3.1)"
+                )
+        return MonitorStep(True, state)
 
 
 CHECK_MONITORS = {
-    "feedback": Feedback, "partitioning": Partitioning, "no-backchannel": NoBackchannel,
+    "feedback": Feedback,
+    "partitioning": Partitioning,
+    "no-backchannel": NoBackchannel,
     **SCHEDULE_MONITORS,  # a schedule checked, not imposed: does every execution keep it?
 }
 
@@ -122,7 +134,9 @@ def _terminates(space: StateSpace) -> Verdict:
     if space.stuck:
         s = space.stuck[0]
         details = [str(r) for r in space.ts.explain(space.configurations[s])]
-        return Verdict("terminates", "violated", "an execution ends stuck, not terminal", space.path(s), s, details=details)
+        return Verdict(
+            "terminates", "violated", "an execution ends stuck, not terminal", space.path(s), s, details=details
+        )
     graph = nx.DiGraph()
     graph.add_nodes_from(range(space.states))
     labels = {}
@@ -136,12 +150,21 @@ def _terminates(space: StateSpace) -> Verdict:
     if cycle is not None:
         entry = cycle[0][0]
         return Verdict(
-            "terminates", "violated", "an execution never ends: it reaches a cycle",
-            space.path(entry), entry, cycle=[labels[(u, v)] for u, v in cycle],
+            "terminates",
+            "violated",
+            "an execution never ends: it reaches a cycle",
+            space.path(entry),
+            entry,
+            cycle=[labels[(u, v)] for u, v in cycle],
         )
     if not space.terminal:
-        return Verdict("terminates", "violated" if space.complete else "unknown", "no terminal configuration is reachable")
+        return Verdict(
+            "terminates", "violated" if space.complete else "unknown", "no terminal configuration is reachable"
+        )
     if not space.complete:
-        return Verdict("terminates", "unknown", f"no cycle or stuck state in the {space.states} states explored ({space.stop})")
-    return Verdict("terminates", "holds", f"every maximal execution ends terminal ({len(space.terminal)} terminal configurations)")
-
+        return Verdict(
+            "terminates", "unknown", f"no cycle or stuck state in the {space.states} states explored ({space.stop})"
+        )
+    return Verdict(
+        "terminates", "holds", f"every maximal execution ends terminal ({len(space.terminal)} terminal configurations)"
+    )

@@ -14,11 +14,10 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
+from checker.engine.monitors import SCHEDULE_MONITORS, Monitor
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.system import System
 from semantics.transitions import Transition
-
-from checker.engine.monitors import SCHEDULE_MONITORS, Monitor
 
 SCHEDULES = ("any", *SCHEDULE_MONITORS)
 
@@ -58,7 +57,7 @@ class SeededScheduler:
             states = [None] * len(allowed)
         else:
             steps = [self.monitor.step(self.system, self.state, c, t) for t in transitions]
-            allowed = [t for t, s in zip(transitions, steps) if s.ok]
+            allowed = [t for t, s in zip(transitions, steps, strict=False) if s.ok]
             states = [s.state for s in steps if s.ok]
         if not allowed:
             return None

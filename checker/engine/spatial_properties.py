@@ -17,16 +17,15 @@ properties every spec has:
 
 from __future__ import annotations
 
+from checker.engine.monitors import Monitor, MonitorStep
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
-from semantics.logical_space.rules import reactum_relations, redex_relations
 from semantics.errors import RuleError
-from semantics.logical_space.spatial import logical_relations, physical_relations
 from semantics.logical_space.configuration import SpatialConfiguration
+from semantics.logical_space.rules import reactum_relations, redex_relations
+from semantics.logical_space.spatial import logical_relations, physical_relations
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import Refusal, RuleName
-
-from checker.engine.monitors import Monitor, Step
 
 SPATIAL_PROPERTIES = ("consistency", "lemmas", "thm5.1", "thm5.2")
 
@@ -79,20 +78,30 @@ def theorem_5_2(system: SpatialSystem):
 class Lemmas(Monitor):
     name = "lemmas"
 
-    def step(self, system: SpatialSystem, state, c, t) -> Step:
+    def step(self, system: SpatialSystem, state, c, t) -> MonitorStep:
         rule = t.rule
         if rule is RuleName.SENSE:
             observation = t.message.value
-            if isinstance(observation, Bigraph) and not t.target.structure.is_locally_consistent(logical_relations(observation)):
-                return Step(False, state, f"Lemma 5.2 fails: after {t.label}, S′ is not locally consistent with respect to "
-                                          f"the observation {observation}")
+            if isinstance(observation, Bigraph) and not t.target.structure.is_locally_consistent(
+                logical_relations(observation)
+            ):
+                return MonitorStep(
+                    False,
+                    state,
+                    f"Lemma 5.2 fails: after {t.label}, S′ is not locally consistent with respect to "
+                    f"the observation {observation}",
+                )
         if rule is RuleName.ACTUATE:
             use, occurrence = t.reaction.rule, t.reaction.occurrence
             if not c.structure.is_locally_consistent(redex_relations(use, occurrence, c.bigraph)):
-                return Step(False, state, f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R")
+                return MonitorStep(
+                    False, state, f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R"
+                )
             if not t.target.structure.is_locally_consistent(reactum_relations(use, t.target.bigraph)):
-                return Step(False, state, f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′")
-        return Step(True, state)
+                return MonitorStep(
+                    False, state, f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′"
+                )
+        return MonitorStep(True, state)
 
 
 # ---- Theorem 5.4: its hypotheses as monitors, its conclusion as a state check ----------
@@ -108,9 +117,9 @@ class PartitioningControl(Monitor):
     def start(self, system, c0):
         return frozenset()
 
-    def step(self, system: SpatialSystem, state, c, t) -> Step:
+    def step(self, system: SpatialSystem, state, c, t) -> MonitorStep:
         if t.rule is not RuleName.ACTUATE:
-            return Step(True, state)
+            return MonitorStep(True, state)
         use, occurrence = t.reaction.rule, t.reaction.occurrence
         used = redex_relations(use, occurrence, c.bigraph).domain | reactum_relations(use, t.target.bigraph).domain
         table = {a: set(names) for a, names in state}
@@ -119,8 +128,12 @@ class PartitioningControl(Monitor):
         for other, names in sorted(table.items()):
             shared = names & mine if other != t.served.actor else set()
             if shared:
-                return Step(False, state, f"{t.label}: {t.served.actor} and {other} both control {', '.join(sorted(shared))} (Def 5.15)")
-        return Step(True, frozenset((a, frozenset(n)) for a, n in table.items()))
+                return MonitorStep(
+                    False,
+                    state,
+                    f"{t.label}: {t.served.actor} and {other} both control {', '.join(sorted(shared))} (Def 5.15)",
+                )
+        return MonitorStep(True, frozenset((a, frozenset(n)) for a, n in table.items()))
 
     def describe(self, state) -> str:
         return "; ".join(f"{a} controls {{{', '.join(sorted(n))}}}" for a, n in sorted(state)) or "nobody has acted yet"
@@ -134,14 +147,14 @@ class UnobtrusiveEnvironment(Monitor):
 
     name = "unobtrusive environment"
 
-    def step(self, system: SpatialSystem, state, c, t) -> Step:
+    def step(self, system: SpatialSystem, state, c, t) -> MonitorStep:
         if t.rule is not RuleName.ENV:
-            return Step(True, state)
+            return MonitorStep(True, state)
         after = physical_relations(t.target.physical)
         for r, R in _instances(system, c):
             if not c.structure.canonical(R) <= after:
-                return Step(False, state, f"{t.label} is obtrusive for {r}: P_R ⊈P P′ (Def 5.14)")
-        return Step(True, state)
+                return MonitorStep(False, state, f"{t.label} is obtrusive for {r}: P_R ⊈P P′ (Def 5.14)")
+        return MonitorStep(True, state)
 
 
 def actuatable(system: SpatialSystem):

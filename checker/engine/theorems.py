@@ -23,15 +23,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from semantics.bigactors.executions import is_safe
-from semantics.bigactors.system import System
-from semantics.logical_space.system import SpatialSystem
-from semantics.transitions import RuleName
-
 from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
 from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
-from semantics.bigactors.executions import BigActorSystem
+from semantics.bigactors.executions import BigActorSystem, is_safe
+from semantics.bigactors.system import System
+from semantics.logical_space.system import SpatialSystem
+from semantics.transitions import RuleName
 
 THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
 
@@ -62,8 +60,14 @@ class TheoremReport:
         states = [m.start(system, c) for m in self.monitors]
         trail = []
         for t in steps:
-            states = [m.step(system, state, c, t).state for m, state in zip(self.monitors, states)]
-            trail.append([f"{m.name}: {text}" for m, state in zip(self.monitors, states) if (text := m.describe(state))])
+            states = [m.step(system, state, c, t).state for m, state in zip(self.monitors, states, strict=False)]
+            trail.append(
+                [
+                    f"{m.name}: {text}"
+                    for m, state in zip(self.monitors, states, strict=False)
+                    if (text := m.describe(state))
+                ]
+            )
             c = t.target
         return trail
 
@@ -77,7 +81,9 @@ class TheoremReport:
         return self.conclusion.verdict
 
 
-def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, order: str = "bfs", progress=None) -> TheoremReport:
+def check_theorem(
+    theorem: str, system: System, bounds: Bounds | None = None, order: str = "bfs", progress=None
+) -> TheoremReport:
     bounds = bounds or Bounds()
     if theorem not in THEOREMS:
         raise ValueError(f"unknown theorem {theorem} (known: {', '.join(THEOREMS)})")
@@ -86,11 +92,24 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
     if theorem == "3.1":
         details = backchannel_condition(system)
         applies = all(": Thm 3.1 does not apply" not in line for line in details)
-        space = explore(ts, check=[NoBackchannel()], order=order, bounds=bounds, progress=progress,
-                        goals=frozenset({"no-backchannel"}))
+        space = explore(
+            ts,
+            check=[NoBackchannel()],
+            order=order,
+            bounds=bounds,
+            progress=progress,
+            goals=frozenset({"no-backchannel"}),
+        )
         (conclusion,) = verdicts(space, ["no-backchannel"])
-        return TheoremReport("3.1", ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"], [("Â_a ∩ Ô_a' = ∅", applies)],
-                             space, conclusion, vacuous=not applies, details=details)
+        return TheoremReport(
+            "3.1",
+            ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"],
+            [("Â_a ∩ Ô_a' = ∅", applies)],
+            space,
+            conclusion,
+            vacuous=not applies,
+            details=details,
+        )
     if theorem == "5.4":
         return _theorem_5_4(system, ts, bounds, order, progress)
     if theorem == "5.3":
@@ -110,39 +129,64 @@ def check_theorem(theorem: str, system: System, bounds: Bounds | None = None, or
         problems = Partitioning().violations_at_start(system, c0)
         initial.append(("partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems))
     # every violation is wanted, not only the first: exploration goes on past it
-    space = explore(ts, hypotheses=monitors, order=order, bounds=bounds, progress=progress,
-                    goals=frozenset({"progress"}), stop_early=False)
+    space = explore(
+        ts,
+        hypotheses=monitors,
+        order=order,
+        bounds=bounds,
+        progress=progress,
+        goals=frozenset({"progress"}),
+        stop_early=False,
+    )
     (conclusion,) = verdicts(space, ["progress"])
     vacuous = not all(ok for _, ok in initial) or space.transitions == 0
     names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
-    return TheoremReport(theorem, names, initial, space, conclusion, vacuous,
-                         monitors=monitors, violations=_stuck(space, conclusion))
+    return TheoremReport(
+        theorem, names, initial, space, conclusion, vacuous, monitors=monitors, violations=_stuck(space, conclusion)
+    )
 
 
 def _theorem_5_3(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
     """The trajectory Theorem 5.3 claims, for every agent that requests a control: the
     shortest execution ending with the ⟨actuate⟩ of one of its requests."""
     space = explore(ts, order=order, bounds=bounds, progress=progress)
-    requests = sorted({(t.label.actor, t.event["reaction"]) for _, (_, t) in _steps(space) if t.rule is RuleName.REQ_CTR})
+    requests = sorted(
+        {(t.label.actor, t.event["reaction"]) for _, (_, t) in _steps(space) if t.rule is RuleName.REQ_CTR}
+    )
     details, missing = [], []
     for a, reaction in requests:
-        ends = [s for s, (_, t) in _steps(space)
-                if t.rule is RuleName.ACTUATE and t.label.actor == a and t.event["reaction"] == reaction]
+        ends = [
+            s
+            for s, (_, t) in _steps(space)
+            if t.rule is RuleName.ACTUATE and t.label.actor == a and t.event["reaction"] == reaction
+        ]
         if not ends:
             missing.append(f"{a}'s {reaction}")
             details.append(f"{a} requests {reaction}, and no execution actuates it")
             continue
         path = space.path(min(ends, key=lambda s: space.depth[s]))
-        details.append(f"{a}'s {reaction}: requested and actuated in {len(path)} steps: " + "; ".join(str(t.label) for t in path))
+        details.append(
+            f"{a}'s {reaction}: requested and actuated in {len(path)} steps: " + "; ".join(str(t.label) for t in path)
+        )
     if missing and space.complete:
         conclusion = Verdict("trajectory", "violated", f"no execution actuates {', '.join(missing)}")
     elif missing:
-        conclusion = Verdict("trajectory", "unknown", f"none found for {', '.join(missing)} in {space.states} states ({space.stop})")
+        conclusion = Verdict(
+            "trajectory", "unknown", f"none found for {', '.join(missing)} in {space.states} states ({space.stop})"
+        )
     else:
         conclusion = Verdict("trajectory", "holds")
-    return TheoremReport("5.3", ["none: a search for the trajectory, not a restriction"], [], space, conclusion,
-                         not requests, details, why_vacuous="no agent requests a control" if not requests else "",
-                         summary=f"every control request an agent makes ({len(requests)}) is actuated in some trajectory")
+    return TheoremReport(
+        "5.3",
+        ["none: a search for the trajectory, not a restriction"],
+        [],
+        space,
+        conclusion,
+        not requests,
+        details,
+        why_vacuous="no agent requests a control" if not requests else "",
+        summary=f"every control request an agent makes ({len(requests)}) is actuated in some trajectory",
+    )
 
 
 def _steps(space: StateSpace):
@@ -158,14 +202,29 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> Th
     c0 = system.initial()
     monitors: list[Monitor] = [PartitioningControl(), UnobtrusiveEnvironment()]
     initial = [("S0 is consistent", c0.structure.is_consistent())]
-    space = explore(ts, hypotheses=monitors, state_checks=[("actuatable", actuatable(system))], order=order,
-                    bounds=bounds, progress=progress, goals=frozenset({"actuatable"}))
+    space = explore(
+        ts,
+        hypotheses=monitors,
+        state_checks=[("actuatable", actuatable(system))],
+        order=order,
+        bounds=bounds,
+        progress=progress,
+        goals=frozenset({"actuatable"}),
+    )
     (conclusion,) = verdicts(space, ["actuatable"])
     # with no control request made, the theorem has nothing to say
     vacuous = not all(ok for _, ok in initial) or space.rules.get(RuleName.REQ_CTR, 0) == 0
-    return TheoremReport("5.4", [m.name for m in monitors] + ["S0 consistent"], initial, space, conclusion, vacuous,
-                         monitors=monitors, violations=[conclusion] if conclusion.verdict == "violated" else [],
-                         why_vacuous="no agent makes a control request" if vacuous else "")
+    return TheoremReport(
+        "5.4",
+        [m.name for m in monitors] + ["S0 consistent"],
+        initial,
+        space,
+        conclusion,
+        vacuous,
+        monitors=monitors,
+        violations=[conclusion] if conclusion.verdict == "violated" else [],
+        why_vacuous="no agent makes a control request" if vacuous else "",
+    )
 
 
 def _stuck(space: StateSpace, first: Verdict) -> list[Verdict]:

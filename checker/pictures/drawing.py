@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from html import escape
 
-from semantics.bigraphs.bigraph import Bigraph, Port, Region, Site, is_anonymous
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
+from semantics.bigraphs.bigraph import Bigraph, Port, Region, Site, is_anonymous
 
 FONT = 'fontname="Helvetica", fontsize=11'
 
@@ -28,31 +28,47 @@ class _Ids:
         return self.table.setdefault(key, f"x{len(self.table)}")
 
 
-def bigraph_dot(b: Bigraph, title: str = "bigraph", hosted: dict[str, list[str]] | None = None,
-                side: list[str] | None = None, changed: frozenset[str] = frozenset()) -> str:
+def bigraph_dot(
+    b: Bigraph,
+    title: str = "bigraph",
+    hosted: dict[str, list[str]] | None = None,
+    side: list[str] | None = None,
+    changed: frozenset[str] = frozenset(),
+) -> str:
     """The DOT text of ``b``.  ``hosted``: the bigActors each node hosts (drawn as badges);
     ``side``: lines listed beside the picture (μ, η); ``changed``: nodes to highlight."""
     ids = _Ids()
     hosted = hosted or {}
-    out = [f"digraph {_quote(title)} {{", f"  graph [compound=true, {FONT}, tooltip={_quote(title)}];",
-           f"  node [{FONT}]; edge [{FONT}, dir=none];"]
+    out = [
+        f"digraph {_quote(title)} {{",
+        f"  graph [compound=true, {FONT}, tooltip={_quote(title)}];",
+        f"  node [{FONT}]; edge [{FONT}, dir=none];",
+    ]
 
     def place(v, indent: str) -> None:
         if isinstance(v, Site):
-            out.append(f'{indent}{ids("site", v.index)} [label="{v.index}", shape=box, style=filled, '
-                       'fillcolor="#d9d9d9", color="#999999", width=0.3, height=0.25];')
+            out.append(
+                f'{indent}{ids("site", v.index)} [label="{v.index}", shape=box, style=filled, '
+                'fillcolor="#d9d9d9", color="#999999", width=0.3, height=0.25];'
+            )
             return
         label = b.control_name(v) if is_anonymous(v) else f"{v} : {b.control_name(v)}"
         color = '; color="#d62728"; penwidth=2' if v in changed else ""
         out.append(f"{indent}subgraph cluster_{ids('node', v)} {{")
-        out.append(f'{indent}  label={_quote(label)}; style=rounded{color}; tooltip={_quote(label)}; id={_quote("node-" + v)};')
+        out.append(
+            f"{indent}  label={_quote(label)}; style=rounded{color}; tooltip={_quote(label)}; id={_quote('node-' + v)};"
+        )
         # a cluster is drawn only if something is in it: an invisible anchor keeps empty nodes
         out.append(f'{indent}  {ids("anchor", v)} [label="", shape=point, style=invis, width=0.01];')
         for k, _ in enumerate(b.ports(v)):
-            out.append(f'{indent}  {ids("port", v, k)} [label="", shape=point, width=0.07, tooltip="port {k} of {escape(v)}"];')
+            out.append(
+                f'{indent}  {ids("port", v, k)} [label="", shape=point, width=0.07, tooltip="port {k} of {escape(v)}"];'
+            )
         for a in hosted.get(v, ()):
-            out.append(f'{indent}  {ids("actor", a)} [label={_quote(a)}, shape=box, style="rounded,filled", '
-                       f'fillcolor="#fff2a8", color="#b59b00", tooltip={_quote("bigActor " + a)}, id={_quote("actor-" + a)}];')
+            out.append(
+                f'{indent}  {ids("actor", a)} [label={_quote(a)}, shape=box, style="rounded,filled", '
+                f'fillcolor="#fff2a8", color="#b59b00", tooltip={_quote("bigActor " + a)}, id={_quote("actor-" + a)}];'
+            )
         for child in b.children(v):
             place(child, indent + "  ")
         out.append(f"{indent}}}")
@@ -77,7 +93,9 @@ def _links(b: Bigraph, ids: _Ids) -> list[str]:
     out = []
     top = [ids("outer", y) for y in sorted(b.outer)]
     for y in sorted(b.outer):
-        out.append(f'  {ids("outer", y)} [label={_quote(y)}, shape=plaintext, fontcolor="#1f5fbf", id={_quote("link-" + y)}];')
+        out.append(
+            f'  {ids("outer", y)} [label={_quote(y)}, shape=plaintext, fontcolor="#1f5fbf", id={_quote("link-" + y)}];'
+        )
     if top:
         out.append(f"  {{rank=min; {'; '.join(top)};}}")
     inner = sorted(b.inner)
@@ -93,12 +111,14 @@ def _links(b: Bigraph, ids: _Ids) -> list[str]:
         elif len(ends) > 1:
             hub = ids("edge", link)
             name = link.lstrip("/").split("#")[0]
-            out.append(f'  {hub} [label="", shape=point, width=0.1, color="#1f5fbf", '
-                       f'tooltip={_quote("edge " + name)}, id={_quote("link-" + name)}];')
+            out.append(
+                f'  {hub} [label="", shape=point, width=0.1, color="#1f5fbf", '
+                f"tooltip={_quote('edge ' + name)}, id={_quote('link-' + name)}];"
+            )
         else:
             continue  # an idle port: a dot with no line
         for end in ends:
-            out.append(f"  {hub} -> {end} [color=\"#1f5fbf\"];")
+            out.append(f'  {hub} -> {end} [color="#1f5fbf"];')
     return out
 
 
@@ -111,7 +131,7 @@ def configuration_dot(c: Configuration, title: str = "configuration", changed: f
         side.append("not hosted: " + ", ".join(unhosted))
     if isinstance(c, ActorConfiguration):
         lines = "".join(f"<TR><TD>{escape(line)}</TD></TR>" for line in [*(a for a, _ in c.actors), *side])
-        return f'digraph {_quote(title)} {{ x0 [shape=plaintext, label=<<TABLE>{lines}</TABLE>>]; }}\n'
+        return f"digraph {_quote(title)} {{ x0 [shape=plaintext, label=<<TABLE>{lines}</TABLE>>]; }}\n"
     return bigraph_dot(c.bigraph, title, c.hosted, side, changed)
 
 

@@ -14,12 +14,10 @@ import sys
 from argparse import Namespace
 from pathlib import Path
 
-from semantics.bigraphs import display
-from semantics.bigactors.configuration import Configuration
-
+from checker.loading import UserError, load_model, load_system, read_text
 from checker.pictures.drawing import bigraph_dot, configuration_dot
-from checker.loading import UserError, load_model, read_text
-from checker.loading import load_system
+from semantics.bigactors.configuration import Configuration
+from semantics.bigraphs import display
 
 
 class NoLayout(UserError):
@@ -89,8 +87,8 @@ def render_command(args: Namespace) -> int:
 
 
 def _trace_page(args: Namespace) -> int:
-    from checker.traces.check import derivation_steps, load_checked
     from checker.pictures.trace_page import trace_page
+    from checker.traces.check import derivation_steps, load_checked
 
     if Path(args.file).suffix != ".bas":
         raise UserError(f"{args.file}: --trace draws a trace of a spec (.bas)")
@@ -100,8 +98,10 @@ def _trace_page(args: Namespace) -> int:
     note = ""
     if verdict.verdict != "accepted":
         event = verdict.rejected_at
-        note = (f"The trace is rejected at line {event.line}: {'; '.join(verdict.reasons) or 'no rule explains it'}. "
-                f"The page shows the {verdict.explained} events before it.")
+        note = (
+            f"The trace is rejected at line {event.line}: {'; '.join(verdict.reasons) or 'no rule explains it'}. "
+            f"The page shows the {verdict.explained} events before it."
+        )
     out = args.output or str(Path(args.trace).with_suffix(".html").name)
     write_text(out, trace_page(f"{system.name}: {args.trace}", system.initial(), steps, note))
     print(f"wrote {out} ({len(steps)} steps{', the trace rejected' if note else ''})", file=args.stdout)

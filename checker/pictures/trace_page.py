@@ -11,12 +11,11 @@ from __future__ import annotations
 import json
 from html import escape
 
-from semantics.bigactors.configuration import Configuration
-from semantics.transitions import Transition
-
-from checker.reports.configuration_diff import changed_nodes, configuration_diff
 from checker.pictures.drawing import configuration_dot
 from checker.pictures.render import svg
+from checker.reports.configuration_diff import changed_nodes, configuration_diff
+from semantics.bigactors.configuration import Configuration
+from semantics.transitions import Transition
 
 MAX_STEPS = 200
 """The most steps a page draws (each is a picture laid out on its own)."""
@@ -24,7 +23,7 @@ MAX_STEPS = 200
 
 def _inline(picture: str) -> str:
     """An SVG document as an element to put in HTML (its XML prologue dropped)."""
-    return picture[picture.index("<svg"):]
+    return picture[picture.index("<svg") :]
 
 
 def trace_page(title: str, start: Configuration, steps: list[Transition], note: str = "") -> str:
@@ -41,7 +40,9 @@ def trace_page(title: str, start: Configuration, steps: list[Transition], note: 
         data.append({"label": str(t.label), "diff": configuration_diff(before, after), "printed": t.output})
     templates = "\n".join(f'<template id="picture-{k}">{p}</template>' for k, p in enumerate(pictures))
     return PAGE.format(
-        title=escape(title), note=escape(note), templates=templates,
+        title=escape(title),
+        note=escape(note),
+        templates=templates,
         steps=json.dumps(data, ensure_ascii=False).replace("</", "<\\/"),
     )
 

@@ -13,32 +13,38 @@ import shlex
 from collections.abc import Callable
 from typing import TextIO
 
+from checker.engine.checking import UnknownProperty, explore_system, property_names
+from checker.engine.explore import Bounds
+from checker.engine.properties import BIGACTOR_PROPERTIES
+from checker.engine.scheduling import SCHEDULES, SeededScheduler
+from checker.engine.simulate import simulate
+from checker.loading import UserError
+from checker.pictures.drawing import configuration_dot
+from checker.pictures.render import svg, write_text
+from checker.repl.session import Session
+from checker.reports.configuration_diff import configuration_diff
+from checker.reports.exploration import Shown, print_report
+from checker.reports.occurrences import occurrence_text
+from checker.reports.pretty import (
+    actors_lines,
+    as_text,
+    bigraph_lines,
+    configuration_text,
+    messages_lines,
+    requests_lines,
+)
+from checker.reports.trace_verdicts import verdict_lines
+from checker.traces.check import derivation_steps, load_checked
+from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.configuration import ActorConfiguration
-from semantics.bigactors.rules import why_no_occurrence
-from semantics.errors import RuleError, SourceError
 from semantics.bigactors.executions import BigActorSystem, explain
+from semantics.bigactors.rules import why_no_occurrence
+from semantics.bigactors.system import System
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
-from semantics.bigactors.system import System
 from semantics.bigraphs.terms import format_term
+from semantics.errors import RuleError, SourceError
 from semantics.transitions import Transition
-
-from checker.reports.configuration_diff import configuration_diff
-from checker.pictures.drawing import configuration_dot
-from checker.engine.explore import Bounds
-from checker.engine.checking import UnknownProperty, explore_system, property_names
-from checker.engine.simulate import simulate
-from checker.reports.exploration import Shown, print_report
-from checker.engine.properties import BIGACTOR_PROPERTIES
-from checker.loading import UserError
-from checker.pictures.render import svg, write_text
-from checker.reports.pretty import actors_lines, as_text, bigraph_lines, configuration_text, messages_lines, requests_lines
-from checker.engine.scheduling import SCHEDULES, SeededScheduler
-from checker.repl.session import Session
-from checker.reports.occurrences import occurrence_text
-from checker.traces.check import derivation_steps, load_checked
-from checker.reports.trace_verdicts import verdict_lines
-from checker.traces.writing import trace_text, write_trace
 
 
 class CommandError(Exception):
@@ -58,8 +64,26 @@ SECTIONS: dict[str, Callable] = {
 }
 
 
-ORDER = ("show", "render", "enabled", "step", "run", "back", "forward", "goto", "history", "why", "diff",
-         "query", "matches", "check", "save", "load", "help", "quit")
+ORDER = (
+    "show",
+    "render",
+    "enabled",
+    "step",
+    "run",
+    "back",
+    "forward",
+    "goto",
+    "history",
+    "why",
+    "diff",
+    "query",
+    "matches",
+    "check",
+    "save",
+    "load",
+    "help",
+    "quit",
+)
 """The commands, in the order help lists them."""
 
 
@@ -124,7 +148,7 @@ class Repl:
                 raise CommandError(f"{words[0]}: no such command")
             self.print(inspect.cleandoc(self.commands[name].__doc__))
             return
-        for name, command in self.commands.items():
+        for command in self.commands.values():
             self.print(f"  {command.__doc__.strip().splitlines()[0]}")
         self.print("Ctrl-C interrupts a long run or check; Ctrl-D (or quit) leaves.")
 
@@ -362,8 +386,13 @@ class Repl:
         except ValueError as e:
             raise CommandError(f"cannot run with --schedule {schedule} from here: {e}") from None
         here = self.session.execution()
-        run = simulate(BigActorSystem(self.system), scheduler.choose, max_steps=int(positional[0]), start=here,
-                       on_step=lambda _, t: self._report_step(self.session.take(t)))
+        run = simulate(
+            BigActorSystem(self.system),
+            scheduler.choose,
+            max_steps=int(positional[0]),
+            start=here,
+            on_step=lambda _, t: self._report_step(self.session.take(t)),
+        )
         taken = len(run.path) - len(here)
         if run.status == "interrupted":
             self.print(f"  interrupted after {_count(taken, 'step')}")
@@ -444,9 +473,17 @@ class Repl:
             raise CommandError(f"--schedule {schedule}: unknown (known: {', '.join(SCHEDULES)})")
         bounds = Bounds(options.get("--max-states"), options.get("--max-depth"), options.get("--timeout"))
         space, found = explore_system(
-            self.system, names, schedule=schedule, bounds=bounds, start=self.session.configuration,
+            self.system,
+            names,
+            schedule=schedule,
+            bounds=bounds,
+            start=self.session.configuration,
         )
-        header = {"spec": f"{self.spec} from #{self.session.here}", "semantics": self.system.semantics, "schedule": schedule}
+        header = {
+            "spec": f"{self.spec} from #{self.session.here}",
+            "semantics": self.system.semantics,
+            "schedule": schedule,
+        }
         print_report(Shown(self.out), space, found, header)
 
     def do_save(self, words: list[str]) -> None:
@@ -471,7 +508,9 @@ class Repl:
             self.print(line)
         self.print(f"  at #{self.session.here}, {self._where()}; {self.status()}")
         if verdict.verdict != "accepted":
-            raise CommandError(f"{words[0]}: stopped at line {verdict.rejected_at.line}, the first event that does not apply")
+            raise CommandError(
+                f"{words[0]}: stopped at line {verdict.rejected_at.line}, the first event that does not apply"
+            )
 
     def do_quit(self, words: list[str]) -> None:
         """quit — leave the session (so does Ctrl-D)."""
@@ -491,7 +530,9 @@ class Repl:
         c = self.session.configuration
         name = self.aliases().get(words[0], words[0])
         actors = [a for a, _ in c.actors]
-        nodes = sorted(v for v in c.bigraph.nodes if not v.startswith("#")) if not isinstance(c, ActorConfiguration) else []
+        nodes = (
+            sorted(v for v in c.bigraph.nodes if not v.startswith("#")) if not isinstance(c, ActorConfiguration) else []
+        )
         queries = ["HOST", "PARENT(", "CHILDREN(", "LINKED_TO(", "HOSTED_AT("]
         rules = [t.name for t in self.system.model.templates] if self.system.model is not None else []
         table = {
@@ -504,8 +545,15 @@ class Repl:
             "query": queries if len(words) > 1 or inside_call else [*actors, *nodes],
             "matches": ([*nodes, "HOST"] if inside_call else rules if len(words) == 1 else ["at", *actors, *nodes]),
             "run": ["--seed", "--schedule", *SCHEDULES],
-            "check": [*BIGACTOR_PROPERTIES, *(i.name for i in self.system.invariants),
-                      "--schedule", *SCHEDULES, "--max-states", "--max-depth", "--timeout"],
+            "check": [
+                *BIGACTOR_PROPERTIES,
+                *(i.name for i in self.system.invariants),
+                "--schedule",
+                *SCHEDULES,
+                "--max-states",
+                "--max-depth",
+                "--timeout",
+            ],
         }
         return table.get(name, [])
 

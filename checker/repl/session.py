@@ -13,9 +13,8 @@ from dataclasses import dataclass, field
 
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import successors
-from semantics.transitions import Path
 from semantics.bigactors.system import System
-from semantics.transitions import Transition
+from semantics.transitions import Path, Transition
 
 
 @dataclass

@@ -21,9 +21,8 @@ from prompt_toolkit.completion import CompleteEvent, Completer, Completion
 from prompt_toolkit.document import Document
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
-from checker.loading import read_text
+from checker.loading import load_system, read_text
 from checker.repl.commands import Repl
-from checker.loading import load_system
 
 
 def repl_command(args: Namespace) -> int:
@@ -35,7 +34,9 @@ def repl_command(args: Namespace) -> int:
     stdin = args.stdin
     if script is not None or not (stdin.isatty() and args.stdout.isatty()):
         return scripted(repl, script if script is not None else stdin)
-    return interactive(repl, PromptSession(history=_history(), completer=ReplCompleter(repl), complete_while_typing=False))
+    return interactive(
+        repl, PromptSession(history=_history(), completer=ReplCompleter(repl), complete_while_typing=False)
+    )
 
 
 def scripted(repl: Repl, lines: Iterable[str]) -> int:
@@ -103,7 +104,7 @@ class ReplCompleter(Completer):
         else:
             current = ""
         inside = max(current.rfind("("), current.rfind(","))
-        fragment = current[inside + 1:]
+        fragment = current[inside + 1 :]
         candidates = self.repl.completions(words, inside >= 0)
         for candidate in dict.fromkeys(candidates):
             if candidate.startswith(fragment) and candidate != fragment:

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 from collections import Counter
 
-from semantics.bigraphs.bigraph import Bigraph, Port, Region, is_anonymous
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
-from semantics.logical_space.physical import PhysicalModel
-from semantics.logical_space.configuration import SpatialConfiguration
 from semantics.bigactors.values import show
+from semantics.bigraphs.bigraph import Bigraph, Port, Region, is_anonymous
+from semantics.logical_space.configuration import SpatialConfiguration
+from semantics.logical_space.physical import PhysicalModel
 
 
 def configuration_diff(before: Configuration, after: Configuration) -> list[str]:
@@ -23,8 +23,11 @@ def configuration_diff(before: Configuration, after: Configuration) -> list[str]
     if isinstance(before, SpatialConfiguration) and isinstance(after, SpatialConfiguration):
         lines += [f"P: {line}" for line in physical_diff(before.physical, after.physical)]
         was, now = dict(before.beta), dict(after.beta)
-        lines += [f"β: {l} ↦ {now[l]}" + (f" (was {was[l]})" if l in was else " (new)")
-                  for l in sorted(now) if was.get(l) != now[l]]
+        lines += [
+            f"β: {l} ↦ {now[l]}" + (f" (was {was[l]})" if l in was else " (new)")
+            for l in sorted(now)
+            if was.get(l) != now[l]
+        ]
     return lines or ["nothing changed"]
 
 
@@ -131,10 +134,13 @@ def _links(b: Bigraph, v: str) -> str:
 def _reach(b: Bigraph, v: str, link: str) -> str:
     if link in b.outer:
         return link
-    peers = sorted({
-        b.control_name(p.node) if is_anonymous(p.node) else p.node
-        for p in b.points(link) if isinstance(p, Port) and p.node != v
-    })
+    peers = sorted(
+        {
+            b.control_name(p.node) if is_anonymous(p.node) else p.node
+            for p in b.points(link)
+            if isinstance(p, Port) and p.node != v
+        }
+    )
     return "with " + " ".join(peers) if peers else "-"
 
 

@@ -18,11 +18,10 @@ import json
 from dataclasses import dataclass
 from typing import Any, TextIO
 
-from semantics.bigraphs.bigraph import Bigraph
-
 from checker.engine.explore import StateSpace, Stop
 from checker.engine.properties import Verdict
 from checker.reports.pretty import configuration_text, label_text
+from semantics.bigraphs.bigraph import Bigraph
 
 
 @dataclass(frozen=True)
@@ -36,7 +35,12 @@ class Shown:
     ascii: bool = False
 
 
-OPTION_OF = {"max-states": "--max-states", "max-depth": "--max-depth", "timeout": "--timeout", "max-memory": "--max-memory"}
+OPTION_OF = {
+    "max-states": "--max-states",
+    "max-depth": "--max-depth",
+    "timeout": "--timeout",
+    "max-memory": "--max-memory",
+}
 
 
 def stop_text(stop: Stop | None) -> str | None:

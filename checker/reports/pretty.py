@@ -3,12 +3,12 @@ hosts, μ, η in request order, the bigraph as an indented tree and as a term.""
 
 from __future__ import annotations
 
-from semantics.bigraphs.bigraph import Bigraph, Region, Site
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
-from semantics.logical_space.configuration import SpatialConfiguration
-from semantics.bigraphs.terms import format_term
-from semantics.transitions import Label
 from semantics.bigactors.values import show
+from semantics.bigraphs.bigraph import Bigraph, Region, Site
+from semantics.bigraphs.terms import format_term
+from semantics.logical_space.configuration import SpatialConfiguration
+from semantics.transitions import Label
 
 
 def label_text(label: Label, ascii_only: bool = False) -> str:

@@ -22,17 +22,23 @@ def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
     and why no candidate configuration has its step."""
     lines = []
     if verdict.verdict == "accepted":
-        lines.append(f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
-                     f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once")
+        lines.append(
+            f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
+            f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once"
+        )
         for step in verdict.derivation:
             where = "   (inserted)" if step.event is None else f"line {step.event.line}"
             lines.append(f"  {where}: {step.label}")
     else:
         event = verdict.rejected_at
         lines.append(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}")
-        lines.append(f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
-                     "has a step the event describes:")
+        lines.append(
+            f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
+            "has a step the event describes:"
+        )
         lines += [f"    {reason}" for reason in verdict.reasons]
     for line, fields in verdict.unknown_fields:
-        lines.append(f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}")
+        lines.append(
+            f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}"
+        )
     return lines + [f"  {remark}" for remark in verdict.end]

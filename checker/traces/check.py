@@ -24,25 +24,33 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigactors.configuration import Configuration
-from semantics.errors import SourceError
-from semantics.bigactors.executions import explain, rule_named, successors
-from semantics.bigraphs.queries import parse_query
-from semantics.bigactors.system import System
-from semantics.bigraphs.terms import parse_term
-from semantics.transitions import COMMAND_OF, Label, RuleName, Transition
-from semantics.bigactors.values import Value, canonical, from_json, show, to_json
-
 from checker.loading import UserError
 from checker.traces.reading import Event, Trace, read_trace
+from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.executions import explain, rule_named, successors
+from semantics.bigactors.system import System
+from semantics.bigactors.values import Value, canonical, from_json, show, to_json
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.queries import parse_query
+from semantics.bigraphs.terms import parse_term
+from semantics.errors import SourceError
+from semantics.transitions import COMMAND_OF, Label, RuleName, Transition
 
-INSERTABLE = ("fun", "rcv", "req", "new", "nil", "req_obs", "rcv_obs", "req_ctr")
+INSERTABLE = (
+    RuleName.FUN,
+    RuleName.RCV,
+    RuleName.REQ,
+    RuleName.NEW,
+    RuleName.NIL,
+    RuleName.REQ_OBS,
+    RuleName.RCV_OBS,
+    RuleName.REQ_CTR,
+)
 """The kinds of step a partial trace may leave out (TRACE_FORMAT.md, "Partial traces")."""
 
 
 @dataclass
-class Step:
+class DerivationStep:
     """One step of a derivation: the event that explains it (None if inserted)."""
 
     event: Event | None
@@ -57,7 +65,7 @@ class TraceVerdict:
     events: int
     explained: int
     """How many events (from the first) are explained."""
-    derivation: list[Step] = field(default_factory=list)
+    derivation: list[DerivationStep] = field(default_factory=list)
     rejected_at: Event | None = None
     reasons: list[str] = field(default_factory=list)
     max_frontier: int = 1
@@ -73,10 +81,17 @@ class TraceVerdict:
             "explained": self.explained,
             "max_frontier": self.max_frontier,
             "inserted": self.inserted,
-            "rejected_at": None if self.rejected_at is None else {"line": self.rejected_at.line, "event": self.rejected_at.data},
+            "rejected_at": None
+            if self.rejected_at is None
+            else {"line": self.rejected_at.line, "event": self.rejected_at.data},
             "reasons": self.reasons,
             "derivation": [
-                {"line": s.event.line if s.event else None, "inserted": s.event is None, "label": s.label, "instance": s.instance}
+                {
+                    "line": s.event.line if s.event else None,
+                    "inserted": s.event is None,
+                    "label": s.label,
+                    "instance": s.instance,
+                }
                 for s in self.derivation
             ],
             "unknown_fields": [{"line": line, "fields": fields} for line, fields in self.unknown_fields],
@@ -88,7 +103,7 @@ def _normal(text: str) -> str:
     return "".join(text.split())
 
 
-class _Matcher:
+class _EventMatcher:
     """Whether a transition is an instance of an event, and if not, why not."""
 
     def __init__(self, system: System) -> None:
@@ -121,38 +136,40 @@ class _Matcher:
         if "actor" in d and d["actor"] != t.label.actor:
             return f"the event's bigActor is {d['actor']}, this step's {t.label.actor}"
         rule = event.rule
-        if rule == "new" and "child" in d and d["child"] != e["child"]:
+        if rule == RuleName.NEW and "child" in d and d["child"] != e["child"]:
             return f"the event's new bigActor is {d['child']}, this step creates {e['child']}"
-        if rule == "req" and "cmd" in d:
+        if rule == RuleName.REQ and "cmd" in d:
             evaluated = _evaluated(t)
             if _normal(d["cmd"]) not in {_normal(e["cmd"]), _normal(evaluated)}:
                 values = f" ({evaluated})" if _normal(evaluated) != _normal(e["cmd"]) else ""
                 return f"the event requests {d['cmd']}; {t.label.actor} requests {e['cmd']}{values}"
-        if rule in ("req_obs", "sense") and "query" in d and _query_text(d["query"], event) != e["query"]:
+        if rule in (RuleName.REQ_OBS, RuleName.SENSE) and "query" in d and _query_text(d["query"], event) != e["query"]:
             return f"the event observes {d['query']}; this step observes {e['query']}"
-        if rule in ("sense", "rcv_obs") and ("observation" in d or "value" in d):
+        if rule in (RuleName.SENSE, RuleName.RCV_OBS) and ("observation" in d or "value" in d):
             field = "observation" if "observation" in d else "value"
             if not self.same(event, field, t.message.value):
                 return f"the event's {field} is {show(self.value(event, field))}, the semantics gives {show(t.message.value)}"
-        if rule == "env" and "event" in d and d["event"] != e["event"]:
+        if rule == RuleName.ENV and "event" in d and d["event"] != e["event"]:
             return f"the event is {d['event']}; this step is {e['event']}"
-        if rule == "obs":
+        if rule == RuleName.OBS:
             if "query" in d and _query_text(d["query"], event) != str(t.served.command.query):
                 return f"the event observes {d['query']}; the request is observe({t.served.command.query})"
             if "observation" in d and not self.same(event, "observation", t.message.value):
                 return f"the event's observation is {show(self.value(event, 'observation'))}, the semantics gives {show(t.message.value)}"
-        if rule in ("rcv", "snd") and "value" in d and not self.same(event, "value", t.message.value):
+        if rule in (RuleName.RCV, RuleName.SND) and "value" in d and not self.same(event, "value", t.message.value):
             return f"the event's value is {show(self.value(event, 'value'))}, this step's {show(t.message.value)}"
-        if rule in ("snd", "mgrt") and "to" in d and d["to"] != e["to"]:
+        if rule in (RuleName.SND, RuleName.MGRT) and "to" in d and d["to"] != e["to"]:
             return f"the event goes to {d['to']}, this step to {e['to']}"
-        if rule in ("ctr", "req_ctr", "actuate"):
+        if rule in (RuleName.CTR, RuleName.REQ_CTR, RuleName.ACTUATE):
             if "reaction" in d and _normal(d["reaction"]) != _normal(e["reaction"]):
                 return f"the event's reaction is {d['reaction']}, this step's {e['reaction']}"
-            match = d.get("match") if rule != "req_ctr" else None
+            match = d.get("match") if rule != RuleName.REQ_CTR else None
             if isinstance(match, int) and match != e["match"]:
                 return f"the event names occurrence {match}, this step is occurrence {e['match']}"
             if isinstance(match, list) and frozenset(match) != t.matched:
-                return f"the event's redex is at {', '.join(sorted(match))}, this step's at {', '.join(sorted(t.matched))}"
+                return (
+                    f"the event's redex is at {', '.join(sorted(match))}, this step's at {', '.join(sorted(t.matched))}"
+                )
         if "state" in d:
             return self.state_mismatch(event, t.target)
         return None
@@ -165,8 +182,12 @@ class _Matcher:
             if expected is None:
                 try:
                     expected = self.values[key] = parse_term(
-                        state["bigraph"], self.system.model.signature, names=self.system.model.names,
-                        ids=self.system.model.ids, source=f"line {event.line} state.bigraph")
+                        state["bigraph"],
+                        self.system.model.signature,
+                        names=self.system.model.names,
+                        ids=self.system.model.ids,
+                        source=f"line {event.line} state.bigraph",
+                    )
                 except SourceError as e:
                     raise _BadEvent(str(e)) from None
             if expected != c.bigraph:
@@ -199,7 +220,7 @@ def _query_text(text: str, event: Event) -> str:
 
 def _evaluated(t: Transition) -> str:
     """A request as a runtime would log it: its arguments' values."""
-    r = t.target.requests[-1] if t.label.rule == "req" and t.target.requests else None
+    r = t.target.requests[-1] if t.label.rule == RuleName.REQ and t.target.requests else None
     if r is None:
         return ""
     c = r.command
@@ -261,7 +282,7 @@ def check_trace(system: System, trace: Trace, *, partial: bool | None = None, ma
 
 
 def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> TraceVerdict:
-    matcher = _Matcher(system)
+    matcher = _EventMatcher(system)
     verdict = TraceVerdict("accepted", len(trace.events), 0)
     verdict.unknown_fields = [(e.line, e.unknown) for e in trace.events if e.unknown]
     c0 = system.initial()
@@ -299,8 +320,10 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> T
         verdict.derivation = _derivation(back, tid)
         verdict.inserted = sum(1 for s in verdict.derivation if s.event is None)
         if last.requests:
-            verdict.end.append(f"{len(last.requests)} request(s) are still pending at the end: "
-                               + ", ".join(str(r) for r in last.requests))
+            verdict.end.append(
+                f"{len(last.requests)} request(s) are still pending at the end: "
+                + ", ".join(str(r) for r in last.requests)
+            )
     else:
         _, tid = next(iter(frontier.items()))
         verdict.derivation = _derivation(back, tid)
@@ -331,12 +354,16 @@ def load_checked(system: System, path: str) -> TraceVerdict:
         raise UserError(f"{path}: {e}") from None
 
 
-def _derivation(back, tid: int) -> list[Step]:
+def _derivation(back, tid: int) -> list[DerivationStep]:
     chunks = []
     while back[tid] is not None:
         tid, steps = back[tid]
         chunks.append(steps)
-    return [Step(event, str(label), dict(instance)) for chunk in reversed(chunks) for event, label, instance in chunk]
+    return [
+        DerivationStep(event, str(label), dict(instance))
+        for chunk in reversed(chunks)
+        for event, label, instance in chunk
+    ]
 
 
 def _instances(system, c, event, rule, matcher, budget) -> Iterator[tuple[list[Transition], Transition]]:
@@ -386,7 +413,9 @@ def _reasons(system, frontier, event, rule, matcher) -> list[str]:
         prefix = f"candidate {n + 1}: " if len(frontier) > 1 else ""
         actor = event.data.get("actor")
         if actor is not None and c.actor(actor) is None and not any(r.actor == actor for r in c.requests):
-            lines.append(f"{prefix}{actor} is not a live bigActor here (bigActors: {', '.join(a for a, _ in c.actors) or 'none'})")
+            lines.append(
+                f"{prefix}{actor} is not a live bigActor here (bigActors: {', '.join(a for a, _ in c.actors) or 'none'})"
+            )
             continue
         own = [t for t in rule(system, c, actor) if isinstance(t, Transition)]
         for t in own:
@@ -398,15 +427,18 @@ def _reasons(system, frontier, event, rule, matcher) -> list[str]:
             elif event.rule in COMMAND_OF:
                 pending = ", ".join(str(r) for r in c.requests) or "nothing"
                 who = f"{actor} has" if actor else "there is"
-                lines.append(f"{prefix}{who} no pending {COMMAND_OF[RuleName(event.rule)]} request to serve (η: {pending})")
+                lines.append(
+                    f"{prefix}{who} no pending {COMMAND_OF[RuleName(event.rule)]} request to serve (η: {pending})"
+                )
             elif actor is not None and c.actor(actor) is not None:
                 state = c.actor(actor)
                 nxt = state.next
-                lines.append(f"{prefix}{actor}'s next command is {nxt if nxt is not None else 'nil'}, "
-                             f"which is not a ⟨{event.rule}⟩ step")
+                lines.append(
+                    f"{prefix}{actor}'s next command is {nxt if nxt is not None else 'nil'}, "
+                    f"which is not a ⟨{event.rule}⟩ step"
+                )
             else:
                 lines.append(f"{prefix}no ⟨{event.rule}⟩ step is possible")
         enabled = [str(t.label) for t in successors(system, c)]
         lines.append(f"{prefix}enabled here: {'; '.join(enabled) if enabled else 'nothing'}")
     return lines
-

@@ -94,9 +94,13 @@ def read_trace(path: str, semantics: str | None = None) -> Trace:
             if data.get("format") != "bigactor-trace":
                 raise UserError(f"{path}:{number}: the header's format is {data.get('format')!r}, not 'bigactor-trace'")
             if data.get("version") != 1:
-                raise UserError(f"{path}:{number}: trace format version {data.get('version')!r}; this checker reads version 1")
+                raise UserError(
+                    f"{path}:{number}: trace format version {data.get('version')!r}; this checker reads version 1"
+                )
             if data.get("semantics", "bigactor") not in RULE_FIELDS:
-                raise UserError(f"{path}:{number}: unknown semantics {data.get('semantics')!r} (known: bigactor, actor, logical-space)")
+                raise UserError(
+                    f"{path}:{number}: unknown semantics {data.get('semantics')!r} (known: bigactor, actor, logical-space)"
+                )
             header = data
             continue
         events.append(_event(path, number, data, semantics or header.get("semantics", "bigactor")))
@@ -123,14 +127,18 @@ def _event(path: str, number: int, data: dict, semantics: str) -> Event:
     if rule is None:
         raise UserError(f"{path}:{number}: an event needs a rule")
     if rule not in table:
-        raise UserError(f"{path}:{number}: unknown rule {rule!r} for the {semantics} semantics (rules: {', '.join(table)})")
+        raise UserError(
+            f"{path}:{number}: unknown rule {rule!r} for the {semantics} semantics (rules: {', '.join(table)})"
+        )
     if "state" in data:
         _check_state(path, number, data["state"])
     for name in ("actor", "child", "to", "cmd", "query", "reaction", "event"):
         if name in data and not isinstance(data[name], str):
             raise UserError(f"{path}:{number}: {name} must be a string")
-    if "match" in data and not (isinstance(data["match"], int) or (
-            isinstance(data["match"], list) and all(isinstance(n, str) for n in data["match"]))):
+    if "match" in data and not (
+        isinstance(data["match"], int)
+        or (isinstance(data["match"], list) and all(isinstance(n, str) for n in data["match"]))
+    ):
         raise UserError(f"{path}:{number}: match must be an index or a list of node names")
     known = table[rule] | COMMON
     return Event(number, data, {k: v for k, v in data.items() if k not in known})

@@ -21,17 +21,16 @@ from dataclasses import dataclass, field
 from difflib import get_close_matches
 from functools import cache
 
+from checker.loading import StateLine
+from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
 from semantics.bigraphs.decomposition import react
-from semantics.errors import RuleError
 from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.rules import Rule, RuleTemplate
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.syntax import parse
 from semantics.bigraphs.terms import TermReader
-
-from checker.loading import StateLine
+from semantics.errors import RuleError
 
 
 @dataclass
@@ -92,7 +91,7 @@ def check_vocabulary(states: list[StateLine], model: Model) -> None:
     model whatever happened before it: the line is corrupted (the corpus's
     ``LOG_2013-05-09_22-13-50.log:2`` writes ``oom_Room`` for ``room_Room``)."""
     known = set(model.signature) | set(controls(states[0].bigraph))
-    for before, state in zip(states, states[1:]):
+    for before, state in zip(states, states[1:], strict=False):
         new = sorted(set(controls(state.bigraph)) - known)
         if not new:
             continue
@@ -112,7 +111,7 @@ def truncated_line(states: list[StateLine]) -> CorruptedLine | None:
     """The first line that writes a control token of the line before it with its first
     letters lost (``oom_Room`` for ``room_Room``): the corruption the corpus's logs show,
     found without a model."""
-    for before, state in zip(states, states[1:]):
+    for before, state in zip(states, states[1:], strict=False):
         was = controls(before.bigraph)
         for token in sorted(set(controls(state.bigraph)) - set(was)):
             whole = [u for u in sorted(was) if u.endswith(token) and u != token]
@@ -130,8 +129,17 @@ def _idle_free(b: Bigraph) -> Bigraph:
     used = frozenset(y for y in b.outer if b.points(y))
     if used == b.outer:
         return b
-    return Bigraph.trusted(b.signature, dict(b._control), dict(b._parent), dict(b._ports), b._site_parent,
-                           b.regions, used, b.edges, dict(b.inner))
+    return Bigraph.trusted(
+        b.signature,
+        dict(b._control),
+        dict(b._parent),
+        dict(b._ports),
+        b._site_parent,
+        b.regions,
+        used,
+        b.edges,
+        dict(b.inner),
+    )
 
 
 @cache
@@ -147,8 +155,11 @@ def _library(signature: Signature) -> tuple[RuleTemplate, ...]:
             found.append(_template(f"MOVE({c.name}, {d.name})", f"{cx}.$0 || {dy}.$1", f"nil || {dy}.({cx}.$0 | $1)"))
             if c.arity and d.arity:
                 joined = ",".join(["y0", *(f"x{i}" for i in range(1, c.arity))])
-                found.append(_template(f"CONNECT({c.name}, {d.name})", f"{cx}.$0 || {dy}.$1",
-                                       f"{c.name}[{joined}].$0 || {dy}.$1"))
+                found.append(
+                    _template(
+                        f"CONNECT({c.name}, {d.name})", f"{cx}.$0 || {dy}.$1", f"{c.name}[{joined}].$0 || {dy}.$1"
+                    )
+                )
     return tuple(found)
 
 
@@ -172,7 +183,7 @@ def check_state_log(states: list[StateLine], model: Model, library: bool = False
     reader = TermReader(signature, bigmc=True)
     own = [t for t in model.templates if not t.parameters and not t.uses_host]
     templates = own + list(_library(signature)) if library else own
-    for before, after in zip(states, states[1:]):
+    for before, after in zip(states, states[1:], strict=False):
         target = _idle_free(after.bigraph)
         found = None
         for rule in _rules(templates, before.bigraph, reader, model):

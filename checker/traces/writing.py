@@ -7,13 +7,11 @@ import json
 import pathlib
 from typing import Any
 
+from checker.loading import UserError
 from semantics.bigactors.configuration import ActorConfiguration
-from semantics.transitions import Path
 from semantics.bigactors.system import System
 from semantics.bigraphs.terms import format_term
-from semantics.transitions import Transition
-
-from checker.loading import UserError
+from semantics.transitions import Path, Transition
 
 
 def header(system: System, spec: str, complete: bool = True) -> dict[str, Any]:

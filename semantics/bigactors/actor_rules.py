@@ -12,11 +12,11 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from semantics.bigactors.behaviour import Send
-from semantics.bigactors.rules import Outcome, at_command, fun, new, nil, rcv
 from semantics.bigactors.configuration import Configuration, Message
+from semantics.bigactors.rules import Outcome, at_command, fun, new, nil, rcv
 from semantics.bigactors.system import System
-from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 from semantics.bigactors.values import to_json
+from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -29,7 +29,9 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         message = Message(command.to, command.value)
         target = c.replace(actors=alpha, messages=c.messages + (message,))
         event = {"rule": "snd", "actor": a, "to": command.to, "value": to_json(command.value)}
-        footprint = Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), messages=frozenset({command.to})))
+        footprint = Footprint(
+            Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), messages=frozenset({command.to}))
+        )
         yield Transition(Label(RuleName.SND, a, (str(message),)), target, event, message=message, footprint=footprint)
 
 

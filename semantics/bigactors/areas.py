@@ -24,14 +24,14 @@ import itertools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
-from semantics.bigactors.behaviour import CallDef, Control, If, Loop, Migrate, Observe, Stmt, While
-from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigactors.behaviour import CallDef, ControlCommand, If, Loop, Migrate, Observe, Stmt, While
 from semantics.bigactors.configuration import Configuration, ControlRequest, MigrateRequest, ObserveRequest
+from semantics.bigactors.system import System
+from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.decomposition import react
-from semantics.errors import RuleError
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import Query, QueryUndefined, observed_regions
-from semantics.bigactors.system import System
+from semantics.errors import RuleError
 
 
 @dataclass(frozen=True)
@@ -49,10 +49,12 @@ def program_of(system: System, c: Configuration, actor: str) -> Program:
     are its children's programs, not its own."""
     state = c.actor(actor)
     rules: set[str] = {r.command.rule for r in c.requests if r.actor == actor and isinstance(r.command, ControlRequest)}
-    queries: list[Query] = [r.command.query for r in c.requests if r.actor == actor and isinstance(r.command, ObserveRequest)]
+    queries: list[Query] = [
+        r.command.query for r in c.requests if r.actor == actor and isinstance(r.command, ObserveRequest)
+    ]
     migrates = any(r.actor == actor and isinstance(r.command, MigrateRequest) for r in c.requests)
     for stmt in _statements(system, state.continuation if state is not None else ()):
-        if isinstance(stmt, Control):
+        if isinstance(stmt, ControlCommand):
             rules.add(stmt.rule)
         elif isinstance(stmt, Observe) and stmt.query not in queries:
             queries.append(stmt.query)

@@ -17,12 +17,10 @@ fingerprints stable.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Union
 
-from semantics.errors import Position
-from semantics.bigraphs.queries import Query
 from semantics.bigactors.values import Value, show
-
+from semantics.bigraphs.queries import Query
+from semantics.errors import Position
 
 # ---- expressions ----
 
@@ -57,7 +55,7 @@ class SelfName:
 
 @dataclass(frozen=True)
 class ListE:
-    items: tuple["Expr", ...]
+    items: tuple[Expr, ...]
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -66,7 +64,7 @@ class ListE:
 
 @dataclass(frozen=True)
 class TupleE:
-    items: tuple["Expr", ...]
+    items: tuple[Expr, ...]
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -75,7 +73,7 @@ class TupleE:
 
 @dataclass(frozen=True)
 class MapE:
-    pairs: tuple[tuple["Expr", "Expr"], ...]
+    pairs: tuple[tuple[Expr, Expr], ...]
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -87,7 +85,7 @@ class Lambda:
     """``x => e``, only as an argument of ``filter``, ``map``, ``any``, ``all``."""
 
     param: str
-    body: "Expr"
+    body: Expr
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -99,7 +97,7 @@ class Apply:
     """A call of a built-in function of the host language."""
 
     function: str
-    args: tuple["Expr", ...]
+    args: tuple[Expr, ...]
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -109,8 +107,8 @@ class Apply:
 @dataclass(frozen=True)
 class BinOp:
     op: str
-    left: "Expr"
-    right: "Expr"
+    left: Expr
+    right: Expr
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -119,7 +117,7 @@ class BinOp:
 
 @dataclass(frozen=True)
 class Not:
-    operand: "Expr"
+    operand: Expr
     pos: Position | None = None
 
     def __str__(self) -> str:
@@ -128,15 +126,15 @@ class Not:
 
 @dataclass(frozen=True)
 class Index:
-    target: "Expr"
-    index: "Expr"
+    target: Expr
+    index: Expr
     pos: Position | None = None
 
     def __str__(self) -> str:
         return f"{self.target}[{self.index}]"
 
 
-Expr = Union[Lit, Var, SelfName, ListE, TupleE, MapE, Lambda, Apply, BinOp, Not, Index]
+Expr = Lit | Var | SelfName | ListE | TupleE | MapE | Lambda | Apply | BinOp | Not | Index
 
 
 # ---- statements ----
@@ -174,7 +172,7 @@ class Observe(Stmt):
 
 
 @dataclass(frozen=True, eq=False)
-class Control(Stmt):
+class ControlCommand(Stmt):
     rule: str
     args: tuple[Expr, ...]
 
@@ -193,7 +191,7 @@ class Migrate(Stmt):
         return f"migrate({self.to})"
 
 
-Command = Union[Send, Observe, Control, Migrate]
+Command = Send | Observe | ControlCommand | Migrate
 
 
 @dataclass(frozen=True, eq=False)

@@ -22,16 +22,15 @@ for the bigraph they do not have.
 from __future__ import annotations
 
 import hashlib
-from functools import wraps
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Union
+from functools import wraps
 
 from semantics.bigactors.behaviour import Stmt, next_step, unfold
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigraphs.signature import Signature
-from semantics.bigraphs.queries import Query
 from semantics.bigactors.values import Value, canonical, show
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.queries import Query
+from semantics.bigraphs.signature import Signature
 
 
 def _cached(method):
@@ -133,7 +132,7 @@ class ReadyRequest:
     value: Value
 
 
-RequestCommand = Union[SendRequest, ObserveRequest, ControlRequest, MigrateRequest, ReadyRequest]
+RequestCommand = SendRequest | ObserveRequest | ControlRequest | MigrateRequest | ReadyRequest
 
 
 @dataclass(frozen=True)
@@ -162,8 +161,13 @@ class Request:
 
     @property
     def kind(self) -> str:
-        return {SendRequest: "send", ObserveRequest: "observe", ControlRequest: "control", MigrateRequest: "migrate",
-                ReadyRequest: "ready"}[type(self.command)]
+        return {
+            SendRequest: "send",
+            ObserveRequest: "observe",
+            ControlRequest: "control",
+            MigrateRequest: "migrate",
+            ReadyRequest: "ready",
+        }[type(self.command)]
 
     def __str__(self) -> str:
         return f"({self.actor}, {self.text})"
@@ -258,9 +262,7 @@ class Configuration:
         from semantics.bigactors.behaviour import Ready
 
         return (
-            not self.messages
-            and not self.requests
-            and all(isinstance(actor.next, Ready) for _, actor in self.actors)
+            not self.messages and not self.requests and all(isinstance(actor.next, Ready) for _, actor in self.actors)
         )
 
     # -- value semantics -------------------------------------------------------------
@@ -321,12 +323,23 @@ class ActorConfiguration(Configuration):
     bigraph: Bigraph = NO_BIGRAPH
 
     @classmethod
-    def make(cls, actors: Mapping[str, Actor], hosts: Mapping[str, str], messages: Iterable[Message],
-             requests: Iterable[Request], bigraph: Bigraph = NO_BIGRAPH) -> ActorConfiguration:
+    def make(
+        cls,
+        actors: Mapping[str, Actor],
+        hosts: Mapping[str, str],
+        messages: Iterable[Message],
+        requests: Iterable[Request],
+        bigraph: Bigraph = NO_BIGRAPH,
+    ) -> ActorConfiguration:
         return cls(tuple(sorted(actors.items())), (), tuple(sorted(messages, key=Message.key)), ())
 
-    def replace(self, *, actors: Mapping[str, Actor] | None = None, messages: Iterable[Message] | None = None,
-                **_unchanged: object) -> ActorConfiguration:
+    def replace(
+        self,
+        *,
+        actors: Mapping[str, Actor] | None = None,
+        messages: Iterable[Message] | None = None,
+        **_unchanged: object,
+    ) -> ActorConfiguration:
         return ActorConfiguration(
             self.actors if actors is None else tuple(sorted(actors.items())),
             (),

@@ -46,7 +46,9 @@ def explain(system: System, c: Configuration) -> list[Refusal]:
     refusals = [o for o in found if isinstance(o, Refusal) and (o.request is None or id(o.request) not in served)]
     for a, state in c.actors:
         if isinstance(state.next, Ready) and not any(m.to == a for m in c.messages):
-            refusals.append(Refusal(RuleName.RCV, a, f"{a} at {state.next}", f"⟨{a} ⇐ v⟩ ∈ μ", f"no message for {a} in μ"))
+            refusals.append(
+                Refusal(RuleName.RCV, a, f"{a} at {state.next}", f"⟨{a} ⇐ v⟩ ∈ μ", f"no message for {a} in μ")
+            )
     unique: dict[str, Refusal] = {}
     for refusal in refusals:
         unique.setdefault(str(refusal), refusal)

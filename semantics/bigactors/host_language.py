@@ -22,9 +22,33 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from semantics.bigactors.behaviour import Apply, BinOp, Expr, Index, Lambda, ListE, Lit, MapE, Not, SelfName, TupleE, Var
+from semantics.bigactors.behaviour import (
+    Apply,
+    BinOp,
+    Expr,
+    Index,
+    Lambda,
+    ListE,
+    Lit,
+    MapE,
+    Not,
+    SelfName,
+    TupleE,
+    Var,
+)
+from semantics.bigactors.values import (
+    ActorName,
+    ControlName,
+    ListV,
+    MapV,
+    NodeName,
+    TupleV,
+    Value,
+    canonical,
+    show,
+    type_name,
+)
 from semantics.bigraphs.bigraph import Bigraph, Region
-from semantics.bigactors.values import ActorName, ControlName, ListV, MapV, NodeName, TupleV, Value, canonical, show, type_name
 
 
 class EvalError(Exception):
@@ -98,9 +122,15 @@ def _binary(expr: BinOp, env: Env, me: str, functions: Mapping) -> Value:
         if op in ("/", "%") and right == 0:
             raise EvalError(f"{show(left)} {op} 0 has no value")
         return {
-            "+": lambda: left + right, "-": lambda: left - right, "*": lambda: left * right,
-            "/": lambda: left // right, "%": lambda: left % right, "<": lambda: left < right,
-            "<=": lambda: left <= right, ">": lambda: left > right, ">=": lambda: left >= right,
+            "+": lambda: left + right,
+            "-": lambda: left - right,
+            "*": lambda: left * right,
+            "/": lambda: left // right,
+            "%": lambda: left % right,
+            "<": lambda: left < right,
+            "<=": lambda: left <= right,
+            ">": lambda: left > right,
+            ">=": lambda: left >= right,
         }[op]()
     raise EvalError(f"unknown operator {op}")  # pragma: no cover - the grammar has no other
 
@@ -162,7 +192,7 @@ def _apply(expr: Apply, env: Env, me: str, functions: Mapping) -> Value:
             return ListV(tuple(results))
         truths = [_truth(r, f"{name}()'s function") for r in results]
         if name == "filter":
-            return ListV(tuple(item for item, keep in zip(items, truths) if keep))
+            return ListV(tuple(item for item, keep in zip(items, truths, strict=False) if keep))
         return any(truths) if name == "any" else all(truths)
     return run(*(evaluate(a, env, me, functions) for a in args))
 
@@ -180,10 +210,7 @@ def _nodes(observation: Value, control: Value | None = None) -> Value:
     b = _observation(observation, "nodes")
     if control is not None and not isinstance(control, ControlName):
         raise EvalError(f"nodes()'s second argument must be a control, got {show(control)}")
-    return ListV(tuple(
-        NodeName(v) for v in sorted(b.nodes)
-        if control is None or b.control_name(v) == control.name
-    ))
+    return ListV(tuple(NodeName(v) for v in sorted(b.nodes) if control is None or b.control_name(v) == control.name))
 
 
 def _control_of(observation: Value, node: Value) -> Value:
@@ -254,4 +281,3 @@ BUILTINS: dict[str, tuple[frozenset[int], Callable[..., Value]]] = {
 }
 """Name → (accepted numbers of arguments, implementation); the higher-order ones are
 evaluated in :func:`_apply`."""
-

@@ -18,10 +18,10 @@ from dataclasses import dataclass
 
 from semantics.bigactors.behaviour import Expr
 from semantics.bigactors.configuration import Configuration
-from semantics.errors import Position
 from semantics.bigactors.host_language import BUILTINS, EvalError, evaluate
-from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
 from semantics.bigactors.values import ActorName, ListV, NodeName, Value, show, type_name
+from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
+from semantics.errors import Position
 
 CONFIGURATION_FUNCTIONS = {
     "observe": frozenset({2}),
@@ -91,13 +91,15 @@ def functions_at(c: Configuration) -> dict[str, tuple[frozenset[int], Callable]]
         return len(items) if actor is None else sum(1 for x in items if getattr(x, field) == _actor(actor, "count"))
 
     table = dict(BUILTINS)
-    table.update({
-        "observe": (CONFIGURATION_FUNCTIONS["observe"], observe),
-        "env": (CONFIGURATION_FUNCTIONS["env"], env),
-        "alive": (CONFIGURATION_FUNCTIONS["alive"], lambda a: c.actor(_actor(a, "alive")) is not None),
-        "host": (CONFIGURATION_FUNCTIONS["host"], host),
-        "pending": (CONFIGURATION_FUNCTIONS["pending"], lambda *a: count(c.requests, *a, "actor")),
-        "messages": (CONFIGURATION_FUNCTIONS["messages"], lambda *a: count(c.messages, *a, "to")),
-        "terminal": (CONFIGURATION_FUNCTIONS["terminal"], c.is_terminal),
-    })
+    table.update(
+        {
+            "observe": (CONFIGURATION_FUNCTIONS["observe"], observe),
+            "env": (CONFIGURATION_FUNCTIONS["env"], env),
+            "alive": (CONFIGURATION_FUNCTIONS["alive"], lambda a: c.actor(_actor(a, "alive")) is not None),
+            "host": (CONFIGURATION_FUNCTIONS["host"], host),
+            "pending": (CONFIGURATION_FUNCTIONS["pending"], lambda *a: count(c.requests, *a, "actor")),
+            "messages": (CONFIGURATION_FUNCTIONS["messages"], lambda *a: count(c.messages, *a, "to")),
+            "terminal": (CONFIGURATION_FUNCTIONS["terminal"], c.is_terminal),
+        }
+    )
     return table

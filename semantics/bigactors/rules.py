@@ -28,7 +28,7 @@ from semantics.bigactors.behaviour import (
     FUN_STATEMENTS,
     Assign,
     CallDef,
-    Control,
+    ControlCommand,
     If,
     Migrate,
     New,
@@ -39,7 +39,6 @@ from semantics.bigactors.behaviour import (
     Stmt,
     While,
 )
-from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigactors.configuration import (
     Actor,
     Configuration,
@@ -50,15 +49,16 @@ from semantics.bigactors.configuration import (
     Request,
     SendRequest,
 )
-from semantics.bigraphs.decomposition import Reaction, react
-from semantics.bigraphs.reactive_system import reaction_footprint
-from semantics.errors import RuleError
 from semantics.bigactors.host_language import EvalError, evaluate
+from semantics.bigactors.system import System
+from semantics.bigactors.values import ActorName, Atom, ListV, NodeName, show, to_json, type_name
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import QueryUndefined, interpret
-from semantics.bigactors.system import System
+from semantics.bigraphs.reactive_system import reaction_footprint
+from semantics.errors import RuleError
 from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
-from semantics.bigactors.values import ActorName, Atom, ListV, NodeName, show, to_json, type_name
 
 Outcome = Transition | Refusal
 
@@ -89,8 +89,12 @@ def nil(system: System, c: Configuration, only: str | None = None) -> Iterator[O
                 hosts.pop(a, None)
             dropped = frozenset({a}) if not system.keep_hosts else frozenset()
             footprint = Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), hosts=dropped))
-            yield Transition(Label(RuleName.NIL, a), c.replace(actors=alpha, hosts=hosts), {"rule": "nil", "actor": a},
-                             footprint=footprint)
+            yield Transition(
+                Label(RuleName.NIL, a),
+                c.replace(actors=alpha, hosts=hosts),
+                {"rule": "nil", "actor": a},
+                footprint=footprint,
+            )
 
 
 def fun(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -106,8 +110,13 @@ def fun(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             continue
         alpha = c.alpha
         alpha[a] = after
-        yield Transition(Label(RuleName.FUN, a), c.replace(actors=alpha), {"rule": "fun", "actor": a}, output=output,
-                         footprint=_own(a))
+        yield Transition(
+            Label(RuleName.FUN, a),
+            c.replace(actors=alpha),
+            {"rule": "fun", "actor": a},
+            output=output,
+            footprint=_own(a),
+        )
 
 
 def host_step(system: System, a: str, actor: Actor, step: Stmt) -> tuple[Actor, str | None]:
@@ -126,7 +135,7 @@ def host_step(system: System, a: str, actor: Actor, step: Stmt) -> tuple[Actor, 
     elif isinstance(step, CallDef):
         definition = system.definitions[step.name]
         values = [evaluate(arg, env, a) for arg in step.args]
-        env.update(zip(definition.params, values))
+        env.update(zip(definition.params, values, strict=False))
         continuation = definition.body + rest
     elif isinstance(step, Print):
         output = show(evaluate(step.expr, env, a))
@@ -162,10 +171,13 @@ def new(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         if c.host(a) is not None:
             hosts[child] = c.host(a)
         target = c.replace(actors=alpha, hosts=hosts)
-        footprint = Footprint(Parts(actors=frozenset({a, child}), hosts=frozenset({a})),
-                              Parts(actors=frozenset({a, child}), hosts=frozenset({child})))
-        yield Transition(Label(RuleName.NEW, a, (child,)), target, {"rule": "new", "actor": a, "child": child},
-                         footprint=footprint)
+        footprint = Footprint(
+            Parts(actors=frozenset({a, child}), hosts=frozenset({a})),
+            Parts(actors=frozenset({a, child}), hosts=frozenset({child})),
+        )
+        yield Transition(
+            Label(RuleName.NEW, a, (child,)), target, {"rule": "new", "actor": a, "child": child}, footprint=footprint
+        )
 
 
 def rcv(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -182,11 +194,16 @@ def rcv(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             env[step.var] = m.value
             alpha = c.alpha
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
-            target = c.replace(actors=alpha, messages=c.messages[:i] + c.messages[i + 1:])
+            target = c.replace(actors=alpha, messages=c.messages[:i] + c.messages[i + 1 :])
             label = Label(RuleName.RCV, a, (str(m),))
             mailbox = Parts(actors=frozenset({a}), messages=frozenset({a}))
-            yield Transition(label, target, {"rule": "rcv", "actor": a, "value": to_json(m.value)}, message=m,
-                             footprint=Footprint(mailbox, mailbox))
+            yield Transition(
+                label,
+                target,
+                {"rule": "rcv", "actor": a, "value": to_json(m.value)},
+                message=m,
+                footprint=Footprint(mailbox, mailbox),
+            )
 
 
 def _distinct(messages: list[tuple[int, Message]]) -> list[tuple[int, Message]]:
@@ -225,14 +242,20 @@ def at_command(c: Configuration, only: str | None, kinds: tuple[type, ...], rule
 
 def req(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨req : a, r⟩: a command's arguments are evaluated in E and (a, r) joins η."""
-    for found in at_command(c, only, (Send, Observe, Control, Migrate), RuleName.REQ, "the command's arguments have values"):
+    for found in at_command(
+        c, only, (Send, Observe, ControlCommand, Migrate), RuleName.REQ, "the command's arguments have values"
+    ):
         if isinstance(found, Refusal):
             yield found
             continue
         a, step, command, alpha = found
         target = c.replace(actors=alpha, requests=c.requests + (Request(a, command, str(step)),))
-        yield Transition(Label(RuleName.REQ, a, (str(step),)), target, {"rule": "req", "actor": a, "cmd": str(step)},
-                         footprint=requesting(a))
+        yield Transition(
+            Label(RuleName.REQ, a, (str(step),)),
+            target,
+            {"rule": "req", "actor": a, "cmd": str(step)},
+            footprint=requesting(a),
+        )
 
 
 def request_command(step, env, a: str):
@@ -244,7 +267,7 @@ def request_command(step, env, a: str):
         return SendRequest(to.name, evaluate(step.value, env, a))
     if isinstance(step, Observe):
         return ObserveRequest(step.query)
-    if isinstance(step, Control):
+    if isinstance(step, ControlCommand):
         return ControlRequest(step.rule, tuple(_name(evaluate(x, env, a), step.rule) for x in step.args))
     to = evaluate(step.to, env, a)
     if not isinstance(to, NodeName):
@@ -276,7 +299,7 @@ def pending_requests(c: Configuration, kind: type, only: str | None = None) -> I
 
 
 def without_request(c: Configuration, i: int) -> tuple[Request, ...]:
-    return c.requests[:i] + c.requests[i + 1:]
+    return c.requests[:i] + c.requests[i + 1 :]
 
 
 def _hosted(c: Configuration, r: Request, rule: RuleName) -> str | Refusal:
@@ -306,7 +329,9 @@ def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         label = Label(RuleName.OBS, r.actor, (str(query), show(message.value)))
         event = {"rule": "obs", "actor": r.actor, "query": str(query), "observation": to_json(message.value)}
-        yield Transition(label, target, event, served=r, message=message, footprint=observing(c, r.actor, h, observation))
+        yield Transition(
+            label, target, event, served=r, message=message, footprint=observing(c, r.actor, h, observation)
+        )
 
 
 def observing(c: Configuration, a: str, h: str, observation) -> Footprint:
@@ -349,7 +374,9 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         found = list(occurrences(c.bigraph, rule.redex, rule.literal))
         if not found:
             yield waits(
-                RuleName.CTR, r, lambda rule=rule: f"B = C ∘ R ∘ d for R = {rule.redex}",
+                RuleName.CTR,
+                r,
+                lambda rule=rule: f"B = C ∘ R ∘ d for R = {rule.redex}",
                 lambda rule=rule: why_no_occurrence(c.bigraph, rule),
             )
             continue
@@ -367,8 +394,14 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             target = c.replace(requests=without_request(c, i), bigraph=after)
             event = {"rule": "ctr", "actor": r.actor, "reaction": call, "match": k}
             reaction = Reaction(rule, occurrence)
-            yield Transition(Label(RuleName.CTR, r.actor, (call,)), target, event, served=r, reaction=reaction,
-                             footprint=reacting(c.bigraph, after, reaction, r.actor))
+            yield Transition(
+                Label(RuleName.CTR, r.actor, (call,)),
+                target,
+                event,
+                served=r,
+                reaction=reaction,
+                footprint=reacting(c.bigraph, after, reaction, r.actor),
+            )
 
 
 def why_no_occurrence(B: Bigraph, rule) -> str:
@@ -393,7 +426,9 @@ def why_no_occurrence(B: Bigraph, rule) -> str:
     for group in siblings.values():
         places = {B.parent(v) for v in group}
         if len(places) > 1:
-            return " and ".join(f"{v} is in {_where(B.parent(v))}" for v in group) + ": the redex puts them side by side"
+            return (
+                " and ".join(f"{v} is in {_where(B.parent(v))}" for v in group) + ": the redex puts them side by side"
+            )
     return f"the redex {R} does not occur in {B}"
 
 
@@ -414,7 +449,9 @@ def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[
             continue
         if not _share_link(c.bigraph, h, to):
             yield waits(
-                RuleName.MGRT, r, f"a port of {h} and a port of {to} share a link",
+                RuleName.MGRT,
+                r,
+                f"a port of {h} and a port of {to} share a link",
                 lambda h=h, to=to: _links_text(c.bigraph, h, to),
             )
             continue
@@ -422,10 +459,17 @@ def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[
         hosts[r.actor] = to
         target = c.replace(requests=without_request(c, i), hosts=hosts)
         places = frozenset({h, to})
-        reads = Parts(hosts=frozenset({r.actor}), places=places, links=_links(c.bigraph, places), requests=frozenset({r.actor}))
+        reads = Parts(
+            hosts=frozenset({r.actor}), places=places, links=_links(c.bigraph, places), requests=frozenset({r.actor})
+        )
         footprint = Footprint(reads, Parts(hosts=frozenset({r.actor}), requests=frozenset({r.actor})))
-        yield Transition(Label(RuleName.MGRT, r.actor, (to,)), target, {"rule": "mgrt", "actor": r.actor, "to": to}, served=r,
-                         footprint=footprint)
+        yield Transition(
+            Label(RuleName.MGRT, r.actor, (to,)),
+            target,
+            {"rule": "mgrt", "actor": r.actor, "to": to},
+            served=r,
+            footprint=footprint,
+        )
 
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
@@ -446,7 +490,9 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             continue
         if h != h2 and not _share_link(c.bigraph, h, h2):
             yield waits(
-                RuleName.SND, r, f"host({r.actor}) and host({to}) share a link or are equal",
+                RuleName.SND,
+                r,
+                f"host({r.actor}) and host({to}) share a link or are equal",
                 _links_text(c.bigraph, h, h2),
             )
             continue
@@ -454,11 +500,17 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         event = {"rule": "snd", "actor": r.actor, "to": to, "value": to_json(message.value)}
         places = frozenset({h, h2})
-        reads = Parts(actors=frozenset({to}), hosts=frozenset({r.actor, to}), places=places, links=_links(c.bigraph, places),
-                      requests=frozenset({r.actor}))
+        reads = Parts(
+            actors=frozenset({to}),
+            hosts=frozenset({r.actor, to}),
+            places=places,
+            links=_links(c.bigraph, places),
+            requests=frozenset({r.actor}),
+        )
         footprint = Footprint(reads, Parts(requests=frozenset({r.actor}), messages=frozenset({to})))
-        yield Transition(Label(RuleName.SND, r.actor, (str(message),)), target, event, served=r, message=message,
-                         footprint=footprint)
+        yield Transition(
+            Label(RuleName.SND, r.actor, (str(message),)), target, event, served=r, message=message, footprint=footprint
+        )
 
 
 def _own(a: str) -> Footprint:

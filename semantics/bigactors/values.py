@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
-from typing import Union
 
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.signature import Signature
@@ -51,19 +50,19 @@ class ControlName:
 
 @dataclass(frozen=True)
 class ListV:
-    items: tuple["Value", ...]
+    items: tuple[Value, ...]
 
 
 @dataclass(frozen=True)
 class TupleV:
-    items: tuple["Value", ...]
+    items: tuple[Value, ...]
 
 
 @dataclass(frozen=True)
 class MapV:
     """A map with its entries sorted by canonical key, so equal maps are equal values."""
 
-    entries: tuple[tuple["Value", "Value"], ...]
+    entries: tuple[tuple[Value, Value], ...]
 
     @classmethod
     def of(cls, pairs) -> MapV:
@@ -72,7 +71,7 @@ class MapV:
             table[canonical(key)] = (key, value)
         return cls(tuple(table[k] for k in sorted(table)))
 
-    def get(self, key: "Value") -> "Value | None":
+    def get(self, key: Value) -> Value | None:
         wanted = canonical(key)
         for k, v in self.entries:
             if canonical(k) == wanted:
@@ -80,7 +79,7 @@ class MapV:
         return None
 
 
-Value = Union[bool, int, str, Atom, NodeName, ActorName, ControlName, ListV, TupleV, MapV, Bigraph]
+Value = bool | int | str | Atom | NodeName | ActorName | ControlName | ListV | TupleV | MapV | Bigraph
 
 
 def canonical(value: Value) -> str:
@@ -136,9 +135,17 @@ def show(value: Value) -> str:
 def type_name(value: Value) -> str:
     """What kind of value it is, for error messages."""
     kinds = [
-        (bool, "a boolean"), (int, "a number"), (str, "a string"), (Atom, "an atom"),
-        (NodeName, "a node name"), (ActorName, "an actor name"), (ControlName, "a control"),
-        (ListV, "a list"), (TupleV, "a tuple"), (MapV, "a map"), (Bigraph, "a bigraph"),
+        (bool, "a boolean"),
+        (int, "a number"),
+        (str, "a string"),
+        (Atom, "an atom"),
+        (NodeName, "a node name"),
+        (ActorName, "an actor name"),
+        (ControlName, "a control"),
+        (ListV, "a list"),
+        (TupleV, "a tuple"),
+        (MapV, "a map"),
+        (Bigraph, "a bigraph"),
     ]
     for kind, name in kinds:
         if isinstance(value, kind):

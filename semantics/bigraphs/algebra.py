@@ -91,8 +91,15 @@ def identity(signature, width: int = 0, names: Iterable[str] = ()) -> Bigraph:
     """``id_⟨width, names⟩``: site j in region j, and each name linked to itself."""
     names = frozenset(names)
     return Bigraph.trusted(
-        signature, {}, {}, {}, tuple(Region(j) for j in range(width)), width, names,
-        frozenset(), {x: x for x in names},
+        signature,
+        {},
+        {},
+        {},
+        tuple(Region(j) for j in range(width)),
+        width,
+        names,
+        frozenset(),
+        {x: x for x in names},
     )
 
 
@@ -109,11 +116,11 @@ def _apart(b: Bigraph, other: Bigraph, avoid_links: frozenset[str]) -> Bigraph:
         return b
     taken = set(other.nodes) | set(b.nodes)
     node_names = {v: v for v in b.nodes}
-    for v, fresh in zip(clash, fresh_ids(taken)):
+    for v, fresh in zip(clash, fresh_ids(taken), strict=False):
         node_names[v] = fresh
     taken_links = set(avoid_links) | set(b.edges) | set(b.outer)
     edge_names = {e: e for e in b.edges}
-    for e, fresh in zip(edge_clash, fresh_names("e", taken_links)):
+    for e, fresh in zip(edge_clash, fresh_names("e", taken_links), strict=False):
         edge_names[e] = fresh
     return rename(b, node_names, edge_names)
 
@@ -124,8 +131,15 @@ def with_outer_names(b: Bigraph, names: Iterable[str]) -> Bigraph:
     if names == b.outer:
         return b
     return Bigraph.trusted(
-        b.signature, dict(b._control), dict(b._parent), dict(b._ports), b._site_parent,
-        b.regions, names, b.edges, dict(b.inner),
+        b.signature,
+        dict(b._control),
+        dict(b._parent),
+        dict(b._ports),
+        b._site_parent,
+        b.regions,
+        names,
+        b.edges,
+        dict(b.inner),
     )
 
 

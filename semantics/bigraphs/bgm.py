@@ -27,7 +27,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 from semantics.bigraphs.bigraph import Bigraph, is_anonymous
-from semantics.errors import Position, RuleError, SourceError
 from semantics.bigraphs.rules import Rule, RuleTemplate, check_template
 from semantics.bigraphs.signature import Control, Signature
 from semantics.bigraphs.syntax import (
@@ -35,8 +34,8 @@ from semantics.bigraphs.syntax import (
     ControlDecl,
     ModelTermDecl,
     NameDecl,
-    PCall,
     PBinary,
+    PCall,
     PNot,
     PPred,
     PropertyDecl,
@@ -47,6 +46,7 @@ from semantics.bigraphs.syntax import (
     parse,
 )
 from semantics.bigraphs.terms import TermReader, format_term
+from semantics.errors import Position, RuleError, SourceError
 
 
 @dataclass(frozen=True)
@@ -94,6 +94,7 @@ class Model:
         """The rule ``name(arguments)`` instantiated against ``agent`` for ``host``,
         remembered: an instantiation depends only on the controls of the nodes it
         names and on which outer names are in use (D2), so equal keys give equal rules."""
+
         def control(node: str | None) -> str | None:
             return agent.control_name(node) if node is not None and node in agent else None
 
@@ -102,7 +103,9 @@ class Model:
         found = self._uses.get(key)
         if found is None:
             try:
-                found = self.rule(name).instantiate(agent, arguments, host=host, reader=self.reader(), declared=self.names)
+                found = self.rule(name).instantiate(
+                    agent, arguments, host=host, reader=self.reader(), declared=self.names
+                )
             except RuleError as e:
                 found = e
             if len(self._uses) > 10_000:
@@ -157,8 +160,7 @@ def read_model(text: str, source: str = "<string>", *, bigmc: bool = False, firs
         known = controls.get(name)
         if known is not None and known[0] != control:
             raise SourceError(
-                f"control {name} is declared as {_declared(control)} here but as "
-                f"{_declared(known[0])} at {known[1]}",
+                f"control {name} is declared as {_declared(control)} here but as {_declared(known[0])} at {known[1]}",
                 d.pos,
             )
         controls[name] = (control, d.pos)
@@ -182,8 +184,7 @@ def read_model(text: str, source: str = "<string>", *, bigmc: bool = False, firs
         agent = built.bigraph
         if agent.sites or agent.inner:
             raise SourceError(
-                "the model term must be ground: it has "
-                + ("sites" if agent.sites else "inner names"),
+                "the model term must be ground: it has " + ("sites" if agent.sites else "inner names"),
                 terms[0].pos,
             )
         reader.ids.update({v: agent.control_name(v) for v in built.positions if v in agent and not is_anonymous(v)})
@@ -211,12 +212,26 @@ def read_model(text: str, source: str = "<string>", *, bigmc: bool = False, firs
     final = reader.signature
     if agent is not None and agent.signature != final:
         agent = Bigraph.trusted(
-            final, dict(agent._control), dict(agent._parent), dict(agent._ports),
-            agent._site_parent, agent.regions, agent.outer, agent.edges, dict(agent.inner),
+            final,
+            dict(agent._control),
+            dict(agent._parent),
+            dict(agent._ports),
+            agent._site_parent,
+            agent.regions,
+            agent.outer,
+            agent.edges,
+            dict(agent.inner),
         )
     model = Model(
-        source, final, frozenset(names), tuple(templates), agent, properties,
-        dict(reader.ids), dict(ids) if bars else {}, bigmc,
+        source,
+        final,
+        frozenset(names),
+        tuple(templates),
+        agent,
+        properties,
+        dict(reader.ids),
+        dict(ids) if bars else {},
+        bigmc,
         any(isinstance(s, CheckDecl) for s in statements),
     )
     if agent is not None:
@@ -251,14 +266,13 @@ def _check_property(expr: PropertyExpr, reader: TermReader) -> None:
         if wanted is None:
             raise SourceError(
                 f"unknown property function {expr.function}() (known: "
-                + ", ".join(f"{f}()" for f in _PROPERTY_FUNCTIONS) + ")",
+                + ", ".join(f"{f}()" for f in _PROPERTY_FUNCTIONS)
+                + ")",
                 expr.pos,
             )
         given = 0 if expr.argument is None else 1
         if given != wanted:
-            raise SourceError(
-                f"{expr.function}() takes {'a term' if wanted else 'no argument'}", expr.pos
-            )
+            raise SourceError(f"{expr.function}() takes {'a term' if wanted else 'no argument'}", expr.pos)
         if expr.argument is not None:
             reader.read(expr.argument, any_site_labels=True, unwritten_links="any")
 

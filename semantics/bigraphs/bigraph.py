@@ -24,10 +24,10 @@ the queries of §2.2 cost O(1) per step (Thm 2.1).
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from typing import NamedTuple, Union
+from typing import NamedTuple
 
-from semantics.errors import BigraphError
 from semantics.bigraphs.signature import Control, Signature, is_name
+from semantics.errors import BigraphError
 
 
 class Region(NamedTuple):
@@ -61,13 +61,13 @@ class InnerName(NamedTuple):
     name: str
 
 
-Parent = Union[str, Region]
+Parent = str | Region
 """What a node or site sits in: a node id or a region."""
 
-Place = Union[str, Site]
+Place = str | Site
 """What sits in a parent: a node id or a site."""
 
-Point = Union[Port, InnerName]
+Point = Port | InnerName
 
 
 class Interface(NamedTuple):
@@ -139,12 +139,27 @@ class Bigraph:
         ports = ports or {}
         port_table = {v: tuple(ports.get(v, ())) for v in controls}
         _validate(
-            signature, controls, parent, port_table, site_parents, regions,
-            frozenset(outer), frozenset(edges), dict(inner or {}), set(ports) - set(controls),
+            signature,
+            controls,
+            parent,
+            port_table,
+            site_parents,
+            regions,
+            frozenset(outer),
+            frozenset(edges),
+            dict(inner or {}),
+            set(ports) - set(controls),
         )
         self._setup(
-            signature, dict(controls), dict(parent), port_table, tuple(site_parents),
-            regions, frozenset(outer), frozenset(edges), dict(inner or {}),
+            signature,
+            dict(controls),
+            dict(parent),
+            port_table,
+            tuple(site_parents),
+            regions,
+            frozenset(outer),
+            frozenset(edges),
+            dict(inner or {}),
         )
 
     @classmethod
@@ -209,8 +224,14 @@ class Bigraph:
         # walks a bigraph — matching, printing — does so the same way every time.
         node_table = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
         _set(self, "_node_children", node_table)
-        _set(self, "_children", {p: node_table.get(p, ()) + tuple(site_children.get(p, ()))
-                                 for p in node_children.keys() | site_children.keys()})
+        _set(
+            self,
+            "_children",
+            {
+                p: node_table.get(p, ()) + tuple(site_children.get(p, ()))
+                for p in node_children.keys() | site_children.keys()
+            },
+        )
         _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
         _set(self, "_by_control", {c: tuple(sorted(vs)) for c, vs in by_control.items()})
         for cache in ("_canonical", "_key", "_hash", "_text"):
@@ -394,19 +415,17 @@ def _validate(
         if not is_name(name):
             raise BigraphError(f"link name {name!r} is not a valid name")
     if outer & edges:
-        raise BigraphError(
-            f"names used both as outer names and as closed edges: {', '.join(sorted(outer & edges))}"
-        )
+        raise BigraphError(f"names used both as outer names and as closed edges: {', '.join(sorted(outer & edges))}")
     links = outer | edges
     for v, links_of_v in ports.items():
         arity = signature[controls[v]].arity
         if len(links_of_v) != arity:
-            raise BigraphError(
-                f"node {v} has control {controls[v]} of arity {arity} but {len(links_of_v)} links"
-            )
+            raise BigraphError(f"node {v} has control {controls[v]} of arity {arity} but {len(links_of_v)} links")
         for i, link in enumerate(links_of_v):
             if link not in links:
-                raise BigraphError(f"port {i} of node {v} is linked to {link}, which is neither an edge nor an outer name")
+                raise BigraphError(
+                    f"port {i} of node {v} is linked to {link}, which is neither an edge nor an outer name"
+                )
     for x, link in inner.items():
         if link not in links:
             raise BigraphError(f"inner name {x} is linked to {link}, which is neither an edge nor an outer name")
@@ -436,7 +455,7 @@ def _validate(
         p: Parent = v
         while isinstance(p, str) and p not in settled:
             if p in on_chain:
-                cycle = chain[chain.index(p):] + [p]
+                cycle = chain[chain.index(p) :] + [p]
                 raise BigraphError("the parent map has a cycle: " + " → ".join(cycle))
             chain.append(p)
             on_chain.add(p)

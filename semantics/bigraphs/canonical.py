@@ -113,8 +113,7 @@ def _exact_key(b: Bigraph) -> tuple | None:
 
 def _compute(b: Bigraph) -> Canonical:
     edge_color = {
-        e: _h("edge", tuple(sorted(p.name for p in b.points(e) if isinstance(p, InnerName))))
-        for e in b.edges
+        e: _h("edge", tuple(sorted(p.name for p in b.points(e) if isinstance(p, InnerName)))) for e in b.edges
     }
     classes = len(set(edge_color.values()))
     order = [v for i in range(b.regions) for v in b.descendants(Region(i)) if isinstance(v, str)]
@@ -134,12 +133,16 @@ def _compute(b: Bigraph) -> Canonical:
             break
         edge_color, classes = refined, len(set(refined.values()))
     regions = tuple(
-        _h("region", tuple(sorted(_token(c, subtree) for c in b.children(Region(i)))))
-        for i in range(b.regions)
+        _h("region", tuple(sorted(_token(c, subtree) for c in b.children(Region(i))))) for i in range(b.regions)
     )
     inner = tuple(sorted((x, _link_token(b, link, edge_color)) for x, link in b.inner.items()))
     digest = _h(
-        "bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), inner,
+        "bigraph",
+        b.regions,
+        b.sites,
+        regions,
+        tuple(sorted(b.outer)),
+        inner,
         tuple(sorted(edge_color.values())),
     )
     return Canonical(digest.hex(), int.from_bytes(digest[:8], "big"), subtree, edge_color)
@@ -199,9 +202,7 @@ def equal(a: Bigraph, b: Bigraph) -> bool:
     return _vf2(a, b, ca, cb)
 
 
-def _propose(
-    a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical
-) -> tuple[dict[str, str], dict[str, str]] | None:
+def _propose(a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical) -> tuple[dict[str, str], dict[str, str]] | None:
     """Pair nodes top-down by equal subtree hash (ties in sorted order), and edges by
     the ports the node pairing puts on them.  None if no such pairing exists."""
     node_map: dict[str, str] = {}
@@ -219,12 +220,12 @@ def _propose(
         for key, sources in groups.items():
             if len(sources) != len(targets[key]):
                 return None
-            for v, w in zip(sources, targets[key]):
+            for v, w in zip(sources, targets[key], strict=False):
                 node_map[v] = w
                 stack.append((v, w))
     edge_map: dict[str, str] = {}
     for v, w in node_map.items():
-        for la, lb in zip(a.ports(v), b.ports(w)):
+        for la, lb in zip(a.ports(v), b.ports(w), strict=False):
             if la in a.edges:
                 if edge_map.setdefault(la, lb) != lb:
                     return None
@@ -259,9 +260,7 @@ def _verify(a: Bigraph, b: Bigraph, node_map: dict[str, str], edge_map: dict[str
 
 
 def _vf2(a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical) -> bool:
-    matcher = DiGraphMatcher(
-        _graph(a, ca), _graph(b, cb), node_match=lambda x, y: x["label"] == y["label"]
-    )
+    matcher = DiGraphMatcher(_graph(a, ca), _graph(b, cb), node_match=lambda x, y: x["label"] == y["label"])
     return matcher.is_isomorphic()
 
 

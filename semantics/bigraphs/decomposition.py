@@ -23,9 +23,9 @@ from dataclasses import dataclass
 
 from semantics.bigraphs.algebra import compose, fresh_ids, fresh_names, identity, rename, tensor, with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, is_anonymous
-from semantics.errors import RuleError
 from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.rules import Rule
+from semantics.errors import RuleError
 
 
 @dataclass(frozen=True)
@@ -115,7 +115,7 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     for k, j in enumerate(rule.eta):
         for root in occurrence.parameters[j]:
             parent[root] = place(R1.site_parent(k))
-    edges = {e: name for e, name in zip(sorted(R1.edges), fresh_names("r", B.edges | B.outer))}
+    edges = {e: name for e, name in zip(sorted(R1.edges), fresh_names("r", B.edges | B.outer), strict=False)}
     for v1 in R1.nodes:
         w = identities[v1]
         controls[w] = R1.control_name(v1)
@@ -123,8 +123,15 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         ports[w] = tuple(edges[l] if l in edges else occurrence.links[l] for l in R1.ports(v1))
     reactum_edges = frozenset(edges.values())
     return Bigraph.trusted(
-        B.signature, controls, parent, ports, (), B.regions, B.outer,
-        (B.edges - set(occurrence.edges.values())) | reactum_edges, {},
+        B.signature,
+        controls,
+        parent,
+        ports,
+        (),
+        B.regions,
+        B.outer,
+        (B.edges - set(occurrence.edges.values())) | reactum_edges,
+        {},
     )
 
 
@@ -149,8 +156,11 @@ def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: s
         )
     fresh = fresh_ids(agent.nodes)
     return {
-        v: occurrence.nodes[rule.correspondence[v]] if v in rule.correspondence
-        else next(fresh) if is_anonymous(v) else v
+        v: occurrence.nodes[rule.correspondence[v]]
+        if v in rule.correspondence
+        else next(fresh)
+        if is_anonymous(v)
+        else v
         for v in rule.reactum.nodes
     }
 
@@ -202,4 +212,3 @@ def _parameter(B: Bigraph, parameters: list[frozenset[Place]], z_names: dict[str
                     parent[p] = B.parent(p)
     used = frozenset(l for ls in ports.values() for l in ls)
     return Bigraph.trusted(B.signature, controls, parent, ports, (), len(parameters), used, frozenset(), {})
-

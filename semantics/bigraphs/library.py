@@ -27,10 +27,10 @@ from dataclasses import dataclass
 from functools import cache
 
 from semantics.bigraphs.bigraph import Bigraph
-from semantics.errors import RuleError
 from semantics.bigraphs.rules import HOST, Rule, RuleTemplate
 from semantics.bigraphs.syntax import parse
 from semantics.bigraphs.terms import TermReader
+from semantics.errors import RuleError
 
 
 @cache
@@ -85,7 +85,9 @@ class LibraryRule:
         if target in agent:
             theirs = [f"y{i}" for i in range(agent.control(target).arity)]
             if not theirs:
-                raise RuleError(f"CONNECT_HOST_TO({target}): {target} is a {agent.control_name(target)}, which has no port")
+                raise RuleError(
+                    f"CONNECT_HOST_TO({target}): {target} is a {agent.control_name(target)}, which has no port"
+                )
             joined = [theirs[0], *mine[1:]]
             return (
                 f"{HOST}[{','.join(mine)}].$0 || w[{','.join(theirs)}].$1 -> "

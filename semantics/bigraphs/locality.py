@@ -63,7 +63,9 @@ def changed_places(rule: Rule, occurrence: Occurrence) -> frozenset[Parent]:
             continue
         for i in range(len(R.ports(v))):
             was = partners(R, R.link(v, i), lambda u: f[u])
-            now = partners(R1, R1.link(v1, i), lambda u: f[rule.correspondence[u]] if u in rule.correspondence else ("new", u))
+            now = partners(
+                R1, R1.link(v1, i), lambda u: f[rule.correspondence[u]] if u in rule.correspondence else ("new", u)
+            )
             if was != now:
                 changed.add(f[v])
                 break
@@ -84,7 +86,7 @@ def changed_places(rule: Rule, occurrence: Occurrence) -> frozenset[Parent]:
 
 
 @dataclass(frozen=True)
-class Verdict:
+class LocalityVerdict:
     """Whether a reaction is local for a host, and why, in words."""
 
     holds: bool
@@ -101,13 +103,15 @@ class Locality:
     queries: Sequence[Query] = ()
     everywhere: bool = False
 
-    def check(self, rule: Rule, occurrence: Occurrence, agent: Bigraph, host: str) -> Verdict:
+    def check(self, rule: Rule, occurrence: Occurrence, agent: Bigraph, host: str) -> LocalityVerdict:
         if self.everywhere:
-            return Verdict(True, f"{host}'s bigActor may control everywhere (locality everywhere)")
+            return LocalityVerdict(True, f"{host}'s bigActor may control everywhere (locality everywhere)")
         if not self.queries:
             if host in occurrence.image:
-                return Verdict(True, f"{host} is a node of the redex of {rule.label}")
-            return Verdict(False, f"{rule.label} is not local to {host}: {host} is not a node of its redex (Remark 3.4)")
+                return LocalityVerdict(True, f"{host} is a node of the redex of {rule.label}")
+            return LocalityVerdict(
+                False, f"{rule.label} is not local to {host}: {host} is not a node of its redex (Remark 3.4)"
+            )
         changed = changed_places(rule, occurrence)
         shown = ", ".join(sorted(_show(p) for p in changed)) or "nothing"
         reasons = []
@@ -119,9 +123,9 @@ class Locality:
                 continue
             outside = sorted(_show(p) for p in changed if p not in observed)
             if not outside:
-                return Verdict(True, f"{rule.label} changes {shown}, all observed by {query} at {host}")
+                return LocalityVerdict(True, f"{rule.label} changes {shown}, all observed by {query} at {host}")
             reasons.append(f"{query} at {host} does not observe {', '.join(outside)}")
-        return Verdict(False, f"{rule.label} changes {shown}, but " + "; ".join(reasons))
+        return LocalityVerdict(False, f"{rule.label} changes {shown}, but " + "; ".join(reasons))
 
 
 def _show(place: Parent) -> str:

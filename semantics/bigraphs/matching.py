@@ -85,9 +85,7 @@ class _Matcher:
         self.B = agent
         self.R = redex
         self.literal = literal
-        self.order = [
-            v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)
-        ]
+        self.order = [v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)]
         self.f: dict[str, str] = {}
         self.used: set[str] = set()
         self.places: list[Parent | None] = [None] * redex.regions
@@ -141,7 +139,7 @@ class _Matcher:
             fixed_place = isinstance(parent, Region) and self.places[parent.index] is None
             if fixed_place:
                 self.places[parent.index] = self.B.parent(w)
-            if all(self._bind(lr, lb, trail) for lr, lb in zip(self.R.ports(v), self.B.ports(w))):
+            if all(self._bind(lr, lb, trail) for lr, lb in zip(self.R.ports(v), self.B.ports(w), strict=False)):
                 self.f[v] = w
                 self.used.add(w)
                 yield from self._assign(k + 1)
@@ -235,9 +233,11 @@ class _Matcher:
             candidates = [places[i]]
         for place in candidates:
             holding = pinned | {place, *B.ancestors(place)}
-            free = [
-                c for c in B.children(place) if c not in image and c not in taken and c not in holding
-            ] if sites else []
+            free = (
+                [c for c in B.children(place) if c not in image and c not in taken and c not in holding]
+                if sites
+                else []
+            )
             for dealt in _deal(free, sites, keep_some=True):
                 for j, ps in dealt.items():
                     parameters[j].extend(ps)
@@ -246,7 +246,7 @@ class _Matcher:
                 yield from self._regions(i + 1, places, parameters, image, holding)
                 places[i] = chosen
                 for j, ps in dealt.items():
-                    del parameters[j][len(parameters[j]) - len(ps):]
+                    del parameters[j][len(parameters[j]) - len(ps) :]
 
     def _context_place(self, place: Parent, image: set[str], inside: set[Place]) -> bool:
         """A place of C (not in the redex, not in a parameter) where reaction may happen."""
@@ -268,7 +268,7 @@ def _deal(items: list[Place], sites: list[int], keep_some: bool) -> Iterator[dic
     slots: list[int | None] = [*sites, None] if keep_some else list(sites)
     for choice in itertools.product(slots, repeat=len(items)):
         dealt: dict[int, list[Place]] = {j: [] for j in sites}
-        for item, j in zip(items, choice):
+        for item, j in zip(items, choice, strict=False):
             if j is not None:
                 dealt[j].append(item)
         yield dealt

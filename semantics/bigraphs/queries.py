@@ -29,7 +29,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
-from typing import Union
 
 from lark import Lark, Transformer
 
@@ -48,7 +47,7 @@ class Host:
 
 @dataclass(frozen=True)
 class ParentOf:
-    node: "NodeQuery"
+    node: NodeQuery
 
     def __str__(self) -> str:
         return f"PARENT({self.node})"
@@ -56,7 +55,7 @@ class ParentOf:
 
 @dataclass(frozen=True)
 class ChildrenOf:
-    node: "NodeQuery"
+    node: NodeQuery
 
     def __str__(self) -> str:
         return f"CHILDREN({self.node})"
@@ -64,7 +63,7 @@ class ChildrenOf:
 
 @dataclass(frozen=True)
 class LinkedTo:
-    node: "NodeQuery"
+    node: NodeQuery
 
     def __str__(self) -> str:
         return f"LINKED_TO({self.node})"
@@ -72,16 +71,16 @@ class LinkedTo:
 
 @dataclass(frozen=True)
 class HostedAt:
-    query: "Query"
+    query: Query
 
     def __str__(self) -> str:
         return f"HOSTED_AT({self.query})"
 
 
-NodeQuery = Union[Host, ParentOf]
-Query = Union[Host, ParentOf, ChildrenOf, LinkedTo, HostedAt]
+NodeQuery = Host | ParentOf
+Query = Host | ParentOf | ChildrenOf | LinkedTo | HostedAt
 
-Observation = Union[Bigraph, tuple[str, ...]]
+Observation = Bigraph | tuple[str, ...]
 """What a query gives: a bigraph, or (``HOSTED_AT``) the names of bigActors."""
 
 
@@ -154,9 +153,7 @@ def observed_regions(query: Query, B: Bigraph, host: str) -> list[tuple[Parent, 
     n = observed_node(query.node, B, host)
     if isinstance(query, ChildrenOf):
         return [(n, list(B.node_children(n)))]
-    linked = sorted(
-        {p.node for link in B.ports(n) for p in B.points(link) if isinstance(p, Port) and p.node != n}
-    )
+    linked = sorted({p.node for link in B.ports(n) for p in B.points(link) if isinstance(p, Port) and p.node != n})
     return [(B.parent(v), [v]) for v in linked]
 
 

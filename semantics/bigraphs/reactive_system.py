@@ -27,7 +27,9 @@ def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> F
     changed = changed_places(reaction.rule, occurrence)
     read = occurrence.image | frozenset(occurrence.places) | changed
     links = frozenset(occurrence.links.values()) | frozenset(occurrence.edges.values())
-    written = frozenset(link for b in (before, after) for n in changed if isinstance(n, str) and n in b for link in b.ports(n))
+    written = frozenset(
+        link for b in (before, after) for n in changed if isinstance(n, str) and n in b for link in b.ports(n)
+    )
     return Footprint(Parts(places=read, links=links | written), Parts(places=changed, links=written))
 
 
@@ -47,7 +49,9 @@ class ReactiveSystem:
         return [self.agent]
 
     def rules(self, b: Bigraph) -> list[Rule]:
-        return [self.system.use(t.name, (), b, None) for t in self.system.templates if not t.parameters and not t.uses_host]
+        return [
+            self.system.use(t.name, (), b, None) for t in self.system.templates if not t.parameters and not t.uses_host
+        ]
 
     def transitions(self, b: Bigraph) -> list[Transition[Bigraph]]:
         found = []
@@ -64,8 +68,15 @@ class ReactiveSystem:
                     continue
                 seen.add(key)
                 reaction = Reaction(rule, occurrence)
-                found.append(Transition(Label(RuleName.REACT, "", (rule.name,)), after, {"rule": rule.name, "match": k},
-                                        reaction=reaction, footprint=reaction_footprint(b, after, reaction)))
+                found.append(
+                    Transition(
+                        Label(RuleName.REACT, "", (rule.name,)),
+                        after,
+                        {"rule": rule.name, "match": k},
+                        reaction=reaction,
+                        footprint=reaction_footprint(b, after, reaction),
+                    )
+                )
         return found
 
     def explain(self, b: Bigraph) -> list[Refusal]:

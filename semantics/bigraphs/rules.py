@@ -34,9 +34,9 @@ from dataclasses import dataclass
 
 from semantics.bigraphs.algebra import with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, is_anonymous
-from semantics.errors import Position, RuleError, SourceError
 from semantics.bigraphs.syntax import Closure, Merge, NodeTerm, Regions, SiteTerm, Term
 from semantics.bigraphs.terms import Reference, TermReader
+from semantics.errors import Position, RuleError, SourceError
 
 HOST = "HOST"
 
@@ -77,7 +77,9 @@ class RuleTemplate:
 
     @property
     def uses_host(self) -> bool:
-        return any(n.name == HOST and n.control is None for n in template_nodes(self.redex) + template_nodes(self.reactum))
+        return any(
+            n.name == HOST and n.control is None for n in template_nodes(self.redex) + template_nodes(self.reactum)
+        )
 
     @property
     def link_parameters(self) -> frozenset[str]:
@@ -111,10 +113,10 @@ class RuleTemplate:
             )
         reader = reader or TermReader(agent.signature)
         references: dict[str, Reference] = {}
-        for parameter, argument in zip(self.parameters, arguments):
+        for parameter, argument in zip(self.parameters, arguments, strict=False):
             references[parameter] = Reference(argument, _control_in(agent, argument))
         # A parameter written where a link goes stands for a link name.
-        links = dict(zip(self.parameters, arguments))
+        links = dict(zip(self.parameters, arguments, strict=False))
         if self.uses_host:
             if host is None:
                 raise RuleError(f"{self.signature_text()} uses HOST, but no host is given")
@@ -126,11 +128,15 @@ class RuleTemplate:
         literal = frozenset(declared) | frozenset(y for y in agent.outer if agent.points(y))
         try:
             redex, reactum = (
-                reader.read(side, references=references, any_site_labels=True, unwritten_links="keep", link_arguments=links)
+                reader.read(
+                    side, references=references, any_site_labels=True, unwritten_links="keep", link_arguments=links
+                )
                 for side in (self.redex, self.reactum)
             )
         except SourceError as e:
-            raise RuleError(f"{self.signature_text()}: {e.message}" + (f" (at {e.position})" if e.position else "")) from None
+            raise RuleError(
+                f"{self.signature_text()}: {e.message}" + (f" (at {e.position})" if e.position else "")
+            ) from None
         return _concrete(self, tuple(arguments), redex, reactum, literal)
 
 
@@ -244,4 +250,3 @@ def check_template(template: RuleTemplate, reader: TermReader) -> None:
             f"reactum {_region_count(template.reactum)}",
             template.position,
         )
-

@@ -59,8 +59,7 @@ class Signature(Mapping[str, Control]):
             known = table.get(control.name)
             if known is not None and known != control:
                 raise BigraphError(
-                    f"control {control.name} declared twice: as {describe(known)} "
-                    f"and as {describe(control)}"
+                    f"control {control.name} declared twice: as {describe(known)} and as {describe(control)}"
                 )
             table[control.name] = control
         self._controls = dict(sorted(table.items()))

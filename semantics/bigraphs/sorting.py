@@ -26,7 +26,7 @@ def _sorts(sorts: Iterable[str]) -> str:
 
 @dataclass(frozen=True)
 class Atomic:
-    """"an s-node is atomic": nodes of these sorts have no children."""
+    """ "an s-node is atomic": nodes of these sorts have no children."""
 
     sorts: frozenset[str]
 
@@ -38,8 +38,8 @@ class Atomic:
 
 
 @dataclass(frozen=True)
-class ChildrenOf:
-    """"all children of an s-node have sort w, p or b"."""
+class MayContain:
+    """ "all children of an s-node have sort w, p or b"."""
 
     parents: frozenset[str]
     allowed: frozenset[str]
@@ -53,8 +53,8 @@ class ChildrenOf:
 
 
 @dataclass(frozen=True)
-class ParentsOf:
-    """"Uav nodes can only be nested inside Loc nodes" (``root``: or in a region)."""
+class MayBeIn:
+    """ "Uav nodes can only be nested inside Loc nodes" (``root``: or in a region)."""
 
     children: frozenset[str]
     allowed: frozenset[str]
@@ -71,8 +71,8 @@ class ParentsOf:
 
 
 @dataclass(frozen=True)
-class LinkedTo:
-    """"Auv nodes are connected to only one Vessel node": each node of ``sorts`` shares a
+class MustLink:
+    """ "Auv nodes are connected to only one Vessel node": each node of ``sorts`` shares a
     link with exactly ``count`` nodes of sort ``target``."""
 
     sorts: frozenset[str]
@@ -88,7 +88,7 @@ class LinkedTo:
         return f"a {_sorts(self.sorts)}-node is linked to exactly {self.count} {self.target}-node{'s' if self.count != 1 else ''}"
 
 
-FormationRule = Atomic | ChildrenOf | ParentsOf | LinkedTo
+FormationRule = Atomic | MayContain | MayBeIn | MustLink
 
 
 class PlaceSorting:
@@ -121,22 +121,30 @@ class PlaceSorting:
             for rule in self.rules:
                 if isinstance(rule, Atomic) and sort in rule.sorts and b.children(v):
                     found.append(f"node {v} (sort {sort}) breaks '{rule}': it has the child {_first(b.children(v))}")
-                elif isinstance(rule, ChildrenOf) and sort in rule.parents:
+                elif isinstance(rule, MayContain) and sort in rule.parents:
                     for c in children:
                         if self.sort(b, c) not in rule.allowed:
-                            found.append(f"node {v} (sort {sort}) breaks '{rule}': its child {c} has sort {self.sort(b, c)}")
-                elif isinstance(rule, ParentsOf) and sort in rule.children:
+                            found.append(
+                                f"node {v} (sort {sort}) breaks '{rule}': its child {c} has sort {self.sort(b, c)}"
+                            )
+                elif isinstance(rule, MayBeIn) and sort in rule.children:
                     p = b.parent(v)
                     if isinstance(p, Region):
                         if not rule.root:
                             found.append(f"node {v} (sort {sort}) breaks '{rule}': it is in region {p.index}")
                     elif self.sort(b, p) not in rule.allowed:
-                        found.append(f"node {v} (sort {sort}) breaks '{rule}': it is inside {p}, of sort {self.sort(b, p)}")
-                elif isinstance(rule, LinkedTo) and sort in rule.sorts:
-                    partners = sorted({
-                        p.node for link in b.ports(v) for p in b.points(link)
-                        if isinstance(p, Port) and p.node != v and self.sort(b, p.node) == rule.target
-                    })
+                        found.append(
+                            f"node {v} (sort {sort}) breaks '{rule}': it is inside {p}, of sort {self.sort(b, p)}"
+                        )
+                elif isinstance(rule, MustLink) and sort in rule.sorts:
+                    partners = sorted(
+                        {
+                            p.node
+                            for link in b.ports(v)
+                            for p in b.points(link)
+                            if isinstance(p, Port) and p.node != v and self.sort(b, p.node) == rule.target
+                        }
+                    )
                     if len(partners) != rule.count:
                         linked = ", ".join(partners) if partners else "none"
                         found.append(f"node {v} (sort {sort}) breaks '{rule}': it is linked to {linked}")

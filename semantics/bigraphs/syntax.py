@@ -10,13 +10,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
-from typing import Union
 
 from lark import Lark, Token, Transformer, UnexpectedInput, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedToken, VisitError
 
 from semantics.errors import Position, SourceError
-
 
 IDLE = "-"
 """An unlinked port in a link list (never a name, so it cannot be confused with one)."""
@@ -31,7 +29,7 @@ class NodeTerm:
     name: str
     control: str | None
     links: tuple[str, ...] | None
-    body: "Term | None"
+    body: Term | None
     pos: Position
 
 
@@ -64,7 +62,7 @@ class WiringTerm:
 class Merge:
     """``A | B | …`` inside one region."""
 
-    items: tuple["Term", ...]
+    items: tuple[Term, ...]
     pos: Position
 
 
@@ -72,7 +70,7 @@ class Merge:
 class Regions:
     """``A || B || …``."""
 
-    items: tuple["Term", ...]
+    items: tuple[Term, ...]
     pos: Position
 
 
@@ -81,11 +79,11 @@ class Closure:
     """``/e /f T``: the names e, f of T become closed edges."""
 
     names: tuple[str, ...]
-    body: "Term"
+    body: Term
     pos: Position
 
 
-Term = Union[NodeTerm, SiteTerm, NilTerm, EmptyTerm, WiringTerm, Merge, Regions, Closure]
+Term = NodeTerm | SiteTerm | NilTerm | EmptyTerm | WiringTerm | Merge | Regions | Closure
 
 
 # ---- model files ----
@@ -124,7 +122,7 @@ class ModelTermDecl:
 @dataclass(frozen=True)
 class PropertyDecl:
     name: str
-    expr: "PropertyExpr"
+    expr: PropertyExpr
     pos: Position
 
 
@@ -133,7 +131,7 @@ class CheckDecl:
     pos: Position
 
 
-Statement = Union[ControlDecl, NameDecl, RuleDecl, ModelTermDecl, PropertyDecl, CheckDecl]
+Statement = ControlDecl | NameDecl | RuleDecl | ModelTermDecl | PropertyDecl | CheckDecl
 
 
 # ---- property expressions (BigMC) ----
@@ -165,7 +163,7 @@ class PInt:
 
 @dataclass(frozen=True)
 class PNot:
-    operand: "PropertyExpr"
+    operand: PropertyExpr
     pos: Position
 
 
@@ -174,12 +172,12 @@ class PBinary:
     """``a || b``, ``a && b``, or a comparison ``a < b`` (op is the operator text)."""
 
     op: str
-    left: "PropertyExpr"
-    right: "PropertyExpr"
+    left: PropertyExpr
+    right: PropertyExpr
     pos: Position
 
 
-PropertyExpr = Union[PCall, PPred, PInt, PNot, PBinary]
+PropertyExpr = PCall | PPred | PInt | PNot | PBinary
 
 
 # ---- the parser ----
@@ -464,7 +462,7 @@ def format_syntax(term: Term) -> str:
     raise AssertionError(term)  # pragma: no cover
 
 
-def format_property(expr: "PropertyExpr") -> str:
+def format_property(expr: PropertyExpr) -> str:
     """A BigMC property expression, fully parenthesised where it nests."""
     if isinstance(expr, PCall):
         return f"{expr.function}({format_syntax(expr.argument) if expr.argument is not None else ''})"

@@ -29,7 +29,6 @@ from dataclasses import dataclass, field
 
 from semantics.bigraphs.algebra import fresh_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region, Site, is_anonymous
-from semantics.errors import BigraphError, Position, SourceError
 from semantics.bigraphs.signature import Control, Signature, is_name
 from semantics.bigraphs.syntax import (
     IDLE,
@@ -44,6 +43,7 @@ from semantics.bigraphs.syntax import (
     WiringTerm,
     parse,
 )
+from semantics.errors import BigraphError, Position, SourceError
 
 
 @dataclass(frozen=True)
@@ -119,9 +119,7 @@ class TermReader:
 
     # -- D1 ------------------------------------------------------------------------
 
-    def resolve(
-        self, node: NodeTerm, references: Mapping[str, Reference]
-    ) -> tuple[str | None, str]:
+    def resolve(self, node: NodeTerm, references: Mapping[str, Reference]) -> tuple[str | None, str]:
         """(the node's id, or None for an anonymous node; its control)."""
         name = node.name
         if name in references:
@@ -148,9 +146,7 @@ class TermReader:
             if is_name(ident) and is_name(control) and (control in self._controls or self.inferring):
                 return ident, control
         known = "a declared control" if not self.inferring else "of the form id:Control or id_Control"
-        raise SourceError(
-            f"{name} is not {known}, nor a node this term can name; write id:Control", node.pos
-        )
+        raise SourceError(f"{name} is not {known}, nor a node this term can name; write id:Control", node.pos)
 
     def control_for(self, name: str, links: int | None, pos: Position) -> Control:
         """The control ``name`` used with ``links`` links (None: not written)."""
@@ -207,9 +203,7 @@ class _Build:
         if not any_labels and labels != list(range(len(labels))):
             missing = sorted(set(range(max(labels) + 1)) - set(labels))
             _, pos = self.sites[max(labels)]
-            raise SourceError(
-                f"the sites of a bigraph are numbered from $0: ${missing[0]} is missing", pos
-            )
+            raise SourceError(f"the sites of a bigraph are numbered from $0: ${missing[0]} is missing", pos)
         site_labels = {label: j for j, label in enumerate(labels)}
         try:
             bigraph = Bigraph(
@@ -284,17 +278,13 @@ class _Build:
     def node(self, term: NodeTerm, parent: Parent) -> None:
         ident, control_name = self.reader.resolve(term, self.references)
         links_given = None if term.links is None else len(term.links)
-        keep = term.links is None and (
-            self.unwritten == "any" or (ident is not None and self.unwritten == "keep")
-        )
+        keep = term.links is None and (self.unwritten == "any" or (ident is not None and self.unwritten == "keep"))
         control = self.reader.control_for(control_name, None if keep else links_given, term.pos)
         if ident is None:
             ident = f"#{len(self.anonymous)}"
             self.anonymous.append(ident)
         elif ident in self.controls:
-            raise SourceError(
-                f"node {ident} occurs twice (first at {self.positions[ident]})", term.pos
-            )
+            raise SourceError(f"node {ident} occurs twice (first at {self.positions[ident]})", term.pos)
         elif not is_name(ident):
             raise SourceError(f"{ident!r} is not a valid node id", term.pos)
         self.controls[ident] = control.name

@@ -23,11 +23,16 @@ class SpatialConfiguration(Configuration):
     physical: PhysicalModel = field(default_factory=PhysicalModel)
     beta: tuple[tuple[str, str], ...] = ()
 
-    def replace(self, *, physical: PhysicalModel | None = None, beta: Mapping[str, str] | None = None,
-                **parts) -> SpatialConfiguration:
+    def replace(
+        self, *, physical: PhysicalModel | None = None, beta: Mapping[str, str] | None = None, **parts
+    ) -> SpatialConfiguration:
         base = Configuration.replace(self, **parts)
         return SpatialConfiguration(
-            base.actors, base.hosts, base.messages, base.requests, base.bigraph,
+            base.actors,
+            base.hosts,
+            base.messages,
+            base.requests,
+            base.bigraph,
             physical=self.physical if physical is None else physical,
             beta=self.beta if beta is None else tuple(sorted(beta.items())),
         )

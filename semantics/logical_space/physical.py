@@ -140,8 +140,11 @@ class PhysicalModel:
             # the regions that totally contain l ("within": l has no point outside them
             # and shares an interior point with them)
             around = [regions[k] for k in tree.query(l.geometry, predicate="within")]
-            around = [r for r in around if r.name != l.name
-                      and not (l.is_region and l.geometry.equals(r.geometry) and l.name < r.name)]
+            around = [
+                r
+                for r in around
+                if r.name != l.name and not (l.is_region and l.geometry.equals(r.geometry) and l.name < r.name)
+            ]
             found[l.name] = min(around, key=lambda r: (r.geometry.area, r.name)).name if around else None
         return found
 
@@ -153,10 +156,13 @@ class PhysicalModel:
         """Pairs of regions that overlap without one containing the other: §5.3 forbids
         them (parent_P would not be a tree)."""
         regions, tree = self._regions
-        return sorted({
-            tuple(sorted((a.name, regions[k].name)))
-            for a in regions for k in tree.query(a.geometry, predicate="overlaps")
-        })
+        return sorted(
+            {
+                tuple(sorted((a.name, regions[k].name)))
+                for a in regions
+                for k in tree.query(a.geometry, predicate="overlaps")
+            }
+        )
 
     def parent_pairs(self) -> frozenset[tuple[str, str]]:
         return self._pairs[0]
@@ -166,8 +172,10 @@ class PhysicalModel:
 
     @cached_property
     def _pairs(self) -> tuple[frozenset, frozenset]:
-        return (frozenset((child, p) for child, p in self.parents.items() if p is not None),
-                frozenset((c.name, p) for c in self.connections for p in c.locations))
+        return (
+            frozenset((child, p) for child, p in self.parents.items() if p is not None),
+            frozenset((c.name, p) for c in self.connections for p in c.locations),
+        )
 
     def with_location(self, location: Location) -> PhysicalModel:
         """P with ``location`` added or replaced (an environment event, an actuation)."""
@@ -175,8 +183,9 @@ class PhysicalModel:
         return PhysicalModel.make([*others, location], self.connections)
 
     def without(self, name: str) -> PhysicalModel:
-        return PhysicalModel.make([l for l in self.locations if l.name != name],
-                                  [c for c in self.connections if c.name != name])
+        return PhysicalModel.make(
+            [l for l in self.locations if l.name != name], [c for c in self.connections if c.name != name]
+        )
 
     def with_connection(self, connection: Connection) -> PhysicalModel:
         others = [c for c in self.connections if c.name != connection.name]

@@ -23,7 +23,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import replace
 
-from semantics.bigactors.behaviour import Control, Observe, Ready
+from semantics.bigactors.behaviour import ControlCommand, Observe, Ready
+from semantics.bigactors.configuration import Actor, ControlRequest, Message, ObserveRequest, ReadyRequest, Request
 from semantics.bigactors.rules import (
     actors_of,
     at_command,
@@ -37,14 +38,13 @@ from semantics.bigactors.rules import (
     without_request,
 )
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
-from semantics.bigactors.configuration import Actor, ControlRequest, Message, ObserveRequest, ReadyRequest, Request
 from semantics.bigraphs.decomposition import Reaction, react
-from semantics.errors import BigraphError, RuleError
 from semantics.bigraphs.matching import Occurrence, occurrences
-from semantics.logical_space.physical import PhysicalModel
 from semantics.bigraphs.queries import QueryUndefined, interpret
-from semantics.logical_space.spatial import Relations, image, logical_relations, physical_relations
+from semantics.errors import BigraphError, RuleError
 from semantics.logical_space.configuration import SpatialConfiguration
+from semantics.logical_space.physical import PhysicalModel
+from semantics.logical_space.spatial import Relations, image, logical_relations, physical_relations
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 
@@ -60,7 +60,9 @@ def _joined(requests: tuple[Request, ...], new: Request) -> tuple[Request, ...]:
     return requests if any(r.key() == key for r in requests) else requests + (new,)
 
 
-def _request(system: SpatialSystem, c: SpatialConfiguration, only: str | None, kind: type, rule: RuleName) -> Iterator[Outcome]:
+def _request(
+    system: SpatialSystem, c: SpatialConfiguration, only: str | None, kind: type, rule: RuleName
+) -> Iterator[Outcome]:
     """A request joins η; the event names it as the trace format does (``query`` for an
     observation, ``reaction`` for a control, as written)."""
     for found in at_command(c, only, (kind,), rule, "the command's arguments have values"):
@@ -70,7 +72,9 @@ def _request(system: SpatialSystem, c: SpatialConfiguration, only: str | None, k
         a, step, command, alpha = found
         target = c.replace(actors=alpha, requests=_joined(c.requests, Request(a, command, str(step))))
         named = {"query": str(step.query)} if isinstance(step, Observe) else {"reaction": command.call}
-        yield Transition(Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named}, footprint=requesting(a))
+        yield Transition(
+            Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named}, footprint=requesting(a)
+        )
 
 
 def req_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
@@ -80,7 +84,7 @@ def req_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
 
 def req_ctr(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
     """⟨req_ctr : a, control(R ⇒ R′)⟩ (Eq 5.7): CTR(a, R ⇒ R′) joins η."""
-    yield from _request(system, c, only, Control, RuleName.REQ_CTR)
+    yield from _request(system, c, only, ControlCommand, RuleName.REQ_CTR)
 
 
 # ---- ⟨sense⟩ ⟨rcv_obs⟩: observing --------------------------------------------------------
@@ -109,8 +113,11 @@ def as_p_says(L: Bigraph, P: PhysicalModel, beta: dict[str, str]) -> dict[str, t
             connection = P.connection(beta[link]) if link in beta else None
             if connection is None or beta[v] in connection.locations:
                 continue
-            joining = [l for l in sorted(L.outer) if l in beta and (k := P.connection(beta[l])) is not None
-                       and beta[v] in k.locations and l not in ports]
+            joining = [
+                l
+                for l in sorted(L.outer)
+                if l in beta and (k := P.connection(beta[l])) is not None and beta[v] in k.locations and l not in ports
+            ]
             ports[i] = joining[0] if len(joining) == 1 else f"/{v}_{i}"
         if parent != L.parent(v) or tuple(ports) != L.ports(v):
             changes[v] = (parent, tuple(ports))
@@ -124,9 +131,15 @@ def with_changes(L: Bigraph, changes: dict[str, tuple]) -> Bigraph:
     ports = {v: changes[v][1] if v in changes else L.ports(v) for v in L.nodes}
     edges = set(L.edges) | {l for _, links in changes.values() for l in links if l.startswith("/")}
     return Bigraph(
-        L.signature, controls={v: L.control_name(v) for v in L.nodes}, parent=parent, ports=ports,
-        site_parents=tuple(L.site_parent(j) for j in range(L.sites)), regions=L.regions, outer=L.outer,
-        edges=edges, inner=dict(L.inner),
+        L.signature,
+        controls={v: L.control_name(v) for v in L.nodes},
+        parent=parent,
+        ports=ports,
+        site_parents=tuple(L.site_parent(j) for j in range(L.sites)),
+        regions=L.regions,
+        outer=L.outer,
+        edges=edges,
+        inner=dict(L.inner),
     )
 
 
@@ -176,13 +189,21 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
         # β′ (Eq 5.5): the observed names, and their links, that β_q interpreted
         found = {v: named[v] for v in seen if v in named}
         found |= {l: named[l] for v in seen for l in after.ports(v) if l in named}
-        target = c.replace(requests=_joined(without_request(c, i), ready), bigraph=after, beta={**beta, **found} if found else None)
+        target = c.replace(
+            requests=_joined(without_request(c, i), ready), bigraph=after, beta={**beta, **found} if found else None
+        )
         # ⟨sense⟩ reads P and β, a's host and the observed places; it writes the observed
         # nodes of L (their relations, as P says they are), β, and a's requests
         reads = Parts(hosts=frozenset({r.actor}), places=seen | {host}, requests=frozenset({r.actor}), physical=True)
         writes = Parts(places=seen, requests=frozenset({r.actor}), physical=bool(found))
-        yield Transition(label, target, {"rule": "sense", "actor": r.actor, "query": str(r.command.query)}, served=r,
-                         message=Message(r.actor, value), footprint=Footprint(reads, writes))
+        yield Transition(
+            label,
+            target,
+            {"rule": "sense", "actor": r.actor, "query": str(r.command.query)},
+            served=r,
+            message=Message(r.actor, value),
+            footprint=Footprint(reads, writes),
+        )
 
 
 def rcv_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
@@ -200,8 +221,13 @@ def rcv_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
             label = Label(RuleName.RCV_OBS, a, (f"react({step.var})",))
             mine = Parts(actors=frozenset({a}), requests=frozenset({a}))
-            yield Transition(label, c.replace(actors=alpha, requests=without_request(c, i)), {"rule": "rcv_obs", "actor": a},
-                             message=Message(a, r.command.value), footprint=Footprint(mine, mine))
+            yield Transition(
+                label,
+                c.replace(actors=alpha, requests=without_request(c, i)),
+                {"rule": "rcv_obs", "actor": a},
+                message=Message(a, r.command.value),
+                footprint=Footprint(mine, mine),
+            )
             break  # READYs for one agent are served in order: the first is the instance
 
 
@@ -260,7 +286,9 @@ def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
             continue
         found = list(occurrences(L, rule.redex, rule.literal))
         if not found:
-            yield waits(RuleName.ACTUATE, r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule))
+            yield waits(
+                RuleName.ACTUATE, r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule)
+            )
             continue
         for k, occurrence in enumerate(found):
             try:
@@ -286,8 +314,14 @@ def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
             reaction = Reaction(rule, occurrence)
             on_l = reacting(L, after, reaction, r.actor)
             footprint = Footprint(replace(on_l.reads, physical=True), replace(on_l.writes, physical=moved != P))
-            yield Transition(label, target, {"rule": "actuate", "actor": r.actor, "reaction": call, "match": k},
-                             served=r, reaction=reaction, footprint=footprint)
+            yield Transition(
+                label,
+                target,
+                {"rule": "actuate", "actor": r.actor, "reaction": call, "match": k},
+                served=r,
+                reaction=reaction,
+                footprint=footprint,
+            )
 
 
 def env(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
@@ -302,8 +336,12 @@ def env(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None)
             continue
         if after != c.physical:
             world = Parts(physical=True)
-            yield Transition(Label(RuleName.ENV, event.name), c.replace(physical=after), {"rule": "env", "event": event.name},
-                             footprint=Footprint(world, world))
+            yield Transition(
+                Label(RuleName.ENV, event.name),
+                c.replace(physical=after),
+                {"rule": "env", "event": event.name},
+                footprint=Footprint(world, world),
+            )
 
 
 RULES = (fun, req_obs, sense, rcv_obs, req_ctr, actuate, env)

@@ -100,12 +100,16 @@ class SpatialStructure:
             if child in beta and parent in beta and (beta[child], beta[parent]) not in parents:
                 where = P.parent(beta[child])
                 inside = f"lies in {where}" if where is not None else "lies in no region"
-                found.append(f"parent: {child} is in {parent} in the logical model, but β({child}) = {beta[child]} "
-                             f"{inside}, not in β({parent}) = {beta[parent]}")
+                found.append(
+                    f"parent: {child} is in {parent} in the logical model, but β({child}) = {beta[child]} "
+                    f"{inside}, not in β({parent}) = {beta[parent]}"
+                )
         for link, member in sorted(L.linking):
             if link in beta and member in beta and (beta[link], beta[member]) not in links:
-                found.append(f"linking: {member} is on {link} in the logical model, but β({link}) = {beta[link]} "
-                             f"does not join β({member}) = {beta[member]}")
+                found.append(
+                    f"linking: {member} is on {link} in the logical model, but β({link}) = {beta[link]} "
+                    f"does not join β({member}) = {beta[member]}"
+                )
         return found
 
     def is_consistent(self) -> bool:
@@ -154,9 +158,11 @@ def induced_bigraph(P: PhysicalModel, controls: Mapping[str, str], signature) ->
             raise ValueError(f"{n} is on {len(links)} connections, but a {controls[n]} has {arity} ports")
         links += [f"/{n}_{k}" for k in range(len(links), arity)]
     L = Bigraph(
-        signature, controls={n: controls[n] for n in P.names},
+        signature,
+        controls={n: controls[n] for n in P.names},
         parent={n: P.parent(n) if P.parent(n) is not None else Region(0) for n in P.names},
         ports={n: tuple(l) for n, l in ports.items()},
-        outer=[c.name for c in P.connections], edges=[l for ls in ports.values() for l in ls if l.startswith("/")],
+        outer=[c.name for c in P.connections],
+        edges=[l for ls in ports.values() for l in ls if l.startswith("/")],
     )
     return L, {n: n for n in [*P.names, *(c.name for c in P.connections)]}

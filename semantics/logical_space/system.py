@@ -29,5 +29,6 @@ class SpatialSystem(System):
 
     def initial(self) -> SpatialConfiguration:
         c = System.initial(self)
-        return SpatialConfiguration(c.actors, c.hosts, c.messages, c.requests, c.bigraph,
-                                    physical=self.physical, beta=self.beta)
+        return SpatialConfiguration(
+            c.actors, c.hosts, c.messages, c.requests, c.bigraph, physical=self.physical, beta=self.beta
+        )
