@@ -3,6 +3,13 @@
 
 Every failure becomes a :class:`UserError` whose text is one line the command line
 prints as it is (``FILE:LINE:COL: message`` for bad text).
+
+
+    >>> try:
+    ...     read_text("no/such.bas")
+    ... except UserError as e:
+    ...     print(e)
+    no/such.bas: no such file
 """
 
 from __future__ import annotations

@@ -312,7 +312,11 @@ def test_a_partial_trace_s_derivation_is_an_execution(name, seed, dropped):
         [Event(k + 2, step.instance) for k, step in enumerate(verdict.derivation)],
     )
     replay = check_trace(system, derived)
-    assert replay.verdict == "accepted" and replay.max_frontier == 1
+    # the replay explains each event by the same step; it may keep two candidates where η
+    # holds two equal requests apart (a ⟨ctr⟩ event does not say which of them it serves,
+    # and serving either leaves η in another order: Hypothesis found ex3_4, seed 358)
+    assert replay.verdict == "accepted"
+    assert [s.label for s in replay.derivation] == [s.label for s in verdict.derivation]
 
 
 def test_check_trace_command(tmp_path):

@@ -5,6 +5,16 @@ as the original runtime wrote them) against a BGM model — SPEC may then be a d
 and the model is chosen among its ``*.bgm`` by the controls the log uses.
 
 Exit status: 0 accepted, 1 rejected, 2 input error.
+
+
+    >>> import io
+    >>> from checker.cli.main import main
+    >>> out = io.StringIO()
+    >>> log = "tests/corpus/bars-scala/logs/LOG_2013-04-29_22-12-19.log"
+    >>> main(["check-trace", "tests/corpus/bars-scala", log, "--rules", "bars"], stdout=out)
+    0
+    >>> out.getvalue().splitlines()[0]
+    'accepted against tests/corpus/bars-scala/REP13.bgm: 8 states, each step one reaction'
 """
 
 from __future__ import annotations

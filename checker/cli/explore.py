@@ -4,6 +4,15 @@ with the properties and theorems it is asked to check.
 Exit status: 0 every checked property holds over the whole space; 1 a violation
 (its shortest counterexample is printed); 2 bad input; 3 a bound was reached, or the
 run was interrupted, before a verdict.
+
+
+    >>> import io
+    >>> from checker.cli.main import main
+    >>> out = io.StringIO()
+    >>> main(["explore", "paper_examples/ex3_10_grabber.bas"], stdout=out)
+    1
+    >>> out.getvalue().splitlines()[0]
+    'explored paper_examples/ex3_10_grabber.bas (bigactor, schedule any, breadth-first)'
 """
 
 from __future__ import annotations
@@ -215,9 +224,7 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
 
             v = violated[0]
             note = f"The shortest counterexample to {v.name}: {v.reason}."
-            write_text(
-                path, trace_page(f"{system.name}: {v.name} violated", system.initial(), list(v.counterexample), note)
-            )
+            write_text(path, trace_page(f"{system.name}: {v.name} violated", v.counterexample, note))
 
 
 DRAWN_STATES = 400

@@ -16,6 +16,14 @@ Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 70 an interna
 error (a bug: reported in one line; ``BIGACTOR_DEBUG=1`` shows the traceback).  Bad
 input is reported in one line (``FILE:LINE:COL: message`` for text), never as a
 traceback.
+
+
+    >>> import io
+    >>> out = io.StringIO()
+    >>> main(["query", "paper_examples/fig2_3_city.bgm", "--host", "sp", "PARENT(PARENT(HOST))"], stdout=out)
+    1
+    >>> print(out.getvalue().strip())
+    PARENT(PARENT(HOST)) is undefined: the parent of street2 (PARENT(HOST)) is region 0 (D3)
 """
 
 from __future__ import annotations

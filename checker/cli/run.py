@@ -3,6 +3,15 @@
 ``run`` exits 0 when the execution reaches a terminal configuration (Def 3.9), 1 when
 it is stuck in one that is not terminal (unsafe, Def 3.10: the waiting premises are
 printed), 3 when it stops at ``--max-steps`` without either.
+
+
+    >>> import io
+    >>> from checker.cli.main import main
+    >>> out = io.StringIO()
+    >>> main(["run", "paper_examples/ex3_5_app2_social2.bas", "--seed", "6", "--schedule", "fcfs"], stdout=out)
+    0
+    >>> out.getvalue().splitlines()[-1]
+    'terminal after 15 steps'
 """
 
 from __future__ import annotations

@@ -2,6 +2,15 @@
 
 Each command returns its exit status: 0 success, 1 a negative answer (no occurrence,
 an undefined query), 2 bad input (raised as :class:`~checker.loading.UserError`).
+
+
+    >>> import io
+    >>> from checker.cli.main import main
+    >>> out = io.StringIO()
+    >>> main(["parse", "paper_examples/fig2_3_city.bgm"], stdout=out)
+    0
+    >>> out.getvalue().splitlines()[:2]
+    ['%active Building : 0;', '%active Server : 1;']
 """
 
 from __future__ import annotations

@@ -8,6 +8,15 @@ users can run their models unchanged (``bigactor explore model.bgm``).
                  at the initial state, which has none, such a property is not checked)
 
 A property holds when it is true in every reachable state.
+
+
+    >>> from semantics.bigraphs.bgm import read_model
+    >>> from semantics.bigraphs.reactive_system import ReactiveSystem
+    >>> from checker.engine.explore import explore
+    >>> m = read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A; %property none_left !matches(A);")
+    >>> space = explore(ReactiveSystem(m), keep_edges=True)
+    >>> space.states, check_properties(m, space)["none_left"].reason
+    (3, '!matches(A) is false here')
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ the names call for, and a verdict for each (``explore --check``, the REPL's ``ch
     >>> system = load_spec("paper_examples/ex3_10_grabber.bas")
     >>> space, (progress,) = explore_system(system, property_names(system, "progress"))
     >>> progress.verdict, len(progress.counterexample)
-    ('violated', 4)
+    ('violated', 3)
 """
 
 from __future__ import annotations

@@ -12,6 +12,16 @@ read-write (Def 3.13), as soon as a request is served out of order or another
 bigActor acts inside an open read-write window.  Those two are stricter than the
 definitions (which constrain only requests that are eventually served, and windows
 that are eventually closed): every execution they accept satisfies the definition.
+
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import successors
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> c0 = system.initial()
+    >>> step = successors(system, c0)[0]
+    >>> fcfs = FCFS()
+    >>> fcfs.step(system, fcfs.start(system, c0), c0, step).ok  # a ⟨req⟩ serves nothing
+    True
 """
 
 from __future__ import annotations

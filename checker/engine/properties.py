@@ -15,6 +15,14 @@ their verdicts.
 * the spec's invariants, by name, in every reachable configuration.
 
 For a plain BRS (a BGM file) the properties are its ``%property`` lines (BigMC).
+
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import BigActorSystem
+    >>> from checker.engine.explore import explore
+    >>> space = explore(BigActorSystem(load_spec("paper_examples/ex3_9_backchannel.bas")), check=[NoBackchannel()])
+    >>> [(v.name, v.verdict) for v in verdicts(space, ["no-backchannel", "progress"])]
+    [('no-backchannel', 'holds'), ('progress', 'holds')]
 """
 
 from __future__ import annotations

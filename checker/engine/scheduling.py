@@ -7,6 +7,14 @@ by the monitors of :mod:`checker.engine.monitors`.
 * ``fcfs-actor``: the weaker per-bigActor order;
 * ``atomic-rw``: Def 3.13 — after an ⟨obs⟩ of a, no other bigActor's ⟨ctr⟩, ⟨mgrt⟩ or
   ⟨snd⟩ until a's next one.
+
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import successors
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> c0 = system.initial()
+    >>> str(SeededScheduler(system, 0, "fcfs").choose(c0, successors(system, c0)).label)
+    '⟨req : app2, control(MOVE_HOST_TO(street1))⟩'
 """
 
 from __future__ import annotations

@@ -13,6 +13,11 @@ properties every spec has:
   and R ⊆L L, then P_R ⊆P P (5.1); if R ⊆L L and P_R ⊆P P and β interprets some name of
   R, then S is locally consistent with respect to R (5.2, with dom(R) for the thesis's
   dom(L)).
+
+
+    >>> from specs.language import load_spec
+    >>> print(consistency(load_spec("paper_examples/ex5_6_inconsistent.bas").initial()))
+    S is not consistent (Def 5.4): parent: uav0 is in shore in the logical model, but β(uav0) = uav0 lies in searchArea0, not in β(shore) = shore
 """
 
 from __future__ import annotations
@@ -50,6 +55,10 @@ def _instances(system: SpatialSystem, c: SpatialConfiguration):
 
 
 def theorem_5_1(system: SpatialSystem):
+    """Thm 5.1 (and Lemma 5.1, which it restates for one redex) in one configuration:
+    where S is consistent, every pending control request's redex that is logically
+    contained in L (R ⊆L L) has its canonical P_R physically contained in P."""
+
     def check(c: SpatialConfiguration) -> str | None:
         S = c.structure
         if not S.is_consistent():
@@ -63,6 +72,9 @@ def theorem_5_1(system: SpatialSystem):
 
 
 def theorem_5_2(system: SpatialSystem):
+    """Thm 5.2 in one configuration: a pending control request that is logically and
+    physically executable finds S locally consistent with respect to its redex."""
+
     def check(c: SpatialConfiguration) -> str | None:
         S = c.structure
         beta = S.interpretation
@@ -76,6 +88,10 @@ def theorem_5_2(system: SpatialSystem):
 
 
 class Lemmas(Monitor):
+    """Lemma 5.2 on every ⟨sense⟩ (S′ is locally consistent with respect to the
+    observation) and Lemma 5.3 on every ⟨actuate⟩ (S before it with respect to R, S′ after
+    it with respect to R′)."""
+
     name = "lemmas"
 
     def step(self, system: SpatialSystem, state, c, t) -> MonitorStep:

@@ -1,4 +1,4 @@
-"""Theorems 3.1–3.4 checked, not assumed (D11).
+"""Theorems 3.1–3.4, Thm 5.3 and Thm 5.4 checked, not assumed (D11).
 
 A theorem's hypotheses on executions are monitors that restrict exploration to the
 executions satisfying them; its hypotheses on c0 are checked on c0; its conclusion is
@@ -17,6 +17,12 @@ first: then the theorem, as stated, is false for this system.
 * 5.4 — S0 consistent, the agents follow a partitioning control (Def 5.15), every
   environmental action unobtrusive (Def 5.14) ⇒ every pending, logically executable
   control request can be actuated (logical-space specs).
+
+
+    >>> from specs.language import load_spec
+    >>> report = check_theorem("3.1", load_spec("paper_examples/ex3_9_backchannel.bas"))
+    >>> report.verdict, report.details[0]
+    ('holds', 'Â(a) ∩ Ô(a2) = ∅: a cannot back-channel to a2')
 """
 
 from __future__ import annotations

@@ -6,6 +6,12 @@ several points as a junction; for a configuration, each bigActor as a badge on i
 (Fig. 3.15), μ and η listed beside.
 
 Only text is made here; :mod:`checker.pictures.render` runs the layout program.
+
+
+    >>> from semantics.bigraphs.signature import Signature
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> bigraph_dot(parse_term("A[x].B", Signature.of(A=1, B=0))).splitlines()[0]
+    'digraph "bigraph" {'
 """
 
 from __future__ import annotations

@@ -4,6 +4,13 @@ The layout program is Graphviz's ``dot`` if it is on the PATH, else ``graphviz-p
 (the PyPI package this project depends on, a ``dot``-compatible binary installed beside
 the Python that runs us).  Without either, the DOT text is written instead and the
 message says so.
+
+
+    >>> from semantics.bigraphs.signature import Signature
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> from checker.pictures.drawing import bigraph_dot
+    >>> svg(bigraph_dot(parse_term("A[x].B", Signature.of(A=1, B=0)))).startswith("<?xml")
+    True
 """
 
 from __future__ import annotations
@@ -103,7 +110,7 @@ def _trace_page(args: Namespace) -> int:
             f"The page shows the {verdict.explained} events before it."
         )
     out = args.output or str(Path(args.trace).with_suffix(".html").name)
-    write_text(out, trace_page(f"{system.name}: {args.trace}", system.initial(), steps, note))
+    write_text(out, trace_page(f"{system.name}: {args.trace}", steps, note))
     print(f"wrote {out} ({len(steps)} steps{', the trace rejected' if note else ''})", file=args.stdout)
     return 0 if not note else 1
 

@@ -4,6 +4,15 @@ what changed, in words; buttons and the arrow keys go back and forth.
 
 Written by ``bigactor render SPEC --trace FILE -o page.html`` and by ``explore --html``
 for a counterexample.
+
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import successors
+    >>> from semantics.transitions import Path
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> page = trace_page("first step", Path(system.initial(), tuple(successors(system, system.initial()))))
+    >>> page.splitlines()[0], "⟨req : app2, control(MOVE_HOST_TO(street1))⟩" in page
+    ('<!DOCTYPE html>', True)
 """
 
 from __future__ import annotations
@@ -14,8 +23,6 @@ from html import escape
 from checker.pictures.drawing import configuration_dot
 from checker.pictures.render import svg
 from checker.reports.configuration_diff import changed_nodes, configuration_diff
-from semantics.bigactors.configuration import Configuration
-from semantics.transitions import Transition
 
 MAX_STEPS = 200
 """The most steps a page draws (each is a picture laid out on its own)."""
@@ -26,7 +33,8 @@ def _inline(picture: str) -> str:
     return picture[picture.index("<svg") :]
 
 
-def trace_page(title: str, start: Configuration, steps: list[Transition], note: str = "") -> str:
+def trace_page(title: str, path: Path, note: str = "") -> str:
+    start, steps = path.start, path.steps
     shown = steps[:MAX_STEPS]
     if len(steps) > MAX_STEPS:
         note = (note + " " if note else "") + f"Only the first {MAX_STEPS} of its {len(steps)} steps are drawn."

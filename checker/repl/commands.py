@@ -4,6 +4,16 @@ Each command is one method whose docstring is its help (the first line is the su
 ``help`` lists).  A command that cannot be carried out raises :class:`CommandError`,
 whose text the session prints as one line before it goes on.  Nothing here reads the
 terminal: :mod:`checker.repl.shell` feeds lines in, from prompt_toolkit or from stdin.
+
+
+    >>> import io
+    >>> from specs.language import load_spec
+    >>> from checker.repl.shell import scripted
+    >>> out = io.StringIO()
+    >>> scripted(Repl(load_spec("paper_examples/ex3_5_app2_social2.bas"), "ex35", out), ["step 1"])
+    0
+    >>> out.getvalue().splitlines()[1]
+    '  #1: ⟨req : app2, control(MOVE_HOST_TO(street1))⟩'
 """
 
 from __future__ import annotations

@@ -5,6 +5,15 @@ a trace (``load``) becomes a node of the tree, numbered in the order it was firs
 reached (#0 is the initial configuration).  Going back and taking another branch adds a
 sibling; nothing visited is ever dropped, so ``goto`` can return anywhere and ``save``
 writes the execution (Def 3.3) from #0 to any node.
+
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import successors
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> session = Session(system)
+    >>> visit = session.take(successors(system, system.initial())[0])
+    >>> session.here, session.depth(), str(session.back(1).number)
+    (1, 1, '0')
 """
 
 from __future__ import annotations

@@ -7,6 +7,16 @@ and command included, so that a script's output reads as a session transcript.
 
 Exit status: 0 when every command was carried out, 2 when one was not (its error was
 printed and the session went on), 130 on Ctrl-C while reading a script.
+
+
+    >>> import io
+    >>> from specs.language import load_spec
+    >>> from checker.repl.commands import Repl
+    >>> out = io.StringIO()
+    >>> scripted(Repl(load_spec("paper_examples/ex3_5_app2_social2.bas"), "ex35", out), ["step 1", "show requests"])
+    0
+    >>> out.getvalue().splitlines()[-1]
+    '  1. (app2, control(MOVE_HOST_TO(street1)))'
 """
 
 from __future__ import annotations

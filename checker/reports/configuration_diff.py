@@ -1,7 +1,16 @@
 """What a step changed, in words: each part of ``⟨α | host | μ | η | B⟩`` that differs
 between two configurations — bigActors (created, ended, next command, variables),
 hosts, messages, requests and the bigraph's edits (nodes added, removed, moved or
-relinked)."""
+relinked).
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import successors
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> c0 = system.initial()
+    >>> for line in configuration_diff(c0, successors(system, c0)[0].target): print(line)
+    α: app2 next: observe(CHILDREN(PARENT(HOST))) (was control(MOVE_HOST_TO(street1)))
+    η: + (app2, control(MOVE_HOST_TO(street1)))
+"""
 
 from __future__ import annotations
 

@@ -4,9 +4,9 @@ they sit, the parameter d and the links (``bigactor react``, the REPL's ``matche
     >>> from semantics.bigraphs.bgm import read_model
     >>> from semantics.bigraphs.matching import occurrences
     >>> m = read_model(open("paper_examples/fig2_3_city.bgm").read())
-    >>> rule = m.instantiate("MOVE_HOST_TO(street1)", host="sp")
+    >>> rule = m.instantiate("MOVE")
     >>> print(occurrence_text(m.agent, rule, next(occurrences(m.agent, rule.redex, rule.literal))))
-    MOVE_HOST_TO(street1): sp=sp, street1=street1  in region 0, region 0  d = nil || build2:Building | build3:Building  links x=e
+    MOVE: Street#0=street2, Smart=sp, Street#2=street0  in region 0, region 0  d = nil || nil || build0:Building | build1:Building  links r=road, x=e
 """
 
 from __future__ import annotations

@@ -1,5 +1,13 @@
 """Configurations and bigraphs as people read them: bigActors with their next command,
-hosts, μ, η in request order, the bigraph as an indented tree and as a term."""
+hosts, μ, η in request order, the bigraph as an indented tree and as a term.
+
+    >>> from specs.language import load_spec
+    >>> for line in configuration_text(load_spec("paper_examples/ex3_5_app2_social2.bas").initial()).splitlines()[:3]:
+    ...     print(line)
+    bigActors (α, host):
+      app2    at sp  next: control(MOVE_HOST_TO(street1))
+      social2 at srv  next: ready(photo)  [log = []]
+"""
 
 from __future__ import annotations
 

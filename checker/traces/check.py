@@ -14,6 +14,19 @@ they lead to a configuration in which that event happens, and as few as that nee
 The verdict is ``accepted``, with a derivation (each event's rule instance, the
 inserted steps marked), or ``rejected`` at the first event no candidate explains, with
 what each candidate offered instead and why the event's rule could not fire.
+
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import BigActorSystem
+    >>> from checker.engine.scheduling import SeededScheduler
+    >>> from checker.engine.simulate import simulate
+    >>> from checker.traces.reading import Event, Trace
+    >>> from checker.traces.writing import events
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> run = simulate(BigActorSystem(system), SeededScheduler(system, 6, "fcfs").choose, max_steps=100)
+    >>> trace = Trace("<run>", {"semantics": "bigactor"}, [Event(k, e) for k, e in enumerate(events(run.path), 2)])
+    >>> check_trace(system, trace).verdict
+    'accepted'
 """
 
 from __future__ import annotations
@@ -34,7 +47,7 @@ from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.queries import parse_query
 from semantics.bigraphs.terms import parse_term
 from semantics.errors import SourceError
-from semantics.transitions import COMMAND_OF, Label, RuleName, Transition
+from semantics.transitions import COMMAND_OF, Label, Path, RuleName, Transition
 
 INSERTABLE = (
     RuleName.FUN,
@@ -330,16 +343,16 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> T
     return verdict
 
 
-def derivation_steps(system: System, verdict: TraceVerdict) -> list[Transition]:
-    """The transitions of a verdict's derivation, from the initial configuration (each
-    step's instance names exactly one enabled transition)."""
+def derivation_steps(system: System, verdict: TraceVerdict) -> Path:
+    """A verdict's derivation as the execution it is, from the initial configuration
+    (each step's instance names exactly one enabled transition)."""
     c = system.initial()
     steps = []
     for step in verdict.derivation:
         t = next(t for t in successors(system, c) if t.event == step.instance)
         steps.append(t)
         c = t.target
-    return steps
+    return Path(system.initial(), tuple(steps))
 
 
 def load_checked(system: System, path: str) -> TraceVerdict:

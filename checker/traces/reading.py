@@ -2,6 +2,10 @@
 header, or a state log (one bigraph term per line, the original runtime's logs).
 
 A malformed line is an input error naming its line; unknown fields are kept.
+
+
+    >>> looks_like_state_log("a_A | b_B"), looks_like_state_log('{"rule": "nil", "actor": "a"}')
+    (True, False)
 """
 
 from __future__ import annotations

@@ -12,6 +12,13 @@ the model's own and, if asked, the rules the runtime built on the fly for its co
 
 States are compared up to support and sibling order, and up to names nothing uses (a
 log line writes only the names in use).
+
+
+    >>> from checker.loading import load_model, read_state_log
+    >>> log = read_state_log("tests/corpus/bars-scala/logs/LOG_2013-04-29_22-12-19.log")
+    >>> verdict = check_state_log(log, load_model("tests/corpus/bars-scala/REP13.bgm", bigmc=True), library=True)
+    >>> verdict.verdict, verdict.derivation[:2]
+    ('accepted', [(2, 'search0'), (3, 'genTanker0')])
 """
 
 from __future__ import annotations

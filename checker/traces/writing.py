@@ -1,5 +1,13 @@
 """Writing traces in the trace format (../shared/TRACE_FORMAT.md, version 1): JSON Lines,
-a header, then one event per transition in execution order."""
+a header, then one event per transition in execution order.
+
+    >>> from specs.language import load_spec
+    >>> from semantics.bigactors.executions import successors
+    >>> from semantics.transitions import Path
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> events(Path(system.initial(), tuple(successors(system, system.initial()))))
+    [{'rule': 'req', 'actor': 'app2', 'cmd': 'control(MOVE_HOST_TO(street1))', 'seq': 1}]
+"""
 
 from __future__ import annotations
 
