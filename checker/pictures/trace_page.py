@@ -23,6 +23,7 @@ from html import escape
 from checker.pictures.drawing import configuration_dot
 from checker.pictures.render import svg
 from checker.reports.configuration_diff import changed_nodes, configuration_diff
+from semantics.transitions import Path
 
 MAX_STEPS = 200
 """The most steps a page draws (each is a picture laid out on its own)."""
