@@ -3,6 +3,11 @@
 Every refusal says what was refused and why, with the values involved, so that the
 command line can print it as one readable line instead of a traceback.  Errors about
 text carry a source position and print as ``FILE:LINE:COL: message``.
+
+    >>> print(SourceError("site $0 occurs twice", Position("city.bgm", 3, 14)))
+    city.bgm:3:14: site $0 occurs twice
+    >>> print(SourceError("no model term to react on"))
+    no model term to react on
 """
 
 from __future__ import annotations

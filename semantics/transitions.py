@@ -18,7 +18,7 @@ and in ASCII for terminals and files that want it:
     >>> label = Label(RuleName.RCV, "social2", ("⟨social2 ⇐ photo⟩",))
     >>> print(label, "|", label.ascii())
     ⟨rcv : social2, ⟨social2 ⇐ photo⟩⟩ | <rcv : social2, <social2 <= photo>>
-    >>> label.rule is RuleName.RCV, label.rule in SERVING
+    >>> label.rule is RuleName.RCV, label.rule in COMMAND_OF
     (True, False)
 """
 
@@ -57,15 +57,12 @@ class RuleName(StrEnum):
     REACT = "react"
 
 
-SERVING = frozenset({RuleName.OBS, RuleName.CTR, RuleName.MGRT, RuleName.SND})
-"""The rules of Fig 3.13 that serve a request of η."""
-
 ACTING = frozenset({RuleName.CTR, RuleName.MGRT, RuleName.SND})
 """Λθ of Def 3.13 for serving steps: the ones that act on the world or on others (D10:
 ``req`` is not among them, as the prose under the definition says)."""
 
 COMMAND_OF = {RuleName.OBS: "observe", RuleName.CTR: "control", RuleName.MGRT: "migrate", RuleName.SND: "send"}
-"""The command whose request each serving rule serves."""
+"""The rules of Fig 3.13 that serve a request of η, and the command each serves."""
 
 
 @dataclass(frozen=True)
@@ -113,18 +110,6 @@ class Parts:
     physical: bool = False
     """The physical model P and the interpretation β (Ch. 5)."""
 
-    def meets(self, other: Parts) -> bool:
-        """Whether the two name a common part."""
-        return bool(
-            self.actors & other.actors
-            or self.hosts & other.hosts
-            or self.places & other.places
-            or self.links & other.links
-            or self.messages & other.messages
-            or self.requests & other.requests
-            or (self.physical and other.physical)
-        )
-
 
 NOTHING = Parts()
 
@@ -132,14 +117,11 @@ NOTHING = Parts()
 @dataclass(frozen=True)
 class Footprint:
     """What a step reads and what it writes: the basis of independence (two steps whose
-    writes meet neither the other's reads nor its writes commute)."""
+    writes meet neither the other's reads nor its writes commute).  tests/test_footprints.py
+    checks that every change a step makes is among its writes."""
 
     reads: Parts = NOTHING
     writes: Parts = NOTHING
-
-    def touches(self, other: Footprint) -> bool:
-        """Whether one step writes what the other reads or writes."""
-        return self.writes.meets(other.reads) or self.writes.meets(other.writes) or other.writes.meets(self.reads)
 
 
 S = TypeVar("S")

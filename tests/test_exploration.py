@@ -290,3 +290,21 @@ def test_a_theorem_violation_shows_the_hypotheses_along_it_and_every_violation_i
     (violation,) = json.loads(out)["theorem"]["violations"]
     assert violation["counterexample"][-1] == "⟨nil : grabber⟩" and len(violation["hypotheses"]) == 7
     assert "no longer hosted (it ended, D5)" in violation["details"][0]
+
+
+def test_pending_and_messages_count_all_of_eta_and_mu(tmp_path):
+    """``pending()`` is |η| and ``messages()`` is |μ| (they once read the word "actor" as
+    the bigActor to count, and had no value as soon as η was not empty)."""
+    spec = tmp_path / "count.bas"
+    model = Path("paper_examples/fig3_20_tokens.bgm").resolve()
+    spec.write_text(
+        f'model "{model}";\n'
+        "bigraph { room:Room.(bag0:Bag | t0:Token) }\nlocality CHILDREN(PARENT(HOST));\n"
+        "invariant few = pending() <= 1 && messages() == 0 && pending(g) == pending();\n"
+        "invariant none = pending() == 0;\n"
+        "bigactor g hosted_at bag0 { control(GRAB(t0)); ready(x); }\n"
+    )
+    status, out, _ = run("explore", str(spec), "--check", "few,none")
+    assert status == 1
+    assert "few: holds" in out
+    assert "none: violated — none is false" in out

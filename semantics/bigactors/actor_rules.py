@@ -5,6 +5,12 @@ configurations ``⟨α | μ⟩`` (no host, no requests, no bigraph) and five rul
     ⟨snd : a, ⟨a' ⇐ v⟩⟩   [E ⊢ send(a', v); b]_a   →   [E ⊢ b]_a, μ with ⟨a' ⇐ v⟩
 
 Sending is direct: no request, no host, no link.
+
+    >>> from specs.language import load_spec
+    >>> system = load_spec("paper_examples/ex3_2_app_social.bas")
+    >>> (t,) = snd(system, system.initial())
+    >>> str(t.label), t.target.requests
+    ('⟨snd : app, ⟨social ⇐ ("Nina", "Feeling good")⟩⟩', ())
 """
 
 from __future__ import annotations

@@ -83,6 +83,7 @@ def concrete_rules(system: System, program: Program, B: Bigraph, host: str):
     of B (or outer names, for link parameters) as arguments."""
     model = system.model
     for name in sorted(program.rules):
+        assert model is not None, "a spec whose bigActors request control(u) has a model (its reader checks it)"
         template = model.rule(name)
         choices = [
             sorted(B.outer) if p in template.link_parameters else sorted(v for v in B.nodes if not v.startswith("#"))

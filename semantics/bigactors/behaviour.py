@@ -12,6 +12,12 @@ becomes these statements when it is read (``receive``, ``for``, ``spawn at``).
 Every statement carries a *program point* (``pp``), unique in its system: statements
 compare and hash by it, which keeps continuations cheap to compare and their
 fingerprints stable.
+
+    >>> tick = Print(2, Lit("tick"))
+    >>> [str(s) for s in unfold((Loop(1, (tick,)), Nil(3)))]
+    ['print("tick")', 'loop {…}', 'nil']
+    >>> next_step((Nil(3),)) is None, Print(2, Lit("tock")) == tick
+    (True, True)
 """
 
 from __future__ import annotations
@@ -189,9 +195,6 @@ class Migrate(Stmt):
 
     def __str__(self) -> str:
         return f"migrate({self.to})"
-
-
-Command = Send | Observe | ControlCommand | Migrate
 
 
 @dataclass(frozen=True, eq=False)

@@ -21,6 +21,7 @@ Built-in functions, with the observation helpers the thesis's programs use
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from typing import TypeGuard
 
 from semantics.bigactors.behaviour import (
     Apply,
@@ -57,8 +58,14 @@ class EvalError(Exception):
 
 Env = Mapping[str, Value]
 
+Builtin = tuple[frozenset[int], Callable[..., Value] | None]
+"""A function's accepted numbers of arguments, and its implementation (None for the
+higher-order ones, which :func:`_apply` evaluates itself)."""
 
-def evaluate(expr: Expr, env: Env, me: str, functions: Mapping | None = None) -> Value:
+Functions = Mapping[str, Builtin]
+
+
+def evaluate(expr: Expr, env: Env, me: str, functions: Functions | None = None) -> Value:
     """The value of ``expr`` in environment ``env``, for the bigActor ``me``; ``functions``
     replaces the built-in functions (the invariants of a spec add their own)."""
     functions = BUILTINS if functions is None else functions
@@ -95,12 +102,12 @@ def _truth(value: Value, where: str) -> bool:
     return value
 
 
-def _binary(expr: BinOp, env: Env, me: str, functions: Mapping) -> Value:
+def _binary(expr: BinOp, env: Env, me: str, functions: Functions) -> Value:
     op = expr.op
     if op in ("&&", "||"):
-        left = _truth(evaluate(expr.left, env, me, functions), op)
-        if (op == "&&" and not left) or (op == "||" and left):
-            return left
+        first = _truth(evaluate(expr.left, env, me, functions), op)
+        if (op == "&&" and not first) or (op == "||" and first):
+            return first
         return _truth(evaluate(expr.right, env, me, functions), op)
     left, right = evaluate(expr.left, env, me, functions), evaluate(expr.right, env, me, functions)
     if op == "==":
@@ -116,26 +123,32 @@ def _binary(expr: BinOp, env: Env, me: str, functions: Mapping) -> Value:
             return ListV(left.items + right.items)
         if isinstance(left, str) and isinstance(right, str):
             return left + right
-    if op in ("+", "-", "*", "/", "%", "<", "<=", ">", ">="):
+    if op in _ON_NUMBERS:
         if not (_is_int(left) and _is_int(right)):
             raise EvalError(f"{op} needs two numbers, got {show(left)} and {show(right)}")
         if op in ("/", "%") and right == 0:
             raise EvalError(f"{show(left)} {op} 0 has no value")
-        return {
-            "+": lambda: left + right,
-            "-": lambda: left - right,
-            "*": lambda: left * right,
-            "/": lambda: left // right,
-            "%": lambda: left % right,
-            "<": lambda: left < right,
-            "<=": lambda: left <= right,
-            ">": lambda: left > right,
-            ">=": lambda: left >= right,
-        }[op]()
+        return _ON_NUMBERS[op](left, right)
     raise EvalError(f"unknown operator {op}")  # pragma: no cover - the grammar has no other
 
 
-def _is_int(value: Value) -> bool:
+_ON_NUMBERS: dict[str, Callable[[int, int], Value]] = {
+    "+": lambda m, n: m + n,
+    "-": lambda m, n: m - n,
+    "*": lambda m, n: m * n,
+    "/": lambda m, n: m // n,
+    "%": lambda m, n: m % n,
+    "<": lambda m, n: m < n,
+    "<=": lambda m, n: m <= n,
+    ">": lambda m, n: m > n,
+    ">=": lambda m, n: m >= n,
+}
+"""The operators on two numbers (``/`` divides integers), applied once both operands are
+checked to be numbers."""
+
+
+def _is_int(value: Value) -> TypeGuard[int]:
+    """A number: an int that is not a boolean (``true + 1`` has no value)."""
     return isinstance(value, int) and not isinstance(value, bool)
 
 
@@ -171,13 +184,13 @@ def _observation(value: Value, function: str) -> Bigraph:
     return value
 
 
-def _call(fn: Expr, env: Env, me: str, param: Value, function: str, functions: Mapping) -> Value:
+def _call(fn: Expr, env: Env, me: str, param: Value, function: str, functions: Functions) -> Value:
     if not isinstance(fn, Lambda):
         raise EvalError(f"{function}() takes a function x => … as its second argument")
     return evaluate(fn.body, {**env, fn.param: param}, me, functions)
 
 
-def _apply(expr: Apply, env: Env, me: str, functions: Mapping) -> Value:
+def _apply(expr: Apply, env: Env, me: str, functions: Functions) -> Value:
     name, args = expr.function, expr.args
     spec = functions.get(name)
     if spec is None:
@@ -194,6 +207,7 @@ def _apply(expr: Apply, env: Env, me: str, functions: Mapping) -> Value:
         if name == "filter":
             return ListV(tuple(item for item, keep in zip(items, truths, strict=False) if keep))
         return any(truths) if name == "any" else all(truths)
+    assert run is not None, f"{name}() has an implementation: only filter, map, any and all, evaluated above, have none"
     return run(*(evaluate(a, env, me, functions) for a in args))
 
 
@@ -258,7 +272,7 @@ def _get(m: Value, key: Value) -> Value:
     return found
 
 
-BUILTINS: dict[str, tuple[frozenset[int], Callable[..., Value]]] = {
+BUILTINS: dict[str, Builtin] = {
     "contains": (frozenset({2}), _contains),
     "nodes": (frozenset({1, 2}), _nodes),
     "control": (frozenset({2}), _control_of),

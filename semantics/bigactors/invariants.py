@@ -9,16 +9,21 @@ configuration ``⟨α | host | μ | η | B⟩``.
     terminal()        Def 3.9
 
     e.g.  invariant t1_somewhere = contains(observe(room, "CHILDREN(HOST)"), t1) || pending() > 0;
+
+    >>> from specs.language import read_spec
+    >>> system = read_spec('model "paper_examples/fig2_3_city.bgm"; invariant home = host(app2) == sp; '
+    ...     'invariant away = host(app2) == street1; bigactor app2 hosted_at sp { control(MOVE_HOST_TO(street1)); }')
+    >>> [invariant.check(system.initial()) for invariant in system.invariants]
+    [None, 'away is false: (host(app2) == street1)']
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 from semantics.bigactors.behaviour import Expr
-from semantics.bigactors.configuration import Configuration
-from semantics.bigactors.host_language import BUILTINS, EvalError, evaluate
+from semantics.bigactors.configuration import Configuration, Message, Request
+from semantics.bigactors.host_language import BUILTINS, Builtin, EvalError, evaluate
 from semantics.bigactors.values import ActorName, ListV, NodeName, Value, show, type_name
 from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
 from semantics.errors import Position
@@ -60,7 +65,7 @@ def _actor(value: Value, function: str) -> str:
     return value.name
 
 
-def functions_at(c: Configuration) -> dict[str, tuple[frozenset[int], Callable]]:
+def functions_at(c: Configuration) -> dict[str, Builtin]:
     """The built-in functions, and those reading configuration c."""
 
     def observe(node, query):
@@ -87,8 +92,14 @@ def functions_at(c: Configuration) -> dict[str, tuple[frozenset[int], Callable]]
             raise EvalError(f"{show(actor)} has no host")
         return NodeName(h)
 
-    def count(items, actor=None, field=None):
+    def count(items: tuple[Request, ...] | tuple[Message, ...], field: str, actor: Value | None) -> int:
         return len(items) if actor is None else sum(1 for x in items if getattr(x, field) == _actor(actor, "count"))
+
+    def pending(actor: Value | None = None) -> int:
+        return count(c.requests, "actor", actor)
+
+    def messages(actor: Value | None = None) -> int:
+        return count(c.messages, "to", actor)
 
     table = dict(BUILTINS)
     table.update(
@@ -97,8 +108,8 @@ def functions_at(c: Configuration) -> dict[str, tuple[frozenset[int], Callable]]
             "env": (CONFIGURATION_FUNCTIONS["env"], env),
             "alive": (CONFIGURATION_FUNCTIONS["alive"], lambda a: c.actor(_actor(a, "alive")) is not None),
             "host": (CONFIGURATION_FUNCTIONS["host"], host),
-            "pending": (CONFIGURATION_FUNCTIONS["pending"], lambda *a: count(c.requests, *a, "actor")),
-            "messages": (CONFIGURATION_FUNCTIONS["messages"], lambda *a: count(c.messages, *a, "to")),
+            "pending": (CONFIGURATION_FUNCTIONS["pending"], pending),
+            "messages": (CONFIGURATION_FUNCTIONS["messages"], messages),
             "terminal": (CONFIGURATION_FUNCTIONS["terminal"], c.is_terminal),
         }
     )

@@ -17,12 +17,19 @@ premises are checked in the order of the figure.
 
 A request whose premise is false stays in η (D8).  The transition relation, and the
 explanations of what waits, are in :mod:`semantics.bigactors.executions`.
+
+    >>> from specs.language import load_spec
+    >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
+    >>> (t,) = req(system, system.initial())
+    >>> [str(r) for r in t.target.requests], [str(u.label) for u in ctr(system, t.target)]
+    (['(app2, control(MOVE_HOST_TO(street1)))'], ['⟨ctr : app2, MOVE_HOST_TO(street1)⟩'])
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import replace
+from typing import TypeVar
 
 from semantics.bigactors.behaviour import (
     FUN_STATEMENTS,
@@ -47,12 +54,13 @@ from semantics.bigactors.configuration import (
     MigrateRequest,
     ObserveRequest,
     Request,
+    RequestCommand,
     SendRequest,
 )
 from semantics.bigactors.host_language import EvalError, evaluate
 from semantics.bigactors.system import System
 from semantics.bigactors.values import ActorName, Atom, ListV, NodeName, show, to_json, type_name
-from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.bigraph import Bigraph, Parent
 from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import QueryUndefined, interpret
@@ -61,6 +69,8 @@ from semantics.errors import RuleError
 from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 
 Outcome = Transition | Refusal
+
+Cmd = TypeVar("Cmd", bound=RequestCommand)
 
 
 # ---- ⟨nil⟩ ⟨fun⟩ ⟨new⟩ ⟨rcv⟩: the actor rules ------------------------------------------
@@ -168,8 +178,8 @@ def new(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         alpha[a] = Actor.make(parent_env, actor.continuation[1:], actor.created + 1)
         alpha[child] = Actor.make(env, step.body)
         hosts = dict(c.hosts)
-        if c.host(a) is not None:
-            hosts[child] = c.host(a)
+        if (h := c.host(a)) is not None:
+            hosts[child] = h
         target = c.replace(actors=alpha, hosts=hosts)
         footprint = Footprint(
             Parts(actors=frozenset({a, child}), hosts=frozenset({a})),
@@ -292,10 +302,13 @@ def waits(rule: RuleName, r: Request, premise, reason) -> Refusal:
     return Refusal(rule, r.actor, str(r), premise, reason, request=r)
 
 
-def pending_requests(c: Configuration, kind: type, only: str | None = None) -> Iterator[tuple[int, Request]]:
+def pending_requests(c: Configuration, kind: type[Cmd], only: str | None = None) -> Iterator[tuple[int, Request, Cmd]]:
+    """``(i, r, cmd)`` for each request r = (a, cmd) at place i of η whose command is of
+    ``kind`` (of the bigActor ``only``, if given)."""
     for i, r in enumerate(c.requests):
-        if isinstance(r.command, kind) and (only is None or r.actor == only):
-            yield i, r
+        command = r.command
+        if isinstance(command, kind) and (only is None or r.actor == only):
+            yield i, r, command
 
 
 def without_request(c: Configuration, i: int) -> tuple[Request, ...]:
@@ -314,12 +327,12 @@ def _hosted(c: Configuration, r: Request, rule: RuleName) -> str | Refusal:
 
 def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨obs : a, q, B_obs⟩: B_obs = [[q]]^B_host(a) is defined; ⟨a ⇐ B_obs⟩ joins μ."""
-    for i, r in pending_requests(c, ObserveRequest, only):
+    for i, r, command in pending_requests(c, ObserveRequest, only):
         h = _hosted(c, r, RuleName.OBS)
         if isinstance(h, Refusal):
             yield h
             continue
-        query = r.command.query
+        query = command.query
         try:
             observation = interpret(query, c.bigraph, h, c.hosted)
         except QueryUndefined as e:
@@ -356,18 +369,18 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
     """⟨ctr : a, u⟩: u = R → R' with HOST bound to host(a) now (D7), local to a's host,
     and B = C ∘ R ∘ d; then B' = C ∘ R' ∘ d.  Each occurrence is an instance."""
     assert system.model is not None
-    for i, r in pending_requests(c, ControlRequest, only):
+    for i, r, command in pending_requests(c, ControlRequest, only):
         h = _hosted(c, r, RuleName.CTR)
         if isinstance(h, Refusal):
-            missing = [n for n in r.command.args if n not in c.bigraph and n not in c.bigraph.outer]
+            missing = [n for n in command.args if n not in c.bigraph and n not in c.bigraph.outer]
             if missing:  # say what else is wrong, for who reads why it waits
                 also = f"; and {', '.join(missing)} {'is not a node' if len(missing) == 1 else 'are not nodes'} of the bigraph"
                 h = waits(RuleName.CTR, r, h.premise, h.reason + also)
             yield h
             continue
-        call = r.command.call
+        call = command.call
         try:
-            rule = system.model.use(r.command.rule, r.command.args, c.bigraph, h)
+            rule = system.model.use(command.rule, command.args, c.bigraph, h)
         except RuleError as e:
             yield waits(RuleName.CTR, r, f"u = {call} is a rule R → R'", str(e))
             continue
@@ -419,7 +432,7 @@ def why_no_occurrence(B: Bigraph, rule) -> str:
         parent = R.parent(v)
         if isinstance(parent, str) and not parent.startswith("#") and B.parent(v) != parent:
             return f"{v} is in {_where(B.parent(v))}, not in {parent} as the redex asks"
-    siblings = {}
+    siblings: dict[Parent, list[str]] = {}
     for v in sorted(R.nodes):
         if not v.startswith("#"):
             siblings.setdefault(R.parent(v), []).append(v)
@@ -438,12 +451,12 @@ def _where(place) -> str:
 
 def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨mgrt : a, h'⟩: h' ∈ V_B and a port of host(a) and a port of h' share a link."""
-    for i, r in pending_requests(c, MigrateRequest, only):
+    for i, r, command in pending_requests(c, MigrateRequest, only):
         h = _hosted(c, r, RuleName.MGRT)
         if isinstance(h, Refusal):
             yield h
             continue
-        to = r.command.to
+        to = command.to
         if to not in c.bigraph:
             yield waits(RuleName.MGRT, r, f"{to} ∈ V_B", f"{to} is not a node of the bigraph")
             continue
@@ -475,8 +488,8 @@ def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
     """⟨snd : a, ⟨a' ⇐ m⟩⟩: a' is alive, and the hosts of a and a' share a link or are
     the same node; ⟨a' ⇐ m⟩ joins μ."""
-    for i, r in pending_requests(c, SendRequest, only):
-        to = r.command.to
+    for i, r, command in pending_requests(c, SendRequest, only):
+        to = command.to
         if c.actor(to) is None:
             yield waits(RuleName.SND, r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")
             continue
@@ -496,7 +509,7 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
                 _links_text(c.bigraph, h, h2),
             )
             continue
-        message = Message(to, r.command.value)
+        message = Message(to, command.value)
         target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         event = {"rule": "snd", "actor": r.actor, "to": to, "value": to_json(message.value)}
         places = frozenset({h, h2})

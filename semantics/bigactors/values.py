@@ -14,6 +14,7 @@ configurations holding them have stable fingerprints.  :func:`to_json` and
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from semantics.bigraphs.bigraph import Bigraph
@@ -190,7 +191,12 @@ def from_json(data, signature: Signature) -> Value:
         ((kind, inner),) = data.items()
         if kind == "bigraph" and isinstance(inner, str):
             return parse_term(inner, signature, source="<trace value>")
-        simple = {"atom": Atom, "node": NodeName, "actor": ActorName, "control": ControlName}
+        simple: dict[str, Callable[[str], Value]] = {
+            "atom": Atom,
+            "node": NodeName,
+            "actor": ActorName,
+            "control": ControlName,
+        }
         if kind in simple and isinstance(inner, str):
             return simple[kind](inner)
         if kind == "tuple" and isinstance(inner, list):

@@ -16,9 +16,10 @@ clash, since it carries no meaning; node identities the user gave never are.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 
 from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, Parent, Region, is_anonymous
+from semantics.bigraphs.signature import Signature
 from semantics.errors import BigraphError, InterfaceError
 
 
@@ -79,15 +80,7 @@ def tensor(a: Bigraph, b: Bigraph) -> Bigraph:
     )
 
 
-def tensor_all(parts: Iterable[Bigraph], empty: Bigraph) -> Bigraph:
-    """``parts[0] ⊗ parts[1] ⊗ …``, or ``empty`` when there are none."""
-    result: Bigraph | None = None
-    for part in parts:
-        result = part if result is None else tensor(result, part)
-    return empty if result is None else result
-
-
-def identity(signature, width: int = 0, names: Iterable[str] = ()) -> Bigraph:
+def identity(signature: Signature, width: int = 0, names: Iterable[str] = ()) -> Bigraph:
     """``id_⟨width, names⟩``: site j in region j, and each name linked to itself."""
     names = frozenset(names)
     return Bigraph.trusted(
@@ -168,7 +161,7 @@ def rename(b: Bigraph, nodes: dict[str, str], edges: dict[str, str]) -> Bigraph:
 _NUMBERED = re.compile(r"#(\d+)\Z")
 
 
-def fresh_ids(taken: Iterable[str]):
+def fresh_ids(taken: Iterable[str]) -> Iterator[str]:
     """Anonymous ids ``#k`` not in ``taken``, in increasing order."""
     start = 1 + max((int(m.group(1)) for v in taken if (m := _NUMBERED.match(v))), default=-1)
     k = start
@@ -177,8 +170,8 @@ def fresh_ids(taken: Iterable[str]):
         k += 1
 
 
-def fresh_names(stem: str, taken: Iterable[str]):
-    """Names ``stem0, stem1, …`` not in ``taken``."""
+def fresh_names(stem: str, taken: Iterable[object]) -> Iterator[str]:
+    """Names ``stem0, stem1, …`` not in ``taken`` (what is not a name takes none)."""
     taken = set(taken)
     k = 0
     while True:

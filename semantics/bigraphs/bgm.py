@@ -136,11 +136,12 @@ class Model:
     def rules(self, agent: Bigraph | None = None) -> list[Rule]:
         """The rules that need no arguments and no host, against ``agent``."""
         agent = agent if agent is not None else self.agent
-        return [
-            t.instantiate(agent, reader=self.reader(), declared=self.names)
-            for t in self.templates
-            if not t.parameters and not t.uses_host
-        ]
+        templates = [t for t in self.templates if not t.parameters and not t.uses_host]
+        if not templates:
+            return []
+        if agent is None:
+            raise RuleError(f"{self.source} has no model term to react on")
+        return [t.instantiate(agent, reader=self.reader(), declared=self.names) for t in templates]
 
 
 def read_model(text: str, source: str = "<string>", *, bigmc: bool = False, first_line: int = 1) -> Model:
@@ -284,9 +285,9 @@ def format_model(model: Model, *, bars: bool = False) -> str:
     covered = set(model.declared_ids.values())
     for ident, control in sorted(model.declared_ids.items()):
         lines.append(f"{_declared(model.signature[control]).replace(' ' + control + ' ', f' {ident}_{control} ', 1)};")
-    for control in model.signature.values():
-        if control.name not in covered:
-            lines.append(f"{_declared(control)};")
+    for declared in model.signature.values():
+        if declared.name not in covered:
+            lines.append(f"{_declared(declared)};")
     lines += [f"%name {name};" for name in sorted(model.names)]
     for t in model.templates:
         head = f"%rule {t.signature_text()} " if t.parameters else f"%rule {t.name} "

@@ -24,16 +24,23 @@ the queries of §2.2 cost O(1) per step (Thm 2.1).
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple, TypeVar
 
 from semantics.bigraphs.signature import Control, Signature, is_name
 from semantics.errors import BigraphError
+
+if TYPE_CHECKING:  # for annotations only: canonical imports this module
+    from semantics.bigraphs.canonical import Canonical
+
+_T = TypeVar("_T")
 
 
 class Region(NamedTuple):
     """A root of the place graph (Milner's region), by index."""
 
-    index: int
+    # The field shadows tuple.index (the thesis's name for it, used everywhere); a
+    # region is never searched as a tuple.
+    index: int  # type: ignore[assignment]
 
     def __repr__(self) -> str:
         return f"Region({self.index})"
@@ -42,7 +49,7 @@ class Region(NamedTuple):
 class Site(NamedTuple):
     """A hole of the place graph (Milner's site), by index."""
 
-    index: int
+    index: int  # type: ignore[assignment]  # shadows tuple.index, as Region's does
 
     def __repr__(self) -> str:
         return f"Site({self.index})"
@@ -52,7 +59,7 @@ class Port(NamedTuple):
     """Port ``index`` of ``node``: ``(v, i)`` with ``i < ar(ctrl(v))``."""
 
     node: str
-    index: int
+    index: int  # type: ignore[assignment]  # shadows tuple.index, as Region's does
 
 
 class InnerName(NamedTuple):
@@ -80,7 +87,8 @@ class Interface(NamedTuple):
         names = f"{{{', '.join(sorted(self.names))}}}" if self.names else "∅"
         return f"⟨{self.width}, {names}⟩"
 
-    __repr__ = __str__
+    def __repr__(self) -> str:
+        return self.__str__()
 
 
 ANONYMOUS = "#"
@@ -118,10 +126,25 @@ class Bigraph:
         "_text",
     )
 
+    # The slots, as _setup fills them (past __setattr__).
     signature: Signature
+    _control: dict[str, str]
+    _parent: dict[str, Parent]
+    _site_parent: tuple[Parent, ...]
+    _ports: dict[str, tuple[str, ...]]
+    _inner: dict[str, str]
     outer: frozenset[str]
     edges: frozenset[str]
     regions: int
+    _children: dict[Parent, tuple[Place, ...]]
+    _node_children: dict[Parent, tuple[str, ...]]
+    _points: dict[str, tuple[Point, ...]]
+    _by_control: dict[str, tuple[str, ...]]
+    # Caches, None until computed (see _cache).
+    _canonical: Canonical | None
+    _key: tuple[object, ...] | None
+    _hash: int | None
+    _text: str | None
 
     def __init__(
         self,
@@ -237,13 +260,13 @@ class Bigraph:
         for cache in ("_canonical", "_key", "_hash", "_text"):
             _set(self, cache, None)
 
-    def __setattr__(self, name: str, value) -> None:
+    def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError(f"a bigraph is immutable: {name} cannot be set (build a new one)")
 
     def __delattr__(self, name: str) -> None:
         raise AttributeError(f"a bigraph is immutable: {name} cannot be deleted")
 
-    def _cache(self, name: str, value):
+    def _cache(self, name: str, value: _T) -> _T:
         """Remember a value computed from the bigraph (its canonical form, key, hash, text)."""
         _set(self, name, value)
         return value
@@ -380,11 +403,12 @@ class Bigraph:
 
     def __str__(self) -> str:
         # Printed once: labels, traces and the trace checker all print the same values.
-        if self._text is None:
+        text = self._text
+        if text is None:
             from semantics.bigraphs.terms import format_term
 
-            self._cache("_text", format_term(self))
-        return self._text
+            text = self._cache("_text", format_term(self))
+        return text
 
     def __repr__(self) -> str:
         return f"Bigraph({str(self)!r})"
@@ -452,7 +476,7 @@ def _validate(
     for v in controls:
         chain: list[str] = []
         on_chain: set[str] = set()
-        p: Parent = v
+        p = v  # a Parent, as in the loops above
         while isinstance(p, str) and p not in settled:
             if p in on_chain:
                 cycle = chain[chain.index(p) :] + [p]

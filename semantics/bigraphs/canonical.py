@@ -264,10 +264,10 @@ def _vf2(a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical) -> bool:
     return matcher.is_isomorphic()
 
 
-def _graph(b: Bigraph, c: Canonical) -> nx.DiGraph:
+def _graph(b: Bigraph, c: Canonical) -> nx.DiGraph[tuple[object, ...]]:
     """The bigraph as a labelled digraph whose isomorphisms are exactly the renamings
     of support that preserve everything else."""
-    g = nx.DiGraph()
+    g: nx.DiGraph[tuple[object, ...]] = nx.DiGraph()
     for i in range(b.regions):
         g.add_node(("region", i), label=("region", i))
     for name in b.outer:

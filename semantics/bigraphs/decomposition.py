@@ -136,7 +136,8 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
 
 
 def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
-    """The same reaction, literally as a composition: ``C ∘ (R' ⊗ id_Z) ∘ d'``."""
+    """The same reaction, literally as a composition: ``C ∘ (R' ⊗ id_Z) ∘ d'``.  The
+    tests' oracle for :func:`react`, which builds B' directly (tests/test_reaction.py)."""
     parts = decompose(agent, rule.redex, occurrence)
     remaining = set(parts.context.nodes) | set(parts.parameter.nodes)
     identities = _identities(agent, rule, occurrence, remaining)
@@ -197,7 +198,7 @@ def _z_names(B: Bigraph, inside: set[str], reserved: frozenset[str]) -> dict[str
     return chosen
 
 
-def _parameter(B: Bigraph, parameters: list[frozenset[Place]], z_names: dict[str, str]) -> Bigraph:
+def _parameter(B: Bigraph, parameters: list[frozenset[str]], z_names: dict[str, str]) -> Bigraph:
     """The ground bigraph whose region j holds ``parameters[j]``, linked through Z."""
     controls: dict[str, str] = {}
     parent: dict[str, Parent] = {}
@@ -206,6 +207,7 @@ def _parameter(B: Bigraph, parameters: list[frozenset[Place]], z_names: dict[str
         for root in roots:
             parent[root] = Region(j)
             for p in [root, *B.descendants(root)]:
+                assert isinstance(p, str), "B is ground: below a node there are only nodes"
                 controls[p] = B.control_name(p)
                 ports[p] = tuple(z_names[l] for l in B.ports(p))
                 if p != root:

@@ -3,6 +3,12 @@
 The semantics draws nothing itself (drawing runs a layout program, which is I/O): a
 renderer is registered from outside — importing :mod:`checker.pictures.render` registers the
 project's — and until then the objects show as text.
+
+    >>> from semantics.bigraphs import display
+    >>> before = display._renderer
+    >>> register(lambda thing: f"<svg><title>{thing}</title></svg>"); svg_of("a.b")
+    '<svg><title>a.b</title></svg>'
+    >>> register(before)  # the registration is global: put the previous one back
 """
 
 from __future__ import annotations

@@ -33,7 +33,7 @@ import itertools
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
-from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, Site, is_anonymous
+from semantics.bigraphs.bigraph import Bigraph, Parent, Region, Site, is_anonymous
 
 
 @dataclass(frozen=True)
@@ -44,8 +44,8 @@ class Occurrence:
     """Each node of R → the node of B it is."""
     places: tuple[Parent, ...]
     """Region i of R → the place of B (node or region) it sits in, i.e. C's site i."""
-    parameters: tuple[frozenset[Place], ...]
-    """Site j of R → the children of B that its parameter d_j holds."""
+    parameters: tuple[frozenset[str], ...]
+    """Site j of R → the children of B that its parameter d_j holds (nodes: B is ground)."""
     links: Mapping[str, str]
     """Each outer name of R → the link of B it is joined to."""
     edges: Mapping[str, str]
@@ -114,8 +114,8 @@ class _Matcher:
             pool: Iterable[str] = (v,) if v in B else ()
         elif isinstance(parent, str):
             pool = B.node_children(self.f[parent])
-        elif self.places[parent.index] is not None:
-            pool = B.node_children(self.places[parent.index])
+        elif (place := self.places[parent.index]) is not None:
+            pool = B.node_children(place)
         else:
             pool = B.nodes_of_control(control)
         for w in pool:
@@ -134,11 +134,12 @@ class _Matcher:
             return
         v = self.order[k]
         parent = self.R.parent(v)
+        root = parent.index if isinstance(parent, Region) else -1  # the region v is a root of, if any
         for w in self._candidates(v):
             trail: list[tuple[str, str]] = []
-            fixed_place = isinstance(parent, Region) and self.places[parent.index] is None
+            fixed_place = root >= 0 and self.places[root] is None
             if fixed_place:
-                self.places[parent.index] = self.B.parent(w)
+                self.places[root] = self.B.parent(w)
             if all(self._bind(lr, lb, trail) for lr, lb in zip(self.R.ports(v), self.B.ports(w), strict=False)):
                 self.f[v] = w
                 self.used.add(w)
@@ -151,7 +152,7 @@ class _Matcher:
                 else:
                     del self.links[name]
             if fixed_place:
-                self.places[parent.index] = None
+                self.places[root] = None
 
     def _bind(self, lr: str, lb: str, trail: list[tuple[str, str]]) -> bool:
         if lr in self.R.edges:
@@ -188,7 +189,7 @@ class _Matcher:
         for u in self.order:
             sites = [c.index for c in R.children(u) if isinstance(c, Site)]
             named = {self.f[c] for c in R.node_children(u)}
-            extra = [c for c in B.children(self.f[u]) if c not in named]
+            extra = [c for c in B.node_children(self.f[u]) if c not in named]  # B is ground: no sites
             if not sites:
                 if extra:
                     return
@@ -197,7 +198,7 @@ class _Matcher:
                 return
             inner_choices.append(_deal(extra, sites, keep_some=False))
         for inner in itertools.product(*inner_choices):
-            parameters: dict[int, list[Place]] = {j: [] for j in range(R.sites)}
+            parameters: dict[int, list[str]] = {j: [] for j in range(R.sites)}
             for dealt in inner:
                 for j, places in dealt.items():
                     parameters[j].extend(places)
@@ -207,7 +208,7 @@ class _Matcher:
         self,
         i: int,
         places: list[Parent | None],
-        parameters: dict[int, list[Place]],
+        parameters: dict[int, list[str]],
         image: set[str],
         pinned: set[Parent],
     ) -> Iterator[Occurrence]:
@@ -226,15 +227,16 @@ class _Matcher:
             return
         sites = [c.index for c in R.children(Region(i)) if isinstance(c, Site)]
         taken = {p for ps in parameters.values() for p in ps}
-        if places[i] is None:
+        fixed = places[i]
+        if fixed is None:
             candidates: Iterable[Parent] = [Region(r) for r in range(B.regions)] + sorted(B.nodes)
             candidates = [p for p in candidates if self._context_place(p, image, taken)]
         else:
-            candidates = [places[i]]
+            candidates = [fixed]
         for place in candidates:
             holding = pinned | {place, *B.ancestors(place)}
             free = (
-                [c for c in B.children(place) if c not in image and c not in taken and c not in holding]
+                [c for c in B.node_children(place) if c not in image and c not in taken and c not in holding]
                 if sites
                 else []
             )
@@ -248,7 +250,7 @@ class _Matcher:
                 for j, ps in dealt.items():
                     del parameters[j][len(parameters[j]) - len(ps) :]
 
-    def _context_place(self, place: Parent, image: set[str], inside: set[Place]) -> bool:
+    def _context_place(self, place: Parent, image: set[str], inside: set[str]) -> bool:
         """A place of C (not in the redex, not in a parameter) where reaction may happen."""
         chain = [place, *self.B.ancestors(place)] if isinstance(place, str) else [place]
         for p in chain:
@@ -257,7 +259,7 @@ class _Matcher:
         return True
 
 
-def _deal(items: list[Place], sites: list[int], keep_some: bool) -> Iterator[dict[int, list[Place]]]:
+def _deal(items: list[str], sites: list[int], keep_some: bool) -> Iterator[dict[int, list[str]]]:
     """Every way to give each item to one of ``sites`` (or, if ``keep_some``, to none,
     i.e. leave it in the context)."""
     if not sites:
@@ -267,7 +269,7 @@ def _deal(items: list[Place], sites: list[int], keep_some: bool) -> Iterator[dic
         return
     slots: list[int | None] = [*sites, None] if keep_some else list(sites)
     for choice in itertools.product(slots, repeat=len(items)):
-        dealt: dict[int, list[Place]] = {j: [] for j in sites}
+        dealt: dict[int, list[str]] = {j: [] for j in sites}
         for item, j in zip(items, choice, strict=False):
             if j is not None:
                 dealt[j].append(item)

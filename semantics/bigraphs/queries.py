@@ -213,7 +213,8 @@ def locate(query: Query, B: Bigraph, host: str) -> Occurrence | None:
     """Where ``[[q]]`` sits in a ground B, as the matcher would say it (Def 2.7:
     ``B = C ∘ [[q]] ∘ d``, with the identity on the parameters' names).  None when the
     observed nodes nest in one another (``LINKED_TO`` may observe a node and its
-    child): then no such decomposition exists."""
+    child): then no such decomposition exists.  The tests' check that an observation
+    is the middle of a decomposition of B (tests/test_queries.py)."""
     regions = observed_regions(query, B, host)
     nodes = [v for _, region in regions for v in region]
     chosen = set(nodes)
@@ -223,7 +224,7 @@ def locate(query: Query, B: Bigraph, host: str) -> Occurrence | None:
     return Occurrence(
         {v: v for v in nodes},
         tuple(place for place, _ in regions),
-        tuple(frozenset(B.children(v)) for v in nodes),
+        tuple(frozenset(B.node_children(v)) for v in nodes),  # B is ground: no sites
         {y: link for link, y in names.items()},
         {},
     )

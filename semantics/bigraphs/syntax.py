@@ -3,6 +3,12 @@
 The syntax tree keeps the position of everything, so that the reader of a term
 (:mod:`semantics.bigraphs.terms`) and of a model file (:mod:`semantics.bigraphs.bgm`) can say where a
 semantic error is (``FILE:LINE:COL``).  Parsing is pure: text in, tree out.
+
+    >>> t = parse("a:A[x].$0 | nil", "term", "city.bgm")
+    >>> type(t).__name__, [type(item).__name__ for item in t.items]
+    ('Merge', ['NodeTerm', 'NilTerm'])
+    >>> print(t.items[0].control, t.items[0].links, t.items[0].body.pos)
+    A ('x',) city.bgm:1:8
 """
 
 from __future__ import annotations
@@ -129,9 +135,6 @@ class PropertyDecl:
 @dataclass(frozen=True)
 class CheckDecl:
     pos: Position
-
-
-Statement = ControlDecl | NameDecl | RuleDecl | ModelTermDecl | PropertyDecl | CheckDecl
 
 
 # ---- property expressions (BigMC) ----
@@ -381,8 +384,7 @@ def run_parser(parser: Lark, text: str, start: str | None, source: str, first_li
 
 
 def _refusal(parser: Lark, text: str, source: str, e: UnexpectedInput, offset: int) -> SourceError:
-    at_end = isinstance(e, UnexpectedEOF) or (isinstance(e, UnexpectedToken) and e.token.type == "$END")
-    if at_end:
+    if isinstance(e, UnexpectedEOF) or (isinstance(e, UnexpectedToken) and e.token.type == "$END"):
         line, column = _end_position(text)
         expected = _describe_expected(parser, set(e.expected))
         return SourceError(f"unexpected end of input; expected {expected}", Position(source, line + offset, column))
@@ -390,7 +392,7 @@ def _refusal(parser: Lark, text: str, source: str, e: UnexpectedInput, offset: i
         expected = _describe_expected(parser, e.expected)
         message = f"unexpected {e.token.value!r}; expected {expected}"
     elif isinstance(e, UnexpectedCharacters):
-        message = f"unexpected character {text[e.pos_in_stream]!r}"
+        message = f"unexpected character {e.char!r}"  # lark's text[e.pos_in_stream]
     else:  # any other lark refusal still names its place
         message = str(e).splitlines()[0]
     return SourceError(message, Position(source, e.line + offset, e.column))

@@ -25,7 +25,7 @@ number of links it is written with, the same everywhere).
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from semantics.bigraphs.algebra import fresh_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region, Site, is_anonymous
@@ -66,8 +66,6 @@ class Built:
     """Where each node was written."""
     anonymous_order: list[str]
     """Anonymous nodes in the order they were written (for rule correspondence)."""
-    written_links: dict[str, bool] = field(default_factory=dict)
-    """Whether each node was written with a link list."""
 
 
 class TermReader:
@@ -193,7 +191,6 @@ class _Build:
         self.scopes: list[dict[str, str]] = []
         self.positions: dict[str, Position] = {}
         self.anonymous: list[str] = []
-        self.written: dict[str, bool] = {}
         self.regions = 0
 
     def run(self, term: Term, names: Iterable[str], any_labels: bool) -> Built:
@@ -219,7 +216,7 @@ class _Build:
             )
         except BigraphError as e:
             raise SourceError(str(e), getattr(term, "pos", None)) from None
-        return Built(bigraph, site_labels, self.positions, self.anonymous, self.written)
+        return Built(bigraph, site_labels, self.positions, self.anonymous)
 
     # -- regions ---------------------------------------------------------------------
 
@@ -250,7 +247,10 @@ class _Build:
     # -- places ----------------------------------------------------------------------
 
     def place(self, term: Term, parent: Parent | None) -> None:
+        """Place ``term`` in ``parent``; None only for the wirings and ε that make up a
+        region on their own (see :meth:`region`), which have no place."""
         if isinstance(term, NodeTerm):
+            assert parent is not None, "region() places nodes in a region"
             self.node(term, parent)
         elif isinstance(term, Merge):
             for item in term.items:
@@ -258,6 +258,7 @@ class _Build:
         elif isinstance(term, SiteTerm):
             if term.label in self.sites:
                 raise SourceError(f"site ${term.label} occurs twice", term.pos)
+            assert parent is not None, "region() places sites in a region"
             self.sites[term.label] = (parent, term.pos)
         elif isinstance(term, NilTerm):
             pass
@@ -290,7 +291,6 @@ class _Build:
         self.controls[ident] = control.name
         self.parent[ident] = parent
         self.positions[ident] = term.pos
-        self.written[ident] = term.links is not None
         if term.links is None:
             if control.arity and not keep:
                 raise SourceError(
@@ -411,7 +411,7 @@ class _Printer:
             else:
                 regions = [" | ".join(wirings)]
         text = " || ".join(regions) if regions else "ε"
-        closures = " ".join(f"/{self.edge_names[e]}" for e in sorted(self.edge_names, key=self.edge_names.get))
+        closures = " ".join(f"/{self.edge_names[e]}" for e in sorted(self.edge_names, key=self.edge_names.__getitem__))
         if not closures:
             return text
         return f"{closures} ({text})"

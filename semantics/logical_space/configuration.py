@@ -5,6 +5,13 @@ start from) whose bigraph is the logical model L, with the physical model P and 
 interpretation β beside it; η holds OBS(a, q) and CTR(a, R ⇒ R′) as observe and control
 requests, and READY(a, obs) as :class:`ReadyRequest`.  μ stays empty: spatial agents do
 not message each other (Def 5.8's grammar has no send).
+
+    >>> from specs.language import load_spec
+    >>> c = load_spec("paper_examples/ex5_4_oil_spill.bas").initial()
+    >>> c.host("uav"), c.physical.parent("uav0"), dict(c.beta)["uav0"]
+    ('uav0', 'shore', 'uav0')
+    >>> c.replace(requests=()).physical == c.physical, c.is_terminal()
+    (True, False)
 """
 
 from __future__ import annotations

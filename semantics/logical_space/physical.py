@@ -11,6 +11,11 @@ Their relations are computed with a geometry library (shapely), never by hand:
 
 A model is an immutable value (configurations are compared and hashed in exploration):
 its geometry is built once, when first asked for.
+
+    >>> from specs.language import load_spec
+    >>> system = load_spec("paper_examples/ex5_4_oil_spill.bas")
+    >>> system.physical.parent("uav0"), system.environment[0].apply(system.physical).parent("oilSpill0")
+    ('shore', 'searchArea0')
 """
 
 from __future__ import annotations
@@ -205,21 +210,24 @@ class EnvironmentEvent:
     to: Coordinate | None = None
     connection: Connection | None = None
 
-    ACTIONS = ("add", "move", "remove", "connect", "disconnect")
-
     def apply(self, P: PhysicalModel) -> PhysicalModel:
         """P′; ValueError when the event cannot happen in P (it moves a location that is
         not there, for instance)."""
         if self.action == "add":
+            assert self.location is not None, "an add event has the location it adds (the spec reader gives it)"
             return P.with_location(self.location)
         if self.action == "connect":
+            assert self.connection is not None, "a connect event has the connection it adds (the spec reader gives it)"
             return P.with_connection(self.connection)
-        here = P.location(self.target) if self.action != "disconnect" else P.connection(self.target)
-        if here is None:
+        target = self.target
+        here = None if target is None else P.connection(target) if self.action == "disconnect" else P.location(target)
+        if target is None or here is None:
             raise ValueError(f"{self.target} is not in the physical model")
         if self.action == "move":
+            assert isinstance(here, Location), "a move's target is looked up among the locations, just above"
+            assert self.to is not None, "a move event has the point it moves to (the spec reader gives it)"
             return P.with_location(here.moved_to(self.to))
-        return P.without(self.target)
+        return P.without(target)
 
     def __str__(self) -> str:
         return self.name

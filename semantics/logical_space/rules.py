@@ -16,6 +16,12 @@ one function each, over configurations ⟨α | S | η⟩ (Def 5.9), S = (L, P, �
 * ⟨env : e⟩ (5.10, D14) — one of the spec's named environment events changes P.
 
 Chapter 5 has no ⟨nil⟩: an agent whose behaviour is done stays, ended, in α.
+
+    >>> from specs.language import load_spec
+    >>> system = load_spec("paper_examples/ex5_4_oil_spill.bas")
+    >>> (t,) = req_ctr(system, system.initial())
+    >>> [(str(u.label), u.target.physical.parent("uav0")) for u in actuate(system, t.target)]
+    [('⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩', 'searchArea0')]
 """
 
 from __future__ import annotations
@@ -158,10 +164,11 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
     # that names a location or connection of P (footnote 4)
     named = {n: n for n in logical_relations(c.bigraph).domain if n not in beta and n in c.physical.domain}
     changes = as_p_says(c.bigraph, c.physical, {**named, **beta})
-    view = broken = None
-    for i, r in pending_requests(c, ObserveRequest, only):
+    view: Bigraph | None = None
+    broken: str | None = None
+    for i, r, command in pending_requests(c, ObserveRequest, only):
         host = c.host(r.actor)
-        label = Label(RuleName.SENSE, r.actor, shown=f"OBS({r.actor}, {r.command.query})")
+        label = Label(RuleName.SENSE, r.actor, shown=f"OBS({r.actor}, {command.query})")
         if host is None:
             yield waits(RuleName.SENSE, r, f"host({r.actor}) is defined", f"{r.actor} has no host to observe from")
             continue
@@ -173,10 +180,11 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
         if broken is not None:
             yield waits(RuleName.SENSE, r, "L as P says it is is a bigraph", broken)
             continue
+        assert view is not None, "the view is built above, and only its failure (broken) leaves it unbuilt"
         try:
-            observed = interpret(r.command.query, view, host, c.hosted)
+            observed = interpret(command.query, view, host, c.hosted)
         except QueryUndefined as e:
-            yield waits(RuleName.SENSE, r, f"[[{r.command.query}]] is defined at {host} (D3)", str(e))
+            yield waits(RuleName.SENSE, r, f"[[{command.query}]] is defined at {host} (D3)", str(e))
             continue
         seen = frozenset(observed.nodes) if isinstance(observed, Bigraph) else frozenset()
         try:
@@ -194,12 +202,19 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
         )
         # ⟨sense⟩ reads P and β, a's host and the observed places; it writes the observed
         # nodes of L (their relations, as P says they are), β, and a's requests
-        reads = Parts(hosts=frozenset({r.actor}), places=seen | {host}, requests=frozenset({r.actor}), physical=True)
-        writes = Parts(places=seen, requests=frozenset({r.actor}), physical=bool(found))
+        relinked = frozenset(link for b in (c.bigraph, after) for v in seen if v in b for link in b.ports(v))
+        reads = Parts(
+            hosts=frozenset({r.actor}),
+            places=seen | {host},
+            links=relinked,
+            requests=frozenset({r.actor}),
+            physical=True,
+        )
+        writes = Parts(places=seen, links=relinked, requests=frozenset({r.actor}), physical=bool(found))
         yield Transition(
             label,
             target,
-            {"rule": "sense", "actor": r.actor, "query": str(r.command.query)},
+            {"rule": "sense", "actor": r.actor, "query": str(command.query)},
             served=r,
             message=Message(r.actor, value),
             footprint=Footprint(reads, writes),
@@ -239,7 +254,7 @@ def redex_relations(rule, occurrence: Occurrence, L: Bigraph) -> Relations:
     R = rule.redex
     nodes = {v: occurrence.nodes[v] for v in R.nodes}
     named = {v for v in R.nodes if not is_anonymous(nodes[v])}
-    links = {y: occurrence.links.get(y) for y in R.outer}
+    links = {y: occurrence.links[y] for y in R.outer if y in occurrence.links}
     return Relations(
         frozenset(nodes[v] for v in named) | frozenset(l for l in links.values() if l in L.outer),
         frozenset((nodes[v], nodes[p]) for v in named if isinstance(p := R.parent(v), str) and p in named),
@@ -277,10 +292,10 @@ def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
     beta = dict(c.beta)
     L, P = c.bigraph, c.physical
     logical, physical = logical_relations(L), physical_relations(P)
-    for i, r in pending_requests(c, ControlRequest, only):
-        call = r.command.call
+    for i, r, command in pending_requests(c, ControlRequest, only):
+        call = command.call
         try:
-            rule = system.model.use(r.command.rule, r.command.args, L, c.host(r.actor))
+            rule = system.model.use(command.rule, command.args, L, c.host(r.actor))
         except RuleError as e:
             yield waits(RuleName.ACTUATE, r, f"{call} is a rule R ⇒ R′", str(e))
             continue

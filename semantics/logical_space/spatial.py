@@ -10,6 +10,13 @@ Both models are read as the two relations of §5.3, over names:
 
 Consistency (Def 5.4) is then "β maps every fully interpreted pair of L to a pair of P",
 and the containments ⊆L, ⊆P (Defs 5.5, 5.6) are inclusions of domains and relations.
+
+    >>> from specs.language import load_spec
+    >>> S = load_spec("paper_examples/ex5_6_inconsistent.bas").initial().structure
+    >>> logical_relations(S.logical).parent, physical_relations(S.physical).parent
+    (frozenset({('uav0', 'shore')}), frozenset({('uav0', 'searchArea0')}))
+    >>> S.is_consistent()
+    False
 """
 
 from __future__ import annotations
@@ -160,7 +167,7 @@ def induced_bigraph(P: PhysicalModel, controls: Mapping[str, str], signature) ->
     L = Bigraph(
         signature,
         controls={n: controls[n] for n in P.names},
-        parent={n: P.parent(n) if P.parent(n) is not None else Region(0) for n in P.names},
+        parent={n: where if (where := P.parent(n)) is not None else Region(0) for n in P.names},
         ports={n: tuple(l) for n, l in ports.items()},
         outer=[c.name for c in P.connections],
         edges=[l for ls in ports.values() for l in ls if l.startswith("/")],
