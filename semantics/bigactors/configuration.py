@@ -14,7 +14,7 @@ The plain actor configurations of Fig 3.6, ``⟨α | μ⟩``, are
 :class:`ActorConfiguration` objects: no host, no requests, and the empty bigraph ε standing
 for the bigraph they do not have.
 
-    >>> c = ActorConfiguration.make({"a": Actor.make({}, ())}, {}, (), ())
+    >>> c = ActorConfiguration.of({"a": Actor.make({}, ())})
     >>> c.hosts, c.requests, len(c.bigraph), c.bigraph.regions
     ((), (), 0, 0)
 """
@@ -323,14 +323,7 @@ class ActorConfiguration(Configuration):
     bigraph: Bigraph = NO_BIGRAPH
 
     @classmethod
-    def make(
-        cls,
-        actors: Mapping[str, Actor],
-        hosts: Mapping[str, str],
-        messages: Iterable[Message],
-        requests: Iterable[Request],
-        bigraph: Bigraph = NO_BIGRAPH,
-    ) -> ActorConfiguration:
+    def of(cls, actors: Mapping[str, Actor], messages: Iterable[Message] = ()) -> ActorConfiguration:
         return cls(tuple(sorted(actors.items())), (), tuple(sorted(messages, key=Message.key)), ())
 
     def replace(

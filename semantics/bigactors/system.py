@@ -74,7 +74,7 @@ class System:
         """``⟨α | host | ∅ | ∅ | B⟩``; ``⟨α | ∅⟩`` for plain actors (no model, no bigraph)."""
         alpha = {a.name: Actor.make(dict(a.env), a.body) for a in self.actors}
         if self.model is None:
-            return ActorConfiguration.make(alpha, {}, (), ())
+            return ActorConfiguration.of(alpha)
         assert self.model.agent is not None, "a spec's model has an agent (the spec reader checks it)"
         hosts = {a.name: a.host for a in self.actors if a.host is not None}
         return Configuration.make(alpha, hosts, (), (), self.model.agent)
