@@ -32,6 +32,13 @@ def paper_system(name: str):
     return load_spec(str(PAPER / name))
 
 
+def read_as(system, **choices: str):
+    """The system under other readings: ``read_as(s, nil="drop-host", atomic_rw="strict")``."""
+    from dataclasses import replace
+
+    return replace(system, readings=system.readings.choose_all((k.replace("_", "-"), v) for k, v in choices.items()))
+
+
 def replay(system, script: list[str]):
     """The execution whose labels are ``script`` (each a prefix of the printed label,
     e.g. ``"⟨ctr : app2"``): at each step the one enabled transition whose label starts

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import os
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -26,6 +27,7 @@ from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.syntax import parse
 from semantics.bigraphs.terms import TermReader
 from semantics.errors import BigraphError, RuleError, SourceError
+from semantics.readings import parse_choice
 
 
 class UserError(Exception):
@@ -90,12 +92,16 @@ def read_state_log(
     return states
 
 
-def load_system(path: str, keep_hosts: bool = False) -> System:
-    """Read a spec; ``keep_hosts`` switches on the spec's ``option keep_hosts``."""
+def load_system(path: str, readings: Sequence[str] = ()) -> System:
+    """Read a spec, and choose the readings given as ``NAME=VALUE`` (``--reading``) over
+    the spec's own."""
     from specs.language import load_spec
 
     try:
         system = load_spec(path)
+        chosen = system.readings.choose_all(parse_choice(text) for text in readings)
     except SourceError as e:
         raise UserError(str(e)) from None
-    return replace(system, keep_hosts=True) if keep_hosts else system
+    except ValueError as e:
+        raise UserError(str(e)) from None
+    return replace(system, readings=chosen) if chosen != system.readings else system

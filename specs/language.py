@@ -77,9 +77,9 @@ from semantics.bigraphs.syntax import parse, run_parser
 from semantics.errors import Position, RuleError, SourceError
 from semantics.logical_space.physical import Connection, EnvironmentEvent, Location, PhysicalModel
 from semantics.logical_space.system import SpatialSystem
+from semantics.readings import Readings
 
 HIGHER_ORDER = ("filter", "map", "any", "all")
-OPTIONS = ("keep_hosts",)
 
 
 def rules_of(semantics: str) -> tuple[Rule, ...]:
@@ -222,26 +222,34 @@ class _Compiler:
             raise self.error("a sorting needs a model", seen["sorting_decl"])
         sorting = self.sorting(seen["sorting_decl"]) if "sorting_decl" in seen else None
         invariants = self.invariants([item for item in items if item.data == "invariant_decl"])
-        options = set()
         for item in items:
             if item.data == "option_decl":
                 option = str(item.children[0])
-                if option not in OPTIONS:
-                    raise self.error(f"unknown option {option} (known: {', '.join(OPTIONS)})", item)
-                options.add(option)
+                hint = (
+                    ": ⟨nil⟩ keeps host(a) by default, as Fig 3.13 writes it (`reading nil = drop-host;` drops it)"
+                    if option == "keep_hosts"
+                    else ""
+                )
+                raise self.error(f"unknown option {option}{hint}", item)
+        readings = Readings()
+        for item in items:
+            if item.data == "reading_decl":
+                try:
+                    readings = readings.choose(str(item.children[0]), str(item.children[1]))
+                except ValueError as e:
+                    raise self.error(str(e), item) from None
         physical, beta, environment = self.physical_space(items) if semantics == "logical-space" else (None, (), ())
         parts = (name, semantics, self.model, tuple(actors), definitions, locality, self.source, sorting, invariants)
-        keep_hosts = "keep_hosts" in options
         if semantics == "logical-space":
             return SpatialSystem(
                 *parts,
-                keep_hosts=keep_hosts,
+                readings=readings,
                 rules=rules_of(semantics),
                 physical=physical or PhysicalModel(),
                 beta=beta,
                 environment=environment,
             )
-        return System(*parts, keep_hosts=keep_hosts, rules=rules_of(semantics))
+        return System(*parts, readings=readings, rules=rules_of(semantics))
 
     # -- the physical model (logical-space semantics) -----------------------------------
 

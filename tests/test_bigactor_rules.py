@@ -44,9 +44,15 @@ def why(s, c) -> list[str]:
     return [f"{r.premise} | {r.reason}" for r in explain(s, c)]
 
 
-def test_nil_removes_the_actor_and_its_host_d5():
+def test_nil_removes_the_actor_and_keeps_its_host():
+    """Fig 3.13: ⟨nil, a⟩ ⟨α, [E ⊢ nil]_a | host | μ | η | B⟩ → ⟨α | host | μ | η | B⟩ —
+    a leaves α, host is written unchanged.  The reading nil = drop-host (the former D5)
+    removes a from host too."""
     s = system("bigactor a hosted_at b0 { nil; } bigactor b hosted_at b1 { ready(x); }")
     assert labels(s, s.initial()) == ["⟨nil : a⟩"]
+    c = run(s, "⟨nil : a⟩")
+    assert c.actor("a") is None and c.host("a") == "b0" and c.is_terminal()
+    s = system("bigactor a hosted_at b0 { nil; } bigactor b hosted_at b1 { ready(x); }", "reading nil = drop-host;\n")
     c = run(s, "⟨nil : a⟩")
     assert c.actor("a") is None and c.host("a") is None and c.is_terminal()
 
@@ -142,25 +148,49 @@ def test_mgrt_needs_a_node_sharing_a_link():
     ]
 
 
-def test_snd_needs_a_live_receiver_and_a_link_or_the_same_host():
-    s = system(
+def test_snd_needs_a_link_or_the_same_host_and_nothing_of_the_receiver_but_its_host():
+    """Fig 3.13's ⟨snd⟩: (a, send(a′, m)) ∈ η and host(a), host(a′) share a link or are
+    equal — no premise that a′ is alive, so a message to an ended bigActor joins μ.  The
+    reading snd = to-alive asks a′ ∈ Dom(α)."""
+    actors = (
         "bigactor a hosted_at b0 { send(c, 1); send(b, 2); send(a, 3); } "
         "bigactor b hosted_at b1 { ready(x); } bigactor c hosted_at b2 { nil; }"
     )
+    s = system(actors)
     c = run(s, "⟨req : a, send(c", "⟨req : a, send(b", "⟨req : a, send(a")
     assert sorted(l for l in labels(s, c) if "snd" in l) == ["⟨snd : a, ⟨a ⇐ 3⟩⟩", "⟨snd : a, ⟨b ⇐ 2⟩⟩"]
     assert [w for w in why(s, c) if "host" in w] == [
         "host(a) and host(c) share a link or are equal | b0 and b2 share no link; b0's links: {w}, b2's: {lan}"
     ]
-    c = step(s, c, "⟨nil : c⟩")
-    assert "c ∈ Dom(α) | c is not a live bigActor" in why(s, c)
+    s = system(
+        actors.replace("send(c, 1)", "send(b, 1)").replace(
+            "bigactor b hosted_at b1 { ready(x); }", "bigactor b hosted_at b1 { nil; }"
+        )
+    )
+    c = run(s, "⟨req : a, send(b, 1", "⟨nil : b⟩")
+    assert "⟨snd : a, ⟨b ⇐ 1⟩⟩" in labels(s, c)  # b has ended: the message joins μ all the same
+    alive = system(
+        actors.replace("send(c, 1)", "send(b, 1)").replace(
+            "bigactor b hosted_at b1 { ready(x); }", "bigactor b hosted_at b1 { nil; }"
+        ),
+        "reading snd = to-alive;\n",
+    )
+    c = run(alive, "⟨req : a, send(b, 1", "⟨nil : b⟩")
+    assert "⟨snd : a, ⟨b ⇐ 1⟩⟩" not in labels(alive, c) and "b ∈ Dom(α) | b is not a live bigActor" in why(alive, c)
 
 
-def test_requests_of_an_ended_bigactor_wait_forever_d5_d8():
+def test_requests_of_an_ended_bigactor_are_served_and_under_d5_wait_forever():
+    """⟨nil⟩ keeps host(a), so a request a made before it ended is still served; under
+    nil = drop-host it waits for ever (D8), for host(a) is undefined."""
     s = system("bigactor a hosted_at b0 { control(GO(r1)); }")
     c = run(s, "⟨req", "⟨nil : a⟩")
+    assert labels(s, c) == ["⟨ctr : a, GO(r1)⟩"]
+    s = system("bigactor a hosted_at b0 { control(GO(r1)); }", "reading nil = drop-host;\n")
+    c = run(s, "⟨req", "⟨nil : a⟩")
     assert successors(s, c) == [] and not c.is_terminal() and len(c.requests) == 1
-    assert why(s, c) == ["host(a) is defined | a is no longer hosted (it ended, D5)"]
+    assert why(s, c) == [
+        "host(a) is defined | a is no longer hosted (it ended, and the reading nil = drop-host dropped its host)"
+    ]
 
 
 def test_terminal_configurations_def_3_9():

@@ -155,14 +155,18 @@ def test_run_is_the_same_for_the_same_seed_in_every_process(tmp_path):
 
 
 def test_run_exit_status_says_terminal_stuck_or_bound():
-    statuses = {run("run", EX35, "--seed", str(seed))[0] for seed in range(12)}
-    assert statuses == {0, 1}  # some schedules end app2 before its requests are served (D5)
+    # ⟨nil⟩ keeps host (Fig 3.13): app2's requests are served even after it ends
+    assert {run("run", EX35, "--seed", str(seed))[0] for seed in range(12)} == {0}
+    # under the former D5 some schedules end app2 before its requests are served
+    assert {run("run", EX35, "--seed", str(seed), "--reading", "nil=drop-host")[0] for seed in range(12)} == {0, 1}
+    # Fig 3.16: under the FCFS scheduler every run of Ex 3.5 ends terminal
+    assert {run("run", EX35, "--seed", str(seed), "--schedule", "fcfs")[0] for seed in range(51)} == {0}
     status, out, _ = run("run", EX35, "--seed", "6", "--schedule", "fcfs")
     assert (status, out.splitlines()[-1]) == (0, "terminal after 15 steps")
     status, out, _ = run("run", EX35, "--max-steps", "3")
     assert status == 3 and out.splitlines()[-1] == "stopped at --max-steps 3: neither terminal nor stuck yet"
     status, out, _ = run("run", "paper_examples/ex3_10_grabber.bas")
-    assert status == 1 and "t1 is not a node of the bigraph" in out
+    assert status == 1 and "t is t1, which is not a node of the bigraph" in out
 
 
 def test_a_bad_spec_is_one_line_with_its_position(tmp_path):

@@ -142,8 +142,8 @@ def test_schedules_restrict_the_interleavings():
     for name, monitors in [
         ("any", []),
         ("fcfs-actor", [FCFSPerActor()]),
-        ("fcfs", [FCFS()]),
-        ("atomic-rw", [AtomicReadWrite()]),
+        ("fcfs", [FCFS(strict=True)]),  # the schedules: the strict disciplines
+        ("atomic-rw", [AtomicReadWrite(strict=True)]),
     ]:
         space = explore(BigActorSystem(system), restrict=monitors)
         counts[name] = (space.states, space.transitions)
@@ -153,13 +153,26 @@ def test_schedules_restrict_the_interleavings():
     assert counts["atomic-rw"] == counts["any"]  # the grabbers never observe: atomic read-write restricts nothing
 
 
+FORMER = (
+    "--reading",
+    "nil=drop-host",
+    "--reading",
+    "single-actor=at-most-one",
+    "--reading",
+    "feedback=whole",
+    "--reading",
+    "fcfs=strict",
+)
+"""The readings the first version ran under (before the thesis's words became the defaults)."""
+
+
 def run(*argv: str) -> tuple[int, str, str]:
     out, err = io.StringIO(), io.StringIO()
     return main(list(argv), stdout=out, stderr=err), out.getvalue(), err.getvalue()
 
 
 def test_explore_json_report_and_exit_status():
-    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--keep-hosts", "--json")
+    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--json")
     report = json.loads(out)
     assert (
         status == 1
@@ -195,9 +208,10 @@ def test_explore_writes_the_counterexample_and_the_state_graph(tmp_path):
         "req",
         "req",
         "nil",
+        "ctr",
     ]
     text = dot.read_text()
-    assert text.startswith("digraph states {") and text.count("->") == 6 and "color=red, penwidth=2" in text
+    assert text.startswith("digraph states {") and text.count("->") == 8 and "color=red, penwidth=2" in text
 
 
 def test_explore_a_bigmc_model_with_its_properties():
@@ -209,7 +223,8 @@ def test_explore_a_bigmc_model_with_its_properties():
 
 
 def test_explore_theorem_report():
-    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2")
+    # the theorem fails under the readings of the first version (D5, at most one bigActor)
+    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2", *FORMER)
     assert status == 1
     assert "VIOLATED: an execution satisfying every hypothesis breaks the conclusion" in out
     assert "the theorem, as stated, is false for this system" in out
@@ -256,15 +271,24 @@ def test_invariants_are_checked_in_every_state(tmp_path):
 
 
 def test_a_schedule_can_be_checked_instead_of_imposed():
-    """Each discipline is also a monitor that only checks: under ``any`` some execution of
-    Ex 3.11 serves GRAB(t1) before the older GRAB(t0); under ``--schedule fcfs`` none does."""
+    """Each discipline is also a monitor that only checks.  Def 3.4 as written
+    (λi ≺t λj ⇒ schd(λi) ≺t schd(λj)) is broken once a request a younger one overtook is
+    served: some execution of Ex 3.11 serves GRAB(t1), then the older GRAB(t0).  Under the
+    strict reading the overtaking itself breaks it; under ``--schedule fcfs`` nothing does."""
     status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs")
+    assert status == 1
+    assert (
+        "fcfs: violated — ⟨ctr : grabberBA0, GRAB(t0)⟩ serves (grabberBA0, control(GRAB(t0))), but a younger "
+        "request was served before it (Def 3.4)"
+    ) in out
+    assert "    3. ⟨ctr : grabberBA0, GRAB(t1)⟩\n    4. ⟨ctr : grabberBA0, GRAB(t0)⟩" in out
+    status, out, _ = run("explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs", "--reading", "fcfs=strict")
     assert status == 1
     assert (
         "fcfs: violated — ⟨ctr : grabberBA0, GRAB(t1)⟩ serves (grabberBA0, control(GRAB(t1))) before the older "
         "(grabberBA0, control(GRAB(t0))) (Def 3.4)"
     ) in out
-    assert "    3. ⟨ctr : grabberBA0, GRAB(t1)⟩" in out
+    assert "    3. ⟨ctr : grabberBA0, GRAB(t1)⟩" in out and "    4." not in out
     status, out, _ = run(
         "explore", "paper_examples/ex3_11_grabbers.bas", "--schedule", "fcfs", "--check", "fcfs,fcfs-actor"
     )
@@ -274,7 +298,7 @@ def test_a_schedule_can_be_checked_instead_of_imposed():
 
 
 def test_a_theorem_violation_shows_the_hypotheses_along_it_and_every_violation_is_listed():
-    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2")
+    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2", *FORMER)
     assert status == 1
     assert "  1 configuration reached within the hypotheses breaks the conclusion" in out
     steps = out.split("  violation 1 (7 steps):\n")[1].split("  reaching:")[0].splitlines()
@@ -286,10 +310,10 @@ def test_a_theorem_violation_shows_the_hypotheses_along_it_and_every_violation_i
         "    7. ⟨nil : grabber⟩",
         "         [feedback: grabber must observe before it requests]",
     ]
-    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2", "--json")
+    status, out, _ = run("explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2", "--json", *FORMER)
     (violation,) = json.loads(out)["theorem"]["violations"]
     assert violation["counterexample"][-1] == "⟨nil : grabber⟩" and len(violation["hypotheses"]) == 7
-    assert "no longer hosted (it ended, D5)" in violation["details"][0]
+    assert "no longer hosted (it ended, and the reading nil = drop-host dropped its host)" in violation["details"][0]
 
 
 def test_pending_and_messages_count_all_of_eta_and_mu(tmp_path):

@@ -141,4 +141,4 @@ def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexampl
         err.getvalue().startswith(f"({graph}: the state graph has ")
         and f"drawn: the counterexample's path and its neighbours, {drawn} states)" in err.getvalue()
     )
-    assert f"// {drawn} of " in text and text.count("color=red, penwidth=2") == 6
+    assert f"// {drawn} of " in text and text.count("color=red, penwidth=2") == 9  # the counterexample's 9 steps

@@ -39,7 +39,7 @@ def check_trace_command(args: Namespace) -> int:
         return _state_log(args)
     if Path(args.spec).suffix != ".bas":
         raise UserError(f"{args.spec}: a JSON Lines trace is checked against a spec (.bas)")
-    system = load_system(args.spec, args.keep_hosts)
+    system = load_system(args.spec, args.reading)
     trace = read_trace(args.trace, None)
     if trace.semantics != system.semantics:
         raise UserError(f"{args.trace} is a {trace.semantics} trace, but {args.spec} has {system.semantics} semantics")

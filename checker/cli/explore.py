@@ -48,7 +48,7 @@ def explore_command(args: Namespace) -> int:
         if args.theorem:
             raise UserError("--theorem needs a BigActor spec (.bas), not a BGM model")
         return _explore_model(args, load_model(args.file, bigmc=args.bigmc), bounds, order, progress)
-    system = load_system(args.file, args.keep_hosts)
+    system = load_system(args.file, args.reading)
     if args.theorem:
         return _theorem(args, system, bounds, order, progress)
     try:
@@ -307,7 +307,7 @@ def areas_command(args: Namespace) -> int:
         reachable_observation,
     )
 
-    system = load_system(args.spec)
+    system = load_system(args.spec, args.reading)
     if system.semantics != "bigactor":
         raise UserError("areas are about bigActors: the spec's semantics is actor")
     c0 = system.initial()

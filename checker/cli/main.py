@@ -1,5 +1,6 @@
 """The ``bigactor`` command.
 
+    bigactor readings                             where the thesis reads more than one way, and the defaults
     bigactor parse FILE…                          read and print normalised terms
     bigactor query FILE --host NODE 'QUERY'       the observation [[QUERY]] at NODE
     bigactor react FILE [--rule R] [--apply K]    every occurrence of each rule; apply one
@@ -35,6 +36,7 @@ from collections.abc import Sequence
 
 from checker.cli.check_trace import check_trace_command
 from checker.cli.explore import areas_command, explore_command
+from checker.cli.readings import readings_command
 from checker.cli.run import run_command, show_command
 from checker.cli.terms import parse_command, query_command, react_command
 from checker.engine.scheduling import SCHEDULES
@@ -58,6 +60,26 @@ def _parser() -> argparse.ArgumentParser:
             help="BigMC's reading: a token id_Control is one control, not an id and a control (D1)",
         )
         p.add_argument("--bars", action="store_true", help="print identified nodes as id_Control")
+
+    def readings(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--reading",
+            action="append",
+            default=[],
+            metavar="NAME=VALUE",
+            help="read the thesis another way where it can be read more than one way, e.g. fcfs=strict "
+            "(repeatable; `bigactor readings` lists them, with their defaults)",
+        )
+
+    p = commands.add_parser(
+        "readings",
+        help="list the readings: where the thesis can be read more than one way",
+        description="List every reading: the thesis text it interprets, its default (the thesis's literal "
+        "text where that is well defined) and its alternatives.  A spec chooses with `reading NAME = VALUE;`, "
+        "a command with --reading NAME=VALUE; every report says which readings it ran under.",
+    )
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=readings_command)
 
     p = commands.add_parser(
         "parse",
@@ -118,6 +140,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("spec", metavar="SPEC")
     p.add_argument("--ascii", action="store_true", help="ASCII only (<, >, <=)")
+    readings(p)
     p.set_defaults(run=show_command)
 
     p = commands.add_parser(
@@ -134,11 +157,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
     p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
     p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
-    p.add_argument(
-        "--keep-hosts",
-        action="store_true",
-        help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served",
-    )
+    readings(p)
     p.set_defaults(run=run_command)
 
     p = commands.add_parser(
@@ -188,11 +207,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--ascii", action="store_true", help="ASCII labels")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
-    p.add_argument(
-        "--keep-hosts",
-        action="store_true",
-        help="depart from D5: an ended bigActor keeps its host, so its pending requests can be served",
-    )
+    readings(p)
     p.set_defaults(run=explore_command)
 
     p = commands.add_parser(
@@ -203,6 +218,7 @@ def _parser() -> argparse.ArgumentParser:
         "(Def 3.8), and Theorem 3.1's condition for every pair.",
     )
     p.add_argument("spec", metavar="SPEC")
+    readings(p)
     p.set_defaults(run=areas_command)
 
     p = commands.add_parser(
@@ -229,7 +245,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--rules", choices=["bars"], help="state logs: also the original runtime's move/connect rules")
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
-    p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
+    readings(p)
     p.set_defaults(run=check_trace_command)
 
     p = commands.add_parser(
@@ -244,7 +260,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("spec", metavar="SPEC")
     p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
-    p.add_argument("--keep-hosts", action="store_true", help="depart from D5 (see explore)")
+    readings(p)
     p.set_defaults(run=repl_command)
 
     p = commands.add_parser(
@@ -269,6 +285,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--format", choices=["svg", "dot"], default="svg", help="svg (default) or the DOT text")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
+    readings(p)
     p.set_defaults(run=render_command)
     return top
 

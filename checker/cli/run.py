@@ -32,7 +32,7 @@ from semantics.transitions import Transition
 
 
 def show_command(args: Namespace) -> int:
-    system = load_system(args.spec)
+    system = load_system(args.spec, args.reading)
     print(f"{system.name} ({system.semantics} semantics, {args.spec})", file=args.stdout)
     print(configuration_text(system.initial(), args.ascii), file=args.stdout)
     _sorting_report(system, system.initial().bigraph, args)
@@ -53,7 +53,7 @@ def _sorting_report(system: System, bigraph: Bigraph, args: Namespace) -> None:
 
 
 def run_command(args: Namespace) -> int:
-    system = load_system(args.spec, args.keep_hosts)
+    system = load_system(args.spec, args.reading)
     if args.max_steps < 0:
         raise UserError(f"--max-steps {args.max_steps}: must be 0 or more")
     scheduler = SeededScheduler(system, args.seed, args.schedule)

@@ -5,7 +5,7 @@ the names call for, and a verdict for each (``explore --check``, the REPL's ``ch
     >>> system = load_spec("paper_examples/ex3_10_grabber.bas")
     >>> space, (progress,) = explore_system(system, property_names(system, "progress"))
     >>> progress.verdict, len(progress.counterexample)
-    ('violated', 3)
+    ('violated', 4)
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ def explore_system(
     properties ``names`` (built-in ones and the spec's invariants)."""
     model = BigActorSystem(system, start)
     restrict = [m] if (m := schedule_monitor(schedule)) else []
-    check: list[Monitor] = [CHECK_MONITORS[n]() for n in names if n in CHECK_MONITORS]
+    check: list[Monitor] = [CHECK_MONITORS[n].under(system.readings) for n in names if n in CHECK_MONITORS]
     check += [Lemmas()] if "lemmas" in names else []
     state_checks: list[tuple[str, Callable[[Any], str | None]]] = [
         (p.name, p.check) for p in model.properties() if p.name in names

@@ -17,7 +17,7 @@ state is the configuration together with the states of the monitors:
     >>> from semantics.bigactors.executions import BigActorSystem
     >>> space = explore(BigActorSystem(load_spec("paper_examples/ex3_10_grabber.bas")))
     >>> space.states, space.complete, len(space.stuck)
-    (7, True, 2)
+    (7, True, 1)
     >>> print(space.path(space.stuck[0]).labels[0])
     ⟨req : grabberBA, control(GRAB(t0))⟩
 """

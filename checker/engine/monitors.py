@@ -6,27 +6,28 @@ The explorer uses a monitor two ways: to *restrict* the transition relation (a s
 a theorem's hypothesis: the breaking steps are not taken) or to *check* it (a property:
 a breaking step is a violation, reported with the shortest execution to it).
 
-Monitors accept prefixes: a step breaks the discipline as soon as no continuation of
-the execution could satisfy the definition any more, or, for FCFS (Def 3.4) and atomic
-read-write (Def 3.13), as soon as a request is served out of order or another
-bigActor acts inside an open read-write window.  Those two are stricter than the
-definitions (which constrain only requests that are eventually served, and windows
-that are eventually closed): every execution they accept satisfies the definition.
-
+A monitor accepts a prefix as long as some continuation could still satisfy the
+definition.  Where the thesis constrains only what an execution eventually does (Def
+3.4 constrains pairs of requests that are both served; Def 3.13 windows that are
+closed), the definition as written is the default reading, and a step breaks it only
+when it completes a forbidden pattern (serving a request a younger one overtook;
+closing a window another bigActor acted in).  The strict readings break at the first
+step that could lead there; a *schedule* (``--schedule fcfs``) is always strict: it is
+the discipline a scheduler follows, not a property of executions.
 
     >>> from specs.language import load_spec
     >>> from semantics.bigactors.executions import successors
     >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
     >>> c0 = system.initial()
     >>> step = successors(system, c0)[0]
-    >>> fcfs = FCFS()
-    >>> fcfs.step(system, fcfs.start(system, c0), c0, step).ok  # a ⟨req⟩ serves nothing
-    True
+    >>> fcfs = FCFS.under(system.readings)
+    >>> fcfs.strict, fcfs.step(system, fcfs.start(system, c0), c0, step).ok  # a ⟨req⟩ serves nothing
+    (False, True)
 """
 
 from __future__ import annotations
 
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass
 
 from semantics.bigactors.areas import area_of_influence, links_of
@@ -34,9 +35,11 @@ from semantics.bigactors.behaviour import ControlCommand, Migrate, Send
 from semantics.bigactors.configuration import Configuration, Request
 from semantics.bigactors.executions import explain, successors
 from semantics.bigactors.host_language import EvalError
-from semantics.bigactors.rules import request_command
+from semantics.bigactors.rules import empty_observation, request_command
 from semantics.bigactors.system import System
+from semantics.bigraphs.algebra import compose
 from semantics.bigraphs.bigraph import Bigraph
+from semantics.readings import Readings
 from semantics.transitions import ACTING, RuleName, Transition
 
 
@@ -52,6 +55,11 @@ class MonitorStep:
 class Monitor:
     name = "monitor"
 
+    @classmethod
+    def under(cls, readings: Readings) -> Monitor:
+        """The monitor as the readings read its definition (most have one reading)."""
+        return cls()
+
     def start(self, system: System, c0: Configuration) -> Hashable:
         return None
 
@@ -65,14 +73,46 @@ class Monitor:
 
 
 class FCFS(Monitor):
-    """Def 3.4: requests are served in request order (global)."""
+    """Def 3.4, ``λi ≺t λj ⇒ schd(λi) ≺t schd(λj)``: requests are served in the order
+    they are requested.  As written (the default reading ``fcfs = literal``) only pairs
+    of requests that are both served are constrained: serving a request that a younger
+    one overtook breaks it, a request overtaken and never served constrains nothing.
+    State: for each pending request of η, in order, whether a younger one was served.
+    Strict (``fcfs = strict``, and the ``fcfs`` schedule): only the oldest pending request
+    may be served."""
 
     name = "fcfs"
 
+    def __init__(self, strict: bool = False) -> None:
+        self.strict = strict
+
+    @classmethod
+    def under(cls, readings: Readings) -> FCFS:
+        return cls(strict=readings["fcfs"] == "strict")
+
+    def start(self, system, c0):
+        return (False,) * len(c0.requests)
+
     def step(self, system, state, c, t):
-        if t.served is None or t.served is c.requests[0]:
-            return MonitorStep(True, state)
-        return MonitorStep(False, state, f"{t.label} serves {t.served} before the older {c.requests[0]} (Def 3.4)")
+        served = t.served
+        if self.strict:
+            if served is None or served is c.requests[0]:
+                return MonitorStep(True, state)
+            return MonitorStep(False, state, f"{t.label} serves {served} before the older {c.requests[0]} (Def 3.4)")
+        flags = state
+        if served is not None:
+            i = next(k for k, r in enumerate(c.requests) if r is served)
+            if flags[i]:
+                younger = "a younger request was served before it"
+                return MonitorStep(False, state, f"{t.label} serves {served}, but {younger} (Def 3.4)")
+            flags = (True,) * i + flags[i + 1 :]  # every older one pending is overtaken now
+        added = len(t.target.requests) - len(flags)
+        return MonitorStep(True, flags + (False,) * added)
+
+    def describe(self, state) -> str:
+        if self.strict or not any(state):
+            return ""
+        return f"overtaken, may not be served: {sum(state)} pending request{'s' if sum(state) > 1 else ''}"
 
 
 class FCFSPerActor(Monitor):
@@ -90,42 +130,80 @@ class FCFSPerActor(Monitor):
 
 
 class AtomicReadWrite(Monitor):
-    """Def 3.13: between an ⟨obs⟩ of a and a's next ⟨ctr⟩/⟨mgrt⟩/⟨snd⟩, no other
-    bigActor's ⟨ctr⟩/⟨mgrt⟩/⟨snd⟩ (D10).  State: the bigActors whose window is open."""
+    """Def 3.13: between an ⟨obs⟩ of a and a's next ⟨ctr⟩/⟨mgrt⟩/⟨snd⟩ (``k = min{…}``),
+    no other bigActor's ⟨ctr⟩/⟨mgrt⟩/⟨snd⟩ (D10).  As written (``atomic-rw = literal``) a
+    window constrains only once it is closed: a's serve that closes a window in which
+    another bigActor acted breaks it; a window never closed constrains nothing.  Strict:
+    another bigActor may not act while the window is open.  State: the bigActors whose
+    window is open, each with whether another acted in it."""
 
     name = "atomic-rw"
+
+    def __init__(self, strict: bool = False) -> None:
+        self.strict = strict
+
+    @classmethod
+    def under(cls, readings: Readings) -> AtomicReadWrite:
+        return cls(strict=readings["atomic-rw"] == "strict")
 
     def start(self, system, c0):
         return frozenset()
 
     def step(self, system, state, c, t):
         rule, a = t.label.rule, t.label.actor
+        windows = dict(state)
         if rule is RuleName.OBS:
-            return MonitorStep(True, state | {a})
-        if rule in ACTING:
-            others = sorted(state - {a})
-            if others:
-                return MonitorStep(
-                    False, state, f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)"
-                )
-            return MonitorStep(True, state - {a})
-        return MonitorStep(True, state)
+            windows.setdefault(a, False)  # a window already open keeps what happened in it
+            return MonitorStep(True, frozenset(windows.items()))
+        if rule not in ACTING:
+            return MonitorStep(True, state)
+        others = sorted(b for b in windows if b != a)
+        if self.strict and others:
+            return MonitorStep(
+                False, state, f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)"
+            )
+        if windows.get(a):
+            return MonitorStep(
+                False, state, f"{t.label} closes {a}'s read-write window, in which another bigActor acted (Def 3.13)"
+            )
+        windows.pop(a, None)  # a's window, if open, closes; a acted in everyone else's
+        return MonitorStep(True, frozenset((b, True) for b in windows))
 
     def describe(self, state) -> str:
-        return f"read, not yet written: {', '.join(sorted(state))}" if state else "no read-write window open"
+        if not state:
+            return "no read-write window open"
+        return "read, not yet written: " + ", ".join(
+            f"{a}{' (another acted since)' if hit else ''}" for a, hit in sorted(state)
+        )
 
 
 class SingleActor(Monitor):
-    """Theorem 3.2's hypothesis: α holds a single bigActor in every configuration."""
+    """Theorem 3.2's hypothesis, ``α_i = {a} for all i``: as written
+    (``single-actor = for-all``), every configuration holds the bigActor a of c0 and no
+    other — an execution in which a ends leaves the hypothesis.  ``at-most-one``: no
+    configuration holds more than one bigActor."""
 
     name = "single bigActor"
 
+    def __init__(self, for_all: bool = True) -> None:
+        self.for_all = for_all
+
+    @classmethod
+    def under(cls, readings: Readings) -> SingleActor:
+        return cls(for_all=readings["single-actor"] == "for-all")
+
+    def holds_at(self, c0: Configuration) -> bool:
+        return len(c0.actors) == 1 if self.for_all else len(c0.actors) <= 1
+
     def start(self, system, c0):
-        return None
+        return c0.actors[0][0] if len(c0.actors) == 1 else None
 
     def step(self, system, state, c, t):
-        if len(t.target.actors) > 1:
-            return MonitorStep(False, state, f"{t.label} makes {len(t.target.actors)} bigActors")
+        names = [a for a, _ in t.target.actors]
+        if len(names) > 1:
+            return MonitorStep(False, state, f"{t.label} makes {len(names)} bigActors")
+        if self.for_all and names != [state]:
+            return MonitorStep(False, state, f"{t.label} leaves α = {{{', '.join(names)}}}, not {{{state}}} (Thm 3.2)")
         return MonitorStep(True, state)
 
 
@@ -137,18 +215,30 @@ class _Feedback:
     """The nodes of the last observation."""
     then: Bigraph | None = None
     """The bigraph when the last observation was served."""
+    observation: Bigraph | None = None
+    """The last observation B_obs itself (None for HOSTED_AT's list of bigActors)."""
 
 
 class Feedback(Monitor):
     """Def 3.12, for every bigActor: (1) before its first request of a control, migrate
     or send there is an ⟨obs⟩ of it; (2) between two such requests there is one; (3)
-    each such request is executable on its last observation B_obs.
+    each such request is executable on ⟨α | ∅ | {r} | B_obs⟩, B_obs its last observation.
 
-    (3) is read as the proof of Thm 3.2 uses it: the request can be served in
-    ⟨α | host | ∅ | {r} | B⟩, B the bigraph B_obs was observed in (B = C ∘ B_obs ∘ d), and
-    a control request needs no node there but the host and the nodes of B_obs."""
+    (3) as written (``feedback = observed``): the request can be served on the observed
+    bigraph B_obs itself, its sites empty (a site stands for what the observation does
+    not show), with a's host.  ``feedback = whole``, as Thm 3.2's proof uses it: the
+    request can be served in ⟨α | host | ∅ | {r} | B⟩, B the bigraph B_obs was observed in
+    (B = C ∘ B_obs ∘ d), and a control request needs no node there but the host and the
+    nodes of B_obs."""
 
     name = "feedback"
+
+    def __init__(self, on_observation: bool = True) -> None:
+        self.on_observation = on_observation
+
+    @classmethod
+    def under(cls, readings: Readings) -> Feedback:
+        return cls(on_observation=readings["feedback"] == "observed")
 
     def start(self, system, c0):
         return frozenset()
@@ -159,8 +249,9 @@ class Feedback(Monitor):
         mine = table.get(a, _Feedback(False, False))
         if rule is RuleName.OBS:
             value = t.message.value
-            seen = frozenset(value.nodes) if isinstance(value, Bigraph) else frozenset()
-            table[a] = _Feedback(mine.requested, True, seen, c.bigraph)
+            bigraph = value if isinstance(value, Bigraph) else None
+            seen = frozenset(bigraph.nodes) if bigraph is not None else frozenset()
+            table[a] = _Feedback(mine.requested, True, seen, c.bigraph, bigraph)
             return MonitorStep(True, frozenset(table.items()))
         if rule is not RuleName.REQ or not isinstance(c.actor(a).next, (ControlCommand, Migrate, Send)):
             return MonitorStep(True, state)
@@ -172,14 +263,14 @@ class Feedback(Monitor):
                 else "(1) no ⟨obs⟩ of it before its first request"
             )
             return MonitorStep(False, state, f"{a} is not feedback: {t.label} with {which} (Def 3.12)")
-        reason = _not_executable(system, c, a, command, mine)
+        reason = _not_executable(system, c, a, command, mine, self.on_observation)
         if reason:
             return MonitorStep(
                 False,
                 state,
                 f"{a} is not feedback: (3) {command} is not executable on its last observation — {reason} (Def 3.12)",
             )
-        table[a] = _Feedback(True, False, mine.seen, mine.then)
+        table[a] = _Feedback(True, False, mine.seen, mine.then, mine.observation)
         return MonitorStep(True, frozenset(table.items()))
 
     def describe(self, state) -> str:
@@ -191,18 +282,25 @@ class Feedback(Monitor):
         )
 
 
-def _not_executable(system: System, c: Configuration, a: str, command, last: _Feedback) -> str | None:
+def _not_executable(
+    system: System, c: Configuration, a: str, command, last: _Feedback, on_observation: bool
+) -> str | None:
     """None if the request can be served on the last observation (see Feedback); else why."""
     try:
         request = Request(a, request_command(command, c.actor(a).environment, a), str(command))
     except EvalError as e:
         return str(e)
-    probe = Configuration.make(c.alpha, dict(c.hosts), (), (request,), last.then)
+    if on_observation:
+        world = ground(last.observation) if last.observation is not None else empty_observation(c.bigraph)
+    else:
+        assert last.then is not None, "an observation was served, in the bigraph of that moment"
+        world = last.then
+    probe = Configuration.make(c.alpha, dict(c.hosts), (), (request,), world)
     served = [s for s in successors(system, probe) if s.served is not None]
     if not served:
         reasons = [r.reason for r in explain(system, probe) if r.request is not None]
         return reasons[0] if reasons else "nothing serves it there"
-    if not isinstance(command, ControlCommand):
+    if on_observation or not isinstance(command, ControlCommand):
         return None
     host = c.host(a)
     used = [t.matched - {host} for t in served]
@@ -210,6 +308,13 @@ def _not_executable(system: System, c: Configuration, a: str, command, last: _Fe
         return None
     unseen = sorted(min(used, key=len) - last.seen)
     return f"it needs {', '.join(unseen)}, which the observation does not show"
+
+
+def ground(observation: Bigraph) -> Bigraph:
+    """B_obs with its sites empty and its inner names idle: an agent a rule can match."""
+    face = observation.inner_face
+    empty = Bigraph(observation.signature, controls={}, parent={}, regions=face.width, outer=face.names)
+    return compose(observation, empty)
 
 
 class Partitioning(Monitor):
@@ -258,4 +363,9 @@ class Partitioning(Monitor):
         return self._update(system, c0, frozenset())[0]
 
 
-SCHEDULE_MONITORS = {"fcfs": FCFS, "fcfs-actor": FCFSPerActor, "atomic-rw": AtomicReadWrite}
+SCHEDULE_MONITORS: dict[str, Callable[[], Monitor]] = {
+    "fcfs": lambda: FCFS(strict=True),
+    "fcfs-actor": FCFSPerActor,
+    "atomic-rw": lambda: AtomicReadWrite(strict=True),
+}
+"""The disciplines a scheduler keeps (``--schedule``): strict, whatever the readings."""

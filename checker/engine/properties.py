@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 import networkx as nx
 
 from checker.engine.explore import StateSpace
-from checker.engine.monitors import SCHEDULE_MONITORS, Feedback, Monitor, MonitorStep, Partitioning
+from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor, Feedback, Monitor, MonitorStep, Partitioning
 from semantics.bigactors.areas import area_of_observation, reachable_influence, reachable_observation
 from semantics.bigactors.system import System
 from semantics.transitions import Path, RuleName
@@ -88,12 +88,17 @@ class NoBackchannel(Monitor):
         return MonitorStep(True, state)
 
 
-CHECK_MONITORS = {
+CHECK_MONITORS: dict[str, type[Monitor]] = {
     "feedback": Feedback,
     "partitioning": Partitioning,
     "no-backchannel": NoBackchannel,
-    **SCHEDULE_MONITORS,  # a schedule checked, not imposed: does every execution keep it?
+    # the definitions checked, not imposed (under the readings): does every execution keep them?
+    "fcfs": FCFS,
+    "fcfs-actor": FCFSPerActor,
+    "atomic-rw": AtomicReadWrite,
 }
+"""The properties of executions ``--check`` decides, each a monitor made with
+``CHECK_MONITORS[name].under(readings)``."""
 
 
 def backchannel_condition(system: System) -> list[str]:

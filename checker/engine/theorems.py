@@ -120,17 +120,19 @@ def check_theorem(
         return _theorem_5_4(system, ts, bounds, order, progress)
     if theorem == "5.3":
         return _theorem_5_3(system, ts, bounds, order, progress)
+    readings = system.readings
+    single = SingleActor.under(readings)
     monitors: list[Monitor] = {
-        "3.2": [SingleActor(), Feedback(), FCFS()],
-        "3.3": [FCFS(), AtomicReadWrite(), Feedback()],
-        "3.4": [FCFS(), Partitioning(), Feedback()],
+        "3.2": [single, Feedback.under(readings), FCFS.under(readings)],
+        "3.3": [FCFS.under(readings), AtomicReadWrite.under(readings), Feedback.under(readings)],
+        "3.4": [FCFS.under(readings), Partitioning(), Feedback.under(readings)],
     }[theorem]
     initial = [
         ("η = μ = ∅ at c0", not c0.requests and not c0.messages),
         ("c0 is safe", is_safe(system, c0)),
     ]
     if theorem == "3.2":
-        initial.append(("a single bigActor at c0", len(c0.actors) <= 1))
+        initial.append(("a single bigActor at c0", single.holds_at(c0)))
     if theorem == "3.4":
         problems = Partitioning().violations_at_start(system, c0)
         initial.append(("partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems))

@@ -70,7 +70,7 @@ def render_command(args: Namespace) -> int:
     if Path(path).suffix == ".dot":  # a DOT file, e.g. explore --dot's state graph: laid out as it is
         dot = read_text(path)
     elif Path(path).suffix == ".bas":
-        system = load_system(path)
+        system = load_system(path, args.reading)
         dot = configuration_dot(system.initial(), system.name)
     else:
         model = load_model(path, bigmc=args.bigmc)
@@ -99,7 +99,7 @@ def _trace_page(args: Namespace) -> int:
 
     if Path(args.file).suffix != ".bas":
         raise UserError(f"{args.file}: --trace draws a trace of a spec (.bas)")
-    system = load_system(args.file)
+    system = load_system(args.file, args.reading)
     verdict = load_checked(system, args.trace)
     steps = derivation_steps(system, verdict)
     note = ""

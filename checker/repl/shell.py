@@ -36,7 +36,7 @@ from checker.repl.commands import Repl
 
 
 def repl_command(args: Namespace) -> int:
-    system = load_system(args.spec, args.keep_hosts)
+    system = load_system(args.spec, args.reading)
     script = read_text(args.script).splitlines() if args.script else None
     repl = Repl(system, args.spec, args.stdout)
     repl.print(f"{system.name} ({system.semantics} semantics, {args.spec})")

@@ -8,10 +8,9 @@ JSON.
     >>> space, found = explore_system(load_spec("paper_examples/ex3_10_grabber.bas"), ["progress"])
     >>> out = io.StringIO()
     >>> print_report(Shown(out), space, found, {"spec": "ex3_10", "semantics": "bigactor"})
-    >>> for line in out.getvalue().splitlines()[3:6]: print(line)
-      incomplete: stopped at every checked property was already violated
+    >>> for line in out.getvalue().splitlines()[3:5]: print(line)
     progress: violated — no rule applies and the configuration is not terminal (Def 3.10)
-      shortest counterexample (3 steps):
+      shortest counterexample (4 steps):
 """
 
 from __future__ import annotations

@@ -88,16 +88,18 @@ def actors_of(c: Configuration, only: str | None):
 
 
 def nil(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
-    """⟨nil : a⟩: a bigActor whose behaviour is nil leaves α, and host (D5) — unless the
-    system keeps the hosts of ended bigActors (``option keep_hosts``)."""
+    """⟨nil : a⟩: a bigActor whose behaviour is nil leaves α; host is written unchanged
+    (Fig 3.13), so a's pending requests can still be served.  The reading
+    ``nil = drop-host`` (the former D5) removes a from host too."""
+    drop = system.readings["nil"] == "drop-host"
     for a, actor in actors_of(c, only):
         if actor.next is None:
             alpha = c.alpha
             del alpha[a]
             hosts = dict(c.hosts)
-            if not system.keep_hosts:
+            if drop:
                 hosts.pop(a, None)
-            dropped = frozenset({a}) if not system.keep_hosts else frozenset()
+            dropped = frozenset({a}) if drop else frozenset()
             footprint = Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), hosts=dropped))
             yield Transition(
                 Label(RuleName.NIL, a),
@@ -319,7 +321,12 @@ def _hosted(c: Configuration, r: Request, rule: RuleName) -> str | Refusal:
     """host(a) for the requester, or the refusal saying it has none."""
     h = c.host(r.actor)
     if h is None:
-        return waits(rule, r, f"host({r.actor}) is defined", f"{r.actor} is no longer hosted (it ended, D5)")
+        return waits(
+            rule,
+            r,
+            f"host({r.actor}) is defined",
+            f"{r.actor} is no longer hosted (it ended, and the reading nil = drop-host dropped its host)",
+        )
     if h not in c.bigraph:
         return waits(rule, r, f"host({r.actor}) ∈ V_B", f"its host {h} is not a node of the bigraph")
     return h
@@ -336,8 +343,10 @@ def obs(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         try:
             observation = interpret(query, c.bigraph, h, c.hosted)
         except QueryUndefined as e:
-            yield waits(RuleName.OBS, r, f"[[{query}]] at {h} is defined (q ∈ Q)", str(e))
-            continue
+            if system.readings["undefined-query"] == "waits":
+                yield waits(RuleName.OBS, r, f"[[{query}]] at {h} is defined (q ∈ Q)", str(e))
+                continue
+            observation = empty_observation(c.bigraph)
         message = Message(r.actor, observation_value(observation))
         target = c.replace(requests=without_request(c, i), messages=c.messages + (message,))
         label = Label(RuleName.OBS, r.actor, (str(query), show(message.value)))
@@ -357,6 +366,12 @@ def observing(c: Configuration, a: str, h: str, observation) -> Footprint:
     links = frozenset(link for n in places if n in c.bigraph for link in c.bigraph.ports(n))
     reads = Parts(hosts=hosts, places=places, links=links, requests=frozenset({a}))
     return Footprint(reads, Parts(requests=frozenset({a}), messages=frozenset({a})))
+
+
+def empty_observation(B: Bigraph) -> Bigraph:
+    """ε over B's signature: what an undefined query observes under the reading
+    ``undefined-query = empty``."""
+    return Bigraph(B.signature, controls={}, parent={}, regions=0)
 
 
 def observation_value(observation):
@@ -486,11 +501,13 @@ def mgrt(system: System, c: Configuration, only: str | None = None) -> Iterator[
 
 
 def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[Outcome]:
-    """⟨snd : a, ⟨a' ⇐ m⟩⟩: a' is alive, and the hosts of a and a' share a link or are
-    the same node; ⟨a' ⇐ m⟩ joins μ."""
+    """⟨snd : a, ⟨a' ⇐ m⟩⟩: the hosts of a and a' share a link or are the same node;
+    ⟨a' ⇐ m⟩ joins μ.  The rule asks nothing of a' but its host: a message to a bigActor
+    that has ended joins μ and stays there (the reading ``snd = to-alive`` asks a' ∈ Dom(α))."""
+    alive_only = system.readings["snd"] == "to-alive"
     for i, r, command in pending_requests(c, SendRequest, only):
         to = command.to
-        if c.actor(to) is None:
+        if alive_only and c.actor(to) is None:
             yield waits(RuleName.SND, r, f"{to} ∈ Dom(α)", f"{to} is not a live bigActor")
             continue
         h = _hosted(c, r, RuleName.SND)

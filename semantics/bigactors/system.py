@@ -24,6 +24,7 @@ from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.locality import Locality
 from semantics.bigraphs.sorting import PlaceSorting
 from semantics.errors import Position
+from semantics.readings import Readings
 
 if TYPE_CHECKING:  # for annotations only: the rules import this module
     from semantics.transitions import Refusal, Transition
@@ -60,9 +61,9 @@ class System:
     """Def 2.2, when the spec gives one (checked on demand)."""
     invariants: tuple[Invariant, ...] = ()
     """Predicates over configurations the spec asks to hold in every reachable one."""
-    keep_hosts: bool = False
-    """A departure from D5, on request: after ⟨nil : a⟩, host(a) stays defined, so that
-    a's pending requests can still be served."""
+    readings: Readings = field(default_factory=Readings)
+    """How the rules read the thesis where it can be read more than one way
+    (:mod:`semantics.readings`)."""
     rules: tuple[Rule, ...] = ()
     """The rules of the semantics, in its figure's order."""
 

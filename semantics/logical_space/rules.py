@@ -34,6 +34,7 @@ from semantics.bigactors.configuration import Actor, ControlRequest, Message, Ob
 from semantics.bigactors.rules import (
     actors_of,
     at_command,
+    empty_observation,
     fun,
     observation_value,
     pending_requests,
@@ -60,8 +61,11 @@ Outcome = Transition | Refusal
 # ---- ⟨req_obs⟩ ⟨req_ctr⟩: requests --------------------------------------------------------
 
 
-def _joined(requests: tuple[Request, ...], new: Request) -> tuple[Request, ...]:
-    """η ∪ {new}: η is a set (Def 5.9), so a request already pending is not added twice."""
+def _joined(system: SpatialSystem, requests: tuple[Request, ...], new: Request) -> tuple[Request, ...]:
+    """η ∪ {new}: η is a set (Def 5.9), so a request already pending is not added twice
+    (under the reading ``eta = multiset`` it is)."""
+    if system.readings["eta"] == "multiset":
+        return requests + (new,)
     key = new.key()
     return requests if any(r.key() == key for r in requests) else requests + (new,)
 
@@ -76,7 +80,7 @@ def _request(
             yield found
             continue
         a, step, command, alpha = found
-        target = c.replace(actors=alpha, requests=_joined(c.requests, Request(a, command, str(step))))
+        target = c.replace(actors=alpha, requests=_joined(system, c.requests, Request(a, command, str(step))))
         named = {"query": str(step.query)} if isinstance(step, Observe) else {"reaction": command.call}
         yield Transition(
             Label(rule, a, (str(step),)), target, {"rule": rule, "actor": a, **named}, footprint=requesting(a)
@@ -184,8 +188,10 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
         try:
             observed = interpret(command.query, view, host, c.hosted)
         except QueryUndefined as e:
-            yield waits(RuleName.SENSE, r, f"[[{command.query}]] is defined at {host} (D3)", str(e))
-            continue
+            if system.readings["undefined-query"] == "waits":
+                yield waits(RuleName.SENSE, r, f"[[{command.query}]] is defined at {host} (D3)", str(e))
+                continue
+            observed = empty_observation(view)
         seen = frozenset(observed.nodes) if isinstance(observed, Bigraph) else frozenset()
         try:
             after = with_changes(c.bigraph, {v: changes[v] for v in seen if v in changes})
@@ -198,7 +204,9 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
         found = {v: named[v] for v in seen if v in named}
         found |= {l: named[l] for v in seen for l in after.ports(v) if l in named}
         target = c.replace(
-            requests=_joined(without_request(c, i), ready), bigraph=after, beta={**beta, **found} if found else None
+            requests=_joined(system, without_request(c, i), ready),
+            bigraph=after,
+            beta={**beta, **found} if found else None,
         )
         # ⟨sense⟩ reads P and β, a's host and the observed places; it writes the observed
         # nodes of L (their relations, as P says they are), β, and a's requests
@@ -222,14 +230,18 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
 
 
 def rcv_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = None) -> Iterator[Outcome]:
-    """⟨rcv_obs : a, react(x)⟩ (Eq 5.6): E′ = E[x/obs], READY(a, obs) leaves η."""
+    """⟨rcv_obs : a, react(x)⟩ (Eq 5.6): E′ = E[x/obs], READY(a, obs) leaves η.  Any
+    pending READY of a is an instance (the reading ``rcv-obs = oldest`` takes a's oldest)."""
+    oldest = system.readings["rcv-obs"] == "oldest"
     for a, actor in actors_of(c, only):
         step = actor.next
         if not isinstance(step, Ready):
             continue
+        seen: set[tuple] = set()
         for i, r in enumerate(c.requests):
-            if r.actor != a or not isinstance(r.command, ReadyRequest):
+            if r.actor != a or not isinstance(r.command, ReadyRequest) or r.key() in seen:
                 continue
+            seen.add(r.key())  # equal READYs are one instance
             env = actor.environment
             env[step.var] = r.command.value
             alpha = c.alpha
@@ -243,7 +255,8 @@ def rcv_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
                 message=Message(a, r.command.value),
                 footprint=Footprint(mine, mine),
             )
-            break  # READYs for one agent are served in order: the first is the instance
+            if oldest:
+                break
 
 
 # ---- ⟨actuate⟩ ⟨env⟩: changing the world --------------------------------------------------
