@@ -24,6 +24,7 @@ from argparse import Namespace
 from pathlib import Path
 
 from checker.loading import UserError, load_model, load_system, read_state_log, read_text
+from checker.reports.exploration import readings_text
 from checker.reports.trace_verdicts import verdict_lines
 from checker.traces.check import check_trace
 from checker.traces.reading import looks_like_state_log, read_trace
@@ -52,7 +53,11 @@ def check_trace_command(args: Namespace) -> int:
     out = args.stdout
     if args.json:
         print(
-            json.dumps({"trace": args.trace, "spec": args.spec, **verdict.to_json()}, indent=2, ensure_ascii=False),
+            json.dumps(
+                {"trace": args.trace, "spec": args.spec, "readings": dict(system.readings.all()), **verdict.to_json()},
+                indent=2,
+                ensure_ascii=False,
+            ),
             file=out,
         )
         return 0 if verdict.verdict == "accepted" else 1
@@ -63,6 +68,7 @@ def check_trace_command(args: Namespace) -> int:
     )
     for line in verdict_lines(verdict, partial):
         print(line, file=out)
+    print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
     return 0 if verdict.verdict == "accepted" else 1
 
 

@@ -28,7 +28,7 @@ from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.properties import Verdict, backchannel_condition
 from checker.engine.theorems import check_theorem
 from checker.loading import UserError, load_model, load_system
-from checker.reports.exploration import Shown, exit_status, print_report, report_json, statistics
+from checker.reports.exploration import Shown, exit_status, print_report, readings_text, report_json, statistics
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.system import System
@@ -65,7 +65,16 @@ def explore_command(args: Namespace) -> int:
         keep_edges=args.dot is not None,
     )
     return report(
-        args, space, found, {"spec": args.file, "semantics": system.semantics, "schedule": args.schedule}, system
+        args,
+        space,
+        found,
+        {
+            "spec": args.file,
+            "semantics": system.semantics,
+            "schedule": args.schedule,
+            "readings": dict(system.readings.all()),
+        },
+        system,
     )
 
 
@@ -124,11 +133,17 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
     }
     if args.json:
         shown = Shown(out, True, args.dfs, args.ascii)
-        data = report_json(shown, space, [report.conclusion], {"spec": args.file, "semantics": system.semantics})
+        data = report_json(
+            shown,
+            space,
+            [report.conclusion],
+            {"spec": args.file, "semantics": system.semantics, "readings": dict(system.readings.all())},
+        )
         data["theorem"] = info
         print(json.dumps(data, indent=2, ensure_ascii=False), file=out)
     else:
         print(f"Theorem {report.theorem} on {args.file}", file=out)
+        print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
         print(f"  hypotheses on executions: {', '.join(report.hypotheses)}", file=out)
         for h, ok in report.initial:
             print(f"  {h}: {'yes' if ok else 'NO'}", file=out)

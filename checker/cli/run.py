@@ -23,6 +23,7 @@ from argparse import Namespace
 from checker.engine.scheduling import SeededScheduler
 from checker.engine.simulate import simulate
 from checker.loading import UserError, load_system, silence_stdout
+from checker.reports.exploration import readings_text
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.executions import BigActorSystem, explain
@@ -73,11 +74,19 @@ def run_command(args: Namespace) -> int:
         raise KeyboardInterrupt
     c, steps = run.path.last, len(run.path)
     print("", file=args.stdout)
+    print(f"readings: {readings_text(dict(system.readings.all()))}", file=args.stdout)
     print(configuration_text(c, args.ascii), file=args.stdout)
     _sorting_report(system, c.bigraph, args)
     if run.status == "terminal":
         print(f"terminal after {steps} steps", file=args.stdout)
         return 0
+    if run.status == "stuck" and run.blocked:
+        print(
+            f"stuck after {steps} steps: the {args.schedule} schedule allows none of the steps enabled here "
+            "(a dead end of the schedule; some rule applies, so not unsafe in the sense of Def 3.10)",
+            file=args.stdout,
+        )
+        return 1
     if run.status == "stuck":
         print(f"stuck after {steps} steps: not terminal, and no rule applies", file=args.stdout)
         for refusal in explain(system, c):

@@ -27,7 +27,7 @@ from __future__ import annotations
 import resource
 import time
 from collections import Counter, deque
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -190,7 +190,8 @@ def explore(
             _check_resources(space, bounds, started)
             c, states = space.keys[s]
             enabled = 0
-            for t in ts.transitions(c):
+            steps = ts.transitions(c)
+            for t in steps:
                 new_states = []
                 broken = None
                 for k, m in enumerate(pruning):
@@ -225,9 +226,7 @@ def explore(
                 else:
                     space.stuck.append(s)
                     if "progress" in goals and "progress" not in space.violations:
-                        space.violations["progress"] = Violation(
-                            "progress", s, "no rule applies and the configuration is not terminal (Def 3.10)"
-                        )
+                        space.violations["progress"] = Violation("progress", s, _stuck_reason(len(steps), restrict))
             if progress is not None and len(space.configurations) % 500 == 0:
                 progress(space)
     except (Interrupted, KeyboardInterrupt):
@@ -241,6 +240,18 @@ def explore(
         space.stop = Stop("violated")
     space.elapsed = time.monotonic() - started
     return space
+
+
+def _stuck_reason(enabled: int, restrict: Sequence[Monitor]) -> str:
+    """Why a state with no step allowed is stuck: Def 3.10's unsafety (no rule applies),
+    or a dead end of the schedule (rules apply, the schedule allows none of them)."""
+    if enabled:
+        names = ", ".join(m.name for m in restrict)
+        return (
+            f"the schedule ({names}) allows none of the {enabled} steps enabled here: a dead end of the "
+            "schedule, not Def 3.10's unsafety (some rule applies)"
+        )
+    return "no rule applies and the configuration is not terminal (Def 3.10)"
 
 
 class _Bound(Exception):

@@ -58,6 +58,11 @@ def stop_text(stop: Stop | None) -> str | None:
     return "interrupted" if stop.reason == "interrupted" else str(stop)
 
 
+def readings_text(readings: dict[str, str]) -> str:
+    """``nil=keep-host, snd=to-any, …``: the readings a verdict was reached under."""
+    return ", ".join(f"{name}={value}" for name, value in readings.items())
+
+
 def print_report(shown: Shown, space: StateSpace, found: list[Verdict], header: dict[str, Any]) -> None:
     out = shown.out
     if shown.json:
@@ -66,6 +71,8 @@ def print_report(shown: Shown, space: StateSpace, found: list[Verdict], header: 
     what = header.get("spec") or header.get("model")
     extra = f", schedule {header['schedule']}" if header.get("schedule") else ""
     print(f"explored {what} ({header['semantics']}{extra}, {'depth' if shown.dfs else 'breadth'}-first)", file=out)
+    if "readings" in header:
+        print(f"  readings: {readings_text(header['readings'])}", file=out)
     print(statistics(space), file=out)
     for v in found:
         line = f"{v.name}: {v.verdict}"

@@ -1,0 +1,154 @@
+"""Each reading (semantics.readings) changes a verdict: for every one, a system on which
+``explore`` decides differently under its default (the thesis's words) and under an
+alternative.  A reading that changed nothing would be a name without a meaning."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from checker.engine.checking import explore_system
+from checker.engine.explore import Bounds
+from checker.engine.monitors import FCFS
+from checker.engine.theorems import check_theorem
+from conftest import paper_system, read_as
+from semantics.readings import BY_NAME, READINGS, Readings
+from specs.language import read_spec
+
+MODEL = """nodes r9;
+model {
+  %active Room : 0; %active Bot : 1; %active Box : 0; %name w; %name lan;
+  %rule GO(r) HOST.$0 || r.$1 -> nil || r.(HOST.$0 | $1);
+  %rule PACK HOST.$0 | Box -> HOST.($0 | Box);
+  r0:Room.(b0:Bot[w] | Box | Box) | r1:Room.(b1:Bot[w] | b2:Bot[lan]);
+}
+"""
+SPILL = Path("paper_examples/ex5_4_oil_spill.bas").read_text(encoding="utf-8")
+SPILL_HEAD = SPILL[: SPILL.index("bigactor uav")].replace(
+    'model "fig4_17_oil_spill.bgm"', 'model "paper_examples/fig4_17_oil_spill.bgm"'
+)
+
+
+def verdict(text: str, prop: str, reading: str | None = None, **explore) -> str:
+    system = read_spec(text, "readings.bas")
+    if reading is not None:
+        name, value = reading.split("=")
+        system = read_as(system, **{name.replace("-", "_"): value})
+    _, (found,) = explore_system(system, [prop], **explore)
+    return found.verdict
+
+
+def flips(text: str, prop: str, name: str, **explore) -> tuple[str, str]:
+    """The verdict under the default, and under the first alternative of ``name``."""
+    other = BY_NAME[name].choices[1]
+    return verdict(text, prop, **explore), verdict(text, prop, f"{name}={other}", **explore)
+
+
+def test_nil():
+    """⟨nil⟩ keeps host: an ended bigActor's request is still served."""
+    spec = MODEL + "bigactor a hosted_at b0 { control(GO(r1)); }"
+    assert flips(spec, "progress", "nil") == ("holds", "violated")
+
+
+def test_snd():
+    """A send to an ended bigActor joins μ (to-any) — or waits (to-alive): the shortest
+    execution to a stuck configuration ends with the ⟨snd⟩, or with b ending first."""
+    spec = MODEL + "bigactor a hosted_at b0 { send(b, 1); } bigactor b hosted_at b1 { nil; }"
+    ends = {}
+    for value in BY_NAME["snd"].choices:
+        _, (found,) = explore_system(read_as(read_spec(spec, "snd.bas"), snd=value), ["progress"])
+        ends[value] = (found.verdict, str(found.counterexample[-1].label), found.details)
+    assert ends["to-any"][:2] == ("violated", "⟨snd : a, ⟨b ⇐ 1⟩⟩")
+    assert ends["to-alive"][0] == "violated" and any("b is not a live bigActor" in d for d in ends["to-alive"][2])
+
+
+def test_fcfs():
+    """An overtaken request that is never served constrains nothing (literal); the strict
+    reading forbids the overtaking itself."""
+    spec = MODEL + "bigactor a hosted_at b0 { control(GO(r9)); observe(HOST); ready(x); }"
+    assert flips(spec, "fcfs", "fcfs") == ("holds", "violated")
+
+
+def test_atomic_rw():
+    """A read-write window never closed constrains nothing (literal)."""
+    spec = MODEL + (
+        "bigactor a hosted_at b0 { observe(HOST); ready(x); control(GO(r9)); } "
+        "bigactor b hosted_at b1 { observe(HOST); ready(x); control(GO(r0)); }"
+    )
+    assert flips(spec, "atomic-rw", "atomic-rw") == ("holds", "violated")
+
+
+def test_feedback():
+    """GRAB's redex needs the room, which the grabber's observation does not show: not
+    executable on B_obs itself, executable on the bigraph it was observed in."""
+    system = paper_system("thm3_2_feedback.bas")
+    found = {}
+    for value in BY_NAME["feedback"].choices:
+        _, (v,) = explore_system(read_as(system, feedback=value), ["feedback"], schedule="fcfs")
+        found[value] = v.verdict
+    assert found == {"observed": "violated", "whole": "holds"}
+
+
+def test_single_actor():
+    """Thm 3.2's α_i = {a} for all i leaves out the executions in which a ends."""
+    former = dict(nil="drop-host", feedback="whole", fcfs="strict")
+    system = read_as(paper_system("thm3_2_ends.bas"), **former)
+    assert check_theorem("3.2", system).verdict == "holds"
+    assert check_theorem("3.2", read_as(system, single_actor="at-most-one")).verdict == "violated"
+
+
+def test_rcv_obs():
+    """Two pending READYs of one agent: either is an instance (any), or the oldest only —
+    fewer executions, so fewer ⟨rcv_obs⟩ steps in the explored space."""
+    spec = SPILL_HEAD + "bigactor uav hosted_at uav0 { observe(HOST); observe(PARENT(HOST)); ready(x); ready(y); }"
+    counts = {}
+    for value in BY_NAME["rcv-obs"].choices:
+        space, _ = explore_system(read_as(read_spec(spec, "rcv.bas"), rcv_obs=value), ["progress"])
+        counts[value] = space.rules["rcv_obs"]
+    assert counts["any"] > counts["oldest"] > 0
+
+
+def test_eta():
+    """η is a set (Def 5.9): the same request twice is one request."""
+    spec = SPILL_HEAD + (  # the query is undefined: both requests stay in η
+        "invariant one = pending() <= 1;\nbigactor uav hosted_at uav0 { observe(PARENT(PARENT(HOST))); "
+        "observe(PARENT(PARENT(HOST))); }"
+    )
+    assert flips(spec, "one", "eta") == ("holds", "violated")
+
+
+def test_undefined_query():
+    """PARENT of a node whose parent is a region is undefined: the request waits, or
+    the observation is ε."""
+    spec = MODEL + "bigactor a hosted_at b0 { observe(PARENT(PARENT(HOST))); ready(x); }"
+    assert flips(spec, "progress", "undefined-query") == ("violated", "holds")
+
+
+def test_every_reading_has_its_test():
+    tested = {name.removeprefix("test_").replace("_", "-") for name in globals() if name.startswith("test_")}
+    assert {r.name for r in READINGS} <= tested
+
+
+def test_the_schedule_is_strict_whatever_the_reading():
+    """--schedule fcfs is the scheduler's discipline: the reading fcfs = literal (the
+    theorem hypothesis, the --check property) does not loosen it."""
+    spec = MODEL + "bigactor a hosted_at b0 { control(GO(r9)); observe(HOST); ready(x); }"
+    assert verdict(spec, "progress", schedule="fcfs") == "violated"
+    system = read_spec(spec, "readings.bas")
+    _, (found,) = explore_system(system, ["progress"], schedule="fcfs")
+    assert "a dead end of the schedule, not Def 3.10's unsafety" in found.reason
+    assert FCFS.under(Readings()).strict is False
+
+
+@pytest.mark.parametrize("bound", [Bounds(max_states=50)])
+def test_a_report_names_its_readings(bound):
+    import io
+
+    from checker.cli.main import main
+
+    out = io.StringIO()
+    main(
+        ["explore", "paper_examples/ex3_10_grabber.bas", "--reading", "nil=drop-host", "--max-states", "50"], stdout=out
+    )
+    assert "  readings: nil=drop-host, snd=to-any, fcfs=literal" in out.getvalue()
