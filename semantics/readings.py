@@ -1,6 +1,6 @@
 """Readings: the places where the code interprets the thesis, each with a name, the
 thesis text it interprets, a default and its alternatives.  The default is the thesis's
-literal text wherever that is well defined, otherwise the decision of SEMANTICS.md;
+literal text wherever that is well defined, otherwise the decision of docs/SEMANTICS.md;
 every other choice is a named alternative.  A verdict is only meaningful with the
 readings it was reached under, so every report names them.
 

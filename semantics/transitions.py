@@ -8,7 +8,7 @@ logical-space semantics (§5.5) and a plain bigraphical reactive system (Def 2.5
 all models; the explorer, the simulator, the REPL and the trace checker take any of
 them.
 
-Labels print as the thesis prints them (SEMANTICS.md §2)::
+Labels print as the thesis prints them (docs/SEMANTICS.md §2)::
 
     ⟨req : app2, control(MOVE_HOST_TO(street1))⟩   ⟨ctr : app2, MOVE_HOST_TO(street1)⟩
     ⟨rcv : social2, ⟨social2 ⇐ photo⟩⟩               ⟨nil : app2⟩

@@ -152,3 +152,9 @@ def test_a_report_names_its_readings(bound):
         ["explore", "paper_examples/ex3_10_grabber.bas", "--reading", "nil=drop-host", "--max-states", "50"], stdout=out
     )
     assert "  readings: nil=drop-host, snd=to-any, fcfs=literal" in out.getvalue()
+
+
+def test_the_semantics_reference_lists_every_reading_with_its_default():
+    text = Path("docs/SEMANTICS.md").read_text(encoding="utf-8")
+    for r in READINGS:
+        assert f"| `{r.name}` | {r.where}: " in text and f"| `{r.default}`: " in text, r.name

@@ -1,4 +1,4 @@
-"""Checking a recorded trace against the semantics (../shared/TRACE_FORMAT.md).
+"""Checking a recorded trace against the semantics (docs/TRACE_FORMAT.md).
 
 The trace is replayed over a *set* of candidate configurations — a log rarely pins one
 down — kept as a table keyed by configuration (its fingerprint, with exact comparison),

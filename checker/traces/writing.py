@@ -1,4 +1,4 @@
-"""Writing traces in the trace format (../shared/TRACE_FORMAT.md, version 1): JSON Lines,
+"""Writing traces in the trace format (docs/TRACE_FORMAT.md, version 1): JSON Lines,
 a header, then one event per transition in execution order.
 
     >>> from specs.language import load_spec

@@ -1,6 +1,6 @@
 """BGM model files: a signature, names, reaction rules, one agent and properties.
 
-The format is BigMC's (``../shared/corpus/bigmc/README.md``), as the original BigActor
+The format is BigMC's (``tests/corpus/bigmc/README.md``), as the original BigActor
 runtime also wrote it:
 
 * ``%active C : n;`` / ``%passive C : n;`` declare controls (D1: no reaction inside a
