@@ -7,7 +7,7 @@ from pathlib import Path
 
 from conftest import eager, paper_model, paper_system, replay
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
-from semantics.bigactors.executions import explain, project_actors, project_bigraphs, successors
+from semantics.bigactors.executions import actor_trace, explain, project_actors, project_bigraphs, successors
 from semantics.bigactors.values import ListV, MapV, NodeName
 from semantics.bigraphs.bigraph import Region
 from semantics.bigraphs.terms import parse_term
@@ -164,6 +164,20 @@ def test_example_3_7_the_actor_projection_has_five_labels():
         ("nil", "app2"),
         ("nil", "social2"),
     ]
+
+
+def test_example_3_7_the_actor_trace_is_of_actor_configurations_without_observations():
+    """Eq 3.7: project_Act maps c_i to the actor configurations c_i^a = ⟨α | μ⟩, the
+    observation messages left out: after ⟨obs : app2⟩ μ holds app2's observation, its
+    actor projection does not; the send's message is there until social2 takes it."""
+    execution = replay(paper_system("ex3_5_app2_social2.bas"), FIG_3_16)
+    trace = actor_trace(execution)
+    assert all(isinstance(c, ActorConfiguration) for c in trace.configurations)
+    assert len(trace.configurations) == 6 and trace.start.messages == ()
+    observed = next(k for k, t in enumerate(execution.steps, 1) if t.rule == "obs")
+    assert execution.configurations[observed].messages and all(not c.messages for c in trace.configurations[:1])
+    assert [str(m) for m in trace.configurations[1].messages] == [str(execution.steps[-5].message)]
+    assert trace.configurations[-1] == ActorConfiguration.of({})
 
 
 # ---- Examples 3.10 and 3.11: unsafe configurations ----

@@ -223,3 +223,18 @@ def test_configurations_are_values_with_stable_fingerprints():
         for seed in ("1", "2")
     }
     assert prints == {c.fingerprint()}
+
+
+def test_eta_holds_the_evaluated_request():
+    """Fig 3.13 ⟨req⟩: (a, r) joins η with r's arguments evaluated in E — η shows
+    control(GRAB(t0)), not the source text control(GRAB(first(tokens))), which the ⟨req⟩
+    label and the trace keep."""
+    from checker.reports.pretty import requests_lines
+    from conftest import paper_system
+
+    s = paper_system("thm3_2_ends.bas")
+    c = run(s, "⟨req", "⟨obs", "⟨rcv", "⟨fun", "⟨fun")
+    (t,) = [t for t in successors(s, c) if t.label.rule == "req"]
+    assert str(t.label) == "⟨req : grabber, control(GRAB(first(tokens)))⟩"
+    assert str(t.target.requests[0]) == "(grabber, control(GRAB(t0)))"
+    assert "  1. (grabber, control(GRAB(t0)))" in requests_lines(t.target)

@@ -33,8 +33,11 @@ import networkx as nx
 
 from checker.engine.explore import StateSpace
 from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor, Feedback, Monitor, MonitorStep, Partitioning
-from semantics.bigactors.areas import area_of_observation, reachable_influence, reachable_observation
+from semantics.bigactors.areas import program_of, reachable_influence, reachable_observation
+from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.rules import observation_value
 from semantics.bigactors.system import System
+from semantics.bigraphs.queries import Query, QueryUndefined, interpret
 from semantics.transitions import Path, RuleName
 
 BIGACTOR_PROPERTIES = (
@@ -66,26 +69,40 @@ class Verdict:
 
 
 class NoBackchannel(Monitor):
-    """Thm 3.1's conclusion: no ⟨ctr⟩ of a changes a node that another bigActor a'
-    observes then (a node of O_{a'}, Def 3.7).  What the step changes is its footprint's
-    written places (§2.3's changed places of the reaction)."""
+    """Thm 3.1's conclusion, no back-channelling, as §3.5 defines it: "one can modify
+    the bigraph and the other can observe such modification".  A step of a that changes
+    the world — a reaction (⟨ctr⟩), a migration, a creation or an ending (which change
+    what HOSTED_AT observes) — back-channels to another bigActor a′ when one of a′'s
+    queries (Def 3.7's, from a′'s program) observes something else after it than before:
+    a node entering or leaving its view, a node's place or links, the bigActors hosted."""
 
     name = "no-backchannel"
 
     def step(self, system: System, state, c, t):
-        if t.rule is not RuleName.CTR:
+        writes = t.footprint.writes
+        if not (writes.places or writes.links or writes.hosts or t.rule in (RuleName.NEW, RuleName.NIL)):
             return MonitorStep(True, state)
         a = t.label.actor
-        changed = {p for p in t.footprint.writes.places if isinstance(p, str)}
         for other, _ in c.actors:
-            if other == a:
+            if other == a or c.host(other) is None:
                 continue
-            seen = changed & area_of_observation(system, c, other)
-            if seen:
-                return MonitorStep(
-                    False, state, f"{t.label} changes {', '.join(sorted(seen))}, which {other} observes (Thm 3.1)"
-                )
+            for query in program_of(system, c, other).queries:
+                if _view(query, c, other) != _view(query, t.target, other):
+                    return MonitorStep(
+                        False, state, f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)"
+                    )
         return MonitorStep(True, state)
+
+
+def _view(query: Query, c: Configuration, actor: str) -> object:
+    """What ``query`` observes for ``actor`` at c (None where it is undefined, D3)."""
+    host = c.host(actor)
+    if host is None or host not in c.bigraph:
+        return None
+    try:
+        return observation_value(interpret(query, c.bigraph, host, c.hosted))
+    except QueryUndefined:
+        return None
 
 
 CHECK_MONITORS: dict[str, type[Monitor]] = {

@@ -115,6 +115,7 @@ def check_theorem(
             conclusion,
             vacuous=not applies,
             details=details,
+            violations=[conclusion] if conclusion.verdict == "violated" else [],
         )
     if theorem == "5.4":
         return _theorem_5_4(system, ts, bounds, order, progress)

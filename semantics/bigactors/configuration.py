@@ -137,8 +137,9 @@ RequestCommand = SendRequest | ObserveRequest | ControlRequest | MigrateRequest 
 
 @dataclass(frozen=True)
 class Request:
-    """``(a, cmd)`` in η: the command's arguments evaluated when it was requested;
-    ``text`` is the command as written (``send(social2, photo)``), for labels."""
+    """``(a, cmd)`` in η: the command's arguments evaluated when it was requested, which
+    is how it prints (``(grabber, control(GRAB(t0)))``); ``text`` is the command as
+    written (``control(GRAB(first(tokens)))``), for the ⟨req⟩ label and the trace."""
 
     actor: str
     command: RequestCommand
@@ -169,8 +170,22 @@ class Request:
             ReadyRequest: "ready",
         }[type(self.command)]
 
+    @property
+    def evaluated(self) -> str:
+        """The command with its arguments' values, as η holds it."""
+        c = self.command
+        if isinstance(c, SendRequest):
+            return f"send({c.to}, {show(c.value)})"
+        if isinstance(c, ObserveRequest):
+            return f"observe({c.query})"
+        if isinstance(c, ControlRequest):
+            return f"control({c.call})"
+        if isinstance(c, MigrateRequest):
+            return f"migrate({c.to})"
+        return self.text  # READY(a, obs), as ⟨sense⟩ wrote it
+
     def __str__(self) -> str:
-        return f"({self.actor}, {self.text})"
+        return f"({self.actor}, {self.evaluated})"
 
 
 @dataclass(frozen=True, eq=False)

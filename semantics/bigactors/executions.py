@@ -15,7 +15,7 @@ from collections import Counter
 from collections.abc import Iterator
 
 from semantics.bigactors.behaviour import Ready
-from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.configuration import ActorConfiguration, Configuration
 from semantics.bigactors.system import Rule, System
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import Label, Path, Refusal, RuleName, StateProperty, Transition
@@ -101,13 +101,26 @@ def project_bigraphs(execution: Path[Configuration]) -> tuple[list[Bigraph], lis
     return bigraphs, reactions
 
 
-def project_actors(execution: Path[Configuration]) -> list[Label]:
-    """Eqs 3.6–3.7, ``project_Act``: the actor trace's labels.  req, ctr, obs and mgrt
-    go, and so does every rcv of a message an ⟨obs⟩ put in μ; fun, new, snd, rcv and
-    nil stay.  (When a sent message equals a pending observation for the same
-    bigActor, the observation is taken to be the one received.)"""
-    observations: Counter = Counter()
-    kept = []
+def actor_trace(execution: Path[Configuration]) -> Path[ActorConfiguration]:
+    """Eqs 3.6–3.7, ``project_Act``: the actor trace ``c0^a —λ0^a→ c1^a …``.  Each
+    configuration is ``⟨α | μ⟩`` with the messages an ⟨obs⟩ put in μ removed; req, ctr,
+    obs and mgrt go, and so does every rcv of such a message; fun, new, snd, rcv and nil
+    stay.  (When a sent message equals a pending observation for the same bigActor, the
+    observation is taken to be the one received.)"""
+    observations: Counter = Counter()  # the messages in μ that ⟨obs⟩ steps put there
+
+    def actor_part(c: Configuration) -> ActorConfiguration:
+        hidden = Counter(observations)
+        kept = []
+        for m in c.messages:
+            if hidden[m.key()]:
+                hidden[m.key()] -= 1
+                continue
+            kept.append(m)
+        return ActorConfiguration.of(dict(c.actors), kept)
+
+    start = actor_part(execution.start)
+    steps: list[Transition[ActorConfiguration]] = []
     for t in execution.steps:
         rule = t.rule
         if rule is RuleName.OBS:
@@ -115,10 +128,13 @@ def project_actors(execution: Path[Configuration]) -> list[Label]:
             continue
         if rule in (RuleName.REQ, RuleName.CTR, RuleName.MGRT):
             continue
-        if rule is RuleName.RCV:
-            key = t.message.key()
-            if observations[key]:
-                observations[key] -= 1
-                continue
-        kept.append(t.label)
-    return kept
+        if rule is RuleName.RCV and observations[t.message.key()]:
+            observations[t.message.key()] -= 1
+            continue
+        steps.append(Transition(t.label, actor_part(t.target), t.event, output=t.output, message=t.message))
+    return Path(start, tuple(steps))
+
+
+def project_actors(execution: Path[Configuration]) -> list[Label]:
+    """The labels of the actor trace (:func:`actor_trace`)."""
+    return actor_trace(execution).labels
