@@ -192,3 +192,19 @@ def test_loops_never_terminate(name):
     _, found = check(paper_system(name), "terminates", restrict=[FCFS(strict=True)])
     v = found["terminates"]
     assert v.verdict == "violated" and v.cycle and v.reason == "an execution never ends: it reaches a cycle"
+
+
+@pytest.mark.parametrize(
+    ("spec", "schedule"),
+    [("ex3_1_robots.bas", "any"), ("fig4_26_broadcast.bas", "fcfs"), ("ex3_5_app2_social2.bas", "fcfs")],
+)
+def test_the_thesis_s_safe_examples_are_safe_under_its_words(spec, schedule):
+    """With ⟨nil⟩ keeping the host (Fig 3.13), Examples 3.1, 4.26 and 3.5 (under the FCFS
+    scheduler, as Fig 3.16 runs it) never get stuck — as the thesis says.  Under the
+    former D5 they did (the first version's verdicts: violated)."""
+    from checker.engine.checking import explore_system
+
+    _, (progress,) = explore_system(paper_system(spec), ["progress"], schedule=schedule)
+    assert progress.verdict == "holds"
+    _, (former,) = explore_system(read_as(paper_system(spec), nil="drop-host"), ["progress"], schedule=schedule)
+    assert former.verdict == "violated"
