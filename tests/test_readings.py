@@ -158,3 +158,47 @@ def test_the_semantics_reference_lists_every_reading_with_its_default():
     text = Path("docs/SEMANTICS.md").read_text(encoding="utf-8")
     for r in READINGS:
         assert f"| `{r.name}` | {r.where}: " in text and f"| `{r.default}`: " in text, r.name
+
+
+def test_every_command_names_its_readings(tmp_path):
+    import io
+    import json
+
+    from checker.cli.main import main
+
+    spec, trace = "paper_examples/ex3_5_app2_social2.bas", tmp_path / "t.jsonl"
+    out = io.StringIO()
+    assert (
+        main(
+            ["run", spec, "--seed", "6", "--schedule", "fcfs", "--trace-out", str(trace), "--reading", "snd=to-alive"],
+            stdout=out,
+        )
+        == 0
+    )
+    assert "readings: nil=keep-host, snd=to-alive," in out.getvalue()
+    out = io.StringIO()
+    assert main(["check-trace", spec, str(trace)], stdout=out) == 0
+    assert "  readings: nil=keep-host, snd=to-any," in out.getvalue()
+    out = io.StringIO()
+    assert main(["check-trace", spec, str(trace), "--json", "--reading", "eta=multiset"], stdout=out) == 0
+    assert json.loads(out.getvalue())["readings"]["eta"] == "multiset"
+    out = io.StringIO()
+    assert main(["readings", "--json"], stdout=out) == 0
+    listed = json.loads(out.getvalue())
+    assert [r["name"] for r in listed] == [r.name for r in READINGS] and all(
+        r["default"] == r["values"][0]["value"] for r in listed
+    )
+    err = io.StringIO()
+    assert main(["run", spec, "--reading", "fcfs=eager"], stdout=io.StringIO(), stderr=err) == 2
+    assert err.getvalue() == "bigactor: reading fcfs = eager: no such value (fcfs is literal or strict)\n"
+
+
+def test_a_spec_chooses_its_readings_and_the_old_option_says_what_replaced_it():
+    from semantics.errors import SourceError
+
+    spec = MODEL + "reading nil = drop-host;\nbigactor a hosted_at b0 { nil; }"
+    assert read_spec(spec, "r.bas").readings["nil"] == "drop-host"
+    with pytest.raises(SourceError, match="unknown option keep_hosts: ⟨nil⟩ keeps host"):
+        read_spec(MODEL + "option keep_hosts;\nbigactor a hosted_at b0 { nil; }", "r.bas")
+    with pytest.raises(SourceError, match=r"r\.bas:\d+:\d+: reading nil = forget: no such value"):
+        read_spec(MODEL + "reading nil = forget;\nbigactor a hosted_at b0 { nil; }", "r.bas")
