@@ -27,7 +27,6 @@ of a ``nodes`` line), a control.  Sugar becomes the statements of Fig 3.12:
 from __future__ import annotations
 
 import itertools
-import json
 from functools import cache
 from importlib import resources
 from pathlib import Path
@@ -178,7 +177,7 @@ class _Compiler:
             elif kind == "semantics_decl":
                 semantics = str(item.children[0])
             elif kind == "model_file":
-                path = self.base / _string(item.children[0])
+                path = self.base / _string(item.children[0], self.source)
                 self.model = read_model(_read(path, self.pos(item)), str(path))
             elif kind == "model_inline":
                 block = item.children[0]
@@ -211,6 +210,11 @@ class _Compiler:
         if semantics in ("bigactor", "logical-space") and self.model is None:
             raise SourceError(
                 'a bigActor system needs a model (model "file.bgm"; or model { … })', Position(self.source, 1, 1)
+            )
+        if self.model is not None and self.model.agent is None:
+            raise self.error(
+                f"the model ({self.model.source}) has no model term: give the initial bigraph there, or with bigraph {{ … }}",
+                seen.get("model", tree),
             )
         if self.model is not None:
             self.nodes |= set(self.model.agent.nodes if self.model.agent else ()) | set(self.model.ids)
@@ -596,7 +600,7 @@ class _Compiler:
         if kind == "int_":
             return Lit(int(c[0]), at)
         if kind == "string":
-            return Lit(_string(c[0]), at)
+            return Lit(_string(c[0], self.source), at)
         if kind == "atom":
             return Lit(Atom(str(c[0])[1:]), at)
         if kind in ("true", "false"):
@@ -639,7 +643,7 @@ class _Compiler:
             if query.data != "string":
                 raise self.error("observe()'s second argument is a query, written as a string", query)
             try:
-                parse_query(_string(query.children[0]))
+                parse_query(_string(query.children[0], self.source))
             except SourceError as e:
                 raise self.error(f"observe(): {e.message}", query) from None
         if len(args) not in arity:
@@ -672,8 +676,32 @@ class _Compiler:
         raise SourceError(f"unknown name {name}: not a variable, bigActor, node or control", at)
 
 
-def _string(token: Token) -> str:
-    return json.loads(str(token))
+ESCAPES = {'"': '"', "\\": "\\", "n": "\n", "t": "\t", "r": "\r", "/": "/"}
+
+
+def _string(token: Token, source: str) -> str:
+    """A string literal's text.  ``\\"``, ``\\\\``, ``\\n``, ``\\t``, ``\\r``, ``\\/`` and
+    ``\\uXXXX`` are escapes; any other character stands for itself (a TAB too).  A
+    SourceError, at the escape, for a backslash that starts none of these."""
+    text, out, k = str(token)[1:-1], [], 0
+    while k < len(text):
+        if text[k] != "\\":
+            out.append(text[k])
+            k += 1
+            continue
+        escape = text[k + 1 : k + 2]
+        digits = text[k + 2 : k + 6]
+        if escape in ESCAPES:
+            out.append(ESCAPES[escape])
+            k += 2
+        elif escape == "u" and len(digits) == 4 and all(c in "0123456789abcdefABCDEF" for c in digits):
+            out.append(chr(int(digits, 16)))
+            k += 6
+        else:
+            at = Position(source, token.line or 1, (token.column or 1) + k + 1)
+            known = '\\" \\\\ \\n \\t \\r \\/ \\uXXXX'
+            raise SourceError(f"\\{escape} is not an escape of a string (known: {known})", at)
+    return "".join(out)
 
 
 def _assigned(tree) -> set[str]:

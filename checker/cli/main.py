@@ -30,9 +30,12 @@ traceback.
 from __future__ import annotations
 
 import argparse
+import math
 import os
+import re
 import sys
 from collections.abc import Sequence
+from typing import TextIO
 
 from checker.cli.check_trace import check_trace_command
 from checker.cli.explore import areas_command, explore_command
@@ -191,7 +194,7 @@ def _parser() -> argparse.ArgumentParser:
     order.add_argument("--dfs", action="store_true", help="depth-first")
     p.add_argument("--max-states", type=_positive, metavar="N", help="stop after N states")
     p.add_argument("--max-depth", type=_positive, metavar="N", help="do not expand states deeper than N")
-    p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    p.add_argument("--timeout", type=_seconds, metavar="S", help="stop after S seconds")
     p.add_argument(
         "--max-memory",
         type=_positive,
@@ -297,11 +300,45 @@ def _positive(text: str) -> int:
     return value
 
 
+def _seconds(text: str) -> float:
+    """A time bound: a finite number of seconds, 0 or more (``nan`` and ``inf`` bound nothing)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text}: not a number of seconds") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"{text}: must be a finite number of seconds, 0 or more")
+    return value
+
+
 def _default_memory() -> int | None:
     try:
         return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") * 0.75 / 2**20)
     except (ValueError, OSError, AttributeError):  # pragma: no cover - not a POSIX system
         return None
+
+
+UNPRINTABLE = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ud800-\udfff]")
+
+
+class Printable:
+    """A text stream that writes the characters a terminal would obey rather than show
+    (escape sequences, other controls, lone surrogates) as ``\\xNN`` / ``\\uNNNN``: what
+    comes from the user's input is printed, never executed by the terminal."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self.stream = stream
+
+    def write(self, text: str) -> int:
+        return self.stream.write(UNPRINTABLE.sub(_escaped, text))
+
+    def __getattr__(self, name: str):
+        return getattr(self.stream, name)
+
+
+def _escaped(m: re.Match[str]) -> str:
+    code = ord(m.group())
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
 def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None) -> int:
@@ -314,7 +351,7 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
         args = parser.parse_args(argv)
     except SystemExit as e:  # argparse has printed the usage error or the help
         return int(e.code or 0)
-    args.stdout, args.stderr, args.stdin = stdout, stderr, stdin
+    args.stdout, args.stderr, args.stdin = Printable(stdout), Printable(stderr), stdin
     # A spec's numbers are the user's, however long they grow (Python guards int↔text
     # conversion at 4300 digits against hostile input; a spec is not that).
     sys.set_int_max_str_digits(0)

@@ -101,7 +101,7 @@ def _say(args: Namespace, line: str) -> None:
     try:
         print(line, file=args.stdout, flush=True)
     except BrokenPipeError:
-        if args.stdout is sys.stdout:
+        if getattr(args.stdout, "stream", args.stdout) is sys.stdout:
             silence_stdout()
         else:
             args.stdout = open(os.devnull, "w", encoding="utf-8")

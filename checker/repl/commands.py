@@ -19,6 +19,7 @@ terminal: :mod:`checker.repl.shell` feeds lines in, from prompt_toolkit or from 
 from __future__ import annotations
 
 import inspect
+import math
 import shlex
 from collections.abc import Callable
 from typing import TextIO
@@ -481,7 +482,13 @@ class Repl:
         schedule = options.get("--schedule", "any")
         if schedule not in SCHEDULES:
             raise CommandError(f"--schedule {schedule}: unknown (known: {', '.join(SCHEDULES)})")
-        bounds = Bounds(options.get("--max-states"), options.get("--max-depth"), options.get("--timeout"))
+        for option in ("--max-states", "--max-depth"):
+            if options.get(option) is not None and options[option] <= 0:
+                raise CommandError(f"{option} {options[option]}: must be a positive number")
+        timeout = options.get("--timeout")
+        if timeout is not None and not (math.isfinite(timeout) and timeout >= 0):
+            raise CommandError(f"--timeout {timeout}: must be a finite number of seconds, 0 or more")
+        bounds = Bounds(options.get("--max-states"), options.get("--max-depth"), timeout)
         space, found = explore_system(
             self.system,
             names,

@@ -130,6 +130,8 @@ def _event(path: str, number: int, data: dict, semantics: str) -> Event:
     table = RULE_FIELDS[semantics]
     if rule is None:
         raise UserError(f"{path}:{number}: an event needs a rule")
+    if not isinstance(rule, str):
+        raise UserError(f"{path}:{number}: rule must be a string (the rule's name), not {json.dumps(rule)}")
     if rule not in table:
         raise UserError(
             f"{path}:{number}: unknown rule {rule!r} for the {semantics} semantics (rules: {', '.join(table)})"
