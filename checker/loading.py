@@ -18,7 +18,6 @@ import os
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 from semantics.bigactors.system import System
 from semantics.bigraphs.bgm import Model, read_model
@@ -40,17 +39,31 @@ def silence_stdout() -> None:
     os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
-def read_text(path: str) -> str:
+MAX_INPUT = 256 * 1024 * 1024
+"""The most bytes an input file may hold (a device like /dev/zero never ends)."""
+
+
+def read_text(path: str, limit: int = MAX_INPUT) -> str:
+    """A file's text, or a UserError saying why it cannot be had: missing, a directory,
+    not UTF-8, larger than ``limit`` bytes, a name the system refuses (NUL, too long)."""
     try:
-        return Path(path).read_text(encoding="utf-8")
+        with open(path, "rb") as f:
+            data = f.read(limit + 1)
     except FileNotFoundError:
         raise UserError(f"{path}: no such file") from None
     except IsADirectoryError:
         raise UserError(f"{path}: is a directory, not a file") from None
-    except UnicodeDecodeError as e:
-        raise UserError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    except ValueError:  # a NUL in the name
+        raise UserError(f"{path!r}: a file name cannot hold a NUL character") from None
     except OSError as e:
         raise UserError(f"{path}: cannot read it ({e.strerror})") from None
+    if len(data) > limit:
+        size = f"{limit // (1024 * 1024)} MiB" if limit >= 1024 * 1024 else f"{limit} bytes"
+        raise UserError(f"{path}: larger than {size}, more than an input may be")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise UserError(f"{path}: not UTF-8 text (byte {e.start})") from None
 
 
 def load_model(path: str, *, bigmc: bool = False) -> Model:

@@ -63,3 +63,34 @@ def test_time_and_state_bounds_must_be_bounds(capsys):
     assert scripted(Repl(load_spec(GRABBER), "g", out), ["check --max-states 0", "enabled"]) == 2
     assert "error: --max-states 0: must be a positive number" in out.getvalue()
     assert "1. ⟨req : grabberBA, control(GRAB(t0))⟩" in out.getvalue()  # the session goes on
+
+
+def test_a_nul_in_a_file_name_and_an_endless_file(tmp_path):
+    status, _, err = run("parse", "a\x00b.bgm")
+    assert status == 2 and "'a\\x00b.bgm': a file name cannot hold a NUL character" in err
+    from checker.loading import UserError, read_text
+
+    big = tmp_path / "big.bgm"
+    big.write_text("x" * 2048)
+    try:
+        read_text(str(big), limit=1024)
+    except UserError as e:
+        assert str(e) == f"{big}: larger than 1024 bytes, more than an input may be"
+    else:  # pragma: no cover - the cap must hold
+        raise AssertionError("a file over the cap was read")
+
+
+def test_a_closed_stdout_keeps_the_true_exit_status():
+    """``explore … | head -1`` exits with explore's status, not 0: the reader going away
+    is not the verdict."""
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        f"{sys.executable} -m checker explore paper_examples/ex3_11_grabbers.bas | head -1; exit ${{PIPESTATUS[0]}}",
+        shell=True,
+        executable="/bin/bash",
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 1 and done.stdout.startswith("explored ") and done.stderr == ""

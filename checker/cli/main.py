@@ -330,7 +330,22 @@ class Printable:
         self.stream = stream
 
     def write(self, text: str) -> int:
-        return self.stream.write(UNPRINTABLE.sub(_escaped, text))
+        try:
+            return self.stream.write(UNPRINTABLE.sub(_escaped, text))
+        except BrokenPipeError:  # the reader has gone (`| head`): go on quietly, to the true exit status
+            self._gone()
+            return len(text)
+
+    def flush(self) -> None:
+        try:
+            self.stream.flush()
+        except BrokenPipeError:
+            self._gone()
+
+    def _gone(self) -> None:
+        if self.stream is sys.stdout:
+            silence_stdout()  # what is still buffered for the closed pipe goes nowhere at exit
+        self.stream = open(os.devnull, "w", encoding="utf-8")
 
     def __getattr__(self, name: str):
         return getattr(self.stream, name)
@@ -366,6 +381,19 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     except KeyboardInterrupt:
         print("bigactor: interrupted", file=stderr)
         return 130
+    except MemoryError:
+        print(
+            "bigactor: out of memory: the input asks for more than this machine has (a bound, e.g. "
+            "--max-memory or --max-states, stops short of it)",
+            file=stderr,
+        )
+        return 3
+    except OSError as e:
+        if isinstance(e, BrokenPipeError):
+            raise
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"bigactor: {where}{e.strerror or e}", file=stderr)
+        return 2
     except BrokenPipeError:  # the reader of our output went away: entry_point's business
         raise
     except Exception as e:  # a bug: one line for the user, the traceback on request
