@@ -598,6 +598,8 @@ class _Compiler:
         at = self.pos(tree)
         c = tree.children
         if kind == "int_":
+            if len(c[0]) > MAX_DIGITS:  # reading the digits is quadratic in their number
+                raise self.error(f"an integer literal of {len(c[0])} digits: at most {MAX_DIGITS} are read", tree)
             return Lit(int(c[0]), at)
         if kind == "string":
             return Lit(_string(c[0], self.source), at)
@@ -675,6 +677,10 @@ class _Compiler:
             return Lit(ControlName(name), at)
         raise SourceError(f"unknown name {name}: not a variable, bigActor, node or control", at)
 
+
+MAX_DIGITS = 4300
+"""The longest integer literal a spec may write (Python's own guard for text → int);
+computed numbers may grow longer."""
 
 ESCAPES = {'"': '"', "\\": "\\", "n": "\n", "t": "\t", "r": "\r", "/": "/"}
 

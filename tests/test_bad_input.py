@@ -94,3 +94,18 @@ def test_a_closed_stdout_keeps_the_true_exit_status():
         text=True,
     )
     assert done.returncode == 1 and done.stdout.startswith("explored ") and done.stderr == ""
+
+
+def test_huge_numbers_in_the_input_are_refused_at_once(tmp_path):
+    """A site $99999999999999999999 once made the reader build a set of that size; a
+    10⁶-digit literal took 36 s to read."""
+    model = tmp_path / "big.bgm"
+    model.write_text("%active A : 0;\nA.$99999999999999999999;\n")
+    status, out, err = run("parse", str(model))
+    assert status == 2 and "the sites of a bigraph are numbered from $0: $0 is missing" in out + err
+    spec = tmp_path / "digits.bas"
+    spec.write_text("semantics actor;\nactor a { x = " + "9" * 5000 + "; }\n")
+    status, _, err = run("run", str(spec))
+    assert status == 2 and err.startswith(
+        f"bigactor: {spec}:2:15: an integer literal of 5000 digits: at most 4300 are read"
+    )

@@ -198,9 +198,10 @@ class _Build:
         self.top(term)
         labels = sorted(self.sites)
         if not any_labels and labels != list(range(len(labels))):
-            missing = sorted(set(range(max(labels) + 1)) - set(labels))
+            present = set(labels)  # the first gap is at most len(labels): no range up to a huge label
+            missing = next(k for k in range(len(labels) + 1) if k not in present)
             _, pos = self.sites[max(labels)]
-            raise SourceError(f"the sites of a bigraph are numbered from $0: ${missing[0]} is missing", pos)
+            raise SourceError(f"the sites of a bigraph are numbered from $0: ${missing} is missing", pos)
         site_labels = {label: j for j, label in enumerate(labels)}
         try:
             bigraph = Bigraph(
