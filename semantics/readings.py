@@ -8,7 +8,7 @@ A spec chooses with ``reading fcfs = strict;``, a command with ``--reading fcfs=
 (repeatable); ``bigactor readings`` lists them all.
 
     >>> r = Readings().choose("nil", "drop-host")
-    >>> r["nil"], r["snd"], r.changed()
+    >>> r["nil"], r["snd"], r.chosen
     ('drop-host', 'to-any', (('nil', 'drop-host'),))
     >>> Readings().choose("fcfs", "eager")
     Traceback (most recent call last):
@@ -135,6 +135,7 @@ class Readings:
     """The value of every reading: the defaults, and the choices made."""
 
     chosen: tuple[tuple[str, str], ...] = ()
+    """The readings that are not the default, by name."""
 
     def __getitem__(self, name: str) -> str:
         for n, v in self.chosen:
@@ -158,10 +159,6 @@ class Readings:
         for name, value in pairs:
             readings = readings.choose(name, value)
         return readings
-
-    def changed(self) -> tuple[tuple[str, str], ...]:
-        """The readings that are not the default, by name."""
-        return self.chosen
 
     def all(self) -> list[tuple[str, str]]:
         """Every reading with its value, in the order of READINGS."""

@@ -78,19 +78,33 @@ class NoBackchannel(Monitor):
 
     name = "no-backchannel"
 
+    def __init__(self) -> None:
+        self._last: tuple[Configuration, list[tuple[str, Query, object]]] | None = None
+
+    def _views(self, system: System, c: Configuration) -> list[tuple[str, Query, object]]:
+        """(b, q, what q observes for b at c) for every hosted bigActor b: computed once per
+        configuration, however many of its steps are checked (the explorer checks a
+        state's steps one after another)."""
+        if self._last is None or self._last[0] is not c:
+            views = [
+                (b, q, _view(q, c, b))
+                for b, _ in c.actors
+                if c.host(b) is not None
+                for q in program_of(system, c, b).queries
+            ]
+            self._last = (c, views)
+        return self._last[1]
+
     def step(self, system: System, state, c, t):
         writes = t.footprint.writes
         if not (writes.places or writes.links or writes.hosts or t.rule in (RuleName.NEW, RuleName.NIL)):
             return MonitorStep(True, state)
         a = t.label.actor
-        for other, _ in c.actors:
-            if other == a or c.host(other) is None:
-                continue
-            for query in program_of(system, c, other).queries:
-                if _view(query, c, other) != _view(query, t.target, other):
-                    return MonitorStep(
-                        False, state, f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)"
-                    )
+        for other, query, before in self._views(system, c):
+            if other != a and before != _view(query, t.target, other):
+                return MonitorStep(
+                    False, state, f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)"
+                )
         return MonitorStep(True, state)
 
 

@@ -410,7 +410,8 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             continue
         locality = system.locality_of(r.actor)
         for k, occurrence in enumerate(found):
-            verdict = locality.check(rule, occurrence, c.bigraph, h)
+            reaction = Reaction(rule, occurrence)
+            verdict = locality.check(rule, occurrence, c.bigraph, h, reaction.changed)
             if not verdict.holds:
                 yield waits(RuleName.CTR, r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
                 continue
@@ -421,7 +422,6 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
                 continue
             target = c.replace(requests=without_request(c, i), bigraph=after)
             event = {"rule": "ctr", "actor": r.actor, "reaction": call, "match": k}
-            reaction = Reaction(rule, occurrence)
             yield Transition(
                 Label(RuleName.CTR, r.actor, (call,)),
                 target,

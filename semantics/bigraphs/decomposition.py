@@ -20,9 +20,11 @@ performs a reaction by composing the reactum instead (thesis §2.1, Def 2.6).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from semantics.bigraphs.algebra import compose, fresh_ids, fresh_names, identity, rename, tensor, with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, is_anonymous
+from semantics.bigraphs.locality import changed_places
 from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
@@ -35,6 +37,12 @@ class Reaction:
 
     rule: Rule
     occurrence: Occurrence
+
+    @cached_property
+    def changed(self) -> frozenset[Parent]:
+        """The places of the agent the reaction changes (§2.3), computed once for both
+        locality and the step's footprint."""
+        return changed_places(self.rule, self.occurrence)
 
 
 @dataclass(frozen=True)

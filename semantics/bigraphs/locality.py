@@ -103,7 +103,11 @@ class Locality:
     queries: Sequence[Query] = ()
     everywhere: bool = False
 
-    def check(self, rule: Rule, occurrence: Occurrence, agent: Bigraph, host: str) -> LocalityVerdict:
+    def check(
+        self, rule: Rule, occurrence: Occurrence, agent: Bigraph, host: str, changed: frozenset[Parent] | None = None
+    ) -> LocalityVerdict:
+        """Whether the reaction is local to the host; ``changed``: its changed places,
+        if the caller has them already."""
         if self.everywhere:
             return LocalityVerdict(True, f"{host}'s bigActor may control everywhere (locality everywhere)")
         if not self.queries:
@@ -112,7 +116,8 @@ class Locality:
             return LocalityVerdict(
                 False, f"{rule.label} is not local to {host}: {host} is not a node of its redex (Remark 3.4)"
             )
-        changed = changed_places(rule, occurrence)
+        if changed is None:
+            changed = changed_places(rule, occurrence)
         shown = ", ".join(sorted(_show(p) for p in changed)) or "nothing"
         reasons = []
         for query in self.queries:

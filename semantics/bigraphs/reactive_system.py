@@ -13,7 +13,6 @@ from __future__ import annotations
 from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.decomposition import Reaction, react
-from semantics.bigraphs.locality import changed_places
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
@@ -24,7 +23,7 @@ def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> F
     """A reaction reads the redex's image, the places it sits in and their links, and
     writes the places it changes (§2.3's ``changed``) and their links before and after."""
     occurrence = reaction.occurrence
-    changed = changed_places(reaction.rule, occurrence)
+    changed = reaction.changed
     read = occurrence.image | frozenset(occurrence.places) | changed
     links = frozenset(occurrence.links.values()) | frozenset(occurrence.edges.values())
     written = frozenset(
