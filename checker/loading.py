@@ -1,5 +1,6 @@
-"""Reading the user's files: the only place where the project touches the disk for input
-(and where standard output is let go when its reader leaves).
+"""The user's files: the only place where the project touches the disk, to read inputs
+and to write outputs (atomically), and where standard output is let go when its reader
+leaves.
 
 Every failure becomes a :class:`UserError` whose text is one line the command line
 prints as it is (``FILE:LINE:COL: message`` for bad text).
@@ -14,6 +15,7 @@ prints as it is (``FILE:LINE:COL: message`` for bad text).
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 from collections.abc import Sequence
@@ -40,12 +42,21 @@ def silence_stdout() -> None:
 
 
 MAX_INPUT = 256 * 1024 * 1024
-"""The most bytes an input file may hold (a device like /dev/zero never ends)."""
+"""The most bytes an input file may hold by default (a device like /dev/zero never ends)."""
+_input_limit = MAX_INPUT
 
 
-def read_text(path: str, limit: int = MAX_INPUT) -> str:
+def limit_inputs(limit: int) -> None:
+    """Read no input larger than ``limit`` bytes from now on (``--max-input``)."""
+    global _input_limit
+    _input_limit = limit
+
+
+def read_text(path: str, limit: int | None = None) -> str:
     """A file's text, or a UserError saying why it cannot be had: missing, a directory,
-    not UTF-8, larger than ``limit`` bytes, a name the system refuses (NUL, too long)."""
+    not UTF-8, larger than ``limit`` bytes (by default, the ``--max-input`` bound), a
+    name the system refuses (NUL, too long)."""
+    limit = _input_limit if limit is None else limit
     try:
         with open(path, "rb") as f:
             data = f.read(limit + 1)
@@ -59,11 +70,41 @@ def read_text(path: str, limit: int = MAX_INPUT) -> str:
         raise UserError(f"{path}: cannot read it ({e.strerror})") from None
     if len(data) > limit:
         size = f"{limit // (1024 * 1024)} MiB" if limit >= 1024 * 1024 else f"{limit} bytes"
-        raise UserError(f"{path}: larger than {size}, more than an input may be")
+        raise UserError(f"{path}: larger than {size}, more than an input may be (--max-input MB raises the bound)")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
         raise UserError(f"{path}: not UTF-8 text (byte {e.start})") from None
+
+
+def write_text(path: str, text: str, what: str = "it") -> None:
+    """Write ``text`` to ``path`` whole or not at all: into a new file beside it, then
+    renamed over it, so a full disk or a signal leaves the old file (or none), never
+    half of one.  A path that is not a regular file (a FIFO, /dev/stdout) is written
+    directly: there is nothing to rename over."""
+    data = text.encode("utf-8")
+    try:
+        if os.path.exists(path) and not os.path.isfile(path):
+            with open(path, "wb") as f:
+                f.write(data)
+            return
+        directory, name = os.path.split(os.path.abspath(path))
+        temporary = os.path.join(directory, f".{name}.{os.getpid()}.partial")
+        fd = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+                f.flush()
+                os.fsync(f.fileno())
+            os.replace(temporary, path)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
+            raise
+    except ValueError:  # a NUL in the name
+        raise UserError(f"{path!r}: a file name cannot hold a NUL character") from None
+    except OSError as e:
+        raise UserError(f"{path}: cannot write {what} ({e.strerror})") from None
 
 
 def load_model(path: str, *, bigmc: bool = False) -> Model:
@@ -102,6 +143,8 @@ def read_state_log(
             states.append(StateLine(number, reader.read(parse(line, "term", path, number)).bigraph))
         except SourceError as e:
             raise UserError(str(e)) from None
+    if not states:
+        raise UserError(f"{path}: no state in it (a state log has a bigraph term on each line)")
     return states
 
 

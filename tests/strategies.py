@@ -80,3 +80,55 @@ def bigraphs(
 def faces():
     """A face ⟨width, names⟩."""
     return st.tuples(st.integers(0, 2), st.frozensets(st.sampled_from(NAMES), max_size=2))
+
+
+# -- BigActor programs ---------------------------------------------------------------
+
+TOKENS_MODEL = "../paper_examples/fig3_20_tokens.bgm"
+"""Bags and tokens in a room; GRAB(t) puts the token t, beside the host, into it."""
+
+
+@st.composite
+def statements(draw, actors: list[str], tokens: list[str], depth: int = 0) -> list[str]:
+    """A short program: observations and the readies that take them, grabs of tokens
+    that may or may not be there, sends between the bigActors, assignments, a ``new``."""
+    count = draw(st.integers(0, 3 if depth == 0 else 2))
+    program: list[str] = []
+    for _ in range(count):
+        kinds = ["observe", "grab", "send", "ready", "assign", "new"] if depth == 0 else ["grab", "send", "assign"]
+        kind = draw(st.sampled_from(kinds))
+        if kind == "observe":
+            program += ["observe(CHILDREN(PARENT(HOST)));", "ready(seen);"]
+        elif kind == "grab":
+            program.append(f"control(GRAB({draw(st.sampled_from([*tokens, 'tx']))}));")
+        elif kind == "send":
+            program.append(f"send({draw(st.sampled_from(actors))}, {draw(st.integers(0, 2))});")
+        elif kind == "ready":
+            program.append("ready(got);")
+        elif kind == "assign":
+            program.append(f"n = {draw(st.integers(0, 9))};")
+        else:
+            program.append("new { " + " ".join(draw(statements(actors, tokens, depth + 1))) + " }")
+    return program
+
+
+@st.composite
+def bigactor_specs(draw) -> str:
+    """The text of a BigActor spec (read it with ``base`` = the tests directory): one or
+    two bigActors in bags of one room with up to two tokens, each running a program of
+    :func:`statements` — no loop, so every execution is finite."""
+    bags = draw(st.integers(1, 2))
+    tokens = [f"t{k}" for k in range(draw(st.integers(0, 2)))]
+    actors = [f"a{k}" for k in range(bags)]
+    room = " | ".join([*(f"bag{k}:Bag" for k in range(bags)), *(f"{t}:Token" for t in tokens)])
+    lines = [
+        "system generated;",
+        f'model "{TOKENS_MODEL}";',
+        f"bigraph {{ room:Room.({room}) }}",
+        "locality HOST, CHILDREN(PARENT(HOST));",
+        "nodes tx;",  # a token nowhere: a grab of it waits for ever
+    ]
+    for k, a in enumerate(actors):
+        body = " ".join(draw(statements(actors, tokens)))
+        lines.append(f"bigactor {a} hosted_at bag{k} {{ {body} }}")
+    return "\n".join(lines) + "\n"

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from strategies import NAMES, SIGNATURE, bigraphs
 
@@ -12,7 +12,7 @@ from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.terms import parse_term
 from semantics.errors import BigraphError, InterfaceError
 
-LAWS = settings(max_examples=150, suppress_health_check=list(HealthCheck), deadline=None)
+LAWS = settings(max_examples=150, deadline=None)
 names = st.frozensets(st.sampled_from(NAMES), max_size=2)
 widths = st.integers(0, 2)
 

@@ -68,16 +68,15 @@ def test_time_and_state_bounds_must_be_bounds(capsys):
 def test_a_nul_in_a_file_name_and_an_endless_file(tmp_path):
     status, _, err = run("parse", "a\x00b.bgm")
     assert status == 2 and "'a\\x00b.bgm': a file name cannot hold a NUL character" in err
-    from checker.loading import UserError, read_text
-
     big = tmp_path / "big.bgm"
-    big.write_text("x" * 2048)
-    try:
-        read_text(str(big), limit=1024)
-    except UserError as e:
-        assert str(e) == f"{big}: larger than 1024 bytes, more than an input may be"
-    else:  # pragma: no cover - the cap must hold
-        raise AssertionError("a file over the cap was read")
+    big.write_text("%active A : 0;\n" + "#" * (2 * 1024 * 1024) + "\na:A;\n")
+    status, _, err = run("--max-input", "1", "parse", str(big))
+    assert (
+        status == 2
+        and err == f"{big}: larger than 1 MiB, more than an input may be (--max-input MB raises the bound)\n"
+    )
+    status, _, _ = run("--max-input", "3", "parse", str(big))
+    assert status == 0
 
 
 def test_a_closed_stdout_keeps_the_true_exit_status():

@@ -7,7 +7,7 @@ import subprocess
 import sys
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from strategies import SIGNATURE, bigraphs
 
@@ -129,7 +129,7 @@ def test_fingerprint_is_the_same_in_every_process():
         assert out.stdout.strip() == here
 
 
-@settings(max_examples=200, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(bigraphs(), st.randoms(use_true_random=False))
 def test_renaming_support_keeps_equality_and_fingerprint(b, random):
     anonymous = [v for v in b.nodes if v.startswith("#")]
@@ -140,7 +140,7 @@ def test_renaming_support_keeps_equality_and_fingerprint(b, random):
     assert renamed == b and renamed.fingerprint() == b.fingerprint() and hash(renamed) == hash(b)
 
 
-@settings(max_examples=200, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(bigraphs(), bigraphs())
 def test_equal_fingerprints_mean_equal_bigraphs_here(a, b):
     # The fingerprint is an invariant; equality decides exactly.  On small random

@@ -21,6 +21,7 @@ from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigraphs.signature import Signature
 from semantics.bigraphs.terms import parse_term
+from specs.language import load_spec
 
 # Every model of the corpus, explored to the end (or to 2 000 states): states,
 # transitions, terminal states, complete.  Anonymous nodes are identified up to
@@ -151,6 +152,10 @@ def test_schedules_restrict_the_interleavings():
     assert counts["fcfs"][1] < counts["fcfs-actor"][1] < counts["any"][1]
     assert counts["fcfs-actor"][0] < counts["any"][0]
     assert counts["atomic-rw"] == counts["any"]  # the grabbers never observe: atomic read-write restricts nothing
+    # grabbers that observe first: a read-write window open, the other may not act
+    looking = load_spec(str(Path(__file__).parent / "specs" / "race_once.bas"))
+    free, atomic = (explore(BigActorSystem(looking), restrict=m) for m in ([], [AtomicReadWrite(strict=True)]))
+    assert atomic.complete and atomic.transitions < free.transitions and atomic.pruned["atomic-rw"] > 0
 
 
 FORMER = (

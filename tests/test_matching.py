@@ -4,7 +4,7 @@ that recompose, and the rules of BigMC's matching (D1, D2, %passive)."""
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from oracle import brute_occurrences, identical
 from strategies import SIGNATURE, bigraphs
@@ -27,7 +27,7 @@ def agent_and_redex(draw):
     return agent, redex, literal
 
 
-@settings(max_examples=600, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=600, deadline=None)
 @given(agent_and_redex())
 def test_the_matcher_finds_exactly_the_occurrences_brute_force_finds(case):
     agent, redex, literal = case
@@ -37,7 +37,7 @@ def test_the_matcher_finds_exactly_the_occurrences_brute_force_finds(case):
     assert keys == brute_occurrences(agent, redex, literal)
 
 
-@settings(max_examples=300, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(agent_and_redex())
 def test_every_decomposition_recomposes_to_the_agent(case):
     agent, redex, literal = case
@@ -48,7 +48,7 @@ def test_every_decomposition_recomposes_to_the_agent(case):
         assert parts.parameter.is_ground() and parts.parameter.regions == redex.sites
 
 
-@settings(max_examples=100, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(bigraphs(ground=True, max_nodes=5, prefix="b", anonymous=False))
 def test_a_bigraph_occurs_in_itself_as_its_own_redex(agent):
     # with all names literal, the agent occurs in itself as itself, leaving an empty context

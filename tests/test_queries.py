@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oracle import identical
 from strategies import SIGNATURE, bigraphs
@@ -67,18 +67,21 @@ def test_size_counts_terminal_symbols():
     assert size(parse_query("HOSTED_AT(CHILDREN(PARENT(HOST)))")) == 4
 
 
-@settings(max_examples=300, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(bigraphs(ground=True, max_nodes=7), queries(), st.data())
 def test_every_defined_observation_composes_back_into_the_bigraph(B, query, data):
     """Def 2.7: ``B = C ∘ [[q]]^B_h ∘ d`` (with the identity on the parameters' names)."""
-    if not len(B):
-        return
+    assume(len(B))
     host = data.draw(st.sampled_from(sorted(B.nodes)))
     try:
         observed = interpret(query, B, host)
     except QueryUndefined as e:
         assert "is undefined" in str(e) and "(D3)" in str(e)
-        return
+    else:
+        _composes_back(B, query, host, observed)
+
+
+def _composes_back(B, query, host, observed) -> None:
     # the interfaces of the definitions
     assert not observed.inner
     if isinstance(query, (Host, ParentOf)):
@@ -93,8 +96,8 @@ def test_every_defined_observation_composes_back_into_the_bigraph(B, query, data
     occurrence = locate(query, B, host)
     if occurrence is None:  # LINKED_TO saw a node and one of its descendants
         assert isinstance(query, LinkedTo)
-        return
-    assert identical(decompose(B, observed, occurrence).recompose(), B)
+    else:
+        assert identical(decompose(B, observed, occurrence).recompose(), B)
 
 
 def test_d3_parent_of_a_root_node_is_undefined(city):

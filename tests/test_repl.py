@@ -214,7 +214,7 @@ def test_ctrl_c_interrupts_a_run_and_keeps_its_steps(monkeypatch):
     monkeypatch.setattr(scheduling.SeededScheduler, "choose", interrupted)
     status, out = transcript(GRABBERS, "run 10\nshow requests\n")
     assert status == 0
-    assert "  interrupted after 2 steps\n  2 steps taken;" in out and "#2> show requests" in out
+    assert "  stopped by an interruption after 2 steps\n  2 steps taken;" in out and "#2> show requests" in out
 
 
 def test_check_explores_from_where_the_session_stands():

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from strategies import SIGNATURE, bigraphs
 
@@ -17,7 +17,7 @@ from semantics.errors import SourceError
 CITY = Signature.of(Street=1, Smart=1, Building=0)
 
 
-@settings(max_examples=400, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=400, deadline=None)
 @given(bigraphs(max_nodes=8))
 def test_printing_then_reading_gives_an_equal_bigraph(b):
     text = format_term(b)
@@ -26,7 +26,7 @@ def test_printing_then_reading_gives_an_equal_bigraph(b):
     assert format_term(again) == text  # printing is canonical for equal bigraphs with the same ids
 
 
-@settings(max_examples=200, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(bigraphs(max_nodes=6, anonymous=False))
 def test_bars_form_reads_back_too(b):
     assert parse_term(format_term(b, bars=True), SIGNATURE) == b
@@ -102,7 +102,7 @@ def test_errors_say_where_and_what(text, where, message):
 TEXT = st.text(alphabet=st.sampled_from(list("aAbB_:.|()[]$0123-,/ #%;\n->εxnil")), max_size=40) | st.text(max_size=30)
 
 
-@settings(max_examples=600, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=600, deadline=None)
 @given(TEXT)
 def test_random_text_never_crashes_a_reader(text):
     for read in (

@@ -8,7 +8,7 @@ import json
 import random
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from paths import corpus_root
 
@@ -190,7 +190,7 @@ EXAMPLES = [
 SYSTEMS = {name: paper_system(name) for name in EXAMPLES}
 
 
-@settings(max_examples=60, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(st.sampled_from(EXAMPLES), st.integers(0, 10_000), st.booleans())
 def test_every_trace_run_writes_is_accepted(name, seed, states):
     system = SYSTEMS[name]
@@ -223,14 +223,13 @@ def valid(system, trace: Trace) -> bool:
     return True
 
 
-@settings(max_examples=80, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(st.sampled_from(EXAMPLES), st.integers(0, 10_000), st.data())
 def test_mutated_traces_are_rejected_unless_they_are_executions(name, seed, data):
     system = SYSTEMS[name]
     execution = run_trace(system, seed, 20)
     trace = as_trace(system, execution)
-    if len(trace.events) < 2:
-        return
+    assume(len(trace.events) >= 2)
     events_ = list(trace.events)
     kind = data.draw(st.sampled_from(["swap", "drop", "field"]))
     i = data.draw(st.integers(0, len(events_) - 1))
@@ -256,9 +255,10 @@ def test_mutated_traces_are_rejected_unless_they_are_executions(name, seed, data
     mutated = Trace("<mutated>", trace.header, events_)
     try:
         verdict = check_trace(system, mutated).verdict
-    except ValueError:
-        return  # the mutation made an event unreadable: an input error, not a verdict
-    assert (verdict == "accepted") == valid(system, mutated)
+    except ValueError as unreadable:  # an input error, not a verdict: it names the event's line
+        assert str(unreadable).startswith(f"line {events_[i].line}:"), unreadable
+    else:
+        assert (verdict == "accepted") == valid(system, mutated)
 
 
 def test_a_rejection_says_what_the_candidates_offered():
@@ -287,7 +287,7 @@ def test_partial_traces_insert_only_what_the_next_event_needs():
     assert check_trace(system, logged, max_inserted=0).verdict == "rejected"
 
 
-@settings(max_examples=30, suppress_health_check=list(HealthCheck), deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(
     st.sampled_from(EXAMPLES),
     st.integers(0, 10_000),

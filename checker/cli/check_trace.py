@@ -30,6 +30,8 @@ from checker.traces.check import check_trace
 from checker.traces.reading import looks_like_state_log, read_trace
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 
+EXIT_FOR = {"accepted": 0, "rejected": 1, "unknown": 3}
+
 
 def check_trace_command(args: Namespace) -> int:
     text = read_text(args.trace)
@@ -47,7 +49,14 @@ def check_trace_command(args: Namespace) -> int:
     if args.max_inserted < 0:
         raise UserError(f"--max-inserted {args.max_inserted}: must be 0 or more")
     try:
-        verdict = check_trace(system, trace, partial=True if args.partial else None, max_inserted=args.max_inserted)
+        verdict = check_trace(
+            system,
+            trace,
+            partial=True if args.partial else None,
+            max_inserted=args.max_inserted,
+            timeout=args.timeout,
+            max_memory_mb=args.max_memory,
+        )
     except ValueError as e:
         raise UserError(f"{args.trace}: {e}") from None
     out = args.stdout
@@ -60,7 +69,7 @@ def check_trace_command(args: Namespace) -> int:
             ),
             file=out,
         )
-        return 0 if verdict.verdict == "accepted" else 1
+        return EXIT_FOR[verdict.verdict]
     partial = (
         f" (partial: up to {args.max_inserted} unlogged steps inserted before an event, where it needs them)"
         if (args.partial or not trace.complete)
@@ -69,7 +78,7 @@ def check_trace_command(args: Namespace) -> int:
     for line in verdict_lines(verdict, partial):
         print(line, file=out)
     print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
-    return 0 if verdict.verdict == "accepted" else 1
+    return EXIT_FOR[verdict.verdict]
 
 
 def _state_log(args: Namespace) -> int:
@@ -88,12 +97,20 @@ def _state_log(args: Namespace) -> int:
         used = sorted(set().union(*(s.bigraph.signature for s in states)))
         raise UserError(f"{args.trace}: no model in {args.spec} has the controls this log uses ({', '.join(used)})")
     try:
-        verdict = check_state_log(states, model, library=args.rules == "bars")
+        verdict = check_state_log(
+            states, model, library=args.rules == "bars", timeout=args.timeout, max_memory_mb=args.max_memory
+        )
     except CorruptedLine as e:
         raise UserError(f"{args.trace}:{e.line}: {e}") from None
     out = args.stdout
     if args.json:
         print(json.dumps({"trace": args.trace, **verdict.to_json()}, indent=2, ensure_ascii=False), file=out)
+    elif verdict.verdict == "unknown":
+        print(
+            f"unknown: stopped by {verdict.stop} with {verdict.explained} of {verdict.states - 1} steps explained "
+            f"against {model.source}",
+            file=out,
+        )
     elif verdict.verdict == "accepted":
         print(f"accepted against {model.source}: {verdict.states} states, each step one reaction", file=out)
         for line, rule in verdict.derivation:
@@ -106,4 +123,4 @@ def _state_log(args: Namespace) -> int:
         )
         for reason in verdict.reasons:
             print(f"  {reason}", file=out)
-    return 0 if verdict.verdict == "accepted" else 1
+    return EXIT_FOR[verdict.verdict]

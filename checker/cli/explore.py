@@ -23,11 +23,12 @@ from argparse import Namespace
 from pathlib import Path
 
 from checker.engine.bigmc_properties import check_properties
+from checker.engine.budget import STOPPING, limits, stop_of
 from checker.engine.checking import UnknownProperty, explore_system, property_names
 from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.properties import Verdict, backchannel_condition
 from checker.engine.theorems import check_theorem
-from checker.loading import UserError, load_model, load_system
+from checker.loading import UserError, load_model, load_system, write_text
 from checker.reports.exploration import Shown, exit_status, print_report, readings_text, report_json, statistics
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
@@ -49,6 +50,8 @@ def explore_command(args: Namespace) -> int:
             raise UserError("--theorem needs a BigActor spec (.bas), not a BGM model")
         return _explore_model(args, load_model(args.file, bigmc=args.bigmc), bounds, order, progress)
     system = load_system(args.file, args.reading)
+    if args.without and not args.theorem:
+        raise UserError("--without leaves out a hypothesis of a theorem: it needs --theorem")
     if args.theorem:
         return _theorem(args, system, bounds, order, progress)
     try:
@@ -113,12 +116,17 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
             f"Theorem {args.theorem} is about {'logical-space' if args.theorem.startswith('5.') else 'BigActor'} "
             f"specs; {args.file} has {system.semantics} semantics"
         )
-    report = check_theorem(args.theorem, system, bounds, order, progress)
+    try:
+        report = check_theorem(args.theorem, system, bounds, order, progress, frozenset(args.without))
+    except ValueError as e:
+        raise UserError(str(e)) from None
     space = report.space
+    weaker = f" without {', '.join(report.dropped)}" if report.dropped else ""
     out = args.stdout
     info = {
         "theorem": report.theorem,
         "hypotheses": report.hypotheses,
+        "without": list(report.dropped),
         "initial": [{"hypothesis": h, "holds": ok} for h, ok in report.initial],
         "verdict": report.verdict,
         "details": report.details,
@@ -142,9 +150,11 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         data["theorem"] = info
         print(json.dumps(data, indent=2, ensure_ascii=False), file=out)
     else:
-        print(f"Theorem {report.theorem} on {args.file}", file=out)
+        print(f"Theorem {report.theorem}{weaker} on {args.file}", file=out)
         print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
-        print(f"  hypotheses on executions: {', '.join(report.hypotheses)}", file=out)
+        print(f"  hypotheses on executions: {', '.join(report.hypotheses) or 'none'}", file=out)
+        if report.dropped:
+            print(f"  left out: {', '.join(report.dropped)} (a weaker statement than the thesis's)", file=out)
         for h, ok in report.initial:
             print(f"  {h}: {'yes' if ok else 'NO'}", file=out)
         for line in report.details:
@@ -160,7 +170,12 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         if report.verdict == "violated":
             print(
                 "VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
-                f"({conclusion.reason}); the theorem, as stated, is false for this system.",
+                f"({conclusion.reason}); "
+                + (
+                    f"this system needs {', '.join(report.dropped)}: without, the theorem fails."
+                    if report.dropped
+                    else "the theorem, as stated, is false for this system."
+                ),
                 file=out,
             )
             _theorem_violations(args, report, system)
@@ -234,7 +249,6 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
         elif option == "--trace-out":
             write_trace(path, trace_text(system, args.file, violated[0].counterexample))
         else:
-            from checker.pictures.render import write_text
             from checker.pictures.trace_page import trace_page
 
             v = violated[0]
@@ -288,10 +302,7 @@ def _write_dot(path: str, space: StateSpace, found: list[Verdict], stderr) -> No
         extra = ", color=red, penwidth=2" if (src, dst) in on_path else ""
         lines.append(f"  s{src} -> s{dst} [label={json.dumps(label, ensure_ascii=False)}{extra}];")
     lines.append("}")
-    try:
-        Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
-    except OSError as e:
-        raise UserError(f"{path}: cannot write the graph ({e.strerror})") from None
+    write_text(path, "\n".join(lines) + "\n", "the graph")
 
 
 def _progress(args: Namespace):
@@ -331,25 +342,30 @@ def areas_command(args: Namespace) -> int:
     def nodes(s) -> str:
         return "{" + ", ".join(sorted(s)) + "}"
 
-    for a, _ in c0.actors:
-        influence = area_of_influence(system, c0, a)
-        print(f"{a} at {c0.host(a)}", file=out)
-        print(
-            f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}",
-            file=out,
-        )
-        reach = reachable_influence(system, c0, a)
-        print(
-            f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
-            file=out,
-        )
-        print(f"  area of observation O (Def 3.7): {nodes(area_of_observation(system, c0, a))}", file=out)
-        reach = reachable_observation(system, c0, a)
-        print(
-            f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
-            file=out,
-        )
-    print("Theorem 3.1:", file=out)
-    for line in backchannel_condition(system):
-        print(f"  {line}", file=out)
+    with limits(args.timeout, args.max_memory):
+        try:
+            for a, _ in c0.actors:
+                influence = area_of_influence(system, c0, a)
+                print(f"{a} at {c0.host(a)}", file=out)
+                print(
+                    f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}",
+                    file=out,
+                )
+                reach = reachable_influence(system, c0, a)
+                print(
+                    f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
+                    file=out,
+                )
+                print(f"  area of observation O (Def 3.7): {nodes(area_of_observation(system, c0, a))}", file=out)
+                reach = reachable_observation(system, c0, a)
+                print(
+                    f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
+                    file=out,
+                )
+            print("Theorem 3.1:", file=out)
+            for line in backchannel_condition(system):
+                print(f"  {line}", file=out)
+        except STOPPING as e:  # R_a ranges over every tuple of nodes: it can be long
+            print(f"stopped by {stop_of(e)}: what is not printed above was not computed", file=out)
+            return 3
     return 0

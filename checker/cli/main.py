@@ -42,17 +42,27 @@ from checker.cli.explore import areas_command, explore_command
 from checker.cli.readings import readings_command
 from checker.cli.run import run_command, show_command
 from checker.cli.terms import parse_command, query_command, react_command
+from checker.engine.budget import stop_of, stoppable
 from checker.engine.scheduling import SCHEDULES
-from checker.loading import UserError, silence_stdout
+from checker.loading import MAX_INPUT, UserError, limit_inputs, silence_stdout
 from checker.pictures.render import render_command
 from checker.repl.shell import repl_command
+from semantics.budget import OverBudget
 
 
 def _parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(
         prog="bigactor",
         description="BigActors over bigraphs: the reference semantics of Pereira's thesis.",
-        epilog="Exit status: 0 success, 1 a negative answer, 2 bad input or usage.",
+        epilog="Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 3 a bound reached "
+        "before an answer (or Ctrl-C).",
+    )
+    top.add_argument(
+        "--max-input",
+        type=_positive,
+        default=MAX_INPUT // (1024 * 1024),
+        metavar="MB",
+        help=f"read no input file larger than MB megabytes (default {MAX_INPUT // (1024 * 1024)})",
     )
     commands = top.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
@@ -63,6 +73,21 @@ def _parser() -> argparse.ArgumentParser:
             help="BigMC's reading: a token id_Control is one control, not an id and a control (D1)",
         )
         p.add_argument("--bars", action="store_true", help="print identified nodes as id_Control")
+
+    def bounded(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--timeout",
+            type=_seconds,
+            metavar="S",
+            help="stop after S seconds, even in the middle of a step, with what was found so far (exit 3)",
+        )
+        p.add_argument(
+            "--max-memory",
+            type=_positive,
+            default=_default_memory(),
+            metavar="MB",
+            help="stop when the process holds more than MB megabytes (default: 3/4 of this machine's memory)",
+        )
 
     def readings(p: argparse.ArgumentParser) -> None:
         p.add_argument(
@@ -132,6 +157,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--host", metavar="NODE", help="the node HOST stands for in --rule")
     p.add_argument("--apply", type=int, metavar="K", help="apply the K-th occurrence and print the result")
     p.add_argument("--json", action="store_true", help="print JSON")
+    bounded(p)
     reading(p)
     p.set_defaults(run=react_command)
 
@@ -152,7 +178,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Run one execution of a .bas spec, each step chosen at random by a scheduler "
         "seeded with --seed (same seed, same execution, in every process).  Prints each label and "
         "the final configuration.  Exit 0: terminal; 1: stuck (not terminal, no rule applies: the "
-        "waiting premises are printed); 3: --max-steps reached.",
+        "waiting premises are printed); 3: --max-steps, --timeout or --max-memory reached, or Ctrl-C (the steps so far are printed and written).",
     )
     p.add_argument("spec", metavar="SPEC")
     p.add_argument("--seed", type=int, default=0, help="the scheduler's seed (default 0)")
@@ -160,6 +186,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
     p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
     p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
+    bounded(p)
     readings(p)
     p.set_defaults(run=run_command)
 
@@ -189,19 +216,21 @@ def _parser() -> argparse.ArgumentParser:
         choices=["3.1", "3.2", "3.3", "3.4", "5.3", "5.4"],
         help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)",
     )
+    p.add_argument(
+        "--without",
+        action="append",
+        default=[],
+        metavar="HYPOTHESIS",
+        help="with --theorem, leave a hypothesis out (repeatable), to see whether this system needs it: "
+        "3.1 disjoint-areas; 3.2 single-actor, feedback, fcfs, empty-start, safe-start; 3.3 and 3.4 the "
+        "same with atomic-rw or partitioning for single-actor; 5.4 partitioning-control, unobtrusive, consistent-start",
+    )
     order = p.add_mutually_exclusive_group()
     order.add_argument("--bfs", action="store_true", help="breadth-first (the default: shortest counterexamples)")
     order.add_argument("--dfs", action="store_true", help="depth-first")
     p.add_argument("--max-states", type=_positive, metavar="N", help="stop after N states")
     p.add_argument("--max-depth", type=_positive, metavar="N", help="do not expand states deeper than N")
-    p.add_argument("--timeout", type=_seconds, metavar="S", help="stop after S seconds")
-    p.add_argument(
-        "--max-memory",
-        type=_positive,
-        default=_default_memory(),
-        metavar="MB",
-        help="stop when the process uses more than MB megabytes (default: 3/4 of this machine's memory)",
-    )
+    bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
     p.add_argument("--trace-out", metavar="FILE", help="write the counterexample in the trace format")
@@ -221,6 +250,7 @@ def _parser() -> argparse.ArgumentParser:
         "(Def 3.8), and Theorem 3.1's condition for every pair.",
     )
     p.add_argument("spec", metavar="SPEC")
+    bounded(p)
     readings(p)
     p.set_defaults(run=areas_command)
 
@@ -248,6 +278,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--rules", choices=["bars"], help="state logs: also the original runtime's move/connect rules")
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
+    bounded(p)
     readings(p)
     p.set_defaults(run=check_trace_command)
 
@@ -263,6 +294,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("spec", metavar="SPEC")
     p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
+    bounded(p)  # each check and run of the session
     readings(p)
     p.set_defaults(run=repl_command)
 
@@ -356,8 +388,9 @@ def _escaped(m: re.Match[str]) -> str:
     return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
-def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None) -> int:
-    """Run the command line; returns the exit status."""
+def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None, *, process: bool = False) -> int:
+    """Run the command line; returns the exit status.  ``process``: this is the whole
+    process (``bigactor``), which ends with the command."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     stdin = stdin or sys.stdin
@@ -367,11 +400,13 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     except SystemExit as e:  # argparse has printed the usage error or the help
         return int(e.code or 0)
     args.stdout, args.stderr, args.stdin = Printable(stdout), Printable(stderr), stdin
+    limit_inputs(args.max_input * 1024 * 1024)
     # A spec's numbers are the user's, however long they grow (Python guards int↔text
     # conversion at 4300 digits against hostile input; a spec is not that).
     sys.set_int_max_str_digits(0)
     try:
-        return args.run(args)
+        with stoppable(for_good=process):
+            return args.run(args)
     except UserError as e:
         print(f"bigactor: {e}", file=stderr)
         return 2
@@ -381,6 +416,9 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     except KeyboardInterrupt:
         print("bigactor: interrupted", file=stderr)
         return 130
+    except OverBudget as e:  # a bound reached in a command that keeps no partial result
+        print(f"bigactor: stopped by {stop_of(e)} before a result", file=stderr)
+        return 3
     except MemoryError:
         print(
             "bigactor: out of memory: the input asks for more than this machine has (a bound, e.g. "
@@ -409,7 +447,7 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
 
 def entry_point() -> None:
     try:
-        sys.exit(main())
+        sys.exit(main(process=True))
     except BrokenPipeError:  # the reader of our output went away (`| head`)
         silence_stdout()
         sys.exit(0)

@@ -65,13 +65,18 @@ def run_command(args: Namespace) -> int:
             line += f"   printed: {t.output}"
         _say(args, line)
 
-    run = simulate(BigActorSystem(system), scheduler.choose, max_steps=args.max_steps, on_step=say)
+    run = simulate(
+        BigActorSystem(system),
+        scheduler.choose,
+        max_steps=args.max_steps,
+        on_step=say,
+        timeout=args.timeout,
+        max_memory_mb=args.max_memory,
+    )
     # written whatever happened to stdout (``| head`` closes it) or to the run (Ctrl-C):
     # the steps taken are an execution either way
     if args.trace_out:
         write_trace(args.trace_out, trace_text(system, args.spec, run.path))
-    if run.status == "interrupted":
-        raise KeyboardInterrupt
     c, steps = run.path.last, len(run.path)
     print("", file=args.stdout)
     print(f"readings: {readings_text(dict(system.readings.all()))}", file=args.stdout)
@@ -92,6 +97,9 @@ def run_command(args: Namespace) -> int:
         for refusal in explain(system, c):
             print(f"  {refusal}", file=args.stdout)
         return 1
+    if run.stop is not None:
+        print(f"stopped by {run.stop} after {steps} steps: neither terminal nor stuck yet", file=args.stdout)
+        return 3
     print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
     return 3
 

@@ -19,6 +19,7 @@ import json
 from argparse import Namespace
 from pathlib import Path
 
+from checker.engine.budget import STOPPING, limits, stop_of
 from checker.loading import UserError, load_model, read_state_log
 from checker.reports.occurrences import describe, occurrence_text
 from checker.traces.state_logs import truncated_line
@@ -129,8 +130,14 @@ def react_command(args: Namespace) -> int:
     if args.host is not None and args.host not in agent:
         raise UserError(f"--host {args.host}: not a node of {args.file}'s model term")
     found: list[tuple[Rule, Occurrence]] = []
-    for rule in _rules(model, agent, args):
-        found += [(rule, o) for o in occurrences(agent, rule.redex, rule.literal)]
+    with limits(args.timeout, args.max_memory):
+        try:
+            for rule in _rules(model, agent, args):
+                for o in occurrences(agent, rule.redex, rule.literal):
+                    found.append((rule, o))
+        except STOPPING as e:  # a redex can have exponentially many occurrences
+            print(f"stopped by {stop_of(e)} after {len(found)} occurrences: not all are listed", file=args.stdout)
+            return 3
     if args.apply is not None:
         if not 1 <= args.apply <= len(found):
             raise UserError(f"--apply {args.apply}: there are {len(found)} occurrences (numbered from 1)")

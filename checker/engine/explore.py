@@ -24,50 +24,16 @@ state is the configuration together with the states of the monitors:
 
 from __future__ import annotations
 
-import resource
 import time
 from collections import Counter, deque
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
 from checker.engine.monitors import Monitor
+from semantics import budget
 from semantics.transitions import Model, Path
-
-
-@dataclass(frozen=True)
-class Bounds:
-    """Where exploration stops without a verdict (None: no bound)."""
-
-    max_states: int | None = None
-    max_depth: int | None = None
-    timeout: float | None = None
-    max_memory_mb: int | None = None
-
-
-UNBOUNDED = Bounds()
-
-
-@dataclass(frozen=True)
-class Stop:
-    """Why exploration ended before it had seen the whole space."""
-
-    reason: str
-    """A bound (``max-states``, ``max-depth``, ``timeout``, ``max-memory``), ``interrupted``,
-    or ``violated`` (every property it was asked about already had a violation)."""
-    limit: float | None = None
-    """The bound's value."""
-
-    def __str__(self) -> str:
-        limit = f"{self.limit:g}" if self.limit is not None else ""
-        return {
-            "max-states": f"the bound of {limit} states",
-            "max-depth": f"the depth bound {limit}",
-            "timeout": f"the time bound of {limit} s",
-            "max-memory": f"the memory bound of {limit} MB",
-            "interrupted": "an interruption",
-            "violated": "every checked property was already violated",
-        }[self.reason]
 
 
 @dataclass(frozen=True)
@@ -122,10 +88,6 @@ class StateSpace:
         return Path(self.configurations[state], tuple(steps[::-1]))
 
 
-class Interrupted(Exception):
-    pass
-
-
 def explore(
     ts: Model,
     *,
@@ -178,63 +140,61 @@ def explore(
         s0 = add((c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
         if s0 is not None:
             frontier.append(s0)
-    try:
-        while frontier:
-            if stop_early and goals and goals <= space.violations.keys():
-                break
-            s = frontier.popleft() if order == "bfs" else frontier.pop()
-            if bounds.max_depth is not None and space.depth[s] >= bounds.max_depth:
-                space.complete = False
-                space.stop = space.stop or Stop("max-depth", bounds.max_depth)
-                continue
-            _check_resources(space, bounds, started)
-            c, states = space.keys[s]
-            enabled = 0
-            steps = ts.transitions(c)
-            for t in steps:
-                new_states = []
-                broken = None
-                for k, m in enumerate(pruning):
-                    step = m.step(ts.system, states[k], c, t)
-                    if not step.ok:
-                        broken = m
-                        break
-                    new_states.append(step.state)
-                if broken is None or broken in hypotheses:
-                    enabled += 1  # the relation (the schedule) allows this step
-                if broken is not None:
-                    space.pruned[broken.name] += 1
+    with limits(bounds.timeout, bounds.max_memory_mb):
+        try:
+            while frontier:
+                if stop_early and goals and goals <= space.violations.keys():
+                    break
+                s = frontier.popleft() if order == "bfs" else frontier.pop()
+                if bounds.max_depth is not None and space.depth[s] >= bounds.max_depth:
+                    space.complete = False
+                    space.stop = space.stop or Stop("max-depth", bounds.max_depth)
                     continue
-                for k, m in enumerate(check, start=len(pruning)):
-                    step = m.step(ts.system, states[k], c, t)
-                    if not step.ok and m.name not in space.violations:
-                        space.violations[m.name] = Violation(m.name, s, step.reason, t)
-                    new_states.append(step.state if step.ok else states[k])
-                space.transitions += 1
-                space.rules[t.label.name] += 1
-                key = (t.target, tuple(new_states))
-                target = index.get(key)
-                if target is None:
-                    target = add(key, t.target, (s, t), space.depth[s] + 1)
-                    if target is not None:
-                        frontier.append(target)
-                if keep_edges and target is not None:
-                    space.edges.append((s, str(t.label), target))
-            if enabled == 0:
-                if ts.is_terminal(c):
-                    space.terminal.append(s)
-                else:
-                    space.stuck.append(s)
-                    if "progress" in goals and "progress" not in space.violations:
-                        space.violations["progress"] = Violation("progress", s, _stuck_reason(len(steps), restrict))
-            if progress is not None and len(space.configurations) % 500 == 0:
-                progress(space)
-    except (Interrupted, KeyboardInterrupt):
-        space.complete = False
-        space.stop = Stop("interrupted")
-    except _Bound as e:
-        space.complete = False
-        space.stop = e.stop
+                budget.check()
+                c, states = space.keys[s]
+                enabled = 0
+                steps = ts.transitions(c)
+                for t in steps:
+                    new_states = []
+                    broken = None
+                    for k, m in enumerate(pruning):
+                        step = m.step(ts.system, states[k], c, t)
+                        if not step.ok:
+                            broken = m
+                            break
+                        new_states.append(step.state)
+                    if broken is None or broken in hypotheses:
+                        enabled += 1  # the relation (the schedule) allows this step
+                    if broken is not None:
+                        space.pruned[broken.name] += 1
+                        continue
+                    for k, m in enumerate(check, start=len(pruning)):
+                        step = m.step(ts.system, states[k], c, t)
+                        if not step.ok and m.name not in space.violations:
+                            space.violations[m.name] = Violation(m.name, s, step.reason, t)
+                        new_states.append(step.state if step.ok else states[k])
+                    space.transitions += 1
+                    space.rules[t.label.name] += 1
+                    key = (t.target, tuple(new_states))
+                    target = index.get(key)
+                    if target is None:
+                        target = add(key, t.target, (s, t), space.depth[s] + 1)
+                        if target is not None:
+                            frontier.append(target)
+                    if keep_edges and target is not None:
+                        space.edges.append((s, str(t.label), target))
+                if enabled == 0:
+                    if ts.is_terminal(c):
+                        space.terminal.append(s)
+                    else:
+                        space.stuck.append(s)
+                        if "progress" in goals and "progress" not in space.violations:
+                            space.violations["progress"] = Violation("progress", s, _stuck_reason(len(steps), restrict))
+                if progress is not None and len(space.configurations) % 500 == 0:
+                    progress(space)
+        except STOPPING as e:  # a bound, or Ctrl-C, even in the middle of a step
+            space.complete = False
+            space.stop = stop_of(e)
     if frontier and space.stop is None:
         space.complete = False
         space.stop = Stop("violated")
@@ -252,17 +212,3 @@ def _stuck_reason(enabled: int, restrict: Sequence[Monitor]) -> str:
             "schedule, not Def 3.10's unsafety (some rule applies)"
         )
     return "no rule applies and the configuration is not terminal (Def 3.10)"
-
-
-class _Bound(Exception):
-    def __init__(self, stop: Stop) -> None:
-        self.stop = stop
-
-
-def _check_resources(space: StateSpace, bounds: Bounds, started: float) -> None:
-    if bounds.timeout is not None and time.monotonic() - started > bounds.timeout:
-        raise _Bound(Stop("timeout", bounds.timeout))
-    if bounds.max_memory_mb is not None and space.states % 256 == 0:
-        used = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-        if used > bounds.max_memory_mb:
-            raise _Bound(Stop("max-memory", bounds.max_memory_mb))

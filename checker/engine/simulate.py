@@ -18,6 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
+from checker.engine.budget import STOPPING, Stop, limits, stop_of
 from semantics.transitions import Model, Path, Transition
 
 S = TypeVar("S")
@@ -34,9 +35,11 @@ class Run(Generic[S]):
     path: Path[S]
     status: str
     """``terminal`` (Def 3.9), ``stuck`` (not terminal, and no step allowed), ``bound``
-    (``max_steps`` taken, neither yet) or ``interrupted``."""
+    (``max_steps`` taken, neither yet), ``timeout``, ``max-memory`` or ``interrupted``."""
     blocked: bool = False
     """Stuck only for the chooser's discipline: some step was enabled, none allowed."""
+    stop: Stop | None = None
+    """What cut the run short (a time or memory bound, an interruption)."""
 
 
 def simulate(
@@ -46,31 +49,35 @@ def simulate(
     max_steps: int,
     start: Path[S] | None = None,
     on_step: Callable[[int, Transition[S]], None] | None = None,
+    timeout: float | None = None,
+    max_memory_mb: float | None = None,
 ) -> Run[S]:
     """Take up to ``max_steps`` steps from ``start`` (an execution so far; by default the
-    model's first initial state), calling ``on_step(k, t)`` after each.  Ctrl-C ends the
-    run with the steps taken so far (status ``interrupted``)."""
+    model's first initial state), calling ``on_step(k, t)`` after each.  A time or memory
+    bound, or Ctrl-C, ends the run with the steps taken so far — even in the middle of a
+    step (status ``timeout``, ``max-memory``, ``interrupted``)."""
     first = start if start is not None else Path(model.initial_states()[0])
     steps = list(first.steps)
-    c = first.last
 
-    def ended(status: str, blocked: bool = False) -> Run[S]:
-        return Run(Path(first.start, tuple(steps)), status, blocked)
+    def ended(status: str, blocked: bool = False, stop: Stop | None = None) -> Run[S]:
+        return Run(Path(first.start, tuple(steps)), status, blocked, stop)
 
-    try:
-        for _ in range(max_steps + 1):
-            enabled = model.transitions(c)
-            if model.is_terminal(c) and not enabled:
-                return ended("terminal")
-            if len(steps) - len(first.steps) >= max_steps:
-                break
-            t = choose(c, enabled)
-            if t is None:
-                return ended("terminal" if model.is_terminal(c) else "stuck", blocked=bool(enabled))
-            steps.append(t)
-            c = t.target
-            if on_step is not None:
-                on_step(len(steps), t)
-    except KeyboardInterrupt:
-        return ended("interrupted")
+    with limits(timeout, max_memory_mb):
+        try:
+            c = first.last
+            for _ in range(max_steps + 1):
+                enabled = model.transitions(c)
+                if model.is_terminal(c) and not enabled:
+                    return ended("terminal")
+                if len(steps) - len(first.steps) >= max_steps:
+                    break
+                t = choose(c, enabled)
+                if t is None:
+                    return ended("terminal" if model.is_terminal(c) else "stuck", blocked=bool(enabled))
+                steps.append(t)
+                c = t.target
+                if on_step is not None:
+                    on_step(len(steps), t)
+        except STOPPING as e:  # a bound, or Ctrl-C, even in the middle of a step
+            return ended(stop_of(e).reason, stop=stop_of(e))
     return ended("bound")

@@ -32,12 +32,23 @@ from dataclasses import dataclass, field
 from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
 from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
+from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import RuleName
 
 THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
+HYPOTHESES: dict[str, tuple[str, ...]] = {
+    "3.1": ("disjoint-areas",),
+    "3.2": ("single-actor", "feedback", "fcfs", "empty-start", "safe-start"),
+    "3.3": ("fcfs", "atomic-rw", "feedback", "empty-start", "safe-start"),
+    "3.4": ("fcfs", "partitioning", "feedback", "empty-start", "safe-start"),
+    "5.3": (),
+    "5.4": ("partitioning-control", "unobtrusive", "consistent-start"),
+}
+"""Each theorem's hypotheses, by the names ``without`` (``--without``) drops them by: a
+hypothesis is worth stating only if some system needs it, which dropping it shows."""
 
 
 @dataclass
@@ -59,10 +70,14 @@ class TheoremReport:
     violations: list[Verdict] = field(default_factory=list)
     """Every configuration reached within the hypotheses where the conclusion fails,
     each with a shortest execution to it (the first is ``conclusion``'s)."""
+    start: Configuration | None = None
+    """The configuration the executions start from (c0, unless a session's)."""
+    dropped: tuple[str, ...] = ()
+    """The hypotheses left out (``without``): the report is then about a weaker theorem."""
 
     def trail(self, system: System, steps: list) -> list[list[str]]:
         """Each hypothesis monitor's state after each step of ``steps`` (from c0), in words."""
-        c = system.initial()
+        c = self.start or system.initial()
         states = [m.start(system, c) for m in self.monitors]
         trail = []
         for t in steps:
@@ -88,55 +103,84 @@ class TheoremReport:
 
 
 def check_theorem(
-    theorem: str, system: System, bounds: Bounds | None = None, order: str = "bfs", progress=None
+    theorem: str,
+    system: System,
+    bounds: Bounds | None = None,
+    order: str = "bfs",
+    progress=None,
+    without: frozenset[str] = frozenset(),
+    start: Configuration | None = None,
 ) -> TheoremReport:
+    """Check ``theorem`` on ``system`` from its c0, or from ``start`` (where a session
+    stands); ``without`` names hypotheses (HYPOTHESES) to leave out."""
     bounds = bounds or Bounds()
     if theorem not in THEOREMS:
         raise ValueError(f"unknown theorem {theorem} (known: {', '.join(THEOREMS)})")
-    c0 = system.initial()
-    ts = BigActorSystem(system)
+    unknown = sorted(without - set(HYPOTHESES[theorem]))
+    if unknown:
+        known = ", ".join(HYPOTHESES[theorem]) or "none"
+        raise ValueError(f"Theorem {theorem} has no hypothesis {', '.join(unknown)} (its hypotheses: {known})")
+    ts = BigActorSystem(system, start)
     if theorem == "3.1":
-        details = backchannel_condition(system)
-        applies = all(": Thm 3.1 does not apply" not in line for line in details)
-        space = explore(
-            ts,
-            check=[NoBackchannel()],
-            order=order,
-            bounds=bounds,
-            progress=progress,
-            goals=frozenset({"no-backchannel"}),
-        )
-        (conclusion,) = verdicts(space, ["no-backchannel"])
-        return TheoremReport(
-            "3.1",
-            ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"],
-            [("Â_a ∩ Ô_a' = ∅", applies)],
-            space,
-            conclusion,
-            vacuous=not applies,
-            details=details,
-            violations=[conclusion] if conclusion.verdict == "violated" else [],
-        )
-    if theorem == "5.4":
-        return _theorem_5_4(system, ts, bounds, order, progress)
-    if theorem == "5.3":
-        return _theorem_5_3(system, ts, bounds, order, progress)
+        report = _theorem_3_1(system, ts, bounds, order, progress, without)
+    elif theorem == "5.4":
+        report = _theorem_5_4(system, ts, bounds, order, progress, without)
+    elif theorem == "5.3":
+        report = _theorem_5_3(system, ts, bounds, order, progress)
+    else:
+        report = _theorem_3_2_to_3_4(theorem, system, ts, bounds, order, progress, without)
+    report.dropped = tuple(h for h in HYPOTHESES[theorem] if h in without)
+    report.start = ts.initial()
+    return report
+
+
+def _theorem_3_1(system: System, ts, bounds: Bounds, order: str, progress, without: frozenset[str]) -> TheoremReport:
+    details = backchannel_condition(system)
+    applies = "disjoint-areas" in without or all(": Thm 3.1 does not apply" not in line for line in details)
+    space = explore(
+        ts,
+        check=[NoBackchannel()],
+        order=order,
+        bounds=bounds,
+        progress=progress,
+        goals=frozenset({"no-backchannel"}),
+    )
+    (conclusion,) = verdicts(space, ["no-backchannel"])
+    initial = [] if "disjoint-areas" in without else [("Â_a ∩ Ô_a' = ∅", applies)]
+    return TheoremReport(
+        "3.1",
+        [] if "disjoint-areas" in without else ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"],
+        initial,
+        space,
+        conclusion,
+        vacuous=not applies,
+        details=details,
+        violations=[conclusion] if conclusion.verdict == "violated" else [],
+    )
+
+
+def _theorem_3_2_to_3_4(
+    theorem: str, system: System, ts, bounds: Bounds, order: str, progress, without: frozenset[str]
+) -> TheoremReport:
     readings = system.readings
+    c0 = ts.initial()
     single = SingleActor.under(readings)
-    monitors: list[Monitor] = {
-        "3.2": [single, Feedback.under(readings), FCFS.under(readings)],
-        "3.3": [FCFS.under(readings), AtomicReadWrite.under(readings), Feedback.under(readings)],
-        "3.4": [FCFS.under(readings), Partitioning(), Feedback.under(readings)],
-    }[theorem]
-    initial = [
-        ("η = μ = ∅ at c0", not c0.requests and not c0.messages),
-        ("c0 is safe", is_safe(system, c0)),
+    on_executions: dict[str, Monitor] = {
+        "single-actor": single,
+        "feedback": Feedback.under(readings),
+        "fcfs": FCFS.under(readings),
+        "atomic-rw": AtomicReadWrite.under(readings),
+        "partitioning": Partitioning(),
+    }
+    monitors = [on_executions[h] for h in HYPOTHESES[theorem] if h in on_executions and h not in without]
+    problems = Partitioning().violations_at_start(system, c0) if theorem == "3.4" else []
+    on_c0 = [
+        ("empty-start", "η = μ = ∅ at c0", not c0.requests and not c0.messages),
+        ("safe-start", "c0 is safe", is_safe(system, c0)),
+        ("single-actor", "a single bigActor at c0", single.holds_at(c0)),
+        ("partitioning", "partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems),
     ]
-    if theorem == "3.2":
-        initial.append(("a single bigActor at c0", single.holds_at(c0)))
-    if theorem == "3.4":
-        problems = Partitioning().violations_at_start(system, c0)
-        initial.append(("partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems))
+    initial = [(text, ok) for h, text, ok in on_c0 if h in HYPOTHESES[theorem] and h not in without]
     # every violation is wanted, not only the first: exploration goes on past it
     space = explore(
         ts,
@@ -148,8 +192,12 @@ def check_theorem(
         stop_early=False,
     )
     (conclusion,) = verdicts(space, ["progress"])
-    vacuous = not all(ok for _, ok in initial) or space.transitions == 0
-    names = [m.name for m in monitors] + ["η = μ = ∅ and c0 safe"]
+    # with every step of c0 cut, no execution but c0 itself is within the hypotheses; a
+    # c0 with no step at all is an execution, and the conclusion speaks of it
+    vacuous = not all(ok for _, ok in initial) or (space.transitions == 0 and bool(space.pruned))
+    start = {"η = μ = ∅ at c0": "η = μ = ∅", "c0 is safe": "c0 safe"}
+    stated = [start[text] for text, _ in initial if text in start]
+    names = [m.name for m in monitors] + ([" and ".join(stated)] if stated else [])
     return TheoremReport(
         theorem, names, initial, space, conclusion, vacuous, monitors=monitors, violations=_stuck(space, conclusion)
     )
@@ -203,14 +251,18 @@ def _steps(space: StateSpace):
     return ((s, p) for s, p in enumerate(space.parent) if p is not None)
 
 
-def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
+def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress, without: frozenset[str]) -> TheoremReport:
     from checker.engine.spatial_properties import PartitioningControl, UnobtrusiveEnvironment, actuatable
 
     if not isinstance(system, SpatialSystem):
         raise ValueError("Theorem 5.4 is about logical-space specs (semantics logical-space;)")
-    c0 = system.initial()
-    monitors: list[Monitor] = [PartitioningControl(), UnobtrusiveEnvironment()]
-    initial = [("S0 is consistent", c0.structure.is_consistent())]
+    c0 = ts.initial()
+    on_executions: dict[str, Monitor] = {
+        "partitioning-control": PartitioningControl(),
+        "unobtrusive": UnobtrusiveEnvironment(),
+    }
+    monitors = [m for h, m in on_executions.items() if h not in without]
+    initial = [] if "consistent-start" in without else [("S0 is consistent", c0.structure.is_consistent())]
     space = explore(
         ts,
         hypotheses=monitors,
@@ -225,7 +277,7 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress) -> Th
     vacuous = not all(ok for _, ok in initial) or space.rules.get(RuleName.REQ_CTR, 0) == 0
     return TheoremReport(
         "5.4",
-        [m.name for m in monitors] + ["S0 consistent"],
+        [m.name for m in monitors] + ([] if "consistent-start" in without else ["S0 consistent"]),
         initial,
         space,
         conclusion,

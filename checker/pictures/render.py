@@ -21,7 +21,7 @@ import sys
 from argparse import Namespace
 from pathlib import Path
 
-from checker.loading import UserError, load_model, load_system, read_text
+from checker.loading import UserError, load_model, load_system, read_text, write_text
 from checker.pictures.drawing import bigraph_dot, configuration_dot
 from semantics.bigactors.configuration import Configuration
 from semantics.bigraphs import display
@@ -113,10 +113,3 @@ def _trace_page(args: Namespace) -> int:
     write_text(out, trace_page(f"{system.name}: {args.trace}", steps, note))
     print(f"wrote {out} ({len(steps)} steps{', the trace rejected' if note else ''})", file=args.stdout)
     return 0 if not note else 1
-
-
-def write_text(path: str, text: str) -> None:
-    try:
-        Path(path).write_text(text, encoding="utf-8")
-    except OSError as e:
-        raise UserError(f"{path}: cannot write it ({e.strerror})") from None

@@ -24,14 +24,14 @@ import shlex
 from collections.abc import Callable
 from typing import TextIO
 
+from checker.engine.budget import UNBOUNDED, Bounds, anew
 from checker.engine.checking import UnknownProperty, explore_system, property_names
-from checker.engine.explore import Bounds
 from checker.engine.properties import BIGACTOR_PROPERTIES
 from checker.engine.scheduling import SCHEDULES, SeededScheduler
 from checker.engine.simulate import simulate
-from checker.loading import UserError
+from checker.loading import UserError, write_text
 from checker.pictures.drawing import configuration_dot
-from checker.pictures.render import svg, write_text
+from checker.pictures.render import svg
 from checker.repl.session import Session
 from checker.reports.configuration_diff import configuration_diff
 from checker.reports.exploration import Shown, print_report
@@ -101,8 +101,10 @@ ORDER = (
 class Repl:
     """A session on one spec, and the commands that read and move it."""
 
-    def __init__(self, system: System, spec: str, out: TextIO) -> None:
+    def __init__(self, system: System, spec: str, out: TextIO, bounds: Bounds = UNBOUNDED) -> None:
         self.system = system
+        self.bounds = bounds
+        """The session's --timeout and --max-memory: each check and run keeps them."""
         self.spec = spec
         self.session = Session(system)
         self.out = out
@@ -115,6 +117,7 @@ class Repl:
 
     def execute(self, line: str) -> bool:
         """Carry out one command line; False if it failed (its error is printed)."""
+        anew()  # a Ctrl-C of the last command is over
         if line.lstrip().startswith("#"):
             return True
         try:
@@ -403,10 +406,12 @@ class Repl:
             max_steps=int(positional[0]),
             start=here,
             on_step=lambda _, t: self._report_step(self.session.take(t)),
+            timeout=self.bounds.timeout,
+            max_memory_mb=self.bounds.max_memory_mb,
         )
         taken = len(run.path) - len(here)
-        if run.status == "interrupted":
-            self.print(f"  interrupted after {_count(taken, 'step')}")
+        if run.stop is not None:
+            self.print(f"  stopped by {run.stop} after {_count(taken, 'step')}")
         kept = f"; none of them keeps {schedule}" if run.blocked else ""
         self.print(f"  {_count(taken, 'step')} taken; {self.status()}{kept}")
 
@@ -488,7 +493,12 @@ class Repl:
         timeout = options.get("--timeout")
         if timeout is not None and not (math.isfinite(timeout) and timeout >= 0):
             raise CommandError(f"--timeout {timeout}: must be a finite number of seconds, 0 or more")
-        bounds = Bounds(options.get("--max-states"), options.get("--max-depth"), timeout)
+        bounds = Bounds(
+            options.get("--max-states"),
+            options.get("--max-depth"),
+            self.bounds.timeout if timeout is None else timeout,
+            self.bounds.max_memory_mb,
+        )
         space, found = explore_system(
             self.system,
             names,

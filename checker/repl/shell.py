@@ -31,6 +31,7 @@ from prompt_toolkit.completion import CompleteEvent, Completer, Completion
 from prompt_toolkit.document import Document
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
+from checker.engine.budget import Bounds
 from checker.loading import load_system, read_text
 from checker.repl.commands import Repl
 
@@ -38,7 +39,7 @@ from checker.repl.commands import Repl
 def repl_command(args: Namespace) -> int:
     system = load_system(args.spec, args.reading)
     script = read_text(args.script).splitlines() if args.script else None
-    repl = Repl(system, args.spec, args.stdout)
+    repl = Repl(system, args.spec, args.stdout, Bounds(timeout=args.timeout, max_memory_mb=args.max_memory))
     repl.print(f"{system.name} ({system.semantics} semantics, {args.spec})")
     repl.print(f"#0 is the initial configuration; {repl.status()}.  help lists the commands.")
     stdin = args.stdin

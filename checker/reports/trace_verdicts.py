@@ -29,6 +29,10 @@ def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
         for step in verdict.derivation:
             where = "   (inserted)" if step.event is None else f"line {step.event.line}"
             lines.append(f"  {where}: {step.label}")
+    elif verdict.verdict == "unknown":
+        lines.append(
+            f"unknown: stopped by {verdict.stop} with {verdict.explained} of {verdict.events} events explained{partial}"
+        )
     else:
         event = verdict.rejected_at
         lines.append(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}")

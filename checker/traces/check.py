@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
+from checker.engine.budget import STOPPING, limits, stop_of
 from checker.loading import UserError
 from checker.traces.reading import Event, Trace, read_trace
 from semantics.bigactors.configuration import Configuration
@@ -74,7 +75,7 @@ class DerivationStep:
 @dataclass
 class TraceVerdict:
     verdict: str
-    """``accepted`` or ``rejected``."""
+    """``accepted``, ``rejected``, or ``unknown`` (a bound or an interruption came first)."""
     events: int
     explained: int
     """How many events (from the first) are explained."""
@@ -86,6 +87,8 @@ class TraceVerdict:
     unknown_fields: list[tuple[int, dict]] = field(default_factory=list)
     end: list[str] = field(default_factory=list)
     """Remarks on the last configuration (requests never served, …)."""
+    stop: str = ""
+    """For ``unknown``: the bound (or interruption) that ended the replay."""
 
     def to_json(self) -> dict:
         return {
@@ -109,6 +112,7 @@ class TraceVerdict:
             ],
             "unknown_fields": [{"line": line, "fields": fields} for line, fields in self.unknown_fields],
             "end": self.end,
+            **({"stopped": self.stop} if self.stop else {}),
         }
 
 
@@ -279,16 +283,26 @@ class _Candidates:
         return 1 if self._lone is not None else len(self._table)
 
 
-def check_trace(system: System, trace: Trace, *, partial: bool | None = None, max_inserted: int = 2) -> TraceVerdict:
+def check_trace(
+    system: System,
+    trace: Trace,
+    *,
+    partial: bool | None = None,
+    max_inserted: int = 2,
+    timeout: float | None = None,
+    max_memory_mb: float | None = None,
+) -> TraceVerdict:
     """Replay ``trace`` from the system's initial configuration.  Raises ValueError for
-    an event whose content cannot be read (an input error)."""
+    an event whose content cannot be read (an input error).  A time or memory bound, or
+    Ctrl-C, ends the replay with verdict ``unknown`` and the events explained so far."""
     # The trace and the system live as long as the replay: moved out of the collector's
     # sight, they are not walked at every collection (a third of the time otherwise).
     freezing = gc.get_freeze_count() == 0
     if freezing:
         gc.freeze()
     try:
-        return _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted)
+        with limits(timeout, max_memory_mb):
+            return _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted)
     finally:
         if freezing:
             gc.unfreeze()
@@ -328,6 +342,10 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> T
             verdict.explained = k + 1
     except _BadEvent as e:
         raise ValueError(str(e)) from None
+    except STOPPING as e:
+        verdict.verdict = "unknown"
+        verdict.stop = str(stop_of(e))
+        return verdict
     if verdict.verdict == "accepted":
         last, tid = next(iter(frontier.items()))
         verdict.derivation = _derivation(back, tid)

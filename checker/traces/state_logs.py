@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from difflib import get_close_matches
 from functools import cache
 
+from checker.engine.budget import STOPPING, limits, stop_of
 from checker.loading import StateLine
 from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
@@ -51,6 +52,8 @@ class LogVerdict:
     """(line, rule) for each explained step."""
     rejected_line: int | None = None
     reasons: list[str] = field(default_factory=list)
+    stop: str = ""
+    """For ``unknown``: the bound (or interruption) that ended the check."""
 
     def to_json(self) -> dict:
         return {
@@ -61,6 +64,7 @@ class LogVerdict:
             "rejected_at": None if self.rejected_line is None else {"line": self.rejected_line},
             "reasons": self.reasons,
             "derivation": [{"line": line, "rule": rule} for line, rule in self.derivation],
+            **({"stopped": self.stop} if self.stop else {}),
         }
 
 
@@ -174,9 +178,16 @@ def _template(name: str, redex: str, reactum: str) -> RuleTemplate:
     return RuleTemplate(name, (), parse(redex, "term", f"<{name}>"), parse(reactum, "term", f"<{name}>"))
 
 
-def check_state_log(states: list[StateLine], model: Model, library: bool = False) -> LogVerdict:
+def check_state_log(
+    states: list[StateLine],
+    model: Model,
+    library: bool = False,
+    timeout: float | None = None,
+    max_memory_mb: float | None = None,
+) -> LogVerdict:
     """Explain each line by one reaction of one rule from the line before.  Raises
-    :class:`CorruptedLine` for a line no state of the model can be."""
+    :class:`CorruptedLine` for a line no state of the model can be.  A bound or Ctrl-C
+    ends the check with verdict ``unknown`` and the steps explained so far."""
     check_vocabulary(states, model)
     verdict = LogVerdict("accepted", model.source, len(states), 0)
     logged = {c.name: c for s in states for c in s.bigraph.signature.values()}
@@ -190,32 +201,37 @@ def check_state_log(states: list[StateLine], model: Model, library: bool = False
     reader = TermReader(signature, bigmc=True)
     own = [t for t in model.templates if not t.parameters and not t.uses_host]
     templates = own + list(_library(signature)) if library else own
-    for before, after in zip(states, states[1:], strict=False):
-        target = _idle_free(after.bigraph)
-        found = None
-        for rule in _rules(templates, before.bigraph, reader, model):
-            for occurrence in occurrences(before.bigraph, rule.redex, rule.literal):
-                try:
-                    result = react(before.bigraph, rule, occurrence)
-                except RuleError:
-                    continue
-                if _idle_free(result) == target:
-                    found = rule.label
-                    break
-            if found:
-                break
-        if found is None:
-            verdict.verdict = "rejected"
-            verdict.rejected_line = after.line
-            verdict.reasons = [
-                f"no reaction of {'a rule of ' + model.source if own else 'any rule (' + model.source + ' has none)'}"
-                f"{' or of the move/connect library' if library else ''} turns line {before.line} into line {after.line}",
-                *difference(before.bigraph, after.bigraph),
-                *notes,
-            ]
-            return verdict
-        verdict.derivation.append((after.line, found))
-        verdict.explained += 1
+    with limits(timeout, max_memory_mb):
+        try:
+            for before, after in zip(states, states[1:], strict=False):
+                target = _idle_free(after.bigraph)
+                found = None
+                for rule in _rules(templates, before.bigraph, reader, model):
+                    for occurrence in occurrences(before.bigraph, rule.redex, rule.literal):
+                        try:
+                            result = react(before.bigraph, rule, occurrence)
+                        except RuleError:
+                            continue
+                        if _idle_free(result) == target:
+                            found = rule.label
+                            break
+                    if found:
+                        break
+                if found is None:
+                    verdict.verdict = "rejected"
+                    verdict.rejected_line = after.line
+                    verdict.reasons = [
+                        f"no reaction of {'a rule of ' + model.source if own else 'any rule (' + model.source + ' has none)'}"
+                        f"{' or of the move/connect library' if library else ''} turns line {before.line} into line {after.line}",
+                        *difference(before.bigraph, after.bigraph),
+                        *notes,
+                    ]
+                    return verdict
+                verdict.derivation.append((after.line, found))
+                verdict.explained += 1
+        except STOPPING as e:
+            verdict.verdict = "unknown"
+            verdict.stop = str(stop_of(e))
     return verdict
 
 

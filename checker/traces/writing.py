@@ -12,10 +12,9 @@ a header, then one event per transition in execution order.
 from __future__ import annotations
 
 import json
-import pathlib
 from typing import Any
 
-from checker.loading import UserError
+from checker.loading import write_text
 from semantics.bigactors.configuration import ActorConfiguration
 from semantics.bigactors.system import System
 from semantics.bigraphs.terms import format_term
@@ -55,7 +54,4 @@ def trace_text(system: System, spec: str, execution: Path, *, states: bool = Fal
 
 
 def write_trace(path: str, text: str) -> None:
-    try:
-        pathlib.Path(path).write_text(text, encoding="utf-8")
-    except OSError as e:
-        raise UserError(f"{path}: cannot write the trace ({e.strerror})") from None
+    write_text(path, text, "the trace")

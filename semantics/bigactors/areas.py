@@ -24,6 +24,7 @@ import itertools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
+from semantics import budget
 from semantics.bigactors.behaviour import CallDef, ControlCommand, If, Loop, Migrate, Observe, Stmt, While
 from semantics.bigactors.configuration import Configuration, ControlRequest, MigrateRequest, ObserveRequest
 from semantics.bigactors.system import System
@@ -90,6 +91,7 @@ def concrete_rules(system: System, program: Program, B: Bigraph, host: str):
             for p in template.parameters
         ]
         for args in itertools.product(*choices):
+            budget.check()  # every tuple of nodes: bounds hold inside R_a
             try:
                 yield model.use(name, tuple(args), B, host)
             except RuleError:
@@ -138,6 +140,7 @@ def _reachable(system: System, program: Program, B: Bigraph, host: str, migrate:
     frontier = [start]
     complete = True
     while frontier:
+        budget.check()
         b, h = frontier.pop()
         nexts = []
         for rule in concrete_rules(system, program, b, h):

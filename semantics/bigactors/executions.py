@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Iterator
 
+from semantics import budget
 from semantics.bigactors.behaviour import Ready
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
 from semantics.bigactors.system import Rule, System
@@ -23,6 +24,7 @@ from semantics.transitions import Label, Path, Refusal, RuleName, StateProperty,
 
 def outcomes(system: System, c: Configuration) -> Iterator[Transition | Refusal]:
     for rule in system.rules:
+        budget.check()
         yield from rule(system, c)
 
 

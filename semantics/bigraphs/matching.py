@@ -33,6 +33,7 @@ import itertools
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
+from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph, Parent, Region, Site, is_anonymous
 
 
@@ -136,6 +137,7 @@ class _Matcher:
         parent = self.R.parent(v)
         root = parent.index if isinstance(parent, Region) else -1  # the region v is a root of, if any
         for w in self._candidates(v):
+            budget.check()  # a search can be exponential in the redex: bounds hold inside it
             trail: list[tuple[str, str]] = []
             fixed_place = root >= 0 and self.places[root] is None
             if fixed_place:
@@ -198,6 +200,7 @@ class _Matcher:
                 return
             inner_choices.append(_deal(extra, sites, keep_some=False))
         for inner in itertools.product(*inner_choices):
+            budget.check()
             parameters: dict[int, list[str]] = {j: [] for j in range(R.sites)}
             for dealt in inner:
                 for j, places in dealt.items():
@@ -269,6 +272,7 @@ def _deal(items: list[str], sites: list[int], keep_some: bool) -> Iterator[dict[
         return
     slots: list[int | None] = [*sites, None] if keep_some else list(sites)
     for choice in itertools.product(slots, repeat=len(items)):
+        budget.check()
         dealt: dict[int, list[str]] = {j: [] for j in sites}
         for item, j in zip(items, choice, strict=False):
             if j is not None:

@@ -44,6 +44,7 @@ from semantics.bigactors.rules import (
     why_no_occurrence,
     without_request,
 )
+from semantics.bigactors.values import to_json
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
 from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import Occurrence, occurrences
@@ -222,7 +223,7 @@ def sense(system: SpatialSystem, c: SpatialConfiguration, only: str | None = Non
         yield Transition(
             label,
             target,
-            {"rule": "sense", "actor": r.actor, "query": str(command.query)},
+            {"rule": "sense", "actor": r.actor, "query": str(command.query), "observation": to_json(value)},
             served=r,
             message=Message(r.actor, value),
             footprint=Footprint(reads, writes),
@@ -251,7 +252,7 @@ def rcv_obs(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
             yield Transition(
                 label,
                 c.replace(actors=alpha, requests=without_request(c, i)),
-                {"rule": "rcv_obs", "actor": a},
+                {"rule": "rcv_obs", "actor": a, "value": to_json(r.command.value)},
                 message=Message(a, r.command.value),
                 footprint=Footprint(mine, mine),
             )

@@ -1,0 +1,160 @@
+"""Every hypothesis of Theorems 3.1–3.4 is shown necessary: for each, a system on which
+the theorem holds (or says nothing, the hypothesis failing at c0) and on which, with
+that hypothesis left out (``without``, ``--without``), an execution breaks the
+conclusion.  A hypothesis whose monitor accepted everything, or whose check at c0 said
+yes to everything, would leave the verdict unchanged and fail here.
+
+The systems are read with the strict readings of FCFS and atomic read-write and with
+feedback on the whole bigraph (the readings under which the thesis's proofs go through,
+paper_examples/test_theorems.py): under the literal ones the theorems already fail on
+some of them, and a hypothesis cannot be shown needed by a theorem that fails with it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from checker.engine.explore import explore
+from checker.engine.monitors import Feedback, Partitioning
+from checker.engine.theorems import HYPOTHESES, check_theorem
+from conftest import PAPER, read_as
+from semantics.bigactors.configuration import Configuration, ControlRequest, Request
+from semantics.bigactors.executions import BigActorSystem
+from semantics.bigactors.system import System
+from specs.language import load_spec, read_spec
+
+SPECS = Path(__file__).resolve().parent / "specs"
+PROOF_READINGS = dict(fcfs="strict", atomic_rw="strict", feedback="whole")
+
+
+def spec(name: str) -> System:
+    path = SPECS / name if (SPECS / name).exists() else PAPER / "errata" / name
+    return read_as(load_spec(str(path)), **PROOF_READINGS)
+
+
+def pending_grab(system: System, token: str) -> Configuration:
+    """c0 with a request of GRAB(token) pending (no spec can say so: a spec's c0 has η = ∅)."""
+    c0 = system.initial()
+    (actor, _), *_ = c0.actors
+    grab = Request(actor, ControlRequest("GRAB", (token,)), f"control(GRAB({token}))")
+    return Configuration.make(c0.alpha, dict(c0.hosts), (), (grab,), c0.bigraph)
+
+
+NEEDED = [
+    # (theorem, hypothesis, system, verdict with every hypothesis)
+    ("3.1", "disjoint-areas", "race_once.bas", "vacuous"),
+    ("3.2", "single-actor", "race_once.bas", "vacuous"),
+    ("3.2", "feedback", "blind_second.bas", "holds"),
+    ("3.2", "fcfs", "thm3_2_overtaken.bas", "holds"),
+    ("3.3", "atomic-rw", "race_once.bas", "holds"),
+    ("3.3", "feedback", "blind_second.bas", "holds"),
+    ("3.3", "fcfs", "thm3_2_overtaken.bas", "holds"),
+    ("3.4", "partitioning", "race_once.bas", "vacuous"),
+    ("3.4", "feedback", "blind_second.bas", "holds"),
+    ("3.4", "fcfs", "thm3_2_overtaken.bas", "holds"),
+]
+
+
+@pytest.mark.parametrize(("theorem", "hypothesis", "name", "verdict"), NEEDED)
+def test_leaving_a_hypothesis_out_breaks_the_theorem(theorem, hypothesis, name, verdict):
+    system = spec(name)
+    assert check_theorem(theorem, system).verdict == verdict
+    weaker = check_theorem(theorem, system, without=frozenset({hypothesis}))
+    assert weaker.dropped == (hypothesis,)
+    assert weaker.verdict == "violated"
+
+
+def one_bag(program: str, name: str = "waiter", tokens: str = "") -> System:
+    """A bigActor at bag0 in a room (with ``tokens``), running ``program``."""
+    return read_as(
+        read_spec(
+            f'system {name}; model "../../paper_examples/fig3_20_tokens.bgm"; '
+            f"bigraph {{ room:Room.(bag0:Bag{tokens}) }} locality HOST, CHILDREN(PARENT(HOST)); "
+            f"bigactor {name} hosted_at bag0 {{ {program} }}",
+            f"{name}.bas",
+            base=SPECS,
+        ),
+        **PROOF_READINGS,
+    )
+
+
+LOOK = "observe(CHILDREN(PARENT(HOST))); ready(obs);"
+
+
+@pytest.mark.parametrize(
+    ("clause", "program", "verdict"),
+    [
+        ("(1) no ⟨obs⟩ of it before its first request", "control(GRAB(t1)); ready(done);", "vacuous"),
+        (
+            "(2) no ⟨obs⟩ of it since its previous request",
+            f"{LOOK} control(GRAB(t0)); control(GRAB(t1)); ready(done);",
+            "holds",
+        ),
+        ("(3) control(GRAB(t1)) is not executable", f"{LOOK} control(GRAB(t1)); ready(done);", "holds"),
+    ],
+)
+def test_each_clause_of_feedback_is_needed(clause, program, verdict):
+    """Def 3.12: each clause alone keeps a request that waits for ever out of Theorem 3.2's
+    executions (t1 is nowhere)."""
+    system = one_bag(program, "grabber", " | t0:Token")
+    report = check_theorem("3.2", system)
+    assert report.verdict == verdict and report.space.pruned["feedback"] > 0
+    assert check_theorem("3.2", system, without=frozenset({"feedback"})).verdict == "violated"
+    space = explore(BigActorSystem(system), check=[Feedback.under(system.readings)])
+    assert clause in space.violations["feedback"].reason
+
+
+@pytest.mark.parametrize("theorem", ["3.2", "3.3", "3.4"])
+def test_the_hypotheses_on_c0_are_needed(theorem):
+    """η = μ = ∅: from a c0 with GRAB(t1) pending (t1 nowhere) and a step left, the
+    waiter takes the step and is stuck.  c0 safe: with no step left, c0 itself is stuck."""
+    steps = one_bag("n = 1; ready(x);")
+    start = pending_grab(steps, "t1")
+    assert check_theorem(theorem, steps, start=start).verdict == "vacuous"
+    weaker = check_theorem(theorem, steps, start=start, without=frozenset({"empty-start"}))
+    assert weaker.verdict == "violated" and [str(t.label) for t in weaker.conclusion.counterexample] == [
+        "⟨fun : waiter⟩"
+    ]
+    stuck = one_bag("ready(x);")
+    start = pending_grab(stuck, "t1")
+    only_empty = frozenset({"empty-start"})
+    assert check_theorem(theorem, stuck, start=start, without=only_empty).verdict == "vacuous"
+    both = check_theorem(theorem, stuck, start=start, without=only_empty | {"safe-start"})
+    assert both.verdict == "violated" and not both.conclusion.counterexample.steps
+
+
+def test_every_hypothesis_of_theorems_3_1_to_3_4_is_shown_needed():
+    shown = {(th, h) for th, h, _, _ in NEEDED} | {
+        (th, h) for th in ("3.2", "3.3", "3.4") for h in ("empty-start", "safe-start")
+    }
+    assert shown == {(th, h) for th in ("3.1", "3.2", "3.3", "3.4") for h in HYPOTHESES[th]}
+
+
+def test_a_hypothesis_the_theorem_does_not_have_is_refused():
+    with pytest.raises(ValueError, match=r"Theorem 3.3 has no hypothesis partitioning \(its hypotheses: fcfs, "):
+        check_theorem("3.3", spec("race_once.bas"), without=frozenset({"partitioning"}))
+
+
+PARTITIONED = """
+system linked;
+model {
+  %active Room : 0; %active Bot : 1; %active Box : 0; %name w; %name v;
+  %rule PACK HOST.$0 | Box -> HOST.($0 | Box);
+  r0:Room.(b0:Bot[w] | Box) | r1:Room.(b1:Bot[LINK] | Box);
+}
+locality HOST, CHILDREN(PARENT(HOST));
+bigactor a hosted_at b0 { control(PACK); }
+bigactor b hosted_at b1 { control(PACK); }
+"""
+
+
+def test_partitioning_is_about_links_as_well_as_nodes():
+    """Def 3.14: disjoint areas *and* disjoint links.  The two bots' areas share no node;
+    on one link they are not partitioned, on two they are."""
+    shared = read_spec(PARTITIONED.replace("LINK", "w"), "shared.bas")
+    apart = read_spec(PARTITIONED.replace("LINK", "v"), "apart.bas")
+    assert Partitioning().violations_at_start(shared, shared.initial()) == [
+        "the areas of influence of a and b share the links w"
+    ]
+    assert Partitioning().violations_at_start(apart, apart.initial()) == []

@@ -1,0 +1,50 @@
+"""Every property ``explore --check`` offers can say both things: a system where it
+holds over the whole space and one where it is violated, with the reason naming the
+definition.  A property that accepted everything, or refused everything, fails here."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from checker.engine.checking import explore_system
+from checker.engine.explore import Bounds
+from checker.engine.properties import BIGACTOR_PROPERTIES
+from conftest import PAPER, read_as
+from specs.language import load_spec
+
+SPECS = Path(__file__).resolve().parent / "specs"
+
+
+def system(name: str, **readings: str):
+    path = next(p for p in (SPECS / name, PAPER / name, PAPER / "errata" / name) if p.exists())
+    return read_as(load_spec(str(path)), **readings)
+
+
+BOTH_WAYS = {
+    # property: (a system where it holds, one where it is violated, words of the reason)
+    "progress": (("thm3_2_ends.bas", {}), ("ex3_10_grabber.bas", {}), "(Def 3.10)"),
+    "terminates": (("thm3_2_ends.bas", {}), ("thm3_4_grabbers.bas", {}), "it reaches a cycle"),
+    "feedback": (("thm3_2_ends.bas", {"feedback": "whole"}), ("blind_second.bas", {}), "(Def 3.12)"),
+    "partitioning": (("ex3_10_grabber.bas", {}), ("race_once.bas", {}), "(Def 3.14)"),
+    "no-backchannel": (("ex3_10_grabber.bas", {}), ("thm3_1_hosted_at.bas", {}), "changes what b observes"),
+    "fcfs": (("ex3_10_grabber.bas", {}), ("thm3_2_overtaken.bas", {}), "(Def 3.4)"),
+    "fcfs-actor": (("race_once.bas", {}), ("ex3_11_grabbers.bas", {}), "before grabberBA0's older"),
+    "atomic-rw": (("race_once.bas", {}), ("race_once.bas", {"atomic_rw": "strict"}), "(Def 3.13)"),
+}
+
+
+def test_every_property_is_in_the_table():
+    assert set(BOTH_WAYS) == set(BIGACTOR_PROPERTIES)
+
+
+@pytest.mark.parametrize("name", sorted(BOTH_WAYS))
+def test_a_property_holds_on_one_system_and_is_violated_on_another(name):
+    (good, good_readings), (bad, bad_readings), words = BOTH_WAYS[name]
+    bounds = Bounds(max_states=5000)
+    _, (holds,) = explore_system(system(good, **good_readings), [name], bounds=bounds)
+    space, (violated,) = explore_system(system(bad, **bad_readings), [name], bounds=bounds)
+    assert holds.verdict == "holds", holds.reason
+    assert violated.verdict == "violated" and words in violated.reason, violated.reason
+    assert violated.counterexample is not None
