@@ -1,7 +1,8 @@
 """How closely --timeout and --max-memory hold inside one step, and what the checks cost.
 
 1. A model whose one rule has 14!/7! matchings of its redex (hours of them): ``bigactor
-   react`` with --timeout S (in this process: the time the command took).
+   react`` with --timeout S (in this process: the time the command took, less what it
+   spends outside the bound).
 2. A model whose one rule has 1.7 million occurrences, each kept: ``bigactor react``
    with --max-memory MB; the peak resident memory of the process.
 3. The price of the safe points (``semantics.budget.check``) in matching: all 30 240
@@ -51,24 +52,32 @@ def command(*argv: str) -> tuple[float, float, str]:
 
 
 def timeouts(path: str) -> None:
-    """In this process (its start-up is not the bound's business): the command's time."""
-    print("| --timeout (s) | took (s) | over the bound |")
-    print("|---:|---:|---:|")
-    for bound in (0.5, 1, 2, 5):
+    """In this process (its start-up is not the bound's business): the command's time,
+    less what it spends outside the bound (reading the model, printing), measured with
+    --timeout 0.001."""
+
+    def took(bound: float) -> float:
         out = io.StringIO()
         started = time.monotonic()
         main_command(["react", path, "--timeout", str(bound)], stdout=out)
-        took = time.monotonic() - started
-        assert "stopped by the time bound" in out.getvalue(), out.getvalue()
-        print(f"| {bound:g} | {took:.2f} | {100 * (took - bound) / bound:+.1f} % |")
+        assert "stopped by the time bound" in out.getvalue(), out.getvalue()[-300:]
+        return time.monotonic() - started
+
+    outside = statistics.median(took(0.001) for _ in range(5))
+    print(f"Reading the model and reporting: {outside:.3f} s (subtracted below).\n")
+    print("| --timeout (s) | took (s) | over the bound |")
+    print("|---:|---:|---:|")
+    for bound in (0.5, 1, 2, 5):
+        spent = took(bound) - outside
+        print(f"| {bound:g} | {spent:.2f} | {100 * (spent - bound) / bound:+.1f} % |")
 
 
 def memory(path: str) -> None:
     print("\n| --max-memory (MB) | peak resident (MB) | over the bound |")
     print("|---:|---:|---:|")
-    for bound in (300, 600, 1200):
+    for bound in (300, 500, 700):
         _, peak, out = command("react", path, "--max-memory", str(bound))
-        assert "stopped by the memory bound" in out, out
+        assert "stopped by the memory bound" in out, out[-300:]
         print(f"| {bound} | {peak:.0f} | {100 * (peak - bound) / bound:+.1f} % |")
 
 

@@ -11,6 +11,7 @@ some of them, and a hypothesis cannot be shown needed by a theorem that fails wi
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -18,10 +19,12 @@ import pytest
 from checker.engine.explore import explore
 from checker.engine.monitors import Feedback, Partitioning
 from checker.engine.theorems import HYPOTHESES, check_theorem
-from conftest import PAPER, read_as
+from conftest import PAPER, paper_system, read_as
 from semantics.bigactors.configuration import Configuration, ControlRequest, Request
-from semantics.bigactors.executions import BigActorSystem
+from semantics.bigactors.executions import BigActorSystem, successors
 from semantics.bigactors.system import System
+from semantics.logical_space.physical import EnvironmentEvent
+from semantics.transitions import RuleName
 from specs.language import load_spec, read_spec
 
 SPECS = Path(__file__).resolve().parent / "specs"
@@ -158,3 +161,18 @@ def test_partitioning_is_about_links_as_well_as_nodes():
         "the areas of influence of a and b share the links w"
     ]
     assert Partitioning().violations_at_start(apart, apart.initial()) == []
+
+
+def test_theorem_5_4_needs_an_unobtrusive_environment():
+    """From where the UAV has asked to go to the search area (a request pending at the
+    start, so the theorem speaks), an environment that erases the area is obtrusive
+    (Def 5.14): with the hypothesis those executions are cut and the theorem holds;
+    without it, the request can never be actuated."""
+    system = paper_system("ex5_4_oil_spill.bas")
+    erase = EnvironmentEvent("erase", "remove", target="searchArea0")
+    obtrusive = replace(system, environment=system.environment + (erase,))
+    asked = next(t.target for t in successors(obtrusive, obtrusive.initial()) if t.rule is RuleName.REQ_CTR)
+    assert check_theorem("5.4", obtrusive, start=asked).verdict == "holds"
+    weaker = check_theorem("5.4", obtrusive, start=asked, without=frozenset({"unobtrusive"}))
+    assert weaker.verdict == "violated"
+    assert weaker.conclusion.reason.endswith("cannot be actuated: searchArea0 is not in the model")

@@ -261,7 +261,7 @@ def _parser() -> argparse.ArgumentParser:
         "every candidate configuration, and accept it with a derivation or reject it at the first event "
         "no rule explains, saying why.  A state log (one bigraph term per line, as the original runtime "
         "wrote them) is checked against a BGM model instead: SPEC is then the model, or a directory whose "
-        "models are the candidates.  Exit 0 accepted, 1 rejected, 2 input error.",
+        "models are the candidates.  Exit 0 accepted, 1 rejected, 2 input error, 3 unknown: --timeout, --max-memory or Ctrl-C came first (the events explained so far are said).",
     )
     p.add_argument("spec", metavar="SPEC")
     p.add_argument("trace", metavar="TRACE")

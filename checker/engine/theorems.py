@@ -273,8 +273,9 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress, witho
         goals=frozenset({"actuatable"}),
     )
     (conclusion,) = verdicts(space, ["actuatable"])
-    # with no control request made, the theorem has nothing to say
-    vacuous = not all(ok for _, ok in initial) or space.rules.get(RuleName.REQ_CTR, 0) == 0
+    # with no control request made (or pending at the start), the theorem has nothing to say
+    requested = space.rules.get(RuleName.REQ_CTR, 0) > 0 or any(r.kind == "control" for r in c0.requests)
+    vacuous = not all(ok for _, ok in initial) or not requested
     return TheoremReport(
         "5.4",
         [m.name for m in monitors] + ([] if "consistent-start" in without else ["S0 consistent"]),
