@@ -17,7 +17,8 @@ from pathlib import Path
 import pytest
 
 from checker.engine.explore import explore
-from checker.engine.monitors import Feedback, Partitioning
+from checker.engine.monitors import Feedback, Partitioning, SingleActor
+from checker.engine.spatial_properties import PartitioningControl, UnobtrusiveEnvironment
 from checker.engine.theorems import HYPOTHESES, check_theorem
 from conftest import PAPER, paper_system, read_as
 from semantics.bigactors.configuration import Configuration, ControlRequest, Request
@@ -176,3 +177,49 @@ def test_theorem_5_4_needs_an_unobtrusive_environment():
     weaker = check_theorem("5.4", obtrusive, start=asked, without=frozenset({"unobtrusive"}))
     assert weaker.verdict == "violated"
     assert weaker.conclusion.reason.endswith("cannot be actuated: searchArea0 is not in the model")
+
+
+def test_partitioning_control_is_broken_by_two_agents_sent_to_one_area():
+    """Def 5.15: the names the actuated R and R′ use, per agent, never meet another's.
+    Both UAVs move into searchArea0: the second actuation is the one that breaks it; under
+    Thm 5.4 those executions are cut (the theorem then holds on what is left)."""
+    system = load_spec(str(SPECS / "two_uavs.bas"))
+    space = explore(BigActorSystem(system), check=[PartitioningControl()])
+    reason = space.violations["partitioning control"].reason
+    assert reason.endswith("both control 3G, searchArea0 (Def 5.15)") and reason.startswith("⟨actuate : CTR(")
+    alone = read_spec((SPECS / "two_uavs.bas").read_text().rsplit("bigactor second", 1)[0], "one.bas", base=SPECS)
+    assert "partitioning control" not in explore(BigActorSystem(alone), check=[PartitioningControl()]).violations
+    report = check_theorem("5.4", system)
+    assert report.verdict == "holds" and report.space.pruned["partitioning control"] == 2
+
+
+def test_an_obtrusive_step_is_named():
+    system = paper_system("ex5_4_oil_spill.bas")
+    erase = EnvironmentEvent("erase", "remove", target="searchArea0")
+    obtrusive = replace(system, environment=system.environment + (erase,))
+    space = explore(BigActorSystem(obtrusive), check=[UnobtrusiveEnvironment()])
+    assert space.violations["unobtrusive environment"].reason == (
+        "⟨env : erase⟩ is obtrusive for (uav, control(MOVE_HOST_TO(searchArea0))): P_R ⊈P P′ (Def 5.14)"
+    )
+    assert "unobtrusive environment" not in explore(BigActorSystem(system), check=[UnobtrusiveEnvironment()]).violations
+
+
+@pytest.mark.parametrize("reading", ["for-all", "at-most-one"])
+def test_a_second_bigactor_leaves_theorem_3_2(reading):
+    """α_i = {a}: a ⟨new⟩ makes two bigActors, under either reading; a's ⟨nil⟩ leaves
+    the hypothesis only as written."""
+    system = read_as(one_bag("new { n = 1; } ready(x);", "parent"), single_actor=reading)
+    monitor = SingleActor.under(system.readings)
+    c0 = system.initial()
+    (new,) = [t for t in successors(system, c0) if t.rule is RuleName.NEW]
+    step = monitor.step(system, monitor.start(system, c0), c0, new)
+    assert not step.ok and step.reason == "⟨new : parent, parent.1⟩ makes 2 bigActors"
+    ending = one_bag("", "alone")
+    (nil,) = [t for t in successors(ending, ending.initial()) if t.rule is RuleName.NIL]
+    ends = SingleActor.under(read_as(ending, single_actor=reading).readings).step(
+        ending, "alone", ending.initial(), nil
+    )
+    # as written (for all i, α_i = {a}) an execution in which a ends leaves the hypothesis
+    assert (ends.ok, ends.reason) == (
+        (False, "⟨nil : alone⟩ leaves α = {}, not {alone} (Thm 3.2)") if reading == "for-all" else (True, None)
+    )

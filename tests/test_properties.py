@@ -48,3 +48,26 @@ def test_a_property_holds_on_one_system_and_is_violated_on_another(name):
     assert holds.verdict == "holds", holds.reason
     assert violated.verdict == "violated" and words in violated.reason, violated.reason
     assert violated.counterexample is not None
+
+
+def test_the_lemma_check_catches_an_actuation_that_forgets_the_physical_model():
+    """Lemma 5.3 is a theorem: on the semantics here it never fails.  The check must
+    still be able to say so: an ⟨actuate⟩ whose P′ is the old P (the UAV moved in L, not
+    in P) leaves S′ not locally consistent with respect to R′."""
+    from dataclasses import replace
+
+    from checker.engine.spatial_properties import Lemmas
+    from semantics.bigactors.executions import successors
+    from semantics.transitions import RuleName
+
+    spill = system("ex5_4_oil_spill.bas")
+    c = spill.initial()
+    while not (actuations := [t for t in successors(spill, c) if t.rule is RuleName.ACTUATE]):
+        c = successors(spill, c)[0].target
+    (t,) = actuations
+    assert Lemmas().step(spill, None, c, t).ok
+    forgetful = replace(t, target=t.target.replace(physical=c.physical))
+    assert Lemmas().step(spill, None, c, forgetful).reason == (
+        "Lemma 5.3 fails: after ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩, S′ is not locally consistent "
+        "with respect to R′"
+    )

@@ -133,3 +133,18 @@ def test_a_falsified_state_is_rejected_at_its_event(field):
         "messages": state["messages"] + 1,
     }[field]
     assert rejected_at(system, trace, k, {**trace[k].data, "state": state}) == trace[k].line
+
+
+def test_a_bigraph_value_is_read_not_compared_as_text():
+    """A runtime writes a bigraph its own way: siblings in another order, other spaces.
+    The value is read with the model's signature and compared as a bigraph."""
+    system = load_spec(str(ROOT / "tests" / "specs" / "race_once.bas"))
+    trace = run_events(system, 0)
+    k = next(k for k, e in enumerate(trace) if e.rule == "obs")
+    written = trace[k].data["observation"]["bigraph"]
+    parts = written.split(" | ")
+    assert len(parts) > 1
+    other = "|".join(reversed(parts))
+    assert rejected_at(system, trace, k, {**trace[k].data, "observation": {"bigraph": other}}) is None
+    wrong = other.replace("Token", "Bag", 1)
+    assert rejected_at(system, trace, k, {**trace[k].data, "observation": {"bigraph": wrong}}) == trace[k].line

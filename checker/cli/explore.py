@@ -167,7 +167,9 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
                 file=out,
             )
         conclusion = report.conclusion
-        if report.verdict == "violated":
+        if report.verdict == "violated" and not report.violations:  # 5.3: a trajectory that does not exist
+            print(f"VIOLATED: {conclusion.reason}; the theorem, as stated, is false for this system.", file=out)
+        elif report.verdict == "violated":
             print(
                 "VIOLATED: an execution satisfying every hypothesis breaks the conclusion "
                 f"({conclusion.reason}); "
