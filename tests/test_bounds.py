@@ -148,3 +148,16 @@ def test_an_output_is_written_whole_or_not_at_all(tmp_path, monkeypatch):
 def test_a_full_device_is_an_error_not_half_a_trace():
     status, _, err, _ = run("run", str(PAPER / "ex3_5_app2_social2.bas"), "--trace-out", "/dev/full")
     assert status == 2 and err == "bigactor: /dev/full: cannot write the trace (No space left on device)\n"
+
+
+def test_a_full_standard_output_is_a_resource_error():
+    with open("/dev/full", "w") as full:
+        done = subprocess.run(
+            [sys.executable, "-m", "checker", "explore", str(PAPER / "ex3_10_grabber.bas")],
+            cwd=ROOT,
+            stdout=full,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=120,
+        )
+    assert done.returncode == 2 and done.stderr == "bigactor: No space left on device\n"

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from checker.engine.budget import Stop
 from checker.engine.explore import explore
 from checker.engine.monitors import Feedback, Partitioning, SingleActor
 from checker.engine.spatial_properties import PartitioningControl, UnobtrusiveEnvironment
@@ -223,3 +224,28 @@ def test_a_second_bigactor_leaves_theorem_3_2(reading):
     assert (ends.ok, ends.reason) == (
         (False, "⟨nil : alone⟩ leaves α = {}, not {alone} (Thm 3.2)") if reading == "for-all" else (True, None)
     )
+
+
+def test_theorem_5_4_is_about_logical_space_specs():
+    with pytest.raises(ValueError, match=r"^Theorem 5.4 is about logical-space specs \(semantics logical-space;\)$"):
+        check_theorem("5.4", spec("race_once.bas"))
+
+
+def test_an_unknown_theorem_is_refused_with_the_known_ones():
+    with pytest.raises(ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4\)$"):
+        check_theorem("9.9", spec("race_once.bas"))
+
+
+@pytest.mark.parametrize(
+    ("stop", "words"),
+    [
+        (Stop("max-states", 40), "the bound of 40 states"),
+        (Stop("max-depth", 3), "the depth bound 3"),
+        (Stop("timeout", 0.5), "the time bound of 0.5 s"),
+        (Stop("max-memory", 300), "the memory bound of 300 MB"),
+        (Stop("interrupted"), "an interruption"),
+        (Stop("violated"), "every checked property was already violated"),
+    ],
+)
+def test_a_stop_says_which_bound(stop, words):
+    assert str(stop) == words

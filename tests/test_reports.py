@@ -25,6 +25,13 @@ TRACES = ROOT / "tests" / "specs" / "traces"
 REPORTS = {
     # theorems: each verdict
     "thm3_1_holds": ["explore", "paper_examples/ex3_9_backchannel.bas", "--theorem", "3.1"],
+    "thm3_1_vacuous": ["explore", "tests/specs/race_once.bas", "--theorem", "3.1", "--json"],
+    "thm3_2_vacuous": ["explore", "paper_examples/thm3_3_grabbers.bas", "--theorem", "3.2"],
+    "thm3_2_holds": ["explore", "paper_examples/thm3_2_ends.bas", "--theorem", "3.2"],
+    "thm3_4_holds": [
+        "explore", "paper_examples/thm3_4_grabbers.bas", "--theorem", "3.4", "--reading", "fcfs=strict",
+        "--reading", "feedback=whole",
+    ],
     "thm3_1_violated": ["explore", "paper_examples/errata/thm3_1_hosted_at.bas", "--theorem", "3.1", "--json"],
     "thm3_2_violated": ["explore", "paper_examples/errata/thm3_2_overtaken.bas", "--theorem", "3.2"],
     "thm3_3_without": [
@@ -43,6 +50,16 @@ REPORTS = {
     "thm5_3_violated": ["explore", "tests/specs/stay_ashore.bas", "--theorem", "5.3", "--json"],
     "thm5_3_violated_text": ["explore", "tests/specs/stay_ashore.bas", "--theorem", "5.3"],
     "thm5_3_unknown": ["explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.3", "--max-states", "3"],
+    "thm5_3_unknown_json": [
+        "explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.3", "--max-states", "3", "--json",
+    ],
+    "thm5_3_holds_text": ["explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.3"],
+    "thm5_3_two_missing": ["explore", "tests/specs/stay_twice.bas", "--theorem", "5.3", "--json"],
+    "thm5_4_one_request": ["explore", "tests/specs/stay_ashore.bas", "--theorem", "5.4"],
+    "thm5_4_without": [
+        "explore", "tests/specs/two_uavs.bas", "--theorem", "5.4", "--without", "partitioning-control",
+        "--without", "consistent-start", "--json",
+    ],
     "thm5_3_vacuous": ["explore", "paper_examples/ex5_6_inconsistent.bas", "--theorem", "5.3"],
     "thm5_4_holds": ["explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.4", "--json"],
     "thm5_4_violated": ["explore", "tests/specs/erase_area.bas", "--theorem", "5.4"],
@@ -53,11 +70,28 @@ REPORTS = {
         "progress,terminates,feedback,partitioning,no-backchannel,fcfs,fcfs-actor,atomic-rw", "--json",
     ],
     "terminates_cycle": ["explore", "paper_examples/thm3_4_grabbers.bas", "--check", "terminates", "--max-states", "400"],
+    "terminates_stuck": ["explore", "paper_examples/ex3_10_grabber.bas", "--check", "terminates,progress"],
+    "terminates_unknown": [
+        "explore", "paper_examples/ex3_4_app_social.bas", "--check", "terminates,progress", "--max-states", "40",
+    ],
+    "terminates_no_terminal": [
+        "explore", "paper_examples/fig5_10_feedback.bas", "--check", "terminates", "--max-states", "50",
+    ],
+    "terminates_holds": ["explore", "paper_examples/thm3_2_ends.bas", "--check", "terminates"],
+    "feedback_clause_2": ["explore", "tests/specs/blind_second.bas", "--check", "feedback", "--reading", "feedback=whole"],
+    "feedback_clause_3": ["explore", "paper_examples/thm3_2_feedback.bas", "--check", "feedback", "--max-states", "200"],
+    "fcfs_actor": ["explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs-actor,atomic-rw", "--reading", "atomic-rw=strict"],
     "spatial": ["explore", "paper_examples/ex5_6_inconsistent.bas", "--check", "consistency,lemmas,thm5.1,thm5.2"],
     # trace checking
     "trace_accepted": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/every_rule.jsonl", "--json"],
     "trace_rejected": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/falsified.jsonl"],
     "trace_rejected_json": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/falsified.jsonl", "--json"],
+    "trace_not_live": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/not_live.jsonl"],
+    "trace_no_request": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/no_request.jsonl"],
+    "trace_other_request": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/other_request.jsonl"],
+    "trace_not_next": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/not_next.jsonl"],
+    "trace_waits": ["check-trace", "paper_examples/ex3_10_grabber.bas", "tests/specs/traces/waits.jsonl"],
+    "trace_candidates": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/candidates.jsonl"],
     "trace_partial": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/partial.jsonl"],
 }  # fmt: skip
 
