@@ -197,6 +197,7 @@ def test_explore_json_report_and_exit_status():
         "stuck",
         "rules",
         "pruned",
+        "first_cut",
     }
     status, out, _ = run("explore", "paper_examples/thm3_4_grabbers.bas", "--schedule", "fcfs", "--json")
     assert status == 0 and json.loads(out)["properties"][0]["verdict"] == "holds"

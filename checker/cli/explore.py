@@ -166,6 +166,8 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
                 + ", ".join(f"{n} ({k})" for n, k in sorted(space.pruned.items())),
                 file=out,
             )
+            for name, reason in sorted(space.first_cut.items()):
+                print(f"    the first cut by {name}: {reason}", file=out)
         conclusion = report.conclusion
         if report.verdict == "violated" and not report.violations:  # 5.3: a trajectory that does not exist
             print(f"VIOLATED: {conclusion.reason}; the theorem, as stated, is false for this system.", file=out)

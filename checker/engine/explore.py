@@ -63,6 +63,9 @@ class StateSpace:
     transitions: int = 0
     rules: Counter = field(default_factory=Counter)
     pruned: Counter = field(default_factory=Counter)
+    """How many steps each restricting monitor cut (a schedule, a theorem's hypothesis)."""
+    first_cut: dict[str, str] = field(default_factory=dict)
+    """Why each restricting monitor cut the first step it cut, in exploration order."""
     stuck: list[int] = field(default_factory=list)
     terminal: list[int] = field(default_factory=list)
     violations: dict[str, Violation] = field(default_factory=dict)
@@ -167,6 +170,7 @@ def explore(
                         enabled += 1  # the relation (the schedule) allows this step
                     if broken is not None:
                         space.pruned[broken.name] += 1
+                        space.first_cut.setdefault(broken.name, step.reason or "")
                         continue
                     for k, m in enumerate(check, start=len(pruning)):
                         step = m.step(ts.system, states[k], c, t)

@@ -52,6 +52,13 @@ class MonitorStep:
     reason: str | None = None
 
 
+def refused(reason: str) -> MonitorStep:
+    """A step outside the discipline.  It keeps no state: an execution is never continued
+    through a refused step (a hypothesis cuts it; a checked property is reported, and the
+    explorer goes on with the state before it)."""
+    return MonitorStep(False, None, reason)
+
+
 class Monitor:
     name = "monitor"
 
@@ -83,7 +90,7 @@ class FCFS(Monitor):
 
     name = "fcfs"
 
-    def __init__(self, strict: bool = False) -> None:
+    def __init__(self, *, strict: bool) -> None:
         self.strict = strict
 
     @classmethod
@@ -98,13 +105,13 @@ class FCFS(Monitor):
         if self.strict:
             if served is None or served is c.requests[0]:
                 return MonitorStep(True, state)
-            return MonitorStep(False, state, f"{t.label} serves {served} before the older {c.requests[0]} (Def 3.4)")
+            return refused(f"{t.label} serves {served} before the older {c.requests[0]} (Def 3.4)")
         flags = state
         if served is not None:
             i = next(k for k, r in enumerate(c.requests) if r is served)
             if flags[i]:
                 younger = "a younger request was served before it"
-                return MonitorStep(False, state, f"{t.label} serves {served}, but {younger} (Def 3.4)")
+                return refused(f"{t.label} serves {served}, but {younger} (Def 3.4)")
             flags = (True,) * i + flags[i + 1 :]  # every older one pending is overtaken now
         added = len(t.target.requests) - len(flags)
         return MonitorStep(True, flags + (False,) * added)
@@ -126,7 +133,7 @@ class FCFSPerActor(Monitor):
         oldest = next(r for r in c.requests if r.actor == t.served.actor)
         if t.served is oldest:
             return MonitorStep(True, state)
-        return MonitorStep(False, state, f"{t.label} serves {t.served} before {t.served.actor}'s older {oldest}")
+        return refused(f"{t.label} serves {t.served} before {t.served.actor}'s older {oldest}")
 
 
 class AtomicReadWrite(Monitor):
@@ -139,7 +146,7 @@ class AtomicReadWrite(Monitor):
 
     name = "atomic-rw"
 
-    def __init__(self, strict: bool = False) -> None:
+    def __init__(self, *, strict: bool) -> None:
         self.strict = strict
 
     @classmethod
@@ -159,13 +166,9 @@ class AtomicReadWrite(Monitor):
             return MonitorStep(True, state)
         others = sorted(b for b in windows if b != a)
         if self.strict and others:
-            return MonitorStep(
-                False, state, f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)"
-            )
+            return refused(f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)")
         if windows.get(a):
-            return MonitorStep(
-                False, state, f"{t.label} closes {a}'s read-write window, in which another bigActor acted (Def 3.13)"
-            )
+            return refused(f"{t.label} closes {a}'s read-write window, in which another bigActor acted (Def 3.13)")
         windows.pop(a, None)  # a's window, if open, closes; a acted in everyone else's
         return MonitorStep(True, frozenset((b, True) for b in windows))
 
@@ -185,7 +188,7 @@ class SingleActor(Monitor):
 
     name = "single bigActor"
 
-    def __init__(self, for_all: bool = True) -> None:
+    def __init__(self, *, for_all: bool) -> None:
         self.for_all = for_all
 
     @classmethod
@@ -201,9 +204,9 @@ class SingleActor(Monitor):
     def step(self, system, state, c, t):
         names = [a for a, _ in t.target.actors]
         if len(names) > 1:
-            return MonitorStep(False, state, f"{t.label} makes {len(names)} bigActors")
+            return refused(f"after {t.label} there are {len(names)} bigActors")
         if self.for_all and names != [state]:
-            return MonitorStep(False, state, f"{t.label} leaves α = {{{', '.join(names)}}}, not {{{state}}} (Thm 3.2)")
+            return refused(f"{t.label} leaves α = {{{', '.join(names)}}}, not {{{state}}} (Thm 3.2)")
         return MonitorStep(True, state)
 
 
@@ -233,7 +236,7 @@ class Feedback(Monitor):
 
     name = "feedback"
 
-    def __init__(self, on_observation: bool = True) -> None:
+    def __init__(self, *, on_observation: bool) -> None:
         self.on_observation = on_observation
 
     @classmethod
@@ -262,12 +265,10 @@ class Feedback(Monitor):
                 if mine.requested
                 else "(1) no ⟨obs⟩ of it before its first request"
             )
-            return MonitorStep(False, state, f"{a} is not feedback: {t.label} with {which} (Def 3.12)")
+            return refused(f"{a} is not feedback: {t.label} with {which} (Def 3.12)")
         reason = _not_executable(system, c, a, command, mine, self.on_observation)
         if reason:
-            return MonitorStep(
-                False,
-                state,
+            return refused(
                 f"{a} is not feedback: (3) {command} is not executable on its last observation — {reason} (Def 3.12)",
             )
         table[a] = _Feedback(True, False, mine.seen, mine.then, mine.observation)
@@ -351,7 +352,7 @@ class Partitioning(Monitor):
     def step(self, system, state, c, t):
         problems, new_state = self._update(system, t.target, state)
         if problems:
-            return MonitorStep(False, state, f"after {t.label}: {problems[0]} (Def 3.14)")
+            return refused(f"after {t.label}: {problems[0]} (Def 3.14)")
         return MonitorStep(True, new_state)
 
     def describe(self, state) -> str:

@@ -32,7 +32,16 @@ from dataclasses import dataclass, field
 import networkx as nx
 
 from checker.engine.explore import StateSpace
-from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor, Feedback, Monitor, MonitorStep, Partitioning
+from checker.engine.monitors import (
+    FCFS,
+    AtomicReadWrite,
+    FCFSPerActor,
+    Feedback,
+    Monitor,
+    MonitorStep,
+    Partitioning,
+    refused,
+)
 from semantics.bigactors.areas import program_of, reachable_influence, reachable_observation
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.rules import observation_value
@@ -102,9 +111,7 @@ class NoBackchannel(Monitor):
         a = t.label.actor
         for other, query, before in self._views(system, c):
             if other != a and before != _view(query, t.target, other):
-                return MonitorStep(
-                    False, state, f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)"
-                )
+                return refused(f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)")
         return MonitorStep(True, state)
 
 

@@ -22,7 +22,7 @@ properties every spec has:
 
 from __future__ import annotations
 
-from checker.engine.monitors import Monitor, MonitorStep
+from checker.engine.monitors import Monitor, MonitorStep, refused
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
 from semantics.errors import RuleError
@@ -101,22 +101,16 @@ class Lemmas(Monitor):
             if isinstance(observation, Bigraph) and not t.target.structure.is_locally_consistent(
                 logical_relations(observation)
             ):
-                return MonitorStep(
-                    False,
-                    state,
+                return refused(
                     f"Lemma 5.2 fails: after {t.label}, S′ is not locally consistent with respect to "
                     f"the observation {observation}",
                 )
         if rule is RuleName.ACTUATE:
             use, occurrence = t.reaction.rule, t.reaction.occurrence
             if not c.structure.is_locally_consistent(redex_relations(use, occurrence, c.bigraph)):
-                return MonitorStep(
-                    False, state, f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R"
-                )
+                return refused(f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R")
             if not t.target.structure.is_locally_consistent(reactum_relations(use, t.target.bigraph)):
-                return MonitorStep(
-                    False, state, f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′"
-                )
+                return refused(f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′")
         return MonitorStep(True, state)
 
 
@@ -144,9 +138,7 @@ class PartitioningControl(Monitor):
         for other, names in sorted(table.items()):
             shared = names & mine if other != t.served.actor else set()
             if shared:
-                return MonitorStep(
-                    False,
-                    state,
+                return refused(
                     f"{t.label}: {t.served.actor} and {other} both control {', '.join(sorted(shared))} (Def 5.15)",
                 )
         return MonitorStep(True, frozenset((a, frozenset(n)) for a, n in table.items()))
@@ -169,7 +161,7 @@ class UnobtrusiveEnvironment(Monitor):
         after = physical_relations(t.target.physical)
         for r, R in _instances(system, c):
             if not c.structure.canonical(R) <= after:
-                return MonitorStep(False, state, f"{t.label} is obtrusive for {r}: P_R ⊈P P′ (Def 5.14)")
+                return refused(f"{t.label} is obtrusive for {r}: P_R ⊈P P′ (Def 5.14)")
         return MonitorStep(True, state)
 
 

@@ -147,6 +147,7 @@ def report_json(shown: Shown, space: StateSpace, found: list[Verdict], header: d
             "stuck": len(space.stuck),
             "rules": dict(sorted(space.rules.items())),
             "pruned": dict(sorted(space.pruned.items())),
+            "first_cut": dict(sorted(space.first_cut.items())),
         },
         "properties": [
             {
