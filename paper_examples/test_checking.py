@@ -105,10 +105,10 @@ def test_example_3_5_app2_is_not_feedback():
 def test_example_3_5_terminates_under_the_fcfs_scheduler():
     """Fig 3.16's execution: under the FCFS scheduler (the strict discipline), and with
     ⟨nil⟩ keeping the host as Fig 3.13 writes it, every execution ends terminal."""
-    from checker.engine.monitors import FCFS
+    from checker.engine.monitors import OldestFirst
 
     system = paper_system("ex3_5_app2_social2.bas")
-    _, found = check(system, "progress", "terminates", restrict=[FCFS(strict=True)])
+    _, found = check(system, "progress", "terminates", restrict=[OldestFirst()])
     assert found["progress"].verdict == "holds" and found["terminates"].verdict == "holds"
     # served out of order (Remark 3.3), MOVE_HOST_TO(street3) comes before street1 and
     # CONNECT_HOST_TO(wlan0) can no longer be served
@@ -178,18 +178,18 @@ def test_theorems_3_3_and_3_4():
 
 
 def test_without_atomic_read_write_the_feedback_grabbers_race():
-    from checker.engine.monitors import FCFS
+    from checker.engine.monitors import OldestFirst
 
-    _, found = check(paper_system("thm3_3_grabbers.bas"), "progress", "partitioning", restrict=[FCFS(strict=True)])
+    _, found = check(paper_system("thm3_3_grabbers.bas"), "progress", "partitioning", restrict=[OldestFirst()])
     assert found["progress"].verdict == "violated" and found["partitioning"].verdict == "violated"
 
 
 @pytest.mark.parametrize("name", ["thm3_2_feedback.bas", "thm3_4_grabbers.bas"])
 def test_loops_never_terminate(name):
-    from checker.engine.monitors import FCFS
+    from checker.engine.monitors import OldestFirst
 
     # (under any schedule a looping grabber may pile up requests without bound)
-    _, found = check(paper_system(name), "terminates", restrict=[FCFS(strict=True)])
+    _, found = check(paper_system(name), "terminates", restrict=[OldestFirst()])
     v = found["terminates"]
     assert v.verdict == "violated" and v.cycle and v.reason == "an execution never ends: it reaches a cycle"
 

@@ -13,7 +13,7 @@ from paths import corpus_root
 from checker.cli.main import main
 from checker.engine.bigmc_properties import check_properties
 from checker.engine.explore import Bounds, Stop, explore
-from checker.engine.monitors import FCFS, AtomicReadWrite, FCFSPerActor
+from checker.engine.monitors import AtomicReadWrite, FCFSPerActor, OldestFirst
 from conftest import paper_system
 from semantics.bigactors.executions import BigActorSystem
 from semantics.bigraphs import canonical
@@ -143,7 +143,7 @@ def test_schedules_restrict_the_interleavings():
     for name, monitors in [
         ("any", []),
         ("fcfs-actor", [FCFSPerActor()]),
-        ("fcfs", [FCFS(strict=True)]),  # the schedules: the strict disciplines
+        ("fcfs", [OldestFirst()]),  # the schedules: the strict disciplines
         ("atomic-rw", [AtomicReadWrite(strict=True)]),
     ]:
         space = explore(BigActorSystem(system), restrict=monitors)

@@ -214,12 +214,11 @@ def test_a_second_bigactor_leaves_theorem_3_2(reading):
     c0 = system.initial()
     (new,) = [t for t in successors(system, c0) if t.rule is RuleName.NEW]
     step = monitor.step(system, monitor.start(system, c0), c0, new)
-    assert not step.ok and step.reason == "⟨new : parent, parent.1⟩ makes 2 bigActors"
+    assert not step.ok and step.reason == "after ⟨new : parent, parent.1⟩ there are 2 bigActors"
     ending = one_bag("", "alone")
     (nil,) = [t for t in successors(ending, ending.initial()) if t.rule is RuleName.NIL]
-    ends = SingleActor.under(read_as(ending, single_actor=reading).readings).step(
-        ending, "alone", ending.initial(), nil
-    )
+    alone = SingleActor.under(read_as(ending, single_actor=reading).readings)
+    ends = alone.step(ending, alone.start(ending, ending.initial()), ending.initial(), nil)
     # as written (for all i, α_i = {a}) an execution in which a ends leaves the hypothesis
     assert (ends.ok, ends.reason) == (
         (False, "⟨nil : alone⟩ leaves α = {}, not {alone} (Thm 3.2)") if reading == "for-all" else (True, None)

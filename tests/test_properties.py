@@ -50,24 +50,55 @@ def test_a_property_holds_on_one_system_and_is_violated_on_another(name):
     assert violated.counterexample is not None
 
 
-def test_the_lemma_check_catches_an_actuation_that_forgets_the_physical_model():
-    """Lemma 5.3 is a theorem: on the semantics here it never fails.  The check must
-    still be able to say so: an ⟨actuate⟩ whose P′ is the old P (the UAV moved in L, not
-    in P) leaves S′ not locally consistent with respect to R′."""
+def _first(system, rule):
+    """The first configuration on the leftmost execution where a ``rule`` step is
+    enabled, and that step."""
+    from semantics.bigactors.executions import successors
+
+    c = system.initial()
+    while not (steps := [t for t in successors(system, c) if t.rule is rule]):
+        c = successors(system, c)[0].target
+    (t,) = steps
+    return c, t
+
+
+def _without(physical, name):
+    """The physical model with the location ``name`` taken out."""
+    from semantics.logical_space.physical import PhysicalModel
+
+    return PhysicalModel.make([l for l in physical.locations if l.name != name], physical.connections)
+
+
+def test_the_lemma_checks_catch_a_step_that_forgets_the_physical_model():
+    """Lemmas 5.2 and 5.3 are theorems: on the semantics here they never fail.  Each of
+    the three checks must still be able to say so, on a step whose physical model lost
+    the UAV: after a ⟨sense⟩ (Lemma 5.2: S′ locally consistent with respect to the
+    observation), before an ⟨actuate⟩ (Lemma 5.3: S with respect to R), after one (S′
+    with respect to R′; also an ⟨actuate⟩ whose P′ is the old P: the UAV moved in L, not
+    in P)."""
     from dataclasses import replace
 
     from checker.engine.spatial_properties import Lemmas
-    from semantics.bigactors.executions import successors
     from semantics.transitions import RuleName
 
     spill = system("ex5_4_oil_spill.bas")
-    c = spill.initial()
-    while not (actuations := [t for t in successors(spill, c) if t.rule is RuleName.ACTUATE]):
-        c = successors(spill, c)[0].target
-    (t,) = actuations
-    assert Lemmas().step(spill, None, c, t).ok
-    forgetful = replace(t, target=t.target.replace(physical=c.physical))
-    assert Lemmas().step(spill, None, c, forgetful).reason == (
+    c, sense = _first(spill, RuleName.SENSE)
+    assert Lemmas().step(spill, None, c, sense).ok
+    lost = replace(sense, target=sense.target.replace(physical=_without(sense.target.physical, "uav0")))
+    step = Lemmas().step(spill, None, c, lost)
+    assert not step.ok and step.reason == (
+        "Lemma 5.2 fails: after ⟨sense : OBS(uav, CHILDREN(PARENT(HOST)))⟩, S′ is not locally consistent with "
+        "respect to the observation uav0:Uav[3G,ais0].$0"
+    )
+    c, move = _first(spill, RuleName.ACTUATE)
+    assert Lemmas().step(spill, None, c, move).ok
+    step = Lemmas().step(spill, None, c.replace(physical=_without(c.physical, "uav0")), move)
+    assert not step.ok and step.reason == (
+        "Lemma 5.3 fails: before ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩, S is not locally consistent "
+        "with respect to R"
+    )
+    step = Lemmas().step(spill, None, c, replace(move, target=move.target.replace(physical=c.physical)))
+    assert not step.ok and step.reason == (
         "Lemma 5.3 fails: after ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩, S′ is not locally consistent "
         "with respect to R′"
     )

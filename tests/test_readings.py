@@ -138,7 +138,7 @@ def test_the_schedule_is_strict_whatever_the_reading():
     system = read_spec(spec, "readings.bas")
     _, (found,) = explore_system(system, ["progress"], schedule="fcfs")
     assert "a dead end of the schedule, not Def 3.10's unsafety" in found.reason
-    assert FCFS.under(Readings()).strict is False
+    assert type(FCFS.under(Readings())) is FCFS
 
 
 @pytest.mark.parametrize("bound", [Bounds(max_states=50)])

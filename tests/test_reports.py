@@ -60,6 +60,8 @@ REPORTS = {
         "explore", "tests/specs/two_uavs.bas", "--theorem", "5.4", "--without", "partitioning-control",
         "--without", "consistent-start", "--json",
     ],
+    "thm5_3_holds_dfs": ["explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.3", "--dfs"],
+    "thm5_4_unknown_dfs": ["explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.4", "--dfs", "--max-states", "6"],
     "thm5_3_vacuous": ["explore", "paper_examples/ex5_6_inconsistent.bas", "--theorem", "5.3"],
     "thm5_4_holds": ["explore", "paper_examples/ex5_4_oil_spill.bas", "--theorem", "5.4", "--json"],
     "thm5_4_violated": ["explore", "tests/specs/erase_area.bas", "--theorem", "5.4"],
@@ -79,6 +81,8 @@ REPORTS = {
     ],
     "terminates_holds": ["explore", "paper_examples/thm3_2_ends.bas", "--check", "terminates"],
     "feedback_clause_2": ["explore", "tests/specs/blind_second.bas", "--check", "feedback", "--reading", "feedback=whole"],
+    "feedback_unseen_whole": ["explore", "tests/specs/peek_host.bas", "--check", "feedback", "--reading", "feedback=whole"],
+    "feedback_unseen_observed": ["explore", "tests/specs/peek_host.bas", "--check", "feedback"],
     "feedback_clause_3": ["explore", "paper_examples/thm3_2_feedback.bas", "--check", "feedback", "--max-states", "200"],
     "fcfs_actor": ["explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs-actor,atomic-rw", "--reading", "atomic-rw=strict"],
     "spatial": ["explore", "paper_examples/ex5_6_inconsistent.bas", "--check", "consistency,lemmas,thm5.1,thm5.2"],
@@ -93,6 +97,13 @@ REPORTS = {
     "trace_waits": ["check-trace", "paper_examples/ex3_10_grabber.bas", "tests/specs/traces/waits.jsonl"],
     "trace_candidates": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/candidates.jsonl"],
     "trace_partial": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/partial.jsonl"],
+    "trace_partial_json": ["check-trace", "tests/specs/every_rule.bas", "tests/specs/traces/partial_noted.jsonl", "--json"],
+    "trace_refused": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/refused.jsonl"],
+    "trace_not_yours": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/not_yours.jsonl"],
+    "trace_two_candidates": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/two_candidates.jsonl"],
+    "trace_not_live_two": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/not_live_two.jsonl"],
+    "trace_other_actor": ["check-trace", "tests/specs/race_once.bas", "tests/specs/traces/other_actor.jsonl"],
+    "trace_nobody_left": ["check-trace", "paper_examples/ex3_2_app_social.bas", "tests/specs/traces/nobody_left.jsonl"],
 }  # fmt: skip
 
 TIMING = [

@@ -378,3 +378,11 @@ def test_the_frontier_is_the_set_of_configurations_the_prefix_allows(name, seed)
         widths.append(len(histories))
     assert verdict.verdict == "accepted" and verdict.max_frontier == max(widths) > 1
     assert sum(histories.values()) > len(histories)
+
+
+def test_a_replay_a_bound_ended_says_so_in_its_json_and_only_then():
+    from checker.traces.check import TraceVerdict
+
+    stopped = TraceVerdict("unknown", 5, 2, stop="the time bound of 1 s").to_json()
+    assert stopped["verdict"] == "unknown" and stopped["stopped"] == "the time bound of 1 s"
+    assert "stopped" not in TraceVerdict("accepted", 5, 5).to_json()

@@ -21,8 +21,8 @@ the discipline a scheduler follows, not a property of executions.
     >>> c0 = system.initial()
     >>> step = successors(system, c0)[0]
     >>> fcfs = FCFS.under(system.readings)
-    >>> fcfs.strict, fcfs.step(system, fcfs.start(system, c0), c0, step).ok  # a ⟨req⟩ serves nothing
-    (False, True)
+    >>> type(fcfs).__name__, fcfs.step(system, fcfs.start(system, c0), c0, step).ok  # a ⟨req⟩ serves nothing
+    ('FCFS', True)
 """
 
 from __future__ import annotations
@@ -50,6 +50,10 @@ class MonitorStep:
     ok: bool
     state: Hashable
     reason: str | None = None
+
+
+KEPT = MonitorStep(True, None)
+"""A step within the discipline of a monitor that keeps no state."""
 
 
 def refused(reason: str) -> MonitorStep:
@@ -85,27 +89,19 @@ class FCFS(Monitor):
     of requests that are both served are constrained: serving a request that a younger
     one overtook breaks it, a request overtaken and never served constrains nothing.
     State: for each pending request of η, in order, whether a younger one was served.
-    Strict (``fcfs = strict``, and the ``fcfs`` schedule): only the oldest pending request
-    may be served."""
+    The strict reading is OldestFirst."""
 
     name = "fcfs"
 
-    def __init__(self, *, strict: bool) -> None:
-        self.strict = strict
-
     @classmethod
-    def under(cls, readings: Readings) -> FCFS:
-        return cls(strict=readings["fcfs"] == "strict")
+    def under(cls, readings: Readings) -> Monitor:
+        return OldestFirst() if readings["fcfs"] == "strict" else cls()
 
     def start(self, system, c0):
         return (False,) * len(c0.requests)
 
     def step(self, system, state, c, t):
         served = t.served
-        if self.strict:
-            if served is None or served is c.requests[0]:
-                return MonitorStep(True, state)
-            return refused(f"{t.label} serves {served} before the older {c.requests[0]} (Def 3.4)")
         flags = state
         if served is not None:
             i = next(k for k, r in enumerate(c.requests) if r is served)
@@ -117,9 +113,21 @@ class FCFS(Monitor):
         return MonitorStep(True, flags + (False,) * added)
 
     def describe(self, state) -> str:
-        if self.strict or not any(state):
+        if not any(state):
             return ""
-        return f"overtaken, may not be served: {sum(state)} pending request{'s' if sum(state) > 1 else ''}"
+        return f"pending requests overtaken, which may not be served: {sum(state)}"
+
+
+class OldestFirst(Monitor):
+    """Def 3.4 read strictly (``fcfs = strict``, and the ``fcfs`` schedule): only the
+    oldest pending request may be served."""
+
+    name = "fcfs"
+
+    def step(self, system, state, c, t):
+        if t.served is None or t.served is c.requests[0]:
+            return KEPT
+        return refused(f"{t.label} serves {t.served} before the older {c.requests[0]} (Def 3.4)")
 
 
 class FCFSPerActor(Monitor):
@@ -129,10 +137,10 @@ class FCFSPerActor(Monitor):
 
     def step(self, system, state, c, t):
         if t.served is None:
-            return MonitorStep(True, state)
+            return KEPT
         oldest = next(r for r in c.requests if r.actor == t.served.actor)
         if t.served is oldest:
-            return MonitorStep(True, state)
+            return KEPT
         return refused(f"{t.label} serves {t.served} before {t.served.actor}'s older {oldest}")
 
 
@@ -154,29 +162,29 @@ class AtomicReadWrite(Monitor):
         return cls(strict=readings["atomic-rw"] == "strict")
 
     def start(self, system, c0):
-        return frozenset()
+        return frozenset(), frozenset()
 
     def step(self, system, state, c, t):
         rule, a = t.label.rule, t.label.actor
-        windows = dict(state)
-        if rule is RuleName.OBS:
-            windows.setdefault(a, False)  # a window already open keeps what happened in it
-            return MonitorStep(True, frozenset(windows.items()))
+        reading, acted_in = state  # whose window is open; in which of them another acted
+        if rule is RuleName.OBS:  # a window already open keeps what happened in it
+            return MonitorStep(True, (reading | {a}, acted_in))
         if rule not in ACTING:
             return MonitorStep(True, state)
-        others = sorted(b for b in windows if b != a)
+        others = sorted(reading - {a})
         if self.strict and others:
             return refused(f"{t.label} acts while {', '.join(others)} read and has not yet written (Def 3.13)")
-        if windows.get(a):
+        if a in acted_in:
             return refused(f"{t.label} closes {a}'s read-write window, in which another bigActor acted (Def 3.13)")
-        windows.pop(a, None)  # a's window, if open, closes; a acted in everyone else's
-        return MonitorStep(True, frozenset((b, True) for b in windows))
+        still = reading - {a}  # a's window, if open, closes; a acted in everyone else's
+        return MonitorStep(True, (still, still))
 
     def describe(self, state) -> str:
-        if not state:
+        reading, acted_in = state
+        if not reading:
             return "no read-write window open"
         return "read, not yet written: " + ", ".join(
-            f"{a}{' (another acted since)' if hit else ''}" for a, hit in sorted(state)
+            f"{a}{' (another acted since)' if a in acted_in else ''}" for a in sorted(reading)
         )
 
 
@@ -199,14 +207,14 @@ class SingleActor(Monitor):
         return len(c0.actors) == 1 if self.for_all else len(c0.actors) <= 1
 
     def start(self, system, c0):
-        return c0.actors[0][0] if len(c0.actors) == 1 else None
+        return frozenset(a for a, _ in c0.actors)
 
     def step(self, system, state, c, t):
-        names = [a for a, _ in t.target.actors]
+        names = sorted(a for a, _ in t.target.actors)
         if len(names) > 1:
             return refused(f"after {t.label} there are {len(names)} bigActors")
-        if self.for_all and names != [state]:
-            return refused(f"{t.label} leaves α = {{{', '.join(names)}}}, not {{{state}}} (Thm 3.2)")
+        if self.for_all and set(names) != state:
+            return refused(f"{t.label} leaves α = {{{', '.join(names)}}}, not {{{', '.join(sorted(state))}}} (Thm 3.2)")
         return MonitorStep(True, state)
 
 
@@ -356,16 +364,15 @@ class Partitioning(Monitor):
         return MonitorStep(True, new_state)
 
     def describe(self, state) -> str:
-        return "; ".join(
-            f"{a}'s areas so far: {{{', '.join(sorted(nodes))}}}" for a, nodes, _ in sorted(state, key=lambda x: x[0])
-        )
+        # sorted by name: the names are distinct, so the areas are never compared
+        return "; ".join(f"{a}'s areas so far: {{{', '.join(sorted(nodes))}}}" for a, nodes, _ in sorted(state))
 
     def violations_at_start(self, system, c0) -> list[str]:
         return self._update(system, c0, frozenset())[0]
 
 
 SCHEDULE_MONITORS: dict[str, Callable[[], Monitor]] = {
-    "fcfs": lambda: FCFS(strict=True),
+    "fcfs": OldestFirst,
     "fcfs-actor": FCFSPerActor,
     "atomic-rw": lambda: AtomicReadWrite(strict=True),
 }

@@ -34,11 +34,11 @@ import networkx as nx
 from checker.engine.explore import StateSpace
 from checker.engine.monitors import (
     FCFS,
+    KEPT,
     AtomicReadWrite,
     FCFSPerActor,
     Feedback,
     Monitor,
-    MonitorStep,
     Partitioning,
     refused,
 )
@@ -107,12 +107,12 @@ class NoBackchannel(Monitor):
     def step(self, system: System, state, c, t):
         writes = t.footprint.writes
         if not (writes.places or writes.links or writes.hosts or t.rule in (RuleName.NEW, RuleName.NIL)):
-            return MonitorStep(True, state)
+            return KEPT
         a = t.label.actor
         for other, query, before in self._views(system, c):
             if other != a and before != _view(query, t.target, other):
                 return refused(f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)")
-        return MonitorStep(True, state)
+        return KEPT
 
 
 def _view(query: Query, c: Configuration, actor: str) -> object:

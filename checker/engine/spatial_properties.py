@@ -22,7 +22,7 @@ properties every spec has:
 
 from __future__ import annotations
 
-from checker.engine.monitors import Monitor, MonitorStep, refused
+from checker.engine.monitors import KEPT, Monitor, MonitorStep, refused
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
 from semantics.errors import RuleError
@@ -111,7 +111,7 @@ class Lemmas(Monitor):
                 return refused(f"Lemma 5.3 fails: before {t.label}, S is not locally consistent with respect to R")
             if not t.target.structure.is_locally_consistent(reactum_relations(use, t.target.bigraph)):
                 return refused(f"Lemma 5.3 fails: after {t.label}, S′ is not locally consistent with respect to R′")
-        return MonitorStep(True, state)
+        return KEPT
 
 
 # ---- Theorem 5.4: its hypotheses as monitors, its conclusion as a state check ----------
@@ -157,12 +157,12 @@ class UnobtrusiveEnvironment(Monitor):
 
     def step(self, system: SpatialSystem, state, c, t) -> MonitorStep:
         if t.rule is not RuleName.ENV:
-            return MonitorStep(True, state)
+            return KEPT
         after = physical_relations(t.target.physical)
         for r, R in _instances(system, c):
             if not c.structure.canonical(R) <= after:
                 return refused(f"{t.label} is obtrusive for {r}: P_R ⊈P P′ (Def 5.14)")
-        return MonitorStep(True, state)
+        return KEPT
 
 
 def actuatable(system: SpatialSystem):

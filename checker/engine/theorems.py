@@ -64,9 +64,10 @@ class TheoremReport:
     monitors: list[Monitor] = field(default_factory=list)
     """The hypotheses on executions, as monitors."""
     why_vacuous: str = ""
+    """Why nothing is tested when the hypotheses on c0 hold but the theorem has its own
+    reason to say nothing (5.3, 5.4: no control request); read only when vacuous."""
     summary: str = ""
     """What "holds" means, when it is not "true in every configuration reached" (5.3)."""
-    """Why nothing was tested, when the theorem has its own reason (5.4: no control request)."""
     violations: list[Verdict] = field(default_factory=list)
     """Every configuration reached within the hypotheses where the conclusion fails,
     each with a shortest execution to it (the first is ``conclusion``'s)."""
@@ -76,19 +77,14 @@ class TheoremReport:
     """The hypotheses left out (``without``): the report is then about a weaker theorem."""
 
     def trail(self, system: System, steps: list) -> list[list[str]]:
-        """Each hypothesis monitor's state after each step of ``steps`` (from c0), in words."""
-        c = self.start or system.initial()
-        states = [m.start(system, c) for m in self.monitors]
+        """Each hypothesis monitor's state after each step of ``steps`` (from the start), in words."""
+        c = self.start
+        assert c is not None, "check_theorem gives every report its start"
+        states = {m: m.start(system, c) for m in self.monitors}
         trail = []
         for t in steps:
-            states = [m.step(system, state, c, t).state for m, state in zip(self.monitors, states, strict=False)]
-            trail.append(
-                [
-                    f"{m.name}: {text}"
-                    for m, state in zip(self.monitors, states, strict=False)
-                    if (text := m.describe(state))
-                ]
-            )
+            states = {m: m.step(system, states[m], c, t).state for m in self.monitors}
+            trail.append([f"{m.name}: {text}" for m in self.monitors if (text := m.describe(states[m]))])
             c = t.target
         return trail
 
@@ -241,7 +237,7 @@ def _theorem_5_3(system: System, ts, bounds: Bounds, order: str, progress) -> Th
         conclusion,
         not requests,
         details,
-        why_vacuous="no agent requests a control" if not requests else "",
+        why_vacuous="no agent requests a control",
         summary=f"every control request an agent makes ({len(requests)}) is actuated in some trajectory",
     )
 
@@ -285,7 +281,7 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress, witho
         vacuous,
         monitors=monitors,
         violations=[conclusion] if conclusion.verdict == "violated" else [],
-        why_vacuous="no agent makes a control request" if vacuous else "",
+        why_vacuous="no agent makes a control request",
     )
 
 

@@ -32,7 +32,7 @@ what each candidate offered instead and why the event's rule could not fire.
 from __future__ import annotations
 
 import gc
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
@@ -125,19 +125,20 @@ class _EventMatcher:
 
     def __init__(self, system: System) -> None:
         self.system = system
-        self.values: dict[int, Value] = {}
+        self.values: dict[tuple[int, str], Value] = {}
+        """Each event's value fields, by (line, field), as read."""
+        self.bigraphs: dict[int, Bigraph] = {}
+        """Each event's ``state.bigraph``, by line, as read."""
 
     def value(self, event: Event, name: str) -> Value:
-        key = (event.line, name)
-        found = self.values.get(key)
-        if found is None:
-            signature = self.system.model.signature if self.system.model else None
-            try:
-                found = from_json(event.data[name], signature)
-            except (ValueError, SourceError) as e:
-                raise _BadEvent(f"line {event.line}: {name} is not a value: {e}") from None
-            self.values[key] = found
-        return found
+        return _once(self.values, (event.line, name), lambda: self._read_value(event, name))
+
+    def _read_value(self, event: Event, name: str) -> Value:
+        signature = self.system.model.signature if self.system.model else None
+        try:
+            return from_json(event.data[name], signature)
+        except (ValueError, SourceError) as e:
+            raise _BadEvent(f"line {event.line}: {name} is not a value: {e}") from None
 
     def same(self, event: Event, name: str, value: Value) -> bool:
         """Whether the event's field denotes ``value``.  A field written as our writer
@@ -194,19 +195,7 @@ class _EventMatcher:
     def state_mismatch(self, event: Event, c: Configuration) -> str | None:
         state = event.data["state"]
         if "bigraph" in state:
-            key = (event.line, "state.bigraph")
-            expected = self.values.get(key)
-            if expected is None:
-                try:
-                    expected = self.values[key] = parse_term(
-                        state["bigraph"],
-                        self.system.model.signature,
-                        names=self.system.model.names,
-                        ids=self.system.model.ids,
-                        source=f"line {event.line} state.bigraph",
-                    )
-                except SourceError as e:
-                    raise _BadEvent(str(e)) from None
+            expected = _once(self.bigraphs, event.line, lambda: self._read_bigraph(event))
             if expected != c.bigraph:
                 return f"the state's bigraph is {state['bigraph']}, the semantics gives {c.bigraph}"
         for actor, node in (state.get("hosts") or {}).items():
@@ -217,6 +206,29 @@ class _EventMatcher:
         if "messages" in state and state["messages"] != len(c.messages):
             return f"the state has {state['messages']} pending messages, the semantics {len(c.messages)}"
         return None
+
+    def _read_bigraph(self, event: Event) -> Bigraph:
+        model = self.system.model
+        if model is None:
+            raise _BadEvent(f"line {event.line}: state.bigraph: plain actors have no bigraph")
+        try:
+            return parse_term(
+                event.data["state"]["bigraph"],
+                model.signature,
+                names=model.names,
+                ids=model.ids,
+                source=f"line {event.line} state.bigraph",
+            )
+        except SourceError as e:
+            raise _BadEvent(str(e)) from None
+
+
+def _once(table: dict, key, read: Callable[[], Any]) -> Any:
+    """``read()``, once per key: an event is matched against every candidate's steps,
+    its fields read for the first only."""
+    if key not in table:
+        table[key] = read()
+    return table[key]
 
 
 class _BadEvent(Exception):
@@ -237,9 +249,7 @@ def _query_text(text: str, event: Event) -> str:
 
 def _evaluated(t: Transition) -> str:
     """A request as a runtime would log it: its arguments' values."""
-    r = t.target.requests[-1] if t.label.rule == RuleName.REQ and t.target.requests else None
-    if r is None:
-        return ""
+    r = t.target.requests[-1]  # ⟨req⟩ puts its request last in η (Fig 3.13)
     c = r.command
     kind = r.kind
     if kind == "send":
