@@ -248,3 +248,24 @@ def test_an_unknown_theorem_is_refused_with_the_known_ones():
 )
 def test_a_stop_says_which_bound(stop, words):
     assert str(stop) == words
+
+
+def test_theorems_5_1_and_5_2_hold_by_their_hypotheses():
+    """tests/specs/deploy_drifted.bas: the AUV is aboard in L, adrift in P.  For the
+    pending DEPLOY(auv0), R ⊆L L holds and both conclusions fail — P_R ⊈P P (5.1's) and
+    S not locally consistent with respect to R (5.2's) — so each theorem holds only by its
+    other hypothesis: S consistent (5.1), P_R ⊆P P (5.2)."""
+    from checker.engine.spatial_properties import _instances, theorem_5_1, theorem_5_2
+    from semantics.logical_space.spatial import logical_relations, physical_relations
+
+    system = spec("deploy_drifted.bas")
+    (step,) = successors(system, system.initial())
+    c = step.target
+    ((_, R),) = _instances(system, c)
+    S = c.structure
+    assert R <= logical_relations(c.bigraph)
+    assert not S.canonical(R) <= physical_relations(c.physical)  # 5.1's conclusion fails …
+    assert not S.is_consistent()  # … where its hypothesis fails
+    assert not S.is_locally_consistent(R)  # 5.2's conclusion fails …
+    assert any(n in S.interpretation for n in R.domain)  # … with β interpreting R's names …
+    assert theorem_5_1(system)(c) is None and theorem_5_2(system)(c) is None  # … so both hold

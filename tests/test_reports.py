@@ -84,6 +84,7 @@ REPORTS = {
     "feedback_unseen_whole": ["explore", "tests/specs/peek_host.bas", "--check", "feedback", "--reading", "feedback=whole"],
     "feedback_unseen_observed": ["explore", "tests/specs/peek_host.bas", "--check", "feedback"],
     "feedback_clause_3": ["explore", "paper_examples/thm3_2_feedback.bas", "--check", "feedback", "--max-states", "200"],
+    "atomic_rw_literal": ["explore", "paper_examples/thm3_3_grabbers.bas", "--check", "atomic-rw", "--max-states", "3000"],
     "fcfs_actor": ["explore", "paper_examples/ex3_11_grabbers.bas", "--check", "fcfs-actor,atomic-rw", "--reading", "atomic-rw=strict"],
     "spatial": ["explore", "paper_examples/ex5_6_inconsistent.bas", "--check", "consistency,lemmas,thm5.1,thm5.2"],
     # trace checking
