@@ -80,6 +80,8 @@ REPORTS = {
         "explore", "paper_examples/fig5_10_feedback.bas", "--check", "terminates", "--max-states", "50",
     ],
     "terminates_holds": ["explore", "paper_examples/thm3_2_ends.bas", "--check", "terminates"],
+    "terminates_bounded": ["explore", "tests/specs/two_rooms.bas", "--check", "terminates", "--dfs", "--max-states", "40"],
+    "no_backchannel_two_rooms": ["explore", "tests/specs/two_rooms.bas", "--check", "no-backchannel,terminates", "--json"],
     "feedback_clause_2": ["explore", "tests/specs/blind_second.bas", "--check", "feedback", "--reading", "feedback=whole"],
     "feedback_unseen_whole": ["explore", "tests/specs/peek_host.bas", "--check", "feedback", "--reading", "feedback=whole"],
     "feedback_unseen_observed": ["explore", "tests/specs/peek_host.bas", "--check", "feedback"],

@@ -118,9 +118,9 @@ class NoBackchannel(Monitor):
 def _view(query: Query, c: Configuration, actor: str) -> object:
     """What ``query`` observes for ``actor`` at c (None where it is undefined, D3)."""
     host = c.host(actor)
-    if host is None or host not in c.bigraph:
+    if host is None:
         return None
-    try:
+    try:  # a host no longer in the bigraph makes the query undefined too
         return observation_value(interpret(query, c.bigraph, host, c.hosted))
     except QueryUndefined:
         return None
@@ -194,8 +194,8 @@ def _terminates(space: StateSpace) -> Verdict:
     for src, label, dst in space.edges:
         graph.add_edge(src, dst)
         labels[(src, dst)] = label
-    try:
-        cycle = nx.find_cycle(graph, source=0)
+    try:  # the search starts at node 0, c0, from which every state was reached
+        cycle = nx.find_cycle(graph)
     except nx.NetworkXNoCycle:
         cycle = None
     if cycle is not None:
@@ -208,9 +208,11 @@ def _terminates(space: StateSpace) -> Verdict:
             entry,
             cycle=[labels[(u, v)] for u, v in cycle],
         )
-    if not space.terminal:
+    if not space.terminal:  # a whole space has one: its sinks are terminal or stuck, and none is stuck
         return Verdict(
-            "terminates", "violated" if space.complete else "unknown", "no terminal configuration is reachable"
+            "terminates",
+            "unknown",
+            f"no terminal configuration among the {space.states} states explored ({space.stop})",
         )
     if not space.complete:
         return Verdict(

@@ -1,0 +1,104 @@
+"""The mutation score of the checking layer and every surviving mutant, argued.
+
+Run after ``mutmut run`` (in the directory that holds ``mutants/``)::
+
+    python benchmarks/mutation_survivors.py [--write docs/MUTATION.md]
+
+It reads mutmut's results, shows each survivor's change (``mutmut show``), and pairs it
+with the argument for it in ``benchmarks/mutation_equivalents.json`` (mutant name ↦ why
+no test can tell it from the original).  A survivor without an argument is listed as
+such: the table is then a list of gaps, and the command exits 1."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from collections import Counter
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ARGUMENTS = HERE / "mutation_equivalents.json"
+KILLED = {"killed", "timeout"}
+
+
+def results() -> dict[str, str]:
+    """mutant name ↦ status, as ``mutmut results --all true`` prints them."""
+    out = subprocess.run(["mutmut", "results", "--all", "true"], capture_output=True, text=True, check=True).stdout
+    found = {}
+    for line in out.splitlines():
+        name, _, status = line.strip().rpartition(": ")
+        if name:
+            found[name] = status
+    return found
+
+
+def change(name: str) -> list[str]:
+    """The lines a mutant removes and adds."""
+    out = subprocess.run(["mutmut", "show", name], capture_output=True, text=True, check=True).stdout
+    return [line for line in out.splitlines() if line[:2] in ("- ", "+ ")]
+
+
+def module_of(name: str) -> str:
+    return name.split(".x")[0]
+
+
+def report(status: dict[str, str], arguments: dict[str, str]) -> tuple[str, int]:
+    by_module: dict[str, Counter] = {}
+    for name, s in status.items():
+        by_module.setdefault(module_of(name), Counter())[s] += 1
+    lines = [
+        "# Mutation score of the checking layer",
+        "",
+        "Score = killed (or timed out) / all mutants run; an *equivalent* survivor is a mutant",
+        "no test can tell from the original (each argued below).  `mutmut run`, then",
+        "`python benchmarks/mutation_survivors.py --write docs/MUTATION.md`.",
+        "",
+        "| module | mutants | killed | survived | argued equivalent | score | score, equivalents left out |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    survivors = sorted(n for n, s in status.items() if s not in KILLED)
+    argued = [n for n in survivors if n in arguments]
+    for module, counts in sorted(by_module.items()):
+        killed = sum(counts[s] for s in KILLED)
+        total = sum(counts.values())
+        equivalent = sum(1 for n in argued if module_of(n) == module)
+        lines.append(
+            f"| {module} | {total} | {killed} | {total - killed} | {equivalent} | {100 * killed / total:.1f} % "
+            f"| {100 * killed / (total - equivalent):.1f} % |"
+        )
+    total = len(status)
+    killed = sum(1 for s in status.values() if s in KILLED)
+    lines.append(
+        f"| all | {total} | {killed} | {total - killed} | {len(argued)} | {100 * killed / total:.1f} % "
+        f"| {100 * killed / (total - len(argued)):.1f} % |"
+    )
+    lines += ["", "## The survivors", ""]
+    gaps = 0
+    for name in survivors:
+        why = arguments.get(name)
+        if why is None:
+            gaps += 1
+            why = "**not argued: a gap in the tests**"
+        lines.append(f"- `{name}` ({status[name]}): {why}")
+        lines += [f"  `{line}`" for line in change(name)]
+    return "\n".join(lines) + "\n", gaps
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--write", metavar="FILE", help="write the report there (else stdout)")
+    args = parser.parse_args(argv)
+    arguments = json.loads(ARGUMENTS.read_text(encoding="utf-8")) if ARGUMENTS.exists() else {}
+    text, gaps = report(results(), arguments)
+    if args.write:
+        Path(args.write).write_text(text, encoding="utf-8")
+    else:
+        sys.stdout.write(text)
+    print(f"{gaps} survivors not argued", file=sys.stderr)
+    return 1 if gaps else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
