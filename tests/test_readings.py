@@ -9,10 +9,11 @@ from pathlib import Path
 import pytest
 
 from checker.engine.checking import explore_system
-from checker.engine.explore import Bounds
-from checker.engine.monitors import FCFS
+from checker.engine.explore import Bounds, explore
+from checker.engine.monitors import FCFS, FCFSPerActor, OldestFirst
 from checker.engine.theorems import check_theorem
 from conftest import paper_system, read_as
+from semantics.bigactors.executions import BigActorSystem
 from semantics.readings import BY_NAME, READINGS, Readings
 from specs.language import read_spec
 
@@ -137,8 +138,14 @@ def test_the_schedule_is_strict_whatever_the_reading():
     assert verdict(spec, "progress", schedule="fcfs") == "violated"
     system = read_spec(spec, "readings.bas")
     _, (found,) = explore_system(system, ["progress"], schedule="fcfs")
-    assert "a dead end of the schedule, not Def 3.10's unsafety" in found.reason
+    assert found.reason == (
+        "the schedule (fcfs) allows none of the 1 steps enabled here: a dead end of the schedule, "
+        "not Def 3.10's unsafety (some rule applies)"
+    )
     assert type(FCFS.under(Readings())) is FCFS
+    # two disciplines at once (the explorer's restrict=): the dead end names both
+    space = explore(BigActorSystem(system), restrict=[OldestFirst(), FCFSPerActor()], goals=frozenset({"progress"}))
+    assert space.violations["progress"].reason.startswith("the schedule (fcfs, fcfs-actor) allows none of the 1 steps")
 
 
 @pytest.mark.parametrize("bound", [Bounds(max_states=50)])
