@@ -21,11 +21,13 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ARGUMENTS = HERE / "mutation_equivalents.json"
 KILLED = {"killed", "timeout"}
+MUTMUT = str(Path(sys.executable).with_name("mutmut"))
+"""mutmut, from the environment this script runs in."""
 
 
 def results() -> dict[str, str]:
     """mutant name ↦ status, as ``mutmut results --all true`` prints them."""
-    out = subprocess.run(["mutmut", "results", "--all", "true"], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([MUTMUT, "results", "--all", "true"], capture_output=True, text=True, check=True).stdout
     found = {}
     for line in out.splitlines():
         name, _, status = line.strip().rpartition(": ")
@@ -36,7 +38,7 @@ def results() -> dict[str, str]:
 
 def change(name: str) -> list[str]:
     """The lines a mutant removes and adds."""
-    out = subprocess.run(["mutmut", "show", name], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([MUTMUT, "show", name], capture_output=True, text=True, check=True).stdout
     return [line for line in out.splitlines() if line[:2] in ("- ", "+ ")]
 
 

@@ -138,6 +138,7 @@ def test_depth_first_finds_a_violation_too():
 
 
 def test_schedules_restrict_the_interleavings():
+    """Compared on the whole relation: η explored as a list (FCFS reads its order)."""
     system = paper_system("ex3_11_grabbers.bas")
     counts = {}
     for name, monitors in [
@@ -146,7 +147,7 @@ def test_schedules_restrict_the_interleavings():
         ("fcfs", [OldestFirst()]),  # the schedules: the strict disciplines
         ("atomic-rw", [AtomicReadWrite(strict=True)]),
     ]:
-        space = explore(BigActorSystem(system), restrict=monitors)
+        space = explore(BigActorSystem(system, eta_as_multiset=False), restrict=monitors)
         counts[name] = (space.states, space.transitions)
         assert space.complete
     assert counts["fcfs"][1] < counts["fcfs-actor"][1] < counts["any"][1]
@@ -154,7 +155,10 @@ def test_schedules_restrict_the_interleavings():
     assert counts["atomic-rw"] == counts["any"]  # the grabbers never observe: atomic read-write restricts nothing
     # grabbers that observe first: a read-write window open, the other may not act
     looking = load_spec(str(Path(__file__).parent / "specs" / "race_once.bas"))
-    free, atomic = (explore(BigActorSystem(looking), restrict=m) for m in ([], [AtomicReadWrite(strict=True)]))
+    free, atomic = (
+        explore(BigActorSystem(looking, eta_as_multiset=False), restrict=m)
+        for m in ([], [AtomicReadWrite(strict=True)])
+    )
     assert atomic.complete and atomic.transitions < free.transitions and atomic.pruned["atomic-rw"] > 0
 
 
@@ -196,6 +200,7 @@ def test_explore_json_report_and_exit_status():
         "terminal",
         "stuck",
         "rules",
+        "reductions",
         "pruned",
         "first_cut",
     }

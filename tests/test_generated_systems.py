@@ -49,9 +49,10 @@ def reachable(system) -> dict:
 def test_exploration_visits_every_reachable_configuration_once(text):
     system = read(text)
     oracle = reachable(system)
+    full = BigActorSystem(system, eta_as_multiset=False)
     for order in ("bfs", "dfs"):
-        space = explore(BigActorSystem(system), order=order)
-        assert space.complete
+        space = explore(full, order=order)
+        assert space.complete and space.reductions == ()
         assert sorted(map(repr, space.configurations)) == sorted(map(repr, oracle))
         ends = {s for s, c in enumerate(space.configurations) if not successors(system, c)}
         assert ends == set(space.terminal) | set(space.stuck)

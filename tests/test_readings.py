@@ -105,7 +105,8 @@ def test_rcv_obs():
     spec = SPILL_HEAD + "bigactor uav hosted_at uav0 { observe(HOST); observe(PARENT(HOST)); ready(x); ready(y); }"
     counts = {}
     for value in BY_NAME["rcv-obs"].choices:
-        space, _ = explore_system(read_as(read_spec(spec, "rcv.bas"), rcv_obs=value), ["progress"])
+        # on the whole relation: η as a list (oldest reads its order, so it is never reduced)
+        space, _ = explore_system(read_as(read_spec(spec, "rcv.bas"), rcv_obs=value), ["progress"], reduce=())
         counts[value] = space.rules["rcv_obs"]
     assert counts["any"] > counts["oldest"] > 0
 

@@ -66,6 +66,7 @@ def explore_command(args: Namespace) -> int:
         order=order,
         progress=progress,
         keep_edges=args.dot is not None,
+        reduce=args.reduce,
     )
     return report(
         args,
@@ -117,7 +118,9 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
             f"specs; {args.file} has {system.semantics} semantics"
         )
     try:
-        report = check_theorem(args.theorem, system, bounds, order, progress, frozenset(args.without))
+        report = check_theorem(
+            args.theorem, system, bounds, order, progress, frozenset(args.without), reduce=args.reduce
+        )
     except ValueError as e:
         raise UserError(str(e)) from None
     space = report.space

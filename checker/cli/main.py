@@ -43,6 +43,7 @@ from checker.cli.readings import readings_command
 from checker.cli.run import run_command, show_command
 from checker.cli.terms import parse_command, query_command, react_command
 from checker.engine.budget import stop_of, stoppable
+from checker.engine.explore import REDUCTIONS
 from checker.engine.scheduling import SCHEDULES
 from checker.loading import MAX_INPUT, UserError, limit_inputs, silence_stdout
 from checker.pictures.render import render_command
@@ -230,6 +231,14 @@ def _parser() -> argparse.ArgumentParser:
     order.add_argument("--dfs", action="store_true", help="depth-first")
     p.add_argument("--max-states", type=_positive, metavar="N", help="stop after N states")
     p.add_argument("--max-depth", type=_positive, metavar="N", help="do not expand states deeper than N")
+    p.add_argument(
+        "--reduce",
+        type=_reductions,
+        default=REDUCTIONS,
+        metavar="LIST",
+        help="the reductions to apply where they are sound, or none (default: all, "
+        f"{', '.join(REDUCTIONS)}): eta explores η as a multiset when nothing reads its order",
+    )
     bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
@@ -330,6 +339,19 @@ def _positive(text: str) -> int:
     if value <= 0:
         raise argparse.ArgumentTypeError(f"{text}: must be a positive number")
     return value
+
+
+def _reductions(text: str) -> tuple[str, ...]:
+    """``none``, or reductions by name, comma-separated."""
+    if text == "none":
+        return ()
+    names = tuple(n.strip() for n in text.split(","))
+    unknown = [n for n in names if n not in REDUCTIONS]
+    if unknown:
+        raise argparse.ArgumentTypeError(
+            f"{', '.join(unknown)}: no such reduction (known: {', '.join(REDUCTIONS)}, none)"
+        )
+    return names
 
 
 def _seconds(text: str) -> float:

@@ -10,10 +10,10 @@ the names call for, and a verdict for each (``explore --check``, the REPL's ``ch
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
-from checker.engine.explore import UNBOUNDED, Bounds, StateSpace, explore
+from checker.engine.explore import REDUCTIONS, UNBOUNDED, Bounds, StateSpace, explore
 from checker.engine.monitors import Monitor
 from checker.engine.properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
 from checker.engine.scheduling import schedule_monitor
@@ -38,10 +38,12 @@ def explore_system(
     progress: Callable[[StateSpace], None] | None = None,
     keep_edges: bool = False,
     start: Configuration | None = None,
+    reduce: Sequence[str] = REDUCTIONS,
 ) -> tuple[StateSpace, list[Verdict]]:
     """Explore from ``start`` (the initial configuration by default) and decide the
-    properties ``names`` (built-in ones and the spec's invariants)."""
-    model = BigActorSystem(system, start)
+    properties ``names`` (built-in ones and the spec's invariants), with the reductions
+    ``reduce`` where they are sound."""
+    model = BigActorSystem(system, start, eta_as_multiset="eta" in reduce)
     restrict = [m] if (m := schedule_monitor(schedule)) else []
     check: list[Monitor] = [CHECK_MONITORS[n].under(system.readings) for n in names if n in CHECK_MONITORS]
     check += [Lemmas()] if "lemmas" in names else []

@@ -13,6 +13,17 @@ state is the configuration together with the states of the monitors:
   relation: a state is stuck only if no step at all is enabled (Def 3.10);
 * *checking* monitors (feedback, partitioning) report the first step that breaks them.
 
+*Reductions*, each applied where it is sound for what the exploration decides, and
+reported in ``StateSpace.reductions``:
+
+* ``eta`` — η as a multiset: where no monitor reads the order of the pending requests
+  (FCFS does: Def 3.4 is about that order), two configurations that differ only in it
+  are one state.  No rule of Fig 3.13 reads the order — ⟨ctr⟩, ⟨obs⟩, ⟨snd⟩, ⟨mgrt⟩
+  serve any pending request — and neither do the spec's invariants (they count), so
+  such configurations have the same steps, to configurations that again differ only
+  there (a bisimulation): every verdict, every stuck configuration up to that order,
+  and the length of every shortest counterexample are kept.
+
     >>> from specs.language import load_spec
     >>> from semantics.bigactors.executions import BigActorSystem
     >>> space = explore(BigActorSystem(load_spec("paper_examples/ex3_10_grabber.bas")))
@@ -34,6 +45,9 @@ from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, sto
 from checker.engine.monitors import Monitor
 from semantics import budget
 from semantics.transitions import Model, Path
+
+REDUCTIONS = ("eta",)
+"""Every reduction (``--reduce``), each applied where it is sound; all by default."""
 
 
 @dataclass(frozen=True)
@@ -72,6 +86,8 @@ class StateSpace:
     complete: bool = True
     stop: Stop | None = None
     """Why exploration stopped early: a bound, or an interruption."""
+    reductions: tuple[str, ...] = ()
+    """The reductions the exploration applied (see the module's docstring)."""
     elapsed: float = 0.0
 
     @property
@@ -116,6 +132,12 @@ def explore(
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
+    unordered = _eta_as_multiset(ts, monitors)
+    space.reductions = ("eta",) if unordered is not None else ()
+
+    def key_of(c, states: tuple) -> tuple:
+        return (c if unordered is None else unordered(c), states)
+
     started = time.monotonic()
     index: dict[Hashable, int] = {}
 
@@ -140,7 +162,7 @@ def explore(
 
     frontier: deque[int] = deque()
     for c0 in ts.initial_states():
-        s0 = add((c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
+        s0 = add(key_of(c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
         if s0 is not None:
             frontier.append(s0)
     with limits(bounds.timeout, bounds.max_memory_mb):
@@ -154,7 +176,7 @@ def explore(
                     space.stop = space.stop or Stop("max-depth", bounds.max_depth)
                     continue
                 budget.check()
-                c, states = space.keys[s]
+                c, states = space.configurations[s], space.keys[s][1]  # the configuration reached, not its key
                 enabled = 0
                 steps = ts.transitions(c)
                 for t in steps:
@@ -179,7 +201,7 @@ def explore(
                         new_states.append(step.state if step.ok else states[k])
                     space.transitions += 1
                     space.rules[t.label.name] += 1
-                    key = (t.target, tuple(new_states))
+                    key = key_of(t.target, tuple(new_states))
                     target = index.get(key)
                     if target is None:
                         target = add(key, t.target, (s, t), space.depth[s] + 1)
@@ -204,6 +226,14 @@ def explore(
         space.stop = Stop("violated")
     space.elapsed = time.monotonic() - started
     return space
+
+
+def _eta_as_multiset(ts: Model, monitors: Sequence[Monitor]) -> Callable[[Any], Any] | None:
+    """The configuration with η in a canonical order, where that is sound: the model
+    offers it (its rules do not read the order), and no monitor reads it."""
+    if not getattr(ts, "eta_as_multiset", False) or any(m.reads_request_order for m in monitors):
+        return None
+    return ts.without_request_order  # type: ignore[attr-defined]
 
 
 def _stuck_reason(enabled: int, restrict: Sequence[Monitor]) -> str:

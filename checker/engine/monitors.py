@@ -65,6 +65,8 @@ def refused(reason: str) -> MonitorStep:
 
 class Monitor:
     name = "monitor"
+    reads_request_order = False
+    """Whether the monitor reads the order of η (then η is not explored as a multiset)."""
 
     @classmethod
     def under(cls, readings: Readings) -> Monitor:
@@ -92,6 +94,7 @@ class FCFS(Monitor):
     The strict reading is OldestFirst."""
 
     name = "fcfs"
+    reads_request_order = True
 
     @classmethod
     def under(cls, readings: Readings) -> Monitor:
@@ -123,6 +126,7 @@ class OldestFirst(Monitor):
     oldest pending request may be served."""
 
     name = "fcfs"
+    reads_request_order = True
 
     def step(self, system, state, c, t):
         if t.served is None or t.served is c.requests[0]:
@@ -134,6 +138,7 @@ class FCFSPerActor(Monitor):
     """The weaker discipline: each bigActor's requests are served in its request order."""
 
     name = "fcfs-actor"
+    reads_request_order = True
 
     def step(self, system, state, c, t):
         if t.served is None:

@@ -27,9 +27,10 @@ first: then the theorem, as stated, is false for this system.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from checker.engine.explore import Bounds, StateSpace, explore
+from checker.engine.explore import REDUCTIONS, Bounds, StateSpace, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
 from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
 from semantics.bigactors.configuration import Configuration
@@ -106,9 +107,11 @@ def check_theorem(
     progress=None,
     without: frozenset[str] = frozenset(),
     start: Configuration | None = None,
+    reduce: Sequence[str] = REDUCTIONS,
 ) -> TheoremReport:
     """Check ``theorem`` on ``system`` from its c0, or from ``start`` (where a session
-    stands); ``without`` names hypotheses (HYPOTHESES) to leave out."""
+    stands); ``without`` names hypotheses (HYPOTHESES) to leave out; ``reduce``, the
+    reductions to apply where they are sound."""
     bounds = bounds or Bounds()
     if theorem not in THEOREMS:
         raise ValueError(f"unknown theorem {theorem} (known: {', '.join(THEOREMS)})")
@@ -116,7 +119,7 @@ def check_theorem(
     if unknown:
         known = ", ".join(HYPOTHESES[theorem]) or "none"
         raise ValueError(f"Theorem {theorem} has no hypothesis {', '.join(unknown)} (its hypotheses: {known})")
-    ts = BigActorSystem(system, start)
+    ts = BigActorSystem(system, start, eta_as_multiset="eta" in reduce)
     if theorem == "3.1":
         report = _theorem_3_1(system, ts, bounds, order, progress, without)
     elif theorem == "5.4":

@@ -8,7 +8,7 @@ JSON.
     >>> space, found = explore_system(load_spec("paper_examples/ex3_10_grabber.bas"), ["progress"])
     >>> out = io.StringIO()
     >>> print_report(Shown(out), space, found, {"spec": "ex3_10", "semantics": "bigactor"})
-    >>> for line in out.getvalue().splitlines()[3:5]: print(line)
+    >>> for line in out.getvalue().splitlines()[4:6]: print(line)
     progress: violated — no rule applies and the configuration is not terminal (Def 3.10)
       shortest counterexample (4 steps):
 """
@@ -118,6 +118,9 @@ def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
         print(f"  {d}", file=out)
 
 
+REDUCTION_WORDS = {"eta": "η as a multiset (nothing reads its order)"}
+
+
 def statistics(space: StateSpace) -> str:
     rate = space.states / space.elapsed if space.elapsed > 0 else float("inf")
     rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
@@ -125,6 +128,7 @@ def statistics(space: StateSpace) -> str:
         f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
         f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
         f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
+        f"  reductions: {', '.join(REDUCTION_WORDS[r] for r in space.reductions) or 'none'}",
     ]
     if not space.complete:
         lines.append(f"  incomplete: stopped at {stop_text(space.stop)}")
@@ -146,6 +150,7 @@ def report_json(shown: Shown, space: StateSpace, found: list[Verdict], header: d
             "terminal": len(space.terminal),
             "stuck": len(space.stuck),
             "rules": dict(sorted(space.rules.items())),
+            "reductions": list(space.reductions),
             "pruned": dict(sorted(space.pruned.items())),
             "first_cut": dict(sorted(space.first_cut.items())),
         },

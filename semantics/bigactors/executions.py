@@ -16,7 +16,7 @@ from collections.abc import Iterator
 
 from semantics import budget
 from semantics.bigactors.behaviour import Ready
-from semantics.bigactors.configuration import ActorConfiguration, Configuration
+from semantics.bigactors.configuration import ActorConfiguration, Configuration, Request
 from semantics.bigactors.system import Rule, System
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import Label, Path, Refusal, RuleName, StateProperty, Transition
@@ -67,9 +67,12 @@ class BigActorSystem:
     :class:`~semantics.transitions.Model`, from its initial configuration or from
     ``start`` (where a REPL session stands)."""
 
-    def __init__(self, system: System, start: Configuration | None = None) -> None:
+    def __init__(self, system: System, start: Configuration | None = None, *, eta_as_multiset: bool = True) -> None:
         self.system = system
         self.start = start
+        self.eta_as_multiset = eta_as_multiset and not self.reads_request_order
+        """Whether an explorer may key configurations by η as a multiset
+        (without_request_order): asked for, and no rule reads η's order."""
 
     def initial(self) -> Configuration:
         return self.system.initial() if self.start is None else self.start
@@ -85,6 +88,20 @@ class BigActorSystem:
 
     def is_terminal(self, c: Configuration) -> bool:
         return c.is_terminal()
+
+    @property
+    def reads_request_order(self) -> bool:
+        """Whether a rule reads the order of η: none of Fig 3.13 does; Eq 5.6's
+        ⟨rcv_obs⟩ does under the reading ``rcv-obs = oldest`` (a's oldest READY)."""
+        return self.system.readings["rcv-obs"] == "oldest"
+
+    def without_request_order(self, c: Configuration) -> Configuration:
+        """c with η in a canonical order: what the explorer keys a state by when nothing
+        reads that order (see reads_request_order; Def 3.4's FCFS does too)."""
+        if len(c.requests) < 2:
+            return c
+        ordered = tuple(sorted(c.requests, key=Request.key))
+        return c if ordered == c.requests else c.replace(requests=ordered)
 
     def properties(self) -> tuple[StateProperty[Configuration], ...]:
         """The spec's invariants (``invariant NAME = e;``)."""
