@@ -97,7 +97,7 @@ def check_properties(model: Model, space: StateSpace) -> dict[str, Violation]:
         for state in range(space.states):
             preds = incoming.get(state) or [None]
             if any(not _holds(evaluation, prop, state, p) for p in preds):
-                found[prop.name] = Violation(prop.name, state, f"{format_property(prop.expr)} is false here")
+                found[prop.name] = Violation(state, f"{format_property(prop.expr)} is false here")
                 break
     return found
 

@@ -54,8 +54,6 @@ REDUCTIONS = ("eta",)
 class Violation:
     """A step (or a state) that breaks a property, and the execution that reaches it."""
 
-    what: str
-    """The property or monitor."""
     state: int
     """The state reached (for a step: its source)."""
     reason: str
@@ -157,7 +155,7 @@ def explore(
             if name not in space.violations:
                 reason = f(config)
                 if reason is not None:
-                    space.violations[name] = Violation(name, index[key], reason)
+                    space.violations[name] = Violation(index[key], reason)
         return index[key]
 
     frontier: deque[int] = deque()
@@ -197,7 +195,7 @@ def explore(
                     for k, m in enumerate(check, start=len(pruning)):
                         step = m.step(ts.system, states[k], c, t)
                         if not step.ok and m.name not in space.violations:
-                            space.violations[m.name] = Violation(m.name, s, step.reason, t)
+                            space.violations[m.name] = Violation(s, step.reason, t)
                         new_states.append(step.state if step.ok else states[k])
                     space.transitions += 1
                     space.rules[t.label.name] += 1
@@ -215,7 +213,7 @@ def explore(
                     else:
                         space.stuck.append(s)
                         if "progress" in goals and "progress" not in space.violations:
-                            space.violations["progress"] = Violation("progress", s, _stuck_reason(len(steps), restrict))
+                            space.violations["progress"] = Violation(s, _stuck_reason(len(steps), restrict))
                 if progress is not None and len(space.configurations) % 500 == 0:
                     progress(space)
         except STOPPING as e:  # a bound, or Ctrl-C, even in the middle of a step
