@@ -161,3 +161,12 @@ def test_a_full_standard_output_is_a_resource_error():
             timeout=120,
         )
     assert done.returncode == 2 and done.stderr == "bigactor: No space left on device\n"
+
+
+def test_a_theorem_is_bounded_before_its_first_step():
+    """Theorem 3.4 asks for disjoint areas at c0 (Def 3.14): on forty tokens and a rule of
+    three parameters, seconds of work before exploration starts, bounded as well."""
+    status, out, err, _ = run(
+        "explore", str(ROOT / "tests" / "specs" / "forty_tokens.bas"), "--theorem", "3.4", "--timeout", "0.5"
+    )
+    assert status == 3 and "stopped by the time bound of 0.5 s before a result" in err, (out, err)

@@ -46,6 +46,10 @@ from checker.engine.monitors import Monitor
 from semantics import budget
 from semantics.transitions import Model, Path
 
+PROGRESS_EVERY = 500
+"""``progress`` is called each time the states reached pass a multiple of this (a state's
+expansion may add many at once, so not at the multiple itself)."""
+
 REDUCTIONS = ("eta",)
 """Every reduction (``--reduce``), each applied where it is sound; all by default."""
 
@@ -159,12 +163,13 @@ def explore(
         return index[key]
 
     frontier: deque[int] = deque()
-    for c0 in ts.initial_states():
-        s0 = add(key_of(c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
-        if s0 is not None:
-            frontier.append(s0)
+    reported = 0  # the multiple of PROGRESS_EVERY last reported
     with limits(bounds.timeout, bounds.max_memory_mb):
         try:
+            for c0 in ts.initial_states():  # within the bounds: a monitor's start may be costly (areas)
+                s0 = add(key_of(c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
+                if s0 is not None:
+                    frontier.append(s0)
             while frontier:
                 if stop_early and goals and goals <= space.violations.keys():
                     break
@@ -214,7 +219,8 @@ def explore(
                         space.stuck.append(s)
                         if "progress" in goals and "progress" not in space.violations:
                             space.violations["progress"] = Violation(s, _stuck_reason(len(steps), restrict))
-                if progress is not None and len(space.configurations) % 500 == 0:
+                if progress is not None and space.states >= reported + PROGRESS_EVERY:
+                    reported = space.states - space.states % PROGRESS_EVERY
                     progress(space)
         except STOPPING as e:  # a bound, or Ctrl-C, even in the middle of a step
             space.complete = False

@@ -30,6 +30,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from checker.engine.budget import limits
 from checker.engine.explore import REDUCTIONS, Bounds, StateSpace, explore
 from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
 from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
@@ -172,7 +173,10 @@ def _theorem_3_2_to_3_4(
         "partitioning": Partitioning(),
     }
     monitors = [on_executions[h] for h in HYPOTHESES[theorem] if h in on_executions and h not in without]
-    problems = Partitioning().violations_at_start(system, c0) if theorem == "3.4" else []
+    problems = []
+    if theorem == "3.4":
+        with limits(bounds.timeout, bounds.max_memory_mb):  # the areas at c0 may be costly: bounded too
+            problems = Partitioning().violations_at_start(system, c0)
     on_c0 = [
         ("empty-start", "η = μ = ∅ at c0", not c0.requests and not c0.messages),
         ("safe-start", "c0 is safe", is_safe(system, c0)),
