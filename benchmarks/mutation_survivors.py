@@ -5,9 +5,9 @@ Run after ``mutmut run`` (in the directory that holds ``mutants/``)::
     python benchmarks/mutation_survivors.py [--write docs/MUTATION.md]
 
 It reads mutmut's results, shows each survivor's change (``mutmut show``), and pairs it
-with the argument for it in ``benchmarks/mutation_equivalents.json`` (mutant name ↦ why
-no test can tell it from the original).  A survivor without an argument is listed as
-such: the table is then a list of gaps, and the command exits 1."""
+with what ``benchmarks/mutation_equivalents.json`` says of it: under ``"equivalent"``, why
+no test can tell it from the original; under ``"open"``, the input that would kill it (a
+gap in the tests).  The command exits 1 while a survivor is open or not argued."""
 
 from __future__ import annotations
 
@@ -46,7 +46,7 @@ def module_of(name: str) -> str:
     return name.split(".x")[0]
 
 
-def report(status: dict[str, str], arguments: dict[str, str]) -> tuple[str, int]:
+def report(status: dict[str, str], arguments: dict[str, str], open_: dict[str, str], measured: str) -> tuple[str, int]:
     by_module: dict[str, Counter] = {}
     for name, s in status.items():
         by_module.setdefault(module_of(name), Counter())[s] += 1
@@ -56,6 +56,8 @@ def report(status: dict[str, str], arguments: dict[str, str]) -> tuple[str, int]
         "Score = killed (or timed out) / all mutants run; an *equivalent* survivor is a mutant",
         "no test can tell from the original (each argued below).  `mutmut run`, then",
         "`python benchmarks/mutation_survivors.py --write docs/MUTATION.md`.",
+        "",
+        measured,
         "",
         "| module | mutants | killed | survived | argued equivalent | score | score, equivalents left out |",
         "|---|---:|---:|---:|---:|---:|---:|",
@@ -82,7 +84,7 @@ def report(status: dict[str, str], arguments: dict[str, str]) -> tuple[str, int]
         why = arguments.get(name)
         if why is None:
             gaps += 1
-            why = "**not argued: a gap in the tests**"
+            why = f"**open**: {open_[name]}" if name in open_ else "**not argued**"
         lines.append(f"- `{name}` ({status[name]}): {why}")
         lines += [f"  `{line}`" for line in change(name)]
     return "\n".join(lines) + "\n", gaps
@@ -92,13 +94,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--write", metavar="FILE", help="write the report there (else stdout)")
     args = parser.parse_args(argv)
-    arguments = json.loads(ARGUMENTS.read_text(encoding="utf-8")) if ARGUMENTS.exists() else {}
-    text, gaps = report(results(), arguments)
+    said = json.loads(ARGUMENTS.read_text(encoding="utf-8")) if ARGUMENTS.exists() else {}
+    text, gaps = report(results(), said.get("equivalent", {}), said.get("open", {}), said.get("measured", ""))
     if args.write:
         Path(args.write).write_text(text, encoding="utf-8")
     else:
         sys.stdout.write(text)
-    print(f"{gaps} survivors not argued", file=sys.stderr)
+    print(f"{gaps} survivors open or not argued", file=sys.stderr)
     return 1 if gaps else 0
 
 

@@ -343,3 +343,12 @@ def test_pending_and_messages_count_all_of_eta_and_mu(tmp_path):
     assert status == 1
     assert "few: holds" in out
     assert "none: violated — none is false" in out
+
+
+def test_the_time_an_exploration_reports_is_the_time_it_took():
+    import time
+
+    started = time.monotonic()
+    space = explore(BigActorSystem(paper_system("ex3_11_grabbers.bas")))
+    took = time.monotonic() - started
+    assert 0 < space.elapsed <= took
