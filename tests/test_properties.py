@@ -102,3 +102,19 @@ def test_the_lemma_checks_catch_a_step_that_forgets_the_physical_model():
         "Lemma 5.3 fails: after ⟨actuate : CTR(uav, MOVE_HOST_TO(searchArea0))⟩, S′ is not locally consistent "
         "with respect to R′"
     )
+
+
+def test_fcfs_keeps_one_flag_per_pending_request_through_rcv_obs():
+    """Def 3.4's monitor keeps, for each request of η in order, whether a younger one was
+    served.  ⟨rcv_obs⟩ (Eq 5.6) takes a READY out of η without serving it: the flags
+    must follow η there too, in every state of the executions that keep FCFS
+    (tests/specs/two_readies.bas)."""
+    from checker.engine.explore import explore
+    from checker.engine.monitors import FCFS
+    from semantics.bigactors.executions import BigActorSystem
+    from specs.language import load_spec
+
+    spec = load_spec(str(Path(__file__).parent / "specs" / "two_readies.bas"))
+    space = explore(BigActorSystem(spec), hypotheses=[FCFS()])
+    assert space.complete and space.rules["rcv_obs"] > 0 and space.pruned["fcfs"] > 0
+    assert all(len(flags) == len(c.requests) for c, (flags,) in space.keys)

@@ -111,9 +111,13 @@ class FCFS(Monitor):
             if flags[i]:
                 younger = "a younger request was served before it"
                 return refused(f"{t.label} serves {served}, but {younger} (Def 3.4)")
-            flags = (True,) * i + flags[i + 1 :]  # every older one pending is overtaken now
-        added = len(t.target.requests) - len(flags)
-        return MonitorStep(True, flags + (False,) * added)
+            flags = (True,) * i + flags[i:]  # every older one pending is overtaken now
+        # the flags follow η by identity: a request a step removes (served, or a READY
+        # that ⟨rcv_obs⟩ takes, Eq 5.6) loses its flag; one it adds starts unflagged.  (Past
+        # a violation it checks, the explorer goes on with the state before it, which need
+        # not match c: the verdict is given, so only the first len(c.requests) are read.)
+        was = {id(r): f for r, f in zip(c.requests, flags, strict=False)}
+        return MonitorStep(True, tuple(was.get(id(r), False) for r in t.target.requests))
 
     def describe(self, state) -> str:
         if not any(state):
