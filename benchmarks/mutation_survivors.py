@@ -21,6 +21,8 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ARGUMENTS = HERE / "mutation_equivalents.json"
 KILLED = {"killed", "timeout"}
+UNRUN = {"not checked"}
+"""Mutants no run reached: left out of the score, counted apart."""
 MUTMUT = str(Path(sys.executable).with_name("mutmut"))
 """mutmut, from the environment this script runs in."""
 
@@ -53,31 +55,30 @@ def report(status: dict[str, str], arguments: dict[str, str], open_: dict[str, s
     lines = [
         "# Mutation score of the checking layer",
         "",
-        "Score = killed (or timed out) / all mutants run; an *equivalent* survivor is a mutant",
-        "no test can tell from the original (each argued below).  `mutmut run`, then",
-        "`python benchmarks/mutation_survivors.py --write docs/MUTATION.md`.",
+        "Score = killed (or timed out) / mutants run; an *equivalent* survivor is a mutant no",
+        "test can tell from the original (each argued below); *not run*: no run reached it.",
+        "`mutmut run`, then `python benchmarks/mutation_survivors.py --write docs/MUTATION.md`.",
         "",
         measured,
         "",
-        "| module | mutants | killed | survived | argued equivalent | score | score, equivalents left out |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| module | mutants | not run | killed | survived | argued equivalent | score | score, equivalents left out |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    survivors = sorted(n for n, s in status.items() if s not in KILLED)
+    survivors = sorted(n for n, s in status.items() if s not in KILLED | UNRUN)
     argued = [n for n in survivors if n in arguments]
-    for module, counts in sorted(by_module.items()):
+
+    def row(name: str, counts: Counter, equivalent: int) -> str:
         killed = sum(counts[s] for s in KILLED)
-        total = sum(counts.values())
-        equivalent = sum(1 for n in argued if module_of(n) == module)
-        lines.append(
-            f"| {module} | {total} | {killed} | {total - killed} | {equivalent} | {100 * killed / total:.1f} % "
-            f"| {100 * killed / (total - equivalent):.1f} % |"
+        unrun = sum(counts[s] for s in UNRUN)
+        run = sum(counts.values()) - unrun
+        return (
+            f"| {name} | {sum(counts.values())} | {unrun} | {killed} | {run - killed} | {equivalent} "
+            f"| {100 * killed / run:.1f} % | {100 * killed / (run - equivalent):.1f} % |"
         )
-    total = len(status)
-    killed = sum(1 for s in status.values() if s in KILLED)
-    lines.append(
-        f"| all | {total} | {killed} | {total - killed} | {len(argued)} | {100 * killed / total:.1f} % "
-        f"| {100 * killed / (total - len(argued)):.1f} % |"
-    )
+
+    for module, counts in sorted(by_module.items()):
+        lines.append(row(module, counts, sum(1 for n in argued if module_of(n) == module)))
+    lines.append(row("all", sum(by_module.values(), Counter()), len(argued)))
     lines += ["", "## The survivors", ""]
     gaps = 0
     for name in survivors:
