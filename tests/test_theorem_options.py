@@ -13,9 +13,26 @@ from checker.engine.budget import Stop
 from checker.engine.explore import Bounds
 from checker.engine.theorems import check_theorem
 from conftest import PAPER
-from specs.language import load_spec
+from specs.language import load_spec, read_spec
 
 SPECS = Path(__file__).resolve().parent / "specs"
+THIRD_OBSERVER = """
+bigactor a3 hosted_at srv {
+  loop {
+    observe(HOST); ready(h3);
+    observe(PARENT(HOST)); ready(p3);
+  }
+}
+"""
+"""Added to Example 3.9 (ex3_9_backchannel.bas): a third bigActor at the server that only
+observes, for ever — more than 500 states under the hypotheses of Theorems 3.1–3.4."""
+
+
+def system_named(spec: str):
+    if spec == "three_observers":
+        text = (PAPER / "ex3_9_backchannel.bas").read_text(encoding="utf-8") + THIRD_OBSERVER
+        return read_spec(text, "three_observers.bas", base=PAPER)
+    return load_spec(str(SPECS / spec))
 
 
 def test_theorem_3_1_is_explored_in_the_order_asked():
@@ -91,8 +108,8 @@ def test_a_violation_of_theorem_3_2_is_its_conclusion_first():
 @pytest.mark.parametrize(
     "theorem, spec, verdict",
     [
-        ("3.1", "three_observers.bas", "unknown"),
-        ("3.3", "three_observers.bas", "unknown"),
+        ("3.1", "three_observers", "unknown"),
+        ("3.3", "three_observers", "unknown"),
         ("5.3", "three_uavs.bas", "holds"),  # a search: every trajectory was found before the 500th state
         ("5.4", "three_uavs.bas", "unknown"),
     ],
@@ -106,6 +123,6 @@ def test_a_theorem_reports_its_progress_and_stops_when_interrupted_there(theorem
         calls.append(space.states)
         raise KeyboardInterrupt
 
-    report = check_theorem(theorem, load_spec(str(SPECS / spec)), Bounds(max_states=600), progress=progress)
+    report = check_theorem(theorem, system_named(spec), Bounds(max_states=600), progress=progress)
     assert len(calls) == 1 and 500 <= calls[0] < 600
     assert report.verdict == verdict and report.space.stop == Stop("interrupted") and report.space.states >= 500
