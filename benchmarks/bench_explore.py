@@ -7,7 +7,10 @@
 each also written for Maude (the PyPI ``maude`` package) and explored with Maude's
 ``search`` in the same run, as the peer.  Both count the same states: the Maude
 modules encode exactly these systems (for the grabbers: program counters, hosts, η as a
-list, token places), so the counts check each other.
+list, token places), so the counts check each other.  Then the grabbers once more with
+the reductions ``explore`` applies by default (η as a multiset, partial order): their
+states and time beside the whole space's and Maude's full ``search`` — the same stuck
+configurations, so the same verdict.
 
     pip install maude       # the peer (optional: without it only ours is timed)
     python benchmarks/bench_explore.py
@@ -64,10 +67,13 @@ from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigraphs.bgm import read_model
 from specs.language import read_spec
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-kind, text = {kind!r}, {text!r}
-ts = BigActorSystem(read_spec(text, "bench.bas")) if kind == "bas" else ReactiveSystem(read_model(text, "bench.bgm"))
+kind, text, reduced = {kind!r}, {text!r}, {reduced!r}
+if kind == "bas":
+    ts = BigActorSystem(read_spec(text, "bench.bas"), eta_as_multiset=reduced)
+else:
+    ts = ReactiveSystem(read_model(text, "bench.bgm"))
 start = time.perf_counter()
-space = explore(ts)
+space = explore(ts, partial_order=reduced)
 seconds = time.perf_counter() - start
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 states, traced = space.states, None
@@ -75,7 +81,7 @@ if states <= {traced_up_to}:
     # the memory the explored space keeps, exactly: a second, untimed exploration traced
     del space
     tracemalloc.start()
-    again = explore(ts)
+    again = explore(ts, partial_order=reduced)
     traced = tracemalloc.get_traced_memory()[0]
     tracemalloc.stop()
     assert again.states == states
@@ -87,8 +93,10 @@ TRACED_UP_TO = 25_000
 measure what they keep; larger ones are measured by the growth of the peak resident set."""
 
 
-def ours(kind: str, text: str) -> dict:
-    code = OURS.format(root=str(ROOT), kind=kind, text=text, traced_up_to=TRACED_UP_TO)
+def ours(kind: str, text: str, reduced: bool = False) -> dict:
+    """Our exploration in a fresh process: the whole space, or (``reduced``) with η as a
+    multiset and the partial-order reduction, as ``explore`` runs by default."""
+    code = OURS.format(root=str(ROOT), kind=kind, text=text, traced_up_to=TRACED_UP_TO, reduced=reduced)
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return json.loads(done.stdout)
 
@@ -173,9 +181,22 @@ def row(name, our, peer) -> str:
     )
 
 
+def reduced_row(name: str, full: dict, reduced: dict, peer: dict | None) -> str:
+    """The same system explored with the reductions: its states and time beside the
+    whole space's and the peer's full search."""
+    if peer is None:
+        return f"| {name} | {full['states']} | {reduced['states']} | {reduced['seconds']:.2f} s | – | – |"
+    ratio = reduced["seconds"] / peer["seconds"] if peer["seconds"] else float("inf")
+    return (
+        f"| {name} | {full['states']} | {reduced['states']} | {reduced['seconds']:.2f} s | "
+        f"{peer['seconds']:.3f} s | {ratio:.2f} |"
+    )
+
+
 def main() -> None:
     print("| system | states | ours: states/s | ours: bytes/state | Maude: states/s | ours ÷ Maude (time) | times |")
     print("|---|---:|---:|---:|---:|---:|---|")
+    grabbers = {}
     for n, m in [(2, 2), (2, 3), (3, 3), (3, 4), (4, 4)]:
         our = ours("bas", grabbers_spec(n, m))
         actors = " ".join(f"a({i}, 0)" for i in range(n))
@@ -184,12 +205,20 @@ def main() -> None:
         peer = maude_count(
             MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >", extra=f"  eq M = {m} ."
         )
+        grabbers[(n, m)] = (our, ours("bas", grabbers_spec(n, m), reduced=True), peer)
         print(row(f"grabbers N={n} M={m}", our, peer))
     for n in [3, 4, 5, 6, 7, 8, 9]:
         our = ours("bgm", dining_model(n))
         soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
         peer = maude_count(MAUDE_DINING, "DINING", soup)
         print(row(f"dining N={n}", our, peer))
+    print()
+    print(
+        "| system | states, whole | states, reduced | ours, reduced | Maude, whole (`search`) | ours reduced ÷ Maude |"
+    )
+    print("|---|---:|---:|---:|---:|---:|")
+    for (n, m), (full, reduced, peer) in grabbers.items():
+        print(reduced_row(f"grabbers N={n} M={m}", full, reduced, peer))
 
 
 if __name__ == "__main__":

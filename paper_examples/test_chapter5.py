@@ -14,6 +14,7 @@ from semantics.bigactors.executions import explain, successors
 from semantics.errors import SourceError
 from semantics.logical_space.physical import EnvironmentEvent
 from semantics.logical_space.spatial import logical_relations
+from semantics.transitions import StateProperty
 from specs.language import read_spec
 
 FIG_5_5 = [
@@ -323,7 +324,7 @@ def test_theorem_5_4_holds_under_its_hypotheses_and_they_matter():
     # and the hypothesis matters: without it, the request pending when the area goes is stuck too
     space = explore(
         BigActorSystem(obtrusive),
-        state_checks=[("actuatable", actuatable(obtrusive))],
+        state_checks=[StateProperty("actuatable", actuatable(obtrusive))],
         goals=frozenset({"actuatable"}),
         stop_early=False,
     )

@@ -245,11 +245,15 @@ class Path(Sequence[Transition[S]]):
 
 @dataclass(frozen=True)
 class StateProperty(Generic[S]):
-    """A property a model's source states of its states: ``check(state)`` is None where
-    it holds, else the reason it does not."""
+    """A property of a model's states (a spec's invariants): ``check(state)`` is None
+    where it holds, else the reason it does not."""
 
     name: str
     check: Callable[[S], str | None]
+    sees: Callable[[Transition[S]], bool] = field(default=lambda t: True, compare=False)
+    """Whether a step may change the property's value (its footprint writes what the
+    property reads): a step it does not see is invisible to it, which is what the
+    partial-order reduction asks (by default it sees every step)."""
 
 
 class Model(Protocol[S]):

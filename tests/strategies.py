@@ -91,14 +91,23 @@ TOKENS_MODEL = "../paper_examples/fig3_20_tokens.bgm"
 @st.composite
 def statements(draw, actors: list[str], tokens: list[str], depth: int = 0) -> list[str]:
     """A short program: observations and the readies that take them, grabs of tokens
-    that may or may not be there, sends between the bigActors, assignments, a ``new``."""
+    that may or may not be there, sends between the bigActors, assignments, a ``new``,
+    and a choice on what an observation showed."""
     count = draw(st.integers(0, 3 if depth == 0 else 2))
     program: list[str] = []
     for _ in range(count):
-        kinds = ["observe", "grab", "send", "ready", "assign", "new"] if depth == 0 else ["grab", "send", "assign"]
-        kind = draw(st.sampled_from(kinds))
+        kinds = ["observe", "grab", "send", "ready", "assign", "new", "branch"]
+        kind = draw(st.sampled_from(kinds if depth == 0 else ["grab", "send", "assign"]))
         if kind == "observe":
             program += ["observe(CHILDREN(PARENT(HOST)));", "ready(seen);"]
+        elif kind == "branch":
+            token = draw(st.sampled_from([*tokens, "tx"]))
+            then, otherwise = (" ".join(draw(statements(actors, tokens, depth + 1))) for _ in range(2))
+            program += [
+                "observe(CHILDREN(PARENT(HOST)));",
+                "ready(seen);",
+                f"if contains(seen, {token}) {{ {then} }} else {{ {otherwise} }}",
+            ]
         elif kind == "grab":
             program.append(f"control(GRAB({draw(st.sampled_from([*tokens, 'tx']))}));")
         elif kind == "send":
@@ -116,7 +125,8 @@ def statements(draw, actors: list[str], tokens: list[str], depth: int = 0) -> li
 def bigactor_specs(draw) -> str:
     """The text of a BigActor spec (read it with ``base`` = the tests directory): one or
     two bigActors in bags of one room with up to two tokens, each running a program of
-    :func:`statements` — no loop, so every execution is finite."""
+    :func:`statements` — no loop, so every execution is finite — and up to two of the
+    INVARIANTS."""
     bags = draw(st.integers(1, 2))
     tokens = [f"t{k}" for k in range(draw(st.integers(0, 2)))]
     actors = [f"a{k}" for k in range(bags)]
@@ -131,4 +141,17 @@ def bigactor_specs(draw) -> str:
     for k, a in enumerate(actors):
         body = " ".join(draw(statements(actors, tokens)))
         lines.append(f"bigactor {a} hosted_at bag{k} {{ {body} }}")
+    for k, invariant in enumerate(draw(st.lists(st.sampled_from(INVARIANTS), max_size=2, unique=True))):
+        lines.append(f"invariant i{k} = {invariant};")
     return "\n".join(lines) + "\n"
+
+
+INVARIANTS = [
+    "pending() < 2",
+    "messages(a0) < 2",
+    "!alive(a0) || host(a0) == bag0",
+    'size(nodes(observe(room, "CHILDREN(HOST)"))) > 1',
+    "terminal() || pending() + messages() >= 0",
+    '!alive(a0) || env(a0, "n") != 3',
+]
+"""Invariants over each part of the configuration (η, μ, α, host, B, Def 3.9)."""

@@ -201,6 +201,7 @@ def test_explore_json_report_and_exit_status():
         "stuck",
         "rules",
         "reductions",
+        "expanded_by_one_step",
         "pruned",
         "first_cut",
     }
@@ -222,7 +223,10 @@ def test_explore_writes_the_counterexample_and_the_state_graph(tmp_path):
         "ctr",
     ]
     text = dot.read_text()
-    assert text.startswith("digraph states {") and text.count("->") == 8 and "color=red, penwidth=2" in text
+    assert text.startswith("digraph states {") and text.count("->") == 6 and "color=red, penwidth=2" in text
+    # the partial-order reduction took one ⟨req⟩ alone at c0; the whole graph has 8 edges
+    run("explore", "paper_examples/ex3_10_grabber.bas", "--reduce", "none", "--dot", str(dot))
+    assert dot.read_text().count("->") == 8
 
 
 def test_explore_a_bigmc_model_with_its_properties():

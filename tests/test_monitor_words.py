@@ -4,8 +4,10 @@ user reads to see why an execution is or is not within a hypothesis."""
 
 from __future__ import annotations
 
-from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Partitioning, _Feedback
+from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Partitioning, _Observed
 from checker.engine.spatial_properties import PartitioningControl
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.signature import Signature
 
 
 def test_fcfs_counts_the_overtaken_requests():
@@ -23,7 +25,8 @@ def test_atomic_read_write_names_each_open_window_and_whether_another_acted_in_i
 def test_feedback_says_of_each_bigactor_whether_it_may_request():
     monitor = Feedback(on_observation=True)
     assert monitor.describe(frozenset()) == "nobody has observed yet"
-    state = frozenset({("b", _Feedback(True, False)), ("a", _Feedback(False, True))})
+    observed = _Observed(frozenset(), Bigraph(Signature([]), controls={}, parent={}), None)
+    state = frozenset({("b", None), ("a", observed)})
     assert monitor.describe(state) == "a observed since its last request; b must observe before it requests"
 
 

@@ -118,3 +118,22 @@ def test_fcfs_keeps_one_flag_per_pending_request_through_rcv_obs():
     space = explore(BigActorSystem(spec), hypotheses=[FCFS()])
     assert space.complete and space.rules["rcv_obs"] > 0 and space.pruned["fcfs"] > 0
     assert all(len(flags) == len(c.requests) for c, (flags,) in space.keys)
+
+
+def test_the_back_channel_condition_says_when_a_search_was_bounded(monkeypatch):
+    """Thm 3.1's hypothesis, Â_a ∩ Ô_a′ = ∅ (Defs 3.6, 3.8), is decided on the bigraphs
+    the rules reach, found up to a bound.  a's ADD makes a new bigraph every time, so a's
+    search is cut at the bound (cut here at 50, not 10,000, to keep the test short); b's
+    rules reach nothing new.  A line is bounded when either search it reads was:
+    Â(a) for (a, b), Ô(a) for (b, a)."""
+    from functools import partial
+
+    import checker.engine.properties as properties
+    from semantics.bigactors import areas
+
+    monkeypatch.setattr(properties, "reachable_influence", partial(areas.reachable_influence, limit=50))
+    monkeypatch.setattr(properties, "reachable_observation", partial(areas.reachable_observation, limit=50))
+    assert properties.backchannel_condition(system("endless_add.bas")) == [
+        "Â(a) ∩ Ô(b) = ∅: a cannot back-channel to b (search bounded)",
+        "Â(b) ∩ Ô(a) = ∅: b cannot back-channel to a (search bounded)",
+    ]

@@ -29,7 +29,15 @@ from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.properties import Verdict, backchannel_condition
 from checker.engine.theorems import check_theorem
 from checker.loading import UserError, load_model, load_system, write_text
-from checker.reports.exploration import Shown, exit_status, print_report, readings_text, report_json, statistics
+from checker.reports.exploration import (
+    Shown,
+    counterexample_words,
+    exit_status,
+    print_report,
+    readings_text,
+    report_json,
+    statistics,
+)
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.system import System
@@ -259,7 +267,7 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
             from checker.pictures.trace_page import trace_page
 
             v = violated[0]
-            note = f"The shortest counterexample to {v.name}: {v.reason}."
+            note = f"The {counterexample_words(space, v, args.dfs)} to {v.name}: {v.reason}."
             write_text(path, trace_page(f"{system.name}: {v.name} violated", v.counterexample, note))
 
 

@@ -237,7 +237,8 @@ def _parser() -> argparse.ArgumentParser:
         default=REDUCTIONS,
         metavar="LIST",
         help="the reductions to apply where they are sound, or none (default: all, "
-        f"{', '.join(REDUCTIONS)}): eta explores η as a multiset when nothing reads its order",
+        f"{', '.join(REDUCTIONS)}): eta explores η as a multiset when nothing reads its order; por expands a "
+        "state by one step of a bigActor's own (⟨fun⟩, ⟨req⟩) when nothing checked sees it",
     )
     bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")

@@ -11,7 +11,6 @@ the names call for, and a verdict for each (``explore --check``, the REPL's ``ch
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
 
 from checker.engine.explore import REDUCTIONS, UNBOUNDED, Bounds, StateSpace, explore
 from checker.engine.monitors import Monitor
@@ -22,6 +21,7 @@ from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem
 from semantics.bigactors.system import System
 from semantics.logical_space.system import SpatialSystem
+from semantics.transitions import StateProperty
 
 
 class UnknownProperty(ValueError):
@@ -47,12 +47,11 @@ def explore_system(
     restrict = [m] if (m := schedule_monitor(schedule)) else []
     check: list[Monitor] = [CHECK_MONITORS[n].under(system.readings) for n in names if n in CHECK_MONITORS]
     check += [Lemmas()] if "lemmas" in names else []
-    state_checks: list[tuple[str, Callable[[Any], str | None]]] = [
-        (p.name, p.check) for p in model.properties() if p.name in names
-    ]
-    state_checks += [("consistency", consistency)] if "consistency" in names else []
+    state_checks: list[StateProperty] = [p for p in model.properties() if p.name in names]
+    state_checks += [StateProperty("consistency", consistency)] if "consistency" in names else []
     if isinstance(system, SpatialSystem):
-        state_checks += [(n, f(system)) for n, f in (("thm5.1", theorem_5_1), ("thm5.2", theorem_5_2)) if n in names]
+        theorems = (("thm5.1", theorem_5_1), ("thm5.2", theorem_5_2))
+        state_checks += [StateProperty(n, f(system)) for n, f in theorems if n in names]
     space = explore(
         model,
         restrict=restrict,
@@ -63,6 +62,7 @@ def explore_system(
         keep_edges=keep_edges or "terminates" in names,
         progress=progress,
         goals=frozenset(n for n in names if n != "terminates"),
+        partial_order="por" in reduce,
     )
     found = verdicts(space, names)
     extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}

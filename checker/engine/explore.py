@@ -23,6 +23,11 @@ reported in ``StateSpace.reductions``:
   such configurations have the same steps, to configurations that again differ only
   there (a bisimulation): every verdict, every stuck configuration up to that order,
   and the length of every shortest counterexample are kept.
+* ``por`` — partial-order reduction (checker.engine.partial_order): a state is expanded
+  by one step alone where that step is a bigActor's own and nothing checked sees it.
+  Every verdict and every stuck configuration are kept; a counterexample to a monitor
+  or an invariant is the shortest among the executions explored, which may be longer
+  than the shortest of all.
 
     >>> from specs.language import load_spec
     >>> from semantics.bigactors.executions import BigActorSystem
@@ -43,14 +48,15 @@ from typing import Any
 
 from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
 from checker.engine.monitors import Monitor
+from checker.engine.partial_order import AmpleSets
 from semantics import budget
-from semantics.transitions import Model, Path
+from semantics.transitions import Model, Path, StateProperty
 
 PROGRESS_EVERY = 500
 """``progress`` is called each time the states reached pass a multiple of this (a state's
 expansion may add many at once, so not at the multiple itself)."""
 
-REDUCTIONS = ("eta",)
+REDUCTIONS = ("eta", "por")
 """Every reduction (``--reduce``), each applied where it is sound; all by default."""
 
 
@@ -90,6 +96,8 @@ class StateSpace:
     """Why exploration stopped early: a bound, or an interruption."""
     reductions: tuple[str, ...] = ()
     """The reductions the exploration applied (see the module's docstring)."""
+    reduced: int = 0
+    """How many states the partial-order reduction expanded by one step alone."""
     elapsed: float = 0.0
 
     @property
@@ -115,27 +123,31 @@ def explore(
     restrict: list[Monitor] = (),
     hypotheses: list[Monitor] = (),
     check: list[Monitor] = (),
-    state_checks: list[tuple[str, Callable[[Any], str | None]]] = (),
+    state_checks: Sequence[StateProperty] = (),
     order: str = "bfs",
     bounds: Bounds = UNBOUNDED,
     keep_edges: bool = False,
     progress: Callable[[StateSpace], None] | None = None,
     goals: frozenset[str] = frozenset(),
     stop_early: bool = True,
+    partial_order: bool = False,
 ) -> StateSpace:
     """Explore every state ``ts`` can reach under the restricting monitors.
 
-    ``state_checks`` are ``(name, f)`` with ``f(state)`` a reason when the state breaks
-    the property.  A stuck state (no step allowed, not terminal) is recorded in
+    ``state_checks`` are properties of states, each checked at every state reached.  A stuck state (no step allowed, not terminal) is recorded in
     ``stuck``, and, if ``"progress"`` is a goal, as a violation of progress.  When every
     goal has a violation, there is nothing more to learn and exploration stops (unless
-    ``stop_early`` is false: then every stuck state is found).  Ctrl-C
-    stops cleanly: the space says ``stop = "interrupted"``."""
+    ``stop_early`` is false: then every stuck state is found).  ``partial_order``: expand
+    by one step where checker.engine.partial_order allows.  Ctrl-C stops cleanly: the
+    space says ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
     unordered = _eta_as_multiset(ts, monitors)
-    space.reductions = ("eta",) if unordered is not None else ()
+    ample = AmpleSets(ts, monitors, state_checks) if partial_order else None
+    if ample is not None and not ample.applies:
+        ample = None
+    space.reductions = ("eta",) * (unordered is not None)
 
     def key_of(c, states: tuple) -> tuple:
         return (c if unordered is None else unordered(c), states)
@@ -155,11 +167,11 @@ def explore(
         space.configurations.append(config)
         space.parent.append(parent)
         space.depth.append(depth)
-        for name, f in state_checks:
-            if name not in space.violations:
-                reason = f(config)
+        for p in state_checks:
+            if p.name not in space.violations:
+                reason = p.check(config)
                 if reason is not None:
-                    space.violations[name] = Violation(index[key], reason)
+                    space.violations[p.name] = Violation(index[key], reason)
         return index[key]
 
     frontier: deque[int] = deque()
@@ -180,9 +192,16 @@ def explore(
                     continue
                 budget.check()
                 c, states = space.configurations[s], space.keys[s][1]  # the configuration reached, not its key
+                states_before = space.states
                 enabled = 0
                 steps = ts.transitions(c)
-                for t in steps:
+                alone = ample.step(c, steps) if ample is not None else None
+                if alone is not None:  # C3: it alone, if it leads somewhere new
+                    steps = [alone, *(t for t in steps if t is not alone)]
+                for n, t in enumerate(steps):
+                    if n == 1 and alone is not None and space.states > states_before:
+                        space.reduced += 1
+                        break
                     new_states = []
                     broken = None
                     for k, m in enumerate(pruning):
@@ -225,6 +244,8 @@ def explore(
         except STOPPING as e:  # a bound, or Ctrl-C, even in the middle of a step
             space.complete = False
             space.stop = stop_of(e)
+    if space.reduced:  # it applied where it took a step alone somewhere
+        space.reductions += ("por",)
     if frontier and space.stop is None:
         space.complete = False
         space.stop = Stop("violated")

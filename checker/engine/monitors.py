@@ -84,8 +84,25 @@ class Monitor:
         keeps none: its verdict depends on the configuration only)."""
         return ""
 
+    def sees(self, c: Configuration, t: Transition) -> bool:
+        """Whether the step t from c is visible to the monitor: it may change the
+        monitor's state, or what the monitor reads of the configuration to judge other
+        steps.  A step the monitor does not see it must accept, keeping its state (the
+        partial-order reduction takes such a step alone).  By default every step."""
+        return True
 
-class FCFS(Monitor):
+
+class _OnRequests(Monitor):
+    """A discipline on the order in which η is served: it sees every step that serves a
+    request or adds one, and nothing else (⟨fun⟩ touches neither)."""
+
+    reads_request_order = True
+
+    def sees(self, c, t):
+        return t.served is not None or bool(t.footprint.writes.requests)
+
+
+class FCFS(_OnRequests):
     """Def 3.4, ``λi ≺t λj ⇒ schd(λi) ≺t schd(λj)``: requests are served in the order
     they are requested.  As written (the default reading ``fcfs = literal``) only pairs
     of requests that are both served are constrained: serving a request that a younger
@@ -94,7 +111,6 @@ class FCFS(Monitor):
     The strict reading is OldestFirst."""
 
     name = "fcfs"
-    reads_request_order = True
 
     @classmethod
     def under(cls, readings: Readings) -> Monitor:
@@ -125,12 +141,11 @@ class FCFS(Monitor):
         return f"pending requests overtaken, which may not be served: {sum(state)}"
 
 
-class OldestFirst(Monitor):
+class OldestFirst(_OnRequests):
     """Def 3.4 read strictly (``fcfs = strict``, and the ``fcfs`` schedule): only the
     oldest pending request may be served."""
 
     name = "fcfs"
-    reads_request_order = True
 
     def step(self, system, state, c, t):
         if t.served is None or t.served is c.requests[0]:
@@ -138,11 +153,10 @@ class OldestFirst(Monitor):
         return refused(f"{t.label} serves {t.served} before the older {c.requests[0]} (Def 3.4)")
 
 
-class FCFSPerActor(Monitor):
+class FCFSPerActor(_OnRequests):
     """The weaker discipline: each bigActor's requests are served in its request order."""
 
     name = "fcfs-actor"
-    reads_request_order = True
 
     def step(self, system, state, c, t):
         if t.served is None:
@@ -188,6 +202,9 @@ class AtomicReadWrite(Monitor):
         still = reading - {a}  # a's window, if open, closes; a acted in everyone else's
         return MonitorStep(True, (still, still))
 
+    def sees(self, c, t):
+        return t.rule is RuleName.OBS or t.rule in ACTING
+
     def describe(self, state) -> str:
         reading, acted_in = state
         if not reading:
@@ -226,17 +243,23 @@ class SingleActor(Monitor):
             return refused(f"{t.label} leaves α = {{{', '.join(names)}}}, not {{{', '.join(sorted(state))}}} (Thm 3.2)")
         return MonitorStep(True, state)
 
+    def sees(self, c, t):
+        # it judges α after each step: a step that changes who is alive, or any step
+        # once more than one is
+        return len(t.target.actors) > 1 or {a for a, _ in c.actors} != {a for a, _ in t.target.actors}
+
 
 @dataclass(frozen=True)
-class _Feedback:
-    requested: bool
-    observed: bool
-    seen: frozenset[str] = frozenset()
-    """The nodes of the last observation."""
-    then: Bigraph | None = None
-    """The bigraph when the last observation was served."""
-    observation: Bigraph | None = None
-    """The last observation B_obs itself (None for HOSTED_AT's list of bigActors)."""
+class _Observed:
+    """A bigActor's last observation, while it has made no request since: all that (3)
+    reads of it."""
+
+    seen: frozenset[str]
+    """The nodes of the observation."""
+    then: Bigraph
+    """The bigraph when the observation was served."""
+    observation: Bigraph | None
+    """B_obs itself (None for HOSTED_AT's list of bigActors)."""
 
 
 class Feedback(Monitor):
@@ -264,44 +287,51 @@ class Feedback(Monitor):
         return frozenset()
 
     def step(self, system, state, c, t):
+        # a ↦ its last observation (_Observed), or None once it has requested since:
+        # nothing else is read, so nothing else is kept (a has requested iff a ↦ None)
         table = dict(state)
         rule, a = t.label.rule, t.label.actor
-        mine = table.get(a, _Feedback(False, False))
         if rule is RuleName.OBS:
             value = t.message.value
             bigraph = value if isinstance(value, Bigraph) else None
             seen = frozenset(bigraph.nodes) if bigraph is not None else frozenset()
-            table[a] = _Feedback(mine.requested, True, seen, c.bigraph, bigraph)
+            table[a] = _Observed(seen, c.bigraph, bigraph)
             return MonitorStep(True, frozenset(table.items()))
         if rule is not RuleName.REQ or not isinstance(c.actor(a).next, (ControlCommand, Migrate, Send)):
             return MonitorStep(True, state)
         command = c.actor(a).next
-        if not mine.observed:
+        last = table.get(a)
+        if last is None:
             which = (
                 "(2) no ⟨obs⟩ of it since its previous request"
-                if mine.requested
+                if a in table
                 else "(1) no ⟨obs⟩ of it before its first request"
             )
             return refused(f"{a} is not feedback: {t.label} with {which} (Def 3.12)")
-        reason = _not_executable(system, c, a, command, mine, self.on_observation)
+        reason = _not_executable(system, c, a, command, last, self.on_observation)
         if reason:
             return refused(
                 f"{a} is not feedback: (3) {command} is not executable on its last observation — {reason} (Def 3.12)",
             )
-        table[a] = _Feedback(True, False, mine.seen, mine.then, mine.observation)
+        table[a] = None
         return MonitorStep(True, frozenset(table.items()))
+
+    def sees(self, c, t):
+        # ⟨fun⟩ changes none of what (1)–(3) read: the observations, the requests, the
+        # hosts, the bigraph (the probe reads α only for who is alive)
+        return t.rule is not RuleName.FUN
 
     def describe(self, state) -> str:
         if not state:
             return "nobody has observed yet"
         return "; ".join(
-            f"{a} {'observed since its last request' if f.observed else 'must observe before it requests'}"
-            for a, f in sorted(state)
+            f"{a} {'must observe before it requests' if last is None else 'observed since its last request'}"
+            for a, last in sorted(state, key=lambda item: item[0])
         )
 
 
 def _not_executable(
-    system: System, c: Configuration, a: str, command, last: _Feedback, on_observation: bool
+    system: System, c: Configuration, a: str, command, last: _Observed, on_observation: bool
 ) -> str | None:
     """None if the request can be served on the last observation (see Feedback); else why."""
     try:
@@ -311,7 +341,6 @@ def _not_executable(
     if on_observation:
         world = ground(last.observation) if last.observation is not None else empty_observation(c.bigraph)
     else:
-        assert last.then is not None, "an observation was served, in the bigraph of that moment"
         world = last.then
     probe = Configuration.make(c.alpha, dict(c.hosts), (), (request,), world)
     served = [s for s in successors(system, probe) if s.served is not None]

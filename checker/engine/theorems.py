@@ -38,7 +38,7 @@ from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
 from semantics.logical_space.system import SpatialSystem
-from semantics.transitions import RuleName
+from semantics.transitions import RuleName, StateProperty
 
 THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
 HYPOTHESES: dict[str, tuple[str, ...]] = {
@@ -128,7 +128,7 @@ def check_theorem(
     elif theorem == "5.3":
         report = _theorem_5_3(system, ts, bounds, order, progress)
     else:
-        report = _theorem_3_2_to_3_4(theorem, system, ts, bounds, order, progress, without)
+        report = _theorem_3_2_to_3_4(theorem, system, ts, bounds, order, progress, without, "por" in reduce)
     report.dropped = tuple(h for h in HYPOTHESES[theorem] if h in without)
     report.start = ts.initial()
     return report
@@ -160,7 +160,14 @@ def _theorem_3_1(system: System, ts, bounds: Bounds, order: str, progress, witho
 
 
 def _theorem_3_2_to_3_4(
-    theorem: str, system: System, ts, bounds: Bounds, order: str, progress, without: frozenset[str]
+    theorem: str,
+    system: System,
+    ts,
+    bounds: Bounds,
+    order: str,
+    progress,
+    without: frozenset[str],
+    partial_order: bool,
 ) -> TheoremReport:
     readings = system.readings
     c0 = ts.initial()
@@ -193,6 +200,7 @@ def _theorem_3_2_to_3_4(
         progress=progress,
         goals=frozenset({"progress"}),
         stop_early=False,
+        partial_order=partial_order,  # it keeps every stuck configuration
     )
     (conclusion,) = verdicts(space, ["progress"])
     # with every step of c0 cut, no execution but c0 itself is within the hypotheses; a
@@ -269,7 +277,7 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress, witho
     space = explore(
         ts,
         hypotheses=monitors,
-        state_checks=[("actuatable", actuatable(system))],
+        state_checks=[StateProperty("actuatable", actuatable(system))],
         order=order,
         bounds=bounds,
         progress=progress,

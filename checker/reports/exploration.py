@@ -97,11 +97,22 @@ def exit_status(space: StateSpace, found: list[Verdict]) -> int:
     return 0
 
 
+def counterexample_words(space: StateSpace, v: Verdict, dfs: bool) -> str:
+    """What the counterexample is: the shortest (breadth-first), or not — depth-first,
+    or after the partial-order reduction took invisible steps first (which keeps the
+    length of a path to a stuck state only)."""
+    if dfs:
+        return "counterexample"
+    if "por" in space.reductions and v.name != "progress":
+        return "counterexample, the shortest among the executions the partial-order reduction explored,"
+    return "shortest counterexample"
+
+
 def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
     out = shown.out
     steps = v.counterexample or []
     count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
-    print(f"  {'counterexample' if shown.dfs else 'shortest counterexample'} ({count}):", file=out)
+    print(f"  {counterexample_words(space, v, shown.dfs).rstrip(',')} ({count}):", file=out)
     for k, t in enumerate(steps, 1):
         print(f"    {k}. {label_text(t.label, shown.ascii)}", file=out)
     if v.cycle:
@@ -118,7 +129,14 @@ def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
         print(f"  {d}", file=out)
 
 
-REDUCTION_WORDS = {"eta": "η as a multiset (nothing reads its order)"}
+REDUCTION_WORDS = {
+    "eta": "η as a multiset (nothing reads its order)",
+    "por": "partial order ({reduced} expanded by a single own step)",
+}
+
+
+def _plural(n: int, noun: str) -> str:
+    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 def statistics(space: StateSpace) -> str:
@@ -128,7 +146,7 @@ def statistics(space: StateSpace) -> str:
         f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
         f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
         f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
-        f"  reductions: {', '.join(REDUCTION_WORDS[r] for r in space.reductions) or 'none'}",
+        f"  reductions: {', '.join(REDUCTION_WORDS[r].format(reduced=_plural(space.reduced, 'state')) for r in space.reductions) or 'none'}",
     ]
     if not space.complete:
         lines.append(f"  incomplete: stopped at {stop_text(space.stop)}")
@@ -151,6 +169,7 @@ def report_json(shown: Shown, space: StateSpace, found: list[Verdict], header: d
             "stuck": len(space.stuck),
             "rules": dict(sorted(space.rules.items())),
             "reductions": list(space.reductions),
+            "expanded_by_one_step": space.reduced,
             "pruned": dict(sorted(space.pruned.items())),
             "first_cut": dict(sorted(space.first_cut.items())),
         },

@@ -62,6 +62,24 @@ def is_safe(system: System, c: Configuration) -> bool:
     return c.is_terminal() or bool(successors(system, c))
 
 
+OWN_STEPS = {
+    "bigactor": frozenset({RuleName.FUN, RuleName.REQ}),
+    "actor": frozenset({RuleName.FUN}),
+}
+"""Per semantics, the rules whose steps are a bigActor's own: independent of every step
+of every other bigActor and of the serving of any request, never disabled by one, and
+followed by no step that depends on them but the bigActor's next.  ⟨fun⟩ reads and
+writes α(a) alone (the host language reads nothing else, Fig 3.13 and Fig 3.6); ⟨req⟩
+of Fig 3.13 also appends (a, r) to η, which only the serving of a request removes from
+(another one: r is new), whatever its order, and its arguments are evaluated in a's E
+alone — which makes two requests of two bigActors commute up to the order of η: they
+are independent only where η is a multiset (``eta_as_multiset``; a monitor that reads
+the order sees every ⟨req⟩).  A step of a that another rule reads is not among them: ⟨rcv⟩ (a message that
+arrives later is another choice), ⟨new⟩ and ⟨nil⟩ (HOSTED_AT reads who is hosted, ⟨snd⟩
+who is alive), and every rule of §5.5 (⟨rcv_obs⟩ writes α(a) while a's program runs on).
+The partial-order reduction (checker/engine/partial_order.py) rests on this."""
+
+
 class BigActorSystem:
     """A spec's configurations and the rules of its semantics as a
     :class:`~semantics.transitions.Model`, from its initial configuration or from
@@ -105,7 +123,13 @@ class BigActorSystem:
 
     def properties(self) -> tuple[StateProperty[Configuration], ...]:
         """The spec's invariants (``invariant NAME = e;``)."""
-        return tuple(StateProperty(i.name, i.check) for i in self.system.invariants)
+        return tuple(StateProperty(i.name, i.check, i.sees) for i in self.system.invariants)
+
+    @property
+    def own_steps(self) -> frozenset[RuleName]:
+        """The rules whose steps are a bigActor's own (see OWN_STEPS)."""
+        own = OWN_STEPS.get(self.system.semantics, frozenset())
+        return own if self.eta_as_multiset else own - {RuleName.REQ}
 
 
 def project_bigraphs(execution: Path[Configuration]) -> tuple[list[Bigraph], list[str]]:

@@ -19,14 +19,17 @@ configuration ``⟨α | host | μ | η | B⟩``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Iterator
+from dataclasses import dataclass, fields, is_dataclass
+from functools import cached_property
 
-from semantics.bigactors.behaviour import Expr
+from semantics.bigactors.behaviour import Apply, Expr
 from semantics.bigactors.configuration import Configuration, Message, Request
 from semantics.bigactors.host_language import BUILTINS, Builtin, EvalError, evaluate
 from semantics.bigactors.values import ActorName, ListV, NodeName, Value, show, type_name
 from semantics.bigraphs.queries import QueryUndefined, interpret, parse_query
 from semantics.errors import Position
+from semantics.transitions import NOTHING, Transition
 
 CONFIGURATION_FUNCTIONS = {
     "observe": frozenset({2}),
@@ -46,6 +49,26 @@ class Invariant:
     expr: Expr
     position: Position | None = None
 
+    @cached_property
+    def functions(self) -> frozenset[str]:
+        """The configuration functions the expression calls."""
+        return frozenset(f for f in _applied(self.expr) if f in CONFIGURATION_FUNCTIONS)
+
+    def sees(self, t: Transition) -> bool:
+        """Whether step t may change the invariant's value: it writes a part of the
+        configuration one of its functions reads (``terminal()`` reads every part)."""
+        w = t.footprint.writes
+        writes = {
+            "env": bool(w.actors),
+            "alive": bool(w.actors),
+            "host": bool(w.hosts),
+            "observe": bool(w.places or w.links or w.hosts),
+            "pending": bool(w.requests),
+            "messages": bool(w.messages),
+            "terminal": w != NOTHING,
+        }
+        return any(writes[f] for f in self.functions)
+
     def check(self, c: Configuration) -> str | None:
         """None if the invariant holds at c; else why not."""
         try:
@@ -57,6 +80,18 @@ class Invariant:
                 return f"{self.name} is false: {self.expr}"
             return f"{self.name} is {type_name(value)}, {show(value)}, not a boolean"
         return None
+
+
+def _applied(node: object) -> Iterator[str]:
+    """The names of the functions an expression applies, at any depth."""
+    if isinstance(node, Apply):
+        yield node.function
+    if isinstance(node, tuple):
+        for item in node:
+            yield from _applied(item)
+    elif is_dataclass(node):
+        for f in fields(node):
+            yield from _applied(getattr(node, f.name))
 
 
 def _actor(value: Value, function: str) -> str:
