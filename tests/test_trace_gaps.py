@@ -304,3 +304,39 @@ def test_a_schedule_that_allows_nothing_is_named_in_the_progress_reason():
         BigActorSystem(system), restrict=[schedule_monitor("fcfs"), FCFSPerActor()], goals=frozenset({"progress"})
     )
     assert "the schedule (fcfs, fcfs-actor) allows none" in space.violations["progress"].reason
+
+
+# -- the replay's bounds and side effects --------------------------------------------
+
+
+def test_the_time_bound_reaches_the_replay():
+    """``timeout`` bounds the replay itself: 3000 steps of a grabber that loops for ever
+    (Fig 3.20's thm3_2_feedback) are accepted, and with a bound of 0.05 s the replay
+    ends ``unknown``, stopped by it, with the events explained so far."""
+    from checker.engine.scheduling import SeededScheduler
+    from checker.engine.simulate import simulate
+
+    looping = load_spec(str(ROOT / "paper_examples" / "thm3_2_feedback.bas"))
+    run = simulate(BigActorSystem(looping), SeededScheduler(looping, 0, "any").choose, max_steps=3000)
+    events = [t.event for t in run.path]
+    assert check(looping, events).verdict == "accepted"
+    bounded = check(looping, events, timeout=0.05)
+    assert bounded.verdict == "unknown" and bounded.stop == "the time bound of 0.05 s"
+    assert 0 < bounded.explained < len(events)
+
+
+@pytest.mark.parametrize("frozen_before", [False, True])
+def test_the_replay_leaves_the_collector_as_it_found_it(frozen_before):
+    """The replay freezes the objects alive when it starts (so the collector does not
+    walk them at every collection) and unfreezes them after — unless the caller had
+    frozen some already: those it leaves frozen."""
+    import gc
+
+    if frozen_before:
+        gc.freeze()
+    before = gc.get_freeze_count()
+    try:
+        check(EVERY_RULE, ORIGINAL[:3])
+        assert gc.get_freeze_count() == before
+    finally:
+        gc.unfreeze()

@@ -40,6 +40,7 @@ from typing import Any
 from checker.engine.budget import STOPPING, limits, stop_of
 from checker.loading import UserError
 from checker.traces.reading import Event, Trace, read_trace
+from semantics import budget
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import explain, rule_named, successors
 from semantics.bigactors.system import System
@@ -328,6 +329,7 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> T
     frontier.add(c0, 0)
     try:
         for k, event in enumerate(trace.events):
+            budget.check()  # the bounds hold along a trace, however long (a rule of one bigActor checks none)
             rule = rule_named(system, event.rule)
             if rule is None:
                 raise ValueError(f"line {event.line}: the {system.semantics} semantics has no rule {event.rule}")
@@ -407,22 +409,22 @@ def _derivation(back, tid: int) -> list[DerivationStep]:
     ]
 
 
-def _instances(system, c, event, rule, matcher, budget) -> Iterator[tuple[list[Transition], Transition]]:
+def _instances(system, c, event, rule, matcher, inserting) -> Iterator[tuple[list[Transition], Transition]]:
     """(inserted steps, the event's step) for every way the event happens from c after
     as few inserted steps as possible (TRACE_FORMAT.md: only the steps *needed* to
     enable it).  Steps the event does not need are left for a later event that does:
     unlogged steps are a bigActor's own, so inserting them later reaches the same
     configurations."""
     layer = [(c, [])]
-    seen = {c} if budget else set()
-    for depth in range(budget + 1):
+    seen = {c} if inserting else set()
+    for depth in range(inserting + 1):
         found = False
         for here, path in layer:
             for t in rule(system, here, event.data.get("actor")):
                 if isinstance(t, Transition) and matcher.mismatch(event, t) is None:
                     found = True
                     yield path, t
-        if found or depth == budget:
+        if found or depth == inserting:
             return
         nxt = []
         for here, path in layer:
