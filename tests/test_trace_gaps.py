@@ -334,9 +334,9 @@ def test_the_replay_leaves_the_collector_as_it_found_it(frozen_before):
 
     if frozen_before:
         gc.freeze()
-    before = gc.get_freeze_count()
     try:
         check(EVERY_RULE, ORIGINAL[:3])
-        assert gc.get_freeze_count() == before
+        # (a frozen object that dies leaves the count: it is not a constant)
+        assert (gc.get_freeze_count() > 0) == frozen_before
     finally:
         gc.unfreeze()
