@@ -356,3 +356,12 @@ def test_the_time_an_exploration_reports_is_the_time_it_took():
     space = explore(BigActorSystem(paper_system("ex3_11_grabbers.bas")))
     took = time.monotonic() - started
     assert 0 < space.elapsed <= took
+
+
+def test_progress_is_reported_as_the_states_reach_each_multiple_of_500():
+    """A BRS whose every reaction adds one node: a chain of states, one more per
+    expansion, so the count meets 500 and 1000 exactly, and each is reported then."""
+    model = read_model("%active A : 0; %rule grow A -> A | A; A;")
+    calls = []
+    explore(ReactiveSystem(model), bounds=Bounds(max_states=1200), progress=lambda space: calls.append(space.states))
+    assert calls == [500, 1000]

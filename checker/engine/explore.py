@@ -120,9 +120,9 @@ class StateSpace:
 def explore(
     ts: Model,
     *,
-    restrict: list[Monitor] = (),
-    hypotheses: list[Monitor] = (),
-    check: list[Monitor] = (),
+    restrict: Sequence[Monitor] = (),
+    hypotheses: Sequence[Monitor] = (),
+    check: Sequence[Monitor] = (),
     state_checks: Sequence[StateProperty] = (),
     order: str = "bfs",
     bounds: Bounds = UNBOUNDED,

@@ -28,14 +28,14 @@ from collections.abc import Sequence
 from typing import Any
 
 from checker.engine.monitors import Monitor
-from semantics.transitions import Model, StateProperty, Transition
+from semantics.transitions import Model, RuleName, StateProperty, Transition
 
 
 class AmpleSets:
     """Chooses, at each configuration, the one step to expand it by (or none)."""
 
     def __init__(self, model: Model, monitors: Sequence[Monitor], properties: Sequence[StateProperty]) -> None:
-        self.own = getattr(model, "own_steps", frozenset())
+        self.own: frozenset[RuleName] = getattr(model, "own_steps", frozenset())
         self.monitors = monitors
         self.properties = properties
 
