@@ -22,8 +22,9 @@ from strategies import bigactor_specs
 
 from checker.engine.explore import Bounds, explore
 from checker.engine.monitors import OldestFirst
+from checker.engine.partial_order import AmpleSets
 from checker.engine.properties import CHECK_MONITORS, verdicts
-from conftest import PAPER, read_as
+from conftest import PAPER, read_as, replay
 from semantics.bigactors.executions import BigActorSystem
 from specs.language import load_spec, read_spec
 
@@ -192,6 +193,31 @@ def test_what_a_property_sees_is_never_taken_alone():
     for names in (["partitioning"], ["no-backchannel"]):
         assert with_and_without_por(grabbers, names)[1].reduced == 0
     assert with_and_without_por(watched("terminal() || pending() >= 0"), [])[1].reduced == 0
+
+
+def test_a_receipt_is_taken_alone_only_where_no_message_can_arrive_first():
+    """⟨rcv⟩ is a bigActor's own step where no message for it can join μ first: not while
+    its observation is pending, nor while another bigActor may still send (b's program
+    has a send, to anyone); once b has sent, and a has its observation, a's receipts
+    (the choice between the two messages there) are taken alone."""
+    system = read_spec(
+        'model "../paper_examples/fig3_20_tokens.bgm"; bigraph { room:Room.(bag0:Bag | bag1:Bag) }\n'
+        "bigactor a hosted_at bag0 { observe(CHILDREN(PARENT(HOST))); ready(x); ready(y); }\n"
+        "bigactor b hosted_at bag0 { send(a, 1); }\n",
+        "receipts.bas",
+        base=TESTS,
+    )
+    model = BigActorSystem(system)
+    path = replay(system, ["⟨req : a", "⟨req : b", "⟨snd : b", "⟨obs : a"])
+    c0, asked, _, sent, observed = path.configurations
+    assert not model.receives_alone(c0, "a") and model.receives_alone(c0, "b")
+    assert not model.receives_alone(sent, "a")  # a's observation is pending
+    assert not model.receives_alone(asked, "a")  # and b's send too
+    assert model.receives_alone(observed, "a")
+    alone = AmpleSets(model, [], []).steps(observed, model.transitions(observed))
+    assert sorted(str(t.label).split(",")[0] for t in alone) == ["⟨rcv : a", "⟨rcv : a"]
+    full, reduced = with_and_without_por(system, [])
+    assert reduced.reduced > 0 and reduced.states < full.states
 
 
 def watched(invariant: str):

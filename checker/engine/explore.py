@@ -195,11 +195,11 @@ def explore(
                 states_before = space.states
                 enabled = 0
                 steps = ts.transitions(c)
-                alone = ample.step(c, steps) if ample is not None else None
-                if alone is not None:  # C3: it alone, if it leads somewhere new
-                    steps = [alone, *(t for t in steps if t is not alone)]
+                first = ample.steps(c, steps) if ample is not None else []
+                if first:  # C3: they alone, if each leads somewhere new
+                    steps = [*first, *(t for t in steps if all(t is not u for u in first))]
                 for n, t in enumerate(steps):
-                    if n == 1 and alone is not None and space.states > states_before:
+                    if first and n == len(first) and space.states - states_before == n:
                         space.reduced += 1
                         break
                     new_states = []

@@ -131,7 +131,7 @@ def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
 
 REDUCTION_WORDS = {
     "eta": "η as a multiset (nothing reads its order)",
-    "por": "partial order ({reduced} expanded by a single own step)",
+    "por": "partial order ({reduced} expanded by a bigActor's own steps alone)",
 }
 
 

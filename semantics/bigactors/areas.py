@@ -25,7 +25,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
 from semantics import budget
-from semantics.bigactors.behaviour import CallDef, ControlCommand, If, Loop, Migrate, Observe, Stmt, While
+from semantics.bigactors.behaviour import CallDef, ControlCommand, If, Loop, Migrate, New, Observe, Stmt, While
 from semantics.bigactors.configuration import Configuration, ControlRequest, MigrateRequest, ObserveRequest
 from semantics.bigactors.system import System
 from semantics.bigraphs.bigraph import Bigraph
@@ -54,7 +54,7 @@ def program_of(system: System, c: Configuration, actor: str) -> Program:
         r.command.query for r in c.requests if r.actor == actor and isinstance(r.command, ObserveRequest)
     ]
     migrates = any(r.actor == actor and isinstance(r.command, MigrateRequest) for r in c.requests)
-    for stmt in _statements(system, state.continuation if state is not None else ()):
+    for stmt in statements(system, state.continuation if state is not None else ()):
         if isinstance(stmt, ControlCommand):
             rules.add(stmt.rule)
         elif isinstance(stmt, Observe) and stmt.query not in queries:
@@ -64,7 +64,9 @@ def program_of(system: System, c: Configuration, actor: str) -> Program:
     return Program(frozenset(rules), tuple(queries), migrates)
 
 
-def _statements(system: System, body: Iterable[Stmt]) -> Iterator[Stmt]:
+def statements(system: System, body: Iterable[Stmt], *, children: bool = False) -> Iterator[Stmt]:
+    """Every statement a body can still run, in the behaviours it calls too (and, with
+    ``children``, in the bodies of the bigActors it creates)."""
     seen_defs: set[str] = set()
     stack = list(body)
     while stack:
@@ -73,6 +75,8 @@ def _statements(system: System, body: Iterable[Stmt]) -> Iterator[Stmt]:
         if isinstance(stmt, If):
             stack += [*stmt.then, *stmt.otherwise]
         elif isinstance(stmt, (While, Loop)):
+            stack += list(stmt.body)
+        elif isinstance(stmt, New) and children:
             stack += list(stmt.body)
         elif isinstance(stmt, CallDef) and stmt.name not in seen_defs:
             seen_defs.add(stmt.name)

@@ -15,8 +15,9 @@ from collections import Counter
 from collections.abc import Iterator
 
 from semantics import budget
-from semantics.bigactors.behaviour import Ready
-from semantics.bigactors.configuration import ActorConfiguration, Configuration, Request
+from semantics.bigactors.areas import statements
+from semantics.bigactors.behaviour import Ready, Send
+from semantics.bigactors.configuration import ActorConfiguration, Configuration, ObserveRequest, Request, SendRequest
 from semantics.bigactors.system import Rule, System
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import Label, Path, Refusal, RuleName, StateProperty, Transition
@@ -74,8 +75,9 @@ of Fig 3.13 also appends (a, r) to η, which only the serving of a request remov
 (another one: r is new), whatever its order, and its arguments are evaluated in a's E
 alone — which makes two requests of two bigActors commute up to the order of η: they
 are independent only where η is a multiset (``eta_as_multiset``; a monitor that reads
-the order sees every ⟨req⟩).  A step of a that another rule reads is not among them: ⟨rcv⟩ (a message that
-arrives later is another choice), ⟨new⟩ and ⟨nil⟩ (HOSTED_AT reads who is hosted, ⟨snd⟩
+the order sees every ⟨req⟩).  ⟨rcv⟩ is one only where no message for a can arrive
+before it (``receives_alone``: one that arrives later is another choice for a).  A step
+of a that another rule reads is not among them: ⟨new⟩ and ⟨nil⟩ (HOSTED_AT reads who is hosted, ⟨snd⟩
 who is alive), and every rule of §5.5 (⟨rcv_obs⟩ writes α(a) while a's program runs on).
 The partial-order reduction (checker/engine/partial_order.py) rests on this."""
 
@@ -124,6 +126,27 @@ class BigActorSystem:
     def properties(self) -> tuple[StateProperty[Configuration], ...]:
         """The spec's invariants (``invariant NAME = e;``)."""
         return tuple(StateProperty(i.name, i.check, i.sees) for i in self.system.invariants)
+
+    def receives_alone(self, c: Configuration, a: str) -> bool:
+        """Whether a's ⟨rcv⟩ steps at c, all of them, are its own (see OWN_STEPS): no
+        message for a can join μ before a takes one — no request of η whose serving
+        writes one (an observation of a's, a send to a) and no other bigActor that may
+        still send (a send in its program, the behaviours it calls, the bigActors it
+        creates).  Then ⟨rcv⟩ commutes with every other step (it takes one message for
+        a and writes α(a)), and the messages it chooses among are all there already."""
+        if self.system.semantics not in OWN_STEPS:
+            return False
+        for r in c.requests:
+            if (r.actor == a and isinstance(r.command, ObserveRequest)) or (
+                isinstance(r.command, SendRequest) and r.command.to == a
+            ):
+                return False
+        return not any(
+            isinstance(stmt, Send)
+            for b, state in c.actors
+            if b != a
+            for stmt in statements(self.system, state.continuation, children=True)
+        )
 
     @property
     def own_steps(self) -> frozenset[RuleName]:
