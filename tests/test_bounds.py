@@ -163,10 +163,15 @@ def test_a_full_standard_output_is_a_resource_error():
     assert done.returncode == 2 and done.stderr == "bigactor: No space left on device\n"
 
 
-def test_a_theorem_is_bounded_before_its_first_step():
+@pytest.mark.parametrize(
+    ("option", "value", "bound"),
+    [("--timeout", "0.5", "time bound of 0.5 s"), ("--max-memory", "1", "memory bound of 1 MB")],
+)
+def test_a_theorem_is_bounded_before_its_first_step(option, value, bound):
     """Theorem 3.4 asks for disjoint areas at c0 (Def 3.14): on forty tokens and a rule of
-    three parameters, seconds of work before exploration starts, bounded as well."""
+    three parameters, seconds of work before exploration starts, bounded as well — by
+    time and by memory (a process is past 1 MB from its start)."""
     status, out, err, _ = run(
-        "explore", str(ROOT / "tests" / "specs" / "forty_tokens.bas"), "--theorem", "3.4", "--timeout", "0.5"
+        "explore", str(ROOT / "tests" / "specs" / "forty_tokens.bas"), "--theorem", "3.4", option, value
     )
-    assert status == 3 and "stopped by the time bound of 0.5 s before a result" in err, (out, err)
+    assert status == 3 and f"stopped by the {bound} before a result" in err, (out, err)

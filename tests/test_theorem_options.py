@@ -32,7 +32,7 @@ def system_named(spec: str):
     if spec == "three_observers":
         text = (PAPER / "ex3_9_backchannel.bas").read_text(encoding="utf-8") + THIRD_OBSERVER
         return read_spec(text, "three_observers.bas", base=PAPER)
-    return load_spec(str(SPECS / spec))
+    return load_spec(str(SPECS / spec if (SPECS / spec).exists() else PAPER / spec))
 
 
 def test_theorem_3_1_is_explored_in_the_order_asked():
@@ -126,3 +126,21 @@ def test_a_theorem_reports_its_progress_and_stops_when_interrupted_there(theorem
     report = check_theorem(theorem, system_named(spec), Bounds(max_states=600), progress=progress)
     assert len(calls) == 1 and 500 <= calls[0] < 600
     assert report.verdict == verdict and report.space.stop == Stop("interrupted") and report.space.states >= 500
+
+
+@pytest.mark.parametrize(
+    ("theorem", "spec", "reduce", "applied", "states"),
+    [
+        ("3.1", "ex3_9_backchannel.bas", (), (), 551),
+        ("3.1", "ex3_9_backchannel.bas", ("eta", "por"), ("eta",), 437),
+        ("3.3", "race_once.bas", ("eta",), (), 58),
+        ("3.3", "race_once.bas", ("eta", "por"), ("por",), 45),
+    ],
+)
+def test_the_reductions_asked_for_reach_a_theorem_check(theorem, spec, reduce, applied, states):
+    """``reduce`` reaches a theorem's exploration, each reduction applied where it is
+    sound: η as a multiset under Thm 3.1 (no-backchannel does not read η's order) and not
+    under 3.3 (its FCFS hypothesis does); partial order under 3.3 (a ⟨fun⟩ no hypothesis
+    sees) and not under 3.1 (no-backchannel sees every step).  The verdict is the same."""
+    report = check_theorem(theorem, system_named(spec), reduce=reduce)
+    assert (report.space.reductions, report.space.states, report.verdict) == (applied, states, "holds")

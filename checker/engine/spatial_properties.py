@@ -174,8 +174,12 @@ def actuatable(system: SpatialSystem):
         served = {id(t.served) for t in actuate(system, c) if not isinstance(t, Refusal)}
         for r, R in _instances(system, c):
             if R <= logical_relations(c.bigraph) and id(r) not in served:
-                reasons = [o.reason for o in actuate(system, c, r.actor) if isinstance(o, Refusal) and o.request is r]
-                return f"{r} cannot be actuated" + (f": {reasons[0]}" if reasons else "")
+                # ⟨actuate⟩ refuses a pending control request it does not serve, for each
+                # way it fails (a rule it cannot use, no occurrence, a premise): so one is there
+                reason = next(
+                    o.reason for o in actuate(system, c, r.actor) if isinstance(o, Refusal) and o.request is r
+                )
+                return f"{r} cannot be actuated: {reason}"
         return None
 
     return check

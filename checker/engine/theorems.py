@@ -126,7 +126,7 @@ def check_theorem(
     elif theorem == "5.4":
         report = _theorem_5_4(system, ts, bounds, order, progress, without)
     elif theorem == "5.3":
-        report = _theorem_5_3(system, ts, bounds, order, progress)
+        report = _theorem_5_3(ts, bounds, order, progress)
     else:
         report = _theorem_3_2_to_3_4(theorem, system, ts, bounds, order, progress, without, "por" in reduce)
     report.dropped = tuple(h for h in HYPOTHESES[theorem] if h in without)
@@ -214,7 +214,7 @@ def _theorem_3_2_to_3_4(
     )
 
 
-def _theorem_5_3(system: System, ts, bounds: Bounds, order: str, progress) -> TheoremReport:
+def _theorem_5_3(ts, bounds: Bounds, order: str, progress) -> TheoremReport:
     """The trajectory Theorem 5.3 claims, for every agent that requests a control: the
     shortest execution ending with the ⟨actuate⟩ of one of its requests."""
     space = explore(ts, order=order, bounds=bounds, progress=progress)
