@@ -365,3 +365,30 @@ def test_progress_is_reported_as_the_states_reach_each_multiple_of_500():
     calls = []
     explore(ReactiveSystem(model), bounds=Bounds(max_states=1200), progress=lambda space: calls.append(space.states))
     assert calls == [500, 1000]
+
+
+class Tree:
+    """A model whose every state has 300 successors, all new: the states reached jump by
+    300 at each expansion (1, 301, 601, …)."""
+
+    system = None
+
+    def initial_states(self):
+        return [0]
+
+    def transitions(self, n):
+        from semantics.transitions import Label, RuleName, Transition
+
+        return [Transition(Label(RuleName.REACT, "", ("grow",)), 300 * n + k, {}) for k in range(1, 301)]
+
+    def is_terminal(self, n):
+        return False
+
+
+def test_progress_is_reported_once_per_multiple_of_500_passed():
+    """An expansion may pass a multiple of 500 by far: progress is reported then, and
+    next when the count passes the next multiple (1000 at 1201, 1500 at 1501), not 500
+    states after the count last reported."""
+    calls = []
+    explore(Tree(), bounds=Bounds(max_states=1600), progress=lambda space: calls.append(space.states))
+    assert calls == [601, 1201, 1501]

@@ -193,7 +193,7 @@ def explore(
                 budget.check()
                 c, states = space.configurations[s], space.keys[s][1]  # the configuration reached, not its key
                 states_before = space.states
-                enabled = 0
+                allowed = False  # whether the relation (the schedule) allows some step
                 steps = ts.transitions(c)
                 first = ample.steps(c, steps) if ample is not None else []
                 if first:  # C3: they alone, if each leads somewhere new
@@ -211,7 +211,7 @@ def explore(
                             break
                         new_states.append(step.state)
                     if broken is None or broken in hypotheses:
-                        enabled += 1  # the relation (the schedule) allows this step
+                        allowed = True
                     if broken is not None:
                         space.pruned[broken.name] += 1
                         space.first_cut.setdefault(broken.name, step.reason or "")
@@ -231,7 +231,7 @@ def explore(
                             frontier.append(target)
                     if keep_edges and target is not None:
                         space.edges.append((s, str(t.label), target))
-                if enabled == 0:
+                if not allowed:
                     if ts.is_terminal(c):
                         space.terminal.append(s)
                     else:
