@@ -358,20 +358,14 @@ def test_the_time_an_exploration_reports_is_the_time_it_took():
     assert 0 < space.elapsed <= took
 
 
-def test_progress_is_reported_as_the_states_reach_each_multiple_of_500():
-    """A BRS whose every reaction adds one node: a chain of states, one more per
-    expansion, so the count meets 500 and 1000 exactly, and each is reported then."""
-    model = read_model("%active A : 0; %rule grow A -> A | A; A;")
-    calls = []
-    explore(ReactiveSystem(model), bounds=Bounds(max_states=1200), progress=lambda space: calls.append(space.states))
-    assert calls == [500, 1000]
-
-
 class Tree:
-    """A model whose every state has 300 successors, all new: the states reached jump by
-    300 at each expansion (1, 301, 601, …)."""
+    """A model whose every state has ``width`` successors, all new: the states reached
+    jump by ``width`` at each expansion (1, 1 + width, 1 + 2 width, …)."""
 
     system = None
+
+    def __init__(self, width: int) -> None:
+        self.width = width
 
     def initial_states(self):
         return [0]
@@ -379,16 +373,19 @@ class Tree:
     def transitions(self, n):
         from semantics.transitions import Label, RuleName, Transition
 
-        return [Transition(Label(RuleName.REACT, "", ("grow",)), 300 * n + k, {}) for k in range(1, 301)]
+        grow = Label(RuleName.REACT, "", ("grow",))
+        return [Transition(grow, self.width * n + k, {}) for k in range(1, self.width + 1)]
 
     def is_terminal(self, n):
         return False
 
 
-def test_progress_is_reported_once_per_multiple_of_500_passed():
-    """An expansion may pass a multiple of 500 by far: progress is reported then, and
-    next when the count passes the next multiple (1000 at 1201, 1500 at 1501), not 500
-    states after the count last reported."""
+@pytest.mark.parametrize(("width", "reported"), [(1, [500, 1000, 1500]), (300, [601, 1201, 1501])])
+def test_progress_is_reported_once_per_multiple_of_500_passed(width, reported):
+    """Progress is reported when the states reached pass each multiple of 500: at the
+    multiple itself on a chain; where an expansion passes it by far, then, and next when
+    the count passes the next multiple (1000 at 1201), not 500 states after the count
+    last reported."""
     calls = []
-    explore(Tree(), bounds=Bounds(max_states=1600), progress=lambda space: calls.append(space.states))
-    assert calls == [601, 1201, 1501]
+    explore(Tree(width), bounds=Bounds(max_states=1600), progress=lambda space: calls.append(space.states))
+    assert calls == reported
