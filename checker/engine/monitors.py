@@ -345,8 +345,8 @@ def _not_executable(
     probe = Configuration.make(c.alpha, dict(c.hosts), (), (request,), world)
     served = [s for s in successors(system, probe) if s.served is not None]
     if not served:
-        reasons = [r.reason for r in explain(system, probe) if r.request is not None]
-        return reasons[0] if reasons else "nothing serves it there"
+        # the rule of the probe's one request refuses it, for each way it fails: one is there
+        return next(r.reason for r in explain(system, probe) if r.request is not None)
     if on_observation or not isinstance(command, ControlCommand):
         return None
     host = c.host(a)
