@@ -14,7 +14,7 @@ from checker.engine.monitors import ground
 from conftest import PAPER, read_as
 from semantics.bigraphs.bigraph import Bigraph, Region
 from semantics.bigraphs.signature import Control, Signature
-from specs.language import load_spec
+from specs.language import load_spec, read_spec
 
 SPECS = Path(__file__).resolve().parent / "specs"
 
@@ -82,15 +82,29 @@ def test_feedback_verdict(name, readings, verdict, reason):
     assert (found.verdict, found.reason) == (verdict, reason)
 
 
+SENDER = """
+bigactor b hosted_at bag0 {
+  observe(HOST);
+  ready(q);
+  send(a, 1);
+  observe(HOST);
+  ready(q);
+  send(a, 2);
+}
+"""
+"""b of recheck.bas and two_views.bas: it sends a 1, then a 2, each after an observation
+(which a reads first decides a's path)."""
+
+
 KEPT_TOGETHER = [
-    pytest.param("recheck.bas", {}, id="whether-it-requested-before-its-last-obs"),
-    pytest.param("two_views.bas", {}, id="the-observation-after-a-request"),
-    pytest.param("anon_ids.bas", WHOLE, id="the-nodes-seen-by-id-after-a-request"),
+    pytest.param("recheck.bas", {}, SENDER, id="whether-it-requested-before-its-last-obs"),
+    pytest.param("two_views.bas", {}, SENDER, id="the-observation-after-a-request"),
+    pytest.param("anon_ids.bas", WHOLE, "", id="the-nodes-seen-by-id-after-a-request"),
 ]
 
 
-@pytest.mark.parametrize(("name", "readings"), KEPT_TOGETHER)
-def test_the_monitor_keeps_only_what_it_reads(name, readings):
+@pytest.mark.parametrize(("name", "readings", "more"), KEPT_TOGETHER)
+def test_the_monitor_keeps_only_what_it_reads(name, readings, more):
     """Def 3.12's monitor keeps, for each bigActor, its last observation until it
     requests (B_obs, its nodes, the bigraph it was seen in: what (3) reads), then only
     that it has requested (what (2) reads).  Each spec reaches its one terminal
@@ -98,7 +112,8 @@ def test_the_monitor_keeps_only_what_it_reads(name, readings):
     (after an ⟨obs⟩, whether a had requested before; after a request, the observation
     before it): one terminal state, not two (without the reductions, which would merge
     the paths themselves)."""
-    space, (found,) = explore_system(system(name, **readings), ["feedback"], reduce=())
+    spec = read_as(read_spec((SPECS / name).read_text() + more, name, base=SPECS), **readings)
+    space, (found,) = explore_system(spec, ["feedback"], reduce=())
     assert found.verdict == "holds"
     assert len(space.terminal) == 1
 

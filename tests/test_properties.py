@@ -107,14 +107,23 @@ def test_the_lemma_checks_catch_a_step_that_forgets_the_physical_model():
 def test_fcfs_keeps_one_flag_per_pending_request_through_rcv_obs():
     """Def 3.4's monitor keeps, for each request of η in order, whether a younger one was
     served.  ⟨rcv_obs⟩ (Eq 5.6) takes a READY out of η without serving it: the flags
-    must follow η there too, in every state of the executions that keep FCFS
-    (tests/specs/two_readies.bas)."""
+    must follow η there too, in every state of the executions that keep FCFS.  Two UAVs
+    in two_uavs.bas's world: the first has two observations pending, their READYs taken
+    by ⟨rcv_obs⟩."""
     from checker.engine.explore import explore
     from checker.engine.monitors import FCFS
     from semantics.bigactors.executions import BigActorSystem
-    from specs.language import load_spec
+    from specs.language import read_spec
 
-    spec = load_spec(str(Path(__file__).parent / "specs" / "two_readies.bas"))
+    specs = Path(__file__).parent / "specs"
+    world = (specs / "two_uavs.bas").read_text().split("bigactor")[0]
+    spec = read_spec(
+        world + "bigactor first hosted_at uav0 { observe(HOST); observe(PARENT(HOST)); ready(o); ready(p); "
+        "control(MOVE_HOST_TO(searchArea0)); }\n"
+        "bigactor second hosted_at uav1 { control(MOVE_HOST_TO(searchArea0)); observe(HOST); ready(o); }\n",
+        "two_readies.bas",
+        base=specs,
+    )
     space = explore(BigActorSystem(spec), hypotheses=[FCFS()])
     assert space.complete and space.rules["rcv_obs"] > 0 and space.pruned["fcfs"] > 0
     assert all(len(flags) == len(c.requests) for c, (flags,) in space.keys)

@@ -9,6 +9,7 @@ import json
 from pathlib import Path
 
 import pytest
+from test_readings import MODEL
 
 from checker.cli.main import main
 from checker.engine.checking import explore_system
@@ -283,15 +284,8 @@ def test_a_counterexample_path_starts_at_the_initial_configuration():
     assert space.path(space.states - 1).start == system.initial()
 
 
-STUCK = """nodes r9;
-model {
-  %active Room : 0; %active Bot : 1; %active Box : 0; %name w; %name lan;
-  %rule GO(r) HOST.$0 || r.$1 -> nil || r.(HOST.$0 | $1);
-  %rule PACK HOST.$0 | Box -> HOST.($0 | Box);
-  r0:Room.(b0:Bot[w] | Box | Box) | r1:Room.(b1:Bot[w] | b2:Bot[lan]);
-}
-bigactor a hosted_at b0 { control(GO(r9)); observe(HOST); ready(x); }
-"""
+STUCK = MODEL + "bigactor a hosted_at b0 { control(GO(r9)); observe(HOST); ready(x); }\n"
+"""test_readings.py's rooms and bots, with a bigActor that asks to go to a room not there."""
 
 
 def test_a_schedule_that_allows_nothing_is_named_in_the_progress_reason():

@@ -20,11 +20,4 @@ bigactor a hosted_at bag0 {
   o = 0; m = 0; n = 0; z = 0;
 }
 
-bigactor b hosted_at bag0 {
-  observe(HOST);
-  ready(q);
-  send(a, 1);
-  observe(HOST);
-  ready(q);
-  send(a, 2);
-}
+# b, who sends a 1 then a 2, is added by tests/test_feedback_cases.py (SENDER)

@@ -24,11 +24,4 @@ bigactor a hosted_at bag0 {
   ready(z);
 }
 
-bigactor b hosted_at bag0 {
-  observe(HOST);
-  ready(q);
-  send(a, 1);
-  observe(HOST);
-  ready(q);
-  send(a, 2);
-}
+# b, who sends a 1 then a 2, is added by tests/test_feedback_cases.py (SENDER)
