@@ -73,11 +73,15 @@ if kind == "bas":
 else:
     ts = ReactiveSystem(read_model(text, "bench.bgm"))
 start = time.perf_counter()
-space = explore(ts, partial_order=reduced)
+if kind == "bgm-property":  # to the first violation of its %property lines, as `explore` runs it
+    from checker.engine.bigmc_properties import check_model
+    space, _ = check_model(ts.system)
+else:
+    space = explore(ts, partial_order=reduced)
 seconds = time.perf_counter() - start
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 states, traced = space.states, None
-if states <= {traced_up_to}:
+if states <= {traced_up_to} and kind != "bgm-property":
     # the memory the explored space keeps, exactly: a second, untimed exploration traced
     del space
     tracemalloc.start()
@@ -207,10 +211,11 @@ def main() -> None:
         )
         grabbers[(n, m)] = (our, ours("bas", grabbers_spec(n, m), reduced=True), peer)
         print(row(f"grabbers N={n} M={m}", our, peer))
+    dining = {}
     for n in [3, 4, 5, 6, 7, 8, 9]:
         our = ours("bgm", dining_model(n))
         soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
-        peer = maude_count(MAUDE_DINING, "DINING", soup)
+        dining[n] = peer = maude_count(MAUDE_DINING, "DINING", soup)
         print(row(f"dining N={n}", our, peer))
     print()
     print(
@@ -219,6 +224,15 @@ def main() -> None:
     print("|---|---:|---:|---:|---:|---:|")
     for (n, m), (full, reduced, peer) in grabbers.items():
         print(reduced_row(f"grabbers N={n} M={m}", full, reduced, peer))
+    print()
+    print("| system | ours: states to the violation | ours: time to it | Maude, whole (`search`) | ours ÷ Maude |")
+    print("|---|---:|---:|---:|---:|")
+    for n in [6, 7, 8]:
+        our = ours("bgm-property", dining_model(n) + "%property deadlock_free !terminal();\n")
+        peer = dining[n]
+        ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"
+        whole = f"{peer['seconds']:.3f} s" if peer else "–"
+        print(f"| dining N={n}, `deadlock_free` | {our['states']} | {our['seconds']:.2f} s | {whole} | {ratio} |")
 
 
 if __name__ == "__main__":

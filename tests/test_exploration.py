@@ -11,7 +11,7 @@ import pytest
 from paths import corpus_root
 
 from checker.cli.main import main
-from checker.engine.bigmc_properties import check_properties
+from checker.engine.bigmc_properties import check_model
 from checker.engine.explore import Bounds, Stop, explore
 from checker.engine.monitors import AtomicReadWrite, FCFSPerActor, OldestFirst
 from conftest import paper_system
@@ -69,12 +69,12 @@ CORPUS_SPACES = {
     "bigmc/wide2.bgm": (3, 2, 2, True),
     "bigmc/wide3.bgm": (50, 135, 10, True),
 }
-# The %property lines each violates, at which state (BFS order: shortest first).
+# The %property lines each violates, and the length of the shortest counterexample.
 CORPUS_VIOLATIONS = {
     "bigmc/ccs.bgm": {"shrink": 1},
-    "bigmc/dining.bgm": {"deadlock_free": 91},
-    "bigmc/diverge_prop.bgm": {"growth": 2},
-    "bigmc/matches.bgm": {"cc": 2},
+    "bigmc/dining.bgm": {"deadlock_free": 5},
+    "bigmc/diverge_prop.bgm": {"growth": 1},
+    "bigmc/matches.bgm": {"cc": 1},
     "bigmc/prop.bgm": {"finished": 2},
 }
 
@@ -83,18 +83,51 @@ CORPUS_VIOLATIONS = {
 def test_every_corpus_model_is_explored(name):
     path = corpus_root() / name
     model = read_model(path.read_text(), str(path))
-    space = explore(ReactiveSystem(model), bounds=Bounds(max_states=2000), keep_edges=True)
+    space, found = check_model(model, bounds=Bounds(max_states=2000), stop_early=False)
     assert (space.states, space.transitions, len(space.terminal), space.complete) == CORPUS_SPACES[name]
-    found = {k: v.state for k, v in check_properties(model, space).items()}
-    assert found == CORPUS_VIOLATIONS.get(name, {})
+    lengths = {v.name: len(v.counterexample) for v in found if v.verdict == "violated"}
+    assert lengths == CORPUS_VIOLATIONS.get(name, {})
 
 
-def test_dining_philosophers_deadlock_is_a_shortest_trace():
+def test_dining_philosophers_deadlock_is_found_on_the_fly_with_a_shortest_trace():
+    """BigMC's ``!terminal()`` is decided at each state's expansion, and exploration stops
+    at the first terminal state, breadth-first: before the 242 states of the whole space."""
     path = corpus_root() / "bigmc" / "dining.bgm"
-    space = explore(ReactiveSystem(read_model(path.read_text())), keep_edges=True)
-    v = check_properties(space.ts.system, space)["deadlock_free"]
-    steps = space.path(v.state)
+    space, (v,) = check_model(read_model(path.read_text()))
+    assert v.verdict == "violated" and space.states < 242 and space.stop == Stop("violated")
+    steps = v.counterexample
     assert len(steps) == 5 and all(str(t.label) == "r_0" for t in steps)  # every philosopher takes a left fork
+    assert not ReactiveSystem(space.ts.system).transitions(steps.last)
+
+
+PRED_MODEL = """%active A : 0; %active B : 0; %active C : 0; %active D : 0;
+%rule r1 A -> B; %rule r2 A -> C; %rule r3 B -> D; %rule r4 C -> D; A;
+"""
+"""D is reached twice, first (breadth-first) from B, then from C; it is terminal."""
+
+
+@pytest.mark.parametrize(
+    ("line", "verdict", "length"),
+    [
+        # broken by the second reaction into D only: every reaction is checked, not the first
+        ("%property from_b !matches(D) || $pred->matches(B);", "violated", 2),
+        # $pred is the source, not the target
+        ("%property from_b_or_c !matches(D) || $pred->matches(B) || $pred->matches(C);", "holds", None),
+        ("%property same size() == $pred->size();", "holds", None),
+        # terminal() at the target (its reactions computed for it), and at the source: it has one
+        ("%property ends $pred->terminal() || !terminal();", "violated", 2),
+        ("%property never !$pred->terminal();", "holds", None),
+        # a property of the state alone, at its expansion
+        ("%property end_is_d !terminal() || matches(D);", "holds", None),
+        ("%property not_c !matches(C);", "violated", 1),
+    ],
+)
+def test_a_pred_property_is_checked_at_every_reaction_into_a_state(line, verdict, length):
+    model = read_model(PRED_MODEL + line)
+    space, (v,) = check_model(model)
+    assert space.states == 4 or v.verdict == "violated"
+    assert v.verdict == verdict
+    assert (len(v.counterexample) if v.counterexample else None) == length
 
 
 def test_distinct_states_are_never_merged_even_when_hashes_collide(monkeypatch):

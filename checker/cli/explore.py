@@ -22,10 +22,10 @@ import time
 from argparse import Namespace
 from pathlib import Path
 
-from checker.engine.bigmc_properties import check_properties
+from checker.engine.bigmc_properties import check_model
 from checker.engine.budget import STOPPING, limits, stop_of
 from checker.engine.checking import UnknownProperty, explore_system, property_names
-from checker.engine.explore import Bounds, StateSpace, explore
+from checker.engine.explore import Bounds, StateSpace
 from checker.engine.properties import Verdict, backchannel_condition
 from checker.engine.theorems import check_theorem
 from checker.loading import UserError, load_model, load_system, write_text
@@ -42,7 +42,6 @@ from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.system import System
 from semantics.bigraphs.bgm import Model
-from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.logical_space.system import SpatialSystem
 
 EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
@@ -104,17 +103,7 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
         raise UserError(
             "--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines"
         )
-    space = explore(ReactiveSystem(model), order=order, bounds=bounds, keep_edges=True, progress=progress)
-    violations = check_properties(model, space)
-    found = []
-    for prop in model.properties:
-        violation = violations.get(prop.name)
-        if violation is not None:
-            found.append(Verdict(prop.name, "violated", violation.reason, space.path(violation.state), violation.state))
-        elif space.complete:
-            found.append(Verdict(prop.name, "holds"))
-        else:
-            found.append(Verdict(prop.name, "unknown", f"true in the {space.states} states explored ({space.stop})"))
+    space, found = check_model(model, order=order, bounds=bounds, keep_edges=args.dot is not None, progress=progress)
     return report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
 
 

@@ -1,5 +1,5 @@
-"""BigMC's ``%property`` lines, evaluated over an explored state space, so that BigMC
-users can run their models unchanged (``bigactor explore model.bgm``).
+"""BigMC's ``%property`` lines, checked on the fly while a model is explored, so that
+BigMC users can run their models unchanged (``bigactor explore model.bgm``).
 
     terminal()   no reaction applies            size()    the number of nodes
     empty()      no node                        matches(t)  t occurs in the state
@@ -7,32 +7,58 @@ users can run their models unchanged (``bigactor explore model.bgm``).
     $pred->f()   f at the state it was reached from (one check per incoming reaction;
                  at the initial state, which has none, such a property is not checked)
 
-A property holds when it is true in every reachable state.
-
+A property holds when it is true in every reachable state.  Each is checked as soon as
+it can be decided — a property of the state alone when the state is expanded (its
+reactions say whether it is ``terminal()``), a property that reads ``$pred`` at every
+reaction — so breadth-first exploration stops at the first violation of the last
+property still undecided, with a shortest execution to it (as BigMC's checker does).
 
     >>> from semantics.bigraphs.bgm import read_model
-    >>> from semantics.bigraphs.reactive_system import ReactiveSystem
-    >>> from checker.engine.explore import explore
-    >>> m = read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A; %property none_left !matches(A);")
-    >>> space = explore(ReactiveSystem(m), keep_edges=True)
-    >>> space.states, check_properties(m, space)["none_left"].reason
-    (3, '!matches(A) is false here')
+    >>> m = read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A; %property some_a matches(A);")
+    >>> space, (verdict,) = check_model(m)
+    >>> verdict.verdict, verdict.reason, str(verdict.counterexample.last)
+    ('violated', 'matches(A) is false here', 'B | B')
 """
 
 from __future__ import annotations
 
-from checker.engine.explore import StateSpace, Violation
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from checker.engine.explore import ExpansionCheck, StateSpace, explore
+from checker.engine.monitors import KEPT, Monitor, MonitorStep, refused
+from checker.engine.properties import Verdict, verdicts
 from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.syntax import PBinary, PCall, PInt, PNot, PPred, PropertyDecl, format_property
+from semantics.bigraphs.reactive_system import ReactiveSystem
+from semantics.bigraphs.syntax import (
+    PBinary,
+    PCall,
+    PInt,
+    PNot,
+    PPred,
+    PropertyDecl,
+    PropertyExpr,
+    format_property,
+)
+
+_COMPARE: dict[str, Callable[[Any, Any], bool]] = {
+    "==": lambda a, b: a == b,
+    "!=": lambda a, b: a != b,
+    "<": lambda a, b: a < b,
+    "<=": lambda a, b: a <= b,
+    ">": lambda a, b: a > b,
+    ">=": lambda a, b: a >= b,
+}
 
 
 class _Evaluation:
-    def __init__(self, model: Model, space: StateSpace) -> None:
+    """The value of a property's expression at a state, its predecessor (if any) and a
+    way to tell whether a state is terminal."""
+
+    def __init__(self, model: Model) -> None:
         self.model = model
-        self.space = space
-        self.terminal = set(space.terminal)
         self.patterns: dict[int, Bigraph] = {}
 
     def pattern(self, call: PCall) -> Bigraph:
@@ -42,33 +68,25 @@ class _Evaluation:
             found = self.patterns[id(call)] = built.bigraph
         return found
 
-    def value(self, expr, state: int, pred: int | None):
+    def value(self, expr: PropertyExpr, b: Bigraph, pred: Bigraph | None, terminal: Callable[[Bigraph], bool]):
         if isinstance(expr, PInt):
             return expr.value
         if isinstance(expr, PNot):
-            return not self.value(expr.operand, state, pred)
+            return not self.value(expr.operand, b, pred, terminal)
         if isinstance(expr, PPred):
-            if pred is None:
-                raise _NoPredecessor
-            return self.value(expr.call, pred, None)
+            assert pred is not None, "a $pred property is checked at reactions only"
+            return self.value(expr.call, pred, None, lambda _: False)  # pred has a reaction: to b
         if isinstance(expr, PBinary):
             if expr.op == "||":
-                return self.value(expr.left, state, pred) or self.value(expr.right, state, pred)
+                return self.value(expr.left, b, pred, terminal) or self.value(expr.right, b, pred, terminal)
             if expr.op == "&&":
-                return self.value(expr.left, state, pred) and self.value(expr.right, state, pred)
-            left, right = self.value(expr.left, state, pred), self.value(expr.right, state, pred)
-            return {
-                "==": left == right,
-                "!=": left != right,
-                "<": left < right,
-                "<=": left <= right,
-                ">": left > right,
-                ">=": left >= right,
-            }[expr.op]
-        b: Bigraph = self.space.configurations[state]
+                return self.value(expr.left, b, pred, terminal) and self.value(expr.right, b, pred, terminal)
+            return _COMPARE[expr.op](
+                self.value(expr.left, b, pred, terminal), self.value(expr.right, b, pred, terminal)
+            )
         name = expr.function
         if name == "terminal":
-            return state in self.terminal
+            return terminal(b)
         if name == "size":
             return len(b)
         if name == "empty":
@@ -81,29 +99,62 @@ class _Evaluation:
         return any(len(o.image) == len(b) and not any(o.parameters) for o in found)  # equal
 
 
-class _NoPredecessor(Exception):
-    pass
-
-
-def check_properties(model: Model, space: StateSpace) -> dict[str, Violation]:
-    """The first state (in exploration order: shortest first) where each property is
-    false, if any."""
-    evaluation = _Evaluation(model, space)
-    incoming: dict[int, list[int]] = {}
-    for src, _, dst in space.edges:
-        incoming.setdefault(dst, []).append(src)
-    found: dict[str, Violation] = {}
-    for prop in model.properties:
-        for state in range(space.states):
-            preds = incoming.get(state) or [None]
-            if any(not _holds(evaluation, prop, state, p) for p in preds):
-                found[prop.name] = Violation(state, f"{format_property(prop.expr)} is false here")
-                break
-    return found
-
-
-def _holds(evaluation: _Evaluation, prop: PropertyDecl, state: int, pred: int | None) -> bool:
-    try:
-        return bool(evaluation.value(prop.expr, state, pred))
-    except _NoPredecessor:
+def _reads_pred(expr: PropertyExpr) -> bool:
+    if isinstance(expr, PPred):
         return True
+    if isinstance(expr, PNot):
+        return _reads_pred(expr.operand)
+    if isinstance(expr, PBinary):
+        return _reads_pred(expr.left) or _reads_pred(expr.right)
+    return False
+
+
+def _false_here(prop: PropertyDecl) -> str:
+    return f"{format_property(prop.expr)} is false here"
+
+
+class _AtReactions(Monitor):
+    """A property that reads ``$pred``, checked at each reaction: at its target, with
+    its source as the predecessor."""
+
+    def __init__(self, prop: PropertyDecl, evaluation: _Evaluation, ts: ReactiveSystem) -> None:
+        self.name = prop.name
+        self.prop = prop
+        self.evaluation = evaluation
+        self.ts = ts
+
+    def step(self, system, state, c, t) -> MonitorStep:
+        def terminal(b: Bigraph) -> bool:  # only a property that asks pays for the target's reactions
+            return not self.ts.transitions(b)
+
+        if self.evaluation.value(self.prop.expr, t.target, c, terminal):
+            return KEPT
+        return refused(_false_here(self.prop))
+
+
+def _at_expansion(prop: PropertyDecl, evaluation: _Evaluation) -> ExpansionCheck:
+    """A property of the state alone, checked when it is expanded (its reactions known)."""
+
+    def check(b: Bigraph, steps: Sequence) -> str | None:
+        return None if evaluation.value(prop.expr, b, None, lambda _: not steps) else _false_here(prop)
+
+    return ExpansionCheck(prop.name, check)
+
+
+def check_model(model: Model, *, stop_early: bool = True, **options) -> tuple[StateSpace, list[Verdict]]:
+    """Explore ``model`` (``options`` as :func:`~checker.engine.explore.explore`'s),
+    checking every ``%property`` on the fly; a verdict per property, in order."""
+    ts = ReactiveSystem(model)
+    evaluation = _Evaluation(model)
+    at_reactions = [_AtReactions(p, evaluation, ts) for p in model.properties if _reads_pred(p.expr)]
+    at_expansion = [_at_expansion(p, evaluation) for p in model.properties if not _reads_pred(p.expr)]
+    names = [p.name for p in model.properties]
+    space = explore(
+        ts,
+        check=at_reactions,
+        expansion_checks=at_expansion,
+        goals=frozenset(names),
+        stop_early=stop_early,
+        **options,
+    )
+    return space, verdicts(space, names)

@@ -50,7 +50,7 @@ from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, sto
 from checker.engine.monitors import Monitor
 from checker.engine.partial_order import AmpleSets
 from semantics import budget
-from semantics.transitions import Model, Path, StateProperty
+from semantics.transitions import Model, Path, StateProperty, Transition
 
 PROGRESS_EVERY = 500
 """``progress`` is called each time the states reached pass a multiple of this (a state's
@@ -69,6 +69,15 @@ class Violation:
     reason: str
     step: Any = None
     """The breaking step, for monitors."""
+
+
+@dataclass(frozen=True)
+class ExpansionCheck:
+    """A property of a state that reads its steps (BigMC's ``terminal()``), checked when
+    the state is expanded: ``check(state, steps)`` is None where it holds, else why not."""
+
+    name: str
+    check: Callable[[Any, Sequence[Transition]], str | None]
 
 
 @dataclass
@@ -124,6 +133,7 @@ def explore(
     hypotheses: Sequence[Monitor] = (),
     check: Sequence[Monitor] = (),
     state_checks: Sequence[StateProperty] = (),
+    expansion_checks: Sequence[ExpansionCheck] = (),
     order: str = "bfs",
     bounds: Bounds = UNBOUNDED,
     keep_edges: bool = False,
@@ -134,7 +144,8 @@ def explore(
 ) -> StateSpace:
     """Explore every state ``ts`` can reach under the restricting monitors.
 
-    ``state_checks`` are properties of states, each checked at every state reached.  A stuck state (no step allowed, not terminal) is recorded in
+    ``state_checks`` are properties of states, each checked at every state reached;
+    ``expansion_checks`` at every state expanded (no partial order then).  A stuck state (no step allowed, not terminal) is recorded in
     ``stuck``, and, if ``"progress"`` is a goal, as a violation of progress.  When every
     goal has a violation, there is nothing more to learn and exploration stops (unless
     ``stop_early`` is false: then every stuck state is found).  ``partial_order``: expand
@@ -144,7 +155,8 @@ def explore(
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
     unordered = _eta_as_multiset(ts, monitors)
-    ample = AmpleSets(ts, monitors, state_checks) if partial_order else None
+    # the reduction knows what state_checks see, not what expansion checks read: it stays off with them
+    ample = AmpleSets(ts, monitors, state_checks) if partial_order and not expansion_checks else None
     if ample is not None and not ample.applies:
         ample = None
     space.reductions = ("eta",) * (unordered is not None)
@@ -195,6 +207,9 @@ def explore(
                 states_before = space.states
                 allowed = False  # whether the relation (the schedule) allows some step
                 steps = ts.transitions(c)
+                for p in expansion_checks:
+                    if p.name not in space.violations and (reason := p.check(c, steps)) is not None:
+                        space.violations[p.name] = Violation(s, reason)
                 first = ample.steps(c, steps) if ample is not None else []
                 if first:  # C3: they alone, if each leads somewhere new
                     steps = [*first, *(t for t in steps if all(t is not u for u in first))]

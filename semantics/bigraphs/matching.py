@@ -34,7 +34,7 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
 from semantics import budget
-from semantics.bigraphs.bigraph import Bigraph, Parent, Region, Site, is_anonymous
+from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region, Site, is_anonymous
 
 
 @dataclass(frozen=True)
@@ -115,6 +115,8 @@ class _Matcher:
             pool: Iterable[str] = (v,) if v in B else ()
         elif isinstance(parent, str):
             pool = B.node_children(self.f[parent])
+        elif (linked := self._linked(v)) is not None:
+            pool = linked
         elif (place := self.places[parent.index]) is not None:
             pool = B.node_children(place)
         else:
@@ -128,6 +130,16 @@ class _Matcher:
             elif self.places[parent.index] is not None and B.parent(w) != self.places[parent.index]:
                 continue
             yield w
+
+    def _linked(self, v: str) -> tuple[str, ...] | None:
+        """The nodes of B whose port i is the link that v's port i is bound to already,
+        for the first such port: only they can pass (4).  Sorted, as the other pools,
+        so that occurrences come in the same order whichever pool is used."""
+        for i, lr in enumerate(self.R.ports(v)):
+            lb = self.edges.get(lr) if lr in self.R.edges else self.links.get(lr)
+            if lb is not None:
+                return tuple(sorted(p.node for p in self.B.points(lb) if isinstance(p, Port) and p.index == i))
+        return None
 
     def _assign(self, k: int) -> Iterator[Occurrence]:
         if k == len(self.order):
