@@ -235,6 +235,7 @@ def test_explore_json_report_and_exit_status():
         "rules",
         "reductions",
         "expanded_by_one_step",
+        "workers",
         "pruned",
         "first_cut",
     }

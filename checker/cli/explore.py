@@ -74,6 +74,7 @@ def explore_command(args: Namespace) -> int:
         progress=progress,
         keep_edges=args.dot is not None,
         reduce=args.reduce,
+        workers=args.workers,
     )
     return report(
         args,
@@ -103,7 +104,9 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
         raise UserError(
             "--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines"
         )
-    space, found = check_model(model, order=order, bounds=bounds, keep_edges=args.dot is not None, progress=progress)
+    space, found = check_model(
+        model, order=order, bounds=bounds, keep_edges=args.dot is not None, progress=progress, workers=args.workers
+    )
     return report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
 
 

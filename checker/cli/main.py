@@ -43,7 +43,7 @@ from checker.cli.readings import readings_command
 from checker.cli.run import run_command, show_command
 from checker.cli.terms import parse_command, query_command, react_command
 from checker.engine.budget import stop_of, stoppable
-from checker.engine.explore import REDUCTIONS
+from checker.engine.explore import PARALLEL_FROM, REDUCTIONS
 from checker.engine.scheduling import SCHEDULES
 from checker.loading import MAX_INPUT, UserError, limit_inputs, silence_stdout
 from checker.pictures.render import render_command
@@ -240,6 +240,15 @@ def _parser() -> argparse.ArgumentParser:
         f"{', '.join(REDUCTIONS)}): eta explores η as a multiset when nothing reads its order; por expands a "
         "state by one step of a bigActor's own (⟨fun⟩, ⟨req⟩) when nothing checked sees it",
     )
+    p.add_argument(
+        "--workers",
+        type=_workers,
+        default=None,
+        metavar="N",
+        help="processes that expand states, breadth-first, where no monitor or reduction reads the "
+        "transitions (the space and its counterexamples are those of one process); default auto: the "
+        f"machine's cores once {PARALLEL_FROM} states are reached",
+    )
     bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
@@ -340,6 +349,15 @@ def _positive(text: str) -> int:
     if value <= 0:
         raise argparse.ArgumentTypeError(f"{text}: must be a positive number")
     return value
+
+
+def _workers(text: str) -> int | None:
+    """``auto`` (None), or a positive number."""
+    if text == "auto":
+        return None
+    if not text.isdigit():
+        raise argparse.ArgumentTypeError(f"{text}: a number of processes (1, 2, …) or auto")
+    return _positive(text)
 
 
 def _reductions(text: str) -> tuple[str, ...]:

@@ -22,7 +22,7 @@ property still undecided, with a shortest execution to it (as BigMC's checker do
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from typing import Any
 
 from checker.engine.explore import ExpansionCheck, StateSpace, explore
@@ -135,7 +135,7 @@ class _AtReactions(Monitor):
 def _at_expansion(prop: PropertyDecl, evaluation: _Evaluation) -> ExpansionCheck:
     """A property of the state alone, checked when it is expanded (its reactions known)."""
 
-    def check(b: Bigraph, steps: Sequence) -> str | None:
+    def check(b: Bigraph, steps: int) -> str | None:
         return None if evaluation.value(prop.expr, b, None, lambda _: not steps) else _false_here(prop)
 
     return ExpansionCheck(prop.name, check)

@@ -39,10 +39,11 @@ def explore_system(
     keep_edges: bool = False,
     start: Configuration | None = None,
     reduce: Sequence[str] = REDUCTIONS,
+    workers: int | None = 1,
 ) -> tuple[StateSpace, list[Verdict]]:
     """Explore from ``start`` (the initial configuration by default) and decide the
     properties ``names`` (built-in ones and the spec's invariants), with the reductions
-    ``reduce`` where they are sound."""
+    ``reduce`` where they are sound, by ``workers`` processes (as explore's)."""
     model = BigActorSystem(system, start, eta_as_multiset="eta" in reduce)
     restrict = [m] if (m := schedule_monitor(schedule)) else []
     check: list[Monitor] = [CHECK_MONITORS[n].under(system.readings) for n in names if n in CHECK_MONITORS]
@@ -63,6 +64,7 @@ def explore_system(
         progress=progress,
         goals=frozenset(n for n in names if n != "terminates"),
         partial_order="por" in reduce,
+        workers=workers,
     )
     found = verdicts(space, names)
     extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}

@@ -43,18 +43,24 @@ from __future__ import annotations
 import time
 from collections import Counter, deque
 from collections.abc import Callable, Hashable, Sequence
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from typing import Any
 
 from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
 from checker.engine.monitors import Monitor
 from checker.engine.partial_order import AmpleSets
+from checker.engine.workers import Expansions, Step, cores
 from semantics import budget
-from semantics.transitions import Model, Path, StateProperty, Transition
+from semantics.transitions import Model, Path, StateProperty
 
 PROGRESS_EVERY = 500
 """``progress`` is called each time the states reached pass a multiple of this (a state's
 expansion may add many at once, so not at the multiple itself)."""
+
+PARALLEL_FROM = 2000
+"""With ``workers=None``, the states reached before the workers start: a smaller space is
+explored sooner by one process than the workers can be started."""
 
 REDUCTIONS = ("eta", "por")
 """Every reduction (``--reduce``), each applied where it is sound; all by default."""
@@ -77,7 +83,8 @@ class ExpansionCheck:
     the state is expanded: ``check(state, steps)`` is None where it holds, else why not."""
 
     name: str
-    check: Callable[[Any, Sequence[Transition]], str | None]
+    check: Callable[[Any, int], str | None]
+    """Given the state and how many steps it has."""
 
 
 @dataclass
@@ -107,6 +114,8 @@ class StateSpace:
     """The reductions the exploration applied (see the module's docstring)."""
     reduced: int = 0
     """How many states the partial-order reduction expanded by one step alone."""
+    workers: int = 1
+    """How many processes expanded states (checker.engine.workers)."""
     elapsed: float = 0.0
 
     @property
@@ -122,7 +131,8 @@ class StateSpace:
         steps = []
         while (step := self.parent[state]) is not None:
             state, t = step
-            steps.append(t)
+            # a worker's step is computed again, where an execution goes through it
+            steps.append(t.resolve(self.ts, self.configurations[state]) if isinstance(t, Step) else t)
         return Path(self.configurations[state], tuple(steps[::-1]))
 
 
@@ -141,6 +151,7 @@ def explore(
     goals: frozenset[str] = frozenset(),
     stop_early: bool = True,
     partial_order: bool = False,
+    workers: int | None = 1,
 ) -> StateSpace:
     """Explore every state ``ts`` can reach under the restricting monitors.
 
@@ -149,8 +160,10 @@ def explore(
     ``stuck``, and, if ``"progress"`` is a goal, as a violation of progress.  When every
     goal has a violation, there is nothing more to learn and exploration stops (unless
     ``stop_early`` is false: then every stuck state is found).  ``partial_order``: expand
-    by one step where checker.engine.partial_order allows.  Ctrl-C stops cleanly: the
-    space says ``stop = "interrupted"``."""
+    by one step where checker.engine.partial_order allows.  ``workers``: processes that
+    expand states ahead (checker.engine.workers), breadth-first only; None: the
+    machine's cores once the space passes ``PARALLEL_FROM`` states.  Ctrl-C stops
+    cleanly: the space says ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
@@ -161,8 +174,11 @@ def explore(
         ample = None
     space.reductions = ("eta",) * (unordered is not None)
 
-    def key_of(c, states: tuple) -> tuple:
-        return (c if unordered is None else unordered(c), states)
+    config_key = _itself if unordered is None else unordered
+    # the workers report steps, not transitions: enough unless a monitor or the reduction reads them
+    wanted = (cores() if workers is None else workers) if order == "bfs" and not monitors and not ample else 1
+    parallel_from = PARALLEL_FROM if workers is None else 0
+    expansions: Expansions | None = None
 
     started = time.monotonic()
     index: dict[Hashable, int] = {}
@@ -188,10 +204,10 @@ def explore(
 
     frontier: deque[int] = deque()
     reported = 0  # the multiple of PROGRESS_EVERY last reported
-    with limits(bounds.timeout, bounds.max_memory_mb):
+    with limits(bounds.timeout, bounds.max_memory_mb), ExitStack() as pool:
         try:
             for c0 in ts.initial_states():  # within the bounds: a monitor's start may be costly (areas)
-                s0 = add(key_of(c0, tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
+                s0 = add((config_key(c0), tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)
                 if s0 is not None:
                     frontier.append(s0)
             while frontier:
@@ -206,9 +222,18 @@ def explore(
                 c, states = space.configurations[s], space.keys[s][1]  # the configuration reached, not its key
                 states_before = space.states
                 allowed = False  # whether the relation (the schedule) allows some step
-                steps = ts.transitions(c)
+                if expansions is None and wanted > 1 and space.states >= parallel_from:
+                    expansions = pool.enter_context(Expansions(ts, wanted, config_key))
+                    space.workers = wanted
+                ahead = None  # the transitions with their targets' keys, if computed ahead
+                if expansions is not None:
+                    ahead = expansions.of(s, space.configurations, space.keys)
+                    steps = ahead.steps
+                    known = {id(t): k for k, t in enumerate(steps)}
+                else:
+                    steps = ts.transitions(c)
                 for p in expansion_checks:
-                    if p.name not in space.violations and (reason := p.check(c, steps)) is not None:
+                    if p.name not in space.violations and (reason := p.check(c, len(steps))) is not None:
                         space.violations[p.name] = Violation(s, reason)
                 first = ample.steps(c, steps) if ample is not None else []
                 if first:  # C3: they alone, if each leads somewhere new
@@ -238,12 +263,15 @@ def explore(
                         new_states.append(step.state if step.ok else states[k])
                     space.transitions += 1
                     space.rules[t.label.name] += 1
-                    key = key_of(t.target, tuple(new_states))
+                    k = None if ahead is None else known[id(t)]
+                    key = (config_key(t.target) if ahead is None else ahead.keys[k], tuple(new_states))
                     target = index.get(key)
                     if target is None:
                         target = add(key, t.target, (s, t), space.depth[s] + 1)
                         if target is not None:
                             frontier.append(target)
+                    if ahead is not None and target is not None:
+                        expansions.holds(target, space.configurations[target], ahead.held[k])
                     if keep_edges and target is not None:
                         space.edges.append((s, str(t.label), target))
                 if not allowed:
@@ -266,6 +294,10 @@ def explore(
         space.stop = Stop("violated")
     space.elapsed = time.monotonic() - started
     return space
+
+
+def _itself(c: Any) -> Any:
+    return c
 
 
 def _eta_as_multiset(ts: Model, monitors: Sequence[Monitor]) -> Callable[[Any], Any] | None:

@@ -144,7 +144,7 @@ def statistics(space: StateSpace) -> str:
     rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
     lines = [
         f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
-        f"{space.elapsed:.2f} s ({rate:,.0f} states/s)",
+        f"{space.elapsed:.2f} s ({rate:,.0f} states/s){f', {space.workers} workers' if space.workers > 1 else ''}",
         f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
         f"  reductions: {', '.join(REDUCTION_WORDS[r].format(reduced=_plural(space.reduced, 'state')) for r in space.reductions) or 'none'}",
     ]
@@ -170,6 +170,7 @@ def report_json(shown: Shown, space: StateSpace, found: list[Verdict], header: d
             "rules": dict(sorted(space.rules.items())),
             "reductions": list(space.reductions),
             "expanded_by_one_step": space.reduced,
+            "workers": space.workers,
             "pruned": dict(sorted(space.pruned.items())),
             "first_cut": dict(sorted(space.first_cut.items())),
         },

@@ -95,6 +95,22 @@ ANONYMOUS = "#"
 """Prefix of the internal ids of anonymous nodes; never valid in a term."""
 
 
+_INDEXES = ("_children", "_node_children", "_points", "_by_control")
+_PICKLED = (
+    "signature",
+    "_control",
+    "_parent",
+    "_site_parent",
+    "_ports",
+    "_inner",
+    "outer",
+    "edges",
+    "regions",
+    "_key",
+    "_hash",
+)
+
+
 def is_anonymous(node: str) -> bool:
     """Whether a node id is internal support rather than an identity the user gave."""
     return node.startswith(ANONYMOUS)
@@ -216,23 +232,8 @@ class Bigraph:
         edges: frozenset[str],
         inner: dict[str, str],
     ) -> None:
-        points: dict[str, list[Point]] = {}
-        for v, links in ports.items():
-            for i, link in enumerate(links):
-                points.setdefault(link, []).append(Port(v, i))
-        for x, link in inner.items():
-            points.setdefault(link, []).append(InnerName(x))
         # Lean support: an edge with no point is invisible, so it is not kept.
-        edges = frozenset(e for e in edges if e in points)
-        node_children: dict[Parent, list[str]] = {}
-        for v, p in parent.items():
-            node_children.setdefault(p, []).append(v)
-        site_children: dict[Parent, list[Site]] = {}
-        for j, p in enumerate(site_parents):
-            site_children.setdefault(p, []).append(Site(j))
-        by_control: dict[str, list[str]] = {}
-        for v, c in controls.items():
-            by_control.setdefault(c, []).append(v)
+        linked = {link for links in ports.values() for link in links} | set(inner.values())
         # (set past __setattr__, which refuses every change once the bigraph exists)
         _set(self, "signature", signature)
         _set(self, "_control", controls)
@@ -241,8 +242,29 @@ class Bigraph:
         _set(self, "_ports", ports)
         _set(self, "_inner", inner)
         _set(self, "outer", outer)
-        _set(self, "edges", edges)
+        _set(self, "edges", frozenset(e for e in edges if e in linked))
         _set(self, "regions", regions)
+        self._index()
+        for cache in ("_canonical", "_key", "_hash", "_text"):
+            _set(self, cache, None)
+
+    def _index(self) -> None:
+        """The indexes, from the five components: points, children, nodes by control."""
+        points: dict[str, list[Point]] = {}
+        for v, links in self._ports.items():
+            for i, link in enumerate(links):
+                points.setdefault(link, []).append(Port(v, i))
+        for x, link in self._inner.items():
+            points.setdefault(link, []).append(InnerName(x))
+        node_children: dict[Parent, list[str]] = {}
+        for v, p in self._parent.items():
+            node_children.setdefault(p, []).append(v)
+        site_children: dict[Parent, list[Site]] = {}
+        for j, p in enumerate(self._site_parent):
+            site_children.setdefault(p, []).append(Site(j))
+        by_control: dict[str, list[str]] = {}
+        for v, c in self._control.items():
+            by_control.setdefault(c, []).append(v)
         # Children in a fixed order (node ids sorted, then sites), so that everything that
         # walks a bigraph — matching, printing — does so the same way every time.
         node_table = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
@@ -257,14 +279,32 @@ class Bigraph:
         )
         _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
         _set(self, "_by_control", {c: tuple(sorted(vs)) for c, vs in by_control.items()})
-        for cache in ("_canonical", "_key", "_hash", "_text"):
-            _set(self, cache, None)
 
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError(f"a bigraph is immutable: {name} cannot be set (build a new one)")
 
     def __delattr__(self, name: str) -> None:
         raise AttributeError(f"a bigraph is immutable: {name} cannot be deleted")
+
+    def __getstate__(self) -> tuple[object, ...]:
+        # the components and the key and hash, not the indexes: a worker process's states
+        # (checker's --workers) arrive ready to hash and compare, and are indexed only
+        # where something reads them
+        self.__hash__()
+        return tuple(getattr(self, name) for name in _PICKLED)
+
+    def __setstate__(self, state: tuple[object, ...]) -> None:
+        for name, value in zip(_PICKLED, state, strict=True):
+            _set(self, name, value)
+        for cache in ("_canonical", "_text"):
+            _set(self, cache, None)
+
+    def __getattr__(self, name: str) -> object:
+        # only for a slot never set: the indexes of an unpickled bigraph
+        if name not in _INDEXES:
+            raise AttributeError(name)
+        self._index()
+        return getattr(self, name)
 
     def _cache(self, name: str, value: _T) -> _T:
         """Remember a value computed from the bigraph (its canonical form, key, hash, text)."""

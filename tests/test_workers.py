@@ -1,0 +1,154 @@
+"""Both cores (checker/engine/workers.py): explored by worker processes, a space is the
+one a single process explores — the same states in the same order, the same parents
+(so the same counterexamples), the same counts — and bounds, errors and Ctrl-C reach
+the explorer as they do without workers."""
+
+from __future__ import annotations
+
+import io
+import multiprocessing
+import time
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from paths import corpus_root
+from strategies import bigactor_specs
+
+from checker.cli.main import main
+from checker.engine import explore as explore_module
+from checker.engine.bigmc_properties import check_model
+from checker.engine.explore import Bounds, Stop, explore
+from checker.engine.monitors import FCFS
+from checker.engine.workers import cores
+from conftest import PAPER
+from semantics.bigactors.executions import BigActorSystem
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.reactive_system import ReactiveSystem
+from semantics.transitions import Label, RuleName, Transition
+from specs.language import load_spec, read_spec
+
+
+def spelled(c) -> tuple:
+    b = c if isinstance(c, Bigraph) else getattr(c, "bigraph", None)
+    return (b._control, b._parent, b._ports) if b is not None else (c,)
+
+
+def same_space(ts, **options) -> tuple:
+    """The space explored by one process and by two, asserted the same; both."""
+    one = explore(ts, workers=1, **options)
+    two = explore(ts, workers=2, **options)
+    assert two.workers == 2  # they did run
+    assert one.keys == two.keys and one.configurations == two.configurations
+    # and spelled the same: an equal configuration may name its anonymous nodes apart
+    assert [spelled(c) for c in one.configurations] == [spelled(c) for c in two.configurations]
+    assert [p and (p[0], str(p[1].label)) for p in one.parent] == [p and (p[0], str(p[1].label)) for p in two.parent]
+    assert (one.transitions, one.rules, one.stuck, one.terminal, one.depth) == (
+        two.transitions,
+        two.rules,
+        two.stuck,
+        two.terminal,
+        two.depth,
+    )
+    assert (one.complete, one.stop, one.violations.keys()) == (two.complete, two.stop, two.violations.keys())
+    return one, two
+
+
+@pytest.mark.parametrize("path", sorted(PAPER.glob("*.bas")), ids=lambda p: p.stem)
+def test_every_paper_example_is_explored_the_same_by_two_workers(path):
+    ts = BigActorSystem(load_spec(str(path)))
+    one, two = same_space(ts, state_checks=ts.properties(), goals=frozenset({"progress"}), bounds=Bounds(400))
+    for s in one.stuck:  # a worker's step is computed again along an execution: the same one
+        assert one.path(s).labels == two.path(s).labels and one.path(s).last == two.path(s).last
+
+
+@pytest.mark.parametrize("name", ["dining.bgm", "airport2.bgm", "wide3.bgm", "diverge.bgm"])
+def test_corpus_models_are_explored_the_same_by_two_workers(name):
+    path = corpus_root() / "bigmc" / name
+    same_space(ReactiveSystem(read_model(path.read_text(), str(path))), bounds=Bounds(1500), keep_edges=True)
+
+
+def test_a_bgm_property_is_decided_the_same_by_two_workers():
+    path = corpus_root() / "bigmc" / "dining.bgm"
+    model = read_model(path.read_text())
+    (one, (a,)), (two, (b,)) = check_model(model, workers=1), check_model(model, workers=2)
+    assert two.workers == 2 and one.states == two.states
+    assert a.counterexample.labels == b.counterexample.labels and a.counterexample.last == b.counterexample.last
+
+
+def test_the_depth_bound_holds_with_workers():
+    path = corpus_root() / "bigmc" / "dining.bgm"
+    one, _ = same_space(ReactiveSystem(read_model(path.read_text())), bounds=Bounds(max_depth=3))
+    assert one.stop == Stop("max-depth", 3)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(bigactor_specs())
+def test_generated_systems_are_explored_the_same_by_two_workers(text):
+    ts = BigActorSystem(read_spec(text, "generated.bas", base=Path(__file__).resolve().parent))
+    same_space(ts, state_checks=ts.properties(), goals=frozenset({"progress"}), bounds=Bounds(300), stop_early=False)
+
+
+class Counter:
+    """A model of ints: n → n + 1 … up to ``last``; ``fail_at`` raises, ``slow`` sleeps."""
+
+    system = None
+
+    def __init__(self, last: int, fail_at: int | None = None, slow: float = 0.0) -> None:
+        self.last, self.fail_at, self.slow = last, fail_at, slow
+
+    def initial_states(self):
+        return [0]
+
+    def transitions(self, n):
+        if n == self.fail_at:
+            raise ValueError(f"no way on from {n}")
+        time.sleep(self.slow)
+        return [Transition(Label(RuleName.REACT, "", ("inc",)), n + 1, {})] if n < self.last else []
+
+    def explain(self, n):
+        return []
+
+    def is_terminal(self, n):
+        return True
+
+    def properties(self):
+        return ()
+
+
+def test_an_error_in_a_worker_is_raised_by_the_explorer():
+    with pytest.raises(ValueError, match="no way on from 7"):
+        explore(Counter(20, fail_at=7), workers=2)
+    assert not multiprocessing.active_children()
+
+
+def test_the_time_bound_holds_while_the_explorer_waits_for_the_workers():
+    started = time.monotonic()
+    space = explore(Counter(10_000, slow=0.2), workers=2, bounds=Bounds(timeout=0.5))
+    assert space.stop == Stop("timeout", 0.5) and not space.complete
+    assert time.monotonic() - started < 5
+    assert not multiprocessing.active_children()  # the workers are stopped
+
+
+def test_by_default_the_workers_start_once_the_space_is_large(monkeypatch):
+    monkeypatch.setattr(explore_module, "PARALLEL_FROM", 50)
+    assert explore(Counter(40), workers=None).workers == 1
+    assert explore(Counter(100), workers=None).workers == cores()
+    assert explore(Counter(100), workers=None, order="dfs").workers == 1  # breadth-first only
+
+
+def test_a_monitor_keeps_the_exploration_in_one_process():
+    """Monitors read whole transitions, which the workers do not send."""
+    ts = BigActorSystem(load_spec(str(PAPER / "ex3_10_grabber.bas")))
+    assert explore(ts, check=[FCFS()], workers=2).workers == 1
+
+
+def test_the_command_says_how_many_workers_expanded_states(capsys):
+    out = io.StringIO()
+    model = str(corpus_root() / "bigmc" / "dining.bgm")
+    assert main(["explore", model, "--workers", "2"], stdout=out) == 1
+    assert "2 workers" in out.getvalue().splitlines()[1]
+    for wrong in ("none", "0", "-1"):
+        assert main(["explore", model, "--workers", wrong]) == 2
+        assert f"argument --workers: {wrong}:" in capsys.readouterr().err
