@@ -18,8 +18,9 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
+from typing import BinaryIO, TextIO
 
 from semantics.bigactors.system import System
 from semantics.bigraphs.bgm import Model, read_model
@@ -52,14 +53,17 @@ def limit_inputs(limit: int) -> None:
     _input_limit = limit
 
 
-def read_text(path: str, limit: int | None = None) -> str:
-    """A file's text, or a UserError saying why it cannot be had: missing, a directory,
-    not UTF-8, larger than ``limit`` bytes (by default, the ``--max-input`` bound), a
-    name the system refuses (NUL, too long)."""
-    limit = _input_limit if limit is None else limit
+def input_limit() -> int:
+    """The ``--max-input`` bound: the most bytes of a file read whole, of a line of one
+    read as a stream (a trace)."""
+    return _input_limit
+
+
+def open_input(path: str) -> BinaryIO:
+    """A file opened to be read, or a UserError saying why it cannot be: missing, a
+    directory, a name the system refuses (NUL, too long)."""
     try:
-        with open(path, "rb") as f:
-            data = f.read(limit + 1)
+        return open(path, "rb")
     except FileNotFoundError:
         raise UserError(f"{path}: no such file") from None
     except IsADirectoryError:
@@ -68,6 +72,18 @@ def read_text(path: str, limit: int | None = None) -> str:
         raise UserError(f"{path!r}: a file name cannot hold a NUL character") from None
     except OSError as e:
         raise UserError(f"{path}: cannot read it ({e.strerror})") from None
+
+
+def read_text(path: str, limit: int | None = None) -> str:
+    """A file's text, or a UserError saying why it cannot be had (:func:`open_input`'s
+    reasons), not UTF-8, larger than ``limit`` bytes (by default, the ``--max-input``
+    bound)."""
+    limit = _input_limit if limit is None else limit
+    with open_input(path) as f:
+        try:
+            data = f.read(limit + 1)
+        except OSError as e:  # a directory on some systems, an I/O error
+            raise UserError(f"{path}: cannot read it ({e.strerror})") from None
     if len(data) > limit:
         size = f"{limit // (1024 * 1024)} MiB" if limit >= 1024 * 1024 else f"{limit} bytes"
         raise UserError(f"{path}: larger than {size}, more than an input may be (--max-input MB raises the bound)")
@@ -78,33 +94,66 @@ def read_text(path: str, limit: int | None = None) -> str:
 
 
 def write_text(path: str, text: str, what: str = "it") -> None:
-    """Write ``text`` to ``path`` whole or not at all: into a new file beside it, then
-    renamed over it, so a full disk or a signal leaves the old file (or none), never
-    half of one.  A path that is not a regular file (a FIFO, /dev/stdout) is written
-    directly: there is nothing to rename over."""
-    data = text.encode("utf-8")
-    try:
-        if os.path.exists(path) and not os.path.isfile(path):
-            with open(path, "wb") as f:
-                f.write(data)
-            return
-        directory, name = os.path.split(os.path.abspath(path))
-        temporary = os.path.join(directory, f".{name}.{os.getpid()}.partial")
-        fd = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666)
+    """Write ``text`` to ``path`` whole or not at all (:func:`open_output`)."""
+    with open_output(path, what) as f:
+        f.write(text)
+
+
+class Output:
+    """A text file being written: a write that fails is a UserError saying so."""
+
+    def __init__(self, f: TextIO, path: str, what: str) -> None:
+        self._f, self._path, self._what = f, path, what
+
+    def write(self, text: str) -> None:
+        with self.failing():
+            self._f.write(text)
+
+    @contextlib.contextmanager
+    def failing(self) -> Iterator[None]:
         try:
-            with os.fdopen(fd, "wb") as f:
-                f.write(data)
-                f.flush()
-                os.fsync(f.fileno())
-            os.replace(temporary, path)
+            yield
+        except OSError as e:
+            raise UserError(f"{self._path}: cannot write {self._what} ({e.strerror})") from None
+
+
+@contextlib.contextmanager
+def open_output(path: str, what: str = "it") -> Iterator[Output]:
+    """A file to write, written whole or not at all: into a new file beside it, renamed
+    over it when the body ends — also when a bound or a signal ended it (what was
+    written is kept), not when it fails — so a full disk or a crash leaves the old file
+    (or none), never half of one.  A path that is not a regular file (a FIFO,
+    /dev/stdout) is written directly: there is nothing to rename over."""
+    shown = Output(sys.stdout, path, what)  # for the errors of opening, renaming
+    with shown.failing():
+        try:
+            direct = os.path.exists(path) and not os.path.isfile(path)
+            directory, name = os.path.split(os.path.abspath(path))
+            temporary = path if direct else os.path.join(directory, f".{name}.{os.getpid()}.partial")
+            f = open(temporary, "w", encoding="utf-8")
+        except ValueError:  # a NUL in the name
+            raise UserError(f"{path!r}: a file name cannot hold a NUL character") from None
+    try:
+        output = Output(f, path, what)
+        try:
+            yield output
         except BaseException:
             with contextlib.suppress(OSError):
-                os.unlink(temporary)
+                f.close()
             raise
-    except ValueError:  # a NUL in the name
-        raise UserError(f"{path!r}: a file name cannot hold a NUL character") from None
-    except OSError as e:
-        raise UserError(f"{path}: cannot write {what} ({e.strerror})") from None
+        with output.failing():  # a full disk may show only here, as the last bytes go out
+            f.flush()
+            if not direct:
+                os.fsync(f.fileno())
+            f.close()
+        if not direct:
+            with shown.failing():
+                os.replace(temporary, path)
+    except BaseException:
+        if not direct:
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
+        raise
 
 
 def load_model(path: str, *, bigmc: bool = False) -> Model:

@@ -19,57 +19,81 @@ Exit status: 0 accepted, 1 rejected, 2 input error.
 
 from __future__ import annotations
 
+import contextlib
 import json
 from argparse import Namespace
 from pathlib import Path
 
-from checker.loading import UserError, load_model, load_system, read_state_log, read_text
+from checker.loading import UserError, load_model, load_system, open_output, read_state_log
 from checker.reports.exploration import readings_text
-from checker.reports.trace_verdicts import verdict_lines
-from checker.traces.check import check_trace
-from checker.traces.reading import looks_like_state_log, read_trace
+from checker.reports.trace_verdicts import step_line, verdict_lines
+from checker.traces.check import DerivationStep, TraceVerdict, check_trace
+from checker.traces.reading import first_line, looks_like_state_log, open_trace
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 
 EXIT_FOR = {"accepted": 0, "rejected": 1, "unknown": 3}
 
 
 def check_trace_command(args: Namespace) -> int:
-    text = read_text(args.trace)
     form = args.format
     if form == "auto":
-        form = "state-log" if looks_like_state_log(text) else "jsonl"
+        form = "jsonl" if args.follow else "state-log" if looks_like_state_log(first_line(args.trace)) else "jsonl"
     if form == "state-log":
+        if args.follow or args.derivation:
+            raise UserError("--follow and --derivation are for JSON Lines traces, not state logs")
         return _state_log(args)
     if Path(args.spec).suffix != ".bas":
         raise UserError(f"{args.spec}: a JSON Lines trace is checked against a spec (.bas)")
-    system = load_system(args.spec, args.reading)
-    trace = read_trace(args.trace, None)
-    if trace.semantics != system.semantics:
-        raise UserError(f"{args.trace} is a {trace.semantics} trace, but {args.spec} has {system.semantics} semantics")
     if args.max_inserted < 0:
         raise UserError(f"--max-inserted {args.max_inserted}: must be 0 or more")
-    try:
-        verdict = check_trace(
-            system,
-            trace,
-            partial=True if args.partial else None,
-            max_inserted=args.max_inserted,
-            timeout=args.timeout,
-            max_memory_mb=args.max_memory,
-        )
-    except ValueError as e:
-        raise UserError(f"{args.trace}: {e}") from None
+    system = load_system(args.spec, args.reading)
+    trace = open_trace(args.trace, None, follow=args.follow)
+    if trace.semantics != system.semantics:
+        raise UserError(f"{args.trace} is a {trace.semantics} trace, but {args.spec} has {system.semantics} semantics")
     out = args.stdout
+    with contextlib.ExitStack() as stack:
+        sink, written = None, [0]
+        if args.derivation:
+            file = stack.enter_context(open_output(args.derivation, "the derivation"))
+
+            def sink(step: DerivationStep) -> None:
+                file.write(json.dumps(step.to_json(), ensure_ascii=False) + "\n")
+                written[0] += 1
+
+        elif args.follow:
+
+            def sink(step: DerivationStep) -> None:
+                print(step_line(step), file=out, flush=True)
+                written[0] += 1
+
+        try:
+            verdict = check_trace(
+                system,
+                trace,
+                partial=True if args.partial else None,
+                max_inserted=args.max_inserted,
+                timeout=args.timeout,
+                max_memory_mb=args.max_memory,
+                derivation=sink,
+            )
+        except ValueError as e:
+            raise UserError(f"{args.trace}: {e}") from None
+    elsewhere = f"  derivation: {written[0]} steps written to {args.derivation}" if args.derivation else ""
     if args.json:
+        shown = verdict.to_json()
+        if sink is not None:
+            del shown["derivation"]
+            shown["derivation_steps"] = written[0]
+            shown["derivation_file"] = args.derivation
         print(
             json.dumps(
-                {"trace": args.trace, "spec": args.spec, "readings": dict(system.readings.all()), **verdict.to_json()},
+                {"trace": args.trace, "spec": args.spec, "readings": dict(system.readings.all()), **shown},
                 indent=2,
                 ensure_ascii=False,
             ),
             file=out,
         )
-        return EXIT_FOR[verdict.verdict]
+        return _exit(verdict, args.follow)
     partial = (
         f" (partial: up to {args.max_inserted} unlogged steps inserted before an event, where it needs them)"
         if (args.partial or not trace.complete)
@@ -77,7 +101,17 @@ def check_trace_command(args: Namespace) -> int:
     )
     for line in verdict_lines(verdict, partial):
         print(line, file=out)
+    if elsewhere:
+        print(elsewhere, file=out)
     print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
+    return _exit(verdict, args.follow)
+
+
+def _exit(verdict: TraceVerdict, follow: bool) -> int:
+    """A followed trace ends when the reader stops it: every event so far explained is
+    its acceptance (exit 0)."""
+    if follow and verdict.verdict == "unknown":
+        return 0
     return EXIT_FOR[verdict.verdict]
 
 

@@ -63,7 +63,8 @@ def _parser() -> argparse.ArgumentParser:
         type=_positive,
         default=MAX_INPUT // (1024 * 1024),
         metavar="MB",
-        help=f"read no input file larger than MB megabytes (default {MAX_INPUT // (1024 * 1024)})",
+        help=f"read no input file larger than MB megabytes, no line of a trace longer (a trace is read as a "
+        f"stream, of any length) (default {MAX_INPUT // (1024 * 1024)})",
     )
     commands = top.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
@@ -296,6 +297,18 @@ def _parser() -> argparse.ArgumentParser:
         help="for a partial trace (--partial, or complete: false in its header): at most N unlogged steps before an event (default 2)",
     )
     p.add_argument("--rules", choices=["bars"], help="state logs: also the original runtime's move/connect rules")
+    p.add_argument(
+        "--derivation",
+        metavar="FILE",
+        help="write the derivation to FILE (JSON Lines, one step a line) as the trace determines it, instead of "
+        "keeping it to print: memory then does not grow with the trace",
+    )
+    p.add_argument(
+        "--follow",
+        action="store_true",
+        help="check a trace that is still being written: print each step of the derivation as the events "
+        "determine it, and wait for more at the end of the file, until a rejection, --timeout or Ctrl-C",
+    )
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     bounded(p)
     readings(p)

@@ -14,7 +14,14 @@ from __future__ import annotations
 
 import json
 
-from checker.traces.check import TraceVerdict
+from checker.traces.check import DerivationStep, TraceVerdict
+
+
+def step_line(step: DerivationStep) -> str:
+    """A step of a derivation: the line of the event it explains (or that it was
+    inserted), and the rule instance."""
+    where = "   (inserted)" if step.event is None else f"line {step.event.line}"
+    return f"  {where}: {step.label}"
 
 
 def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
@@ -26,16 +33,14 @@ def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
             f"accepted: {verdict.events} events explained{partial}; at most {verdict.max_frontier} "
             f"candidate configuration{'s' if verdict.max_frontier > 1 else ''} at once"
         )
-        for step in verdict.derivation:
-            where = "   (inserted)" if step.event is None else f"line {step.event.line}"
-            lines.append(f"  {where}: {step.label}")
+        lines += [step_line(step) for step in verdict.derivation]
     elif verdict.verdict == "unknown":
-        lines.append(
-            f"unknown: stopped by {verdict.stop} with {verdict.explained} of {verdict.events} events explained{partial}"
-        )
+        of = f"of {verdict.events}" if verdict.read_whole else f"of the {verdict.events} read"
+        lines.append(f"unknown: stopped by {verdict.stop} with {verdict.explained} {of} events explained{partial}")
     else:
         event = verdict.rejected_at
-        lines.append(f"rejected at line {event.line} (event {verdict.explained + 1} of {verdict.events}): {event}")
+        of = f" of {verdict.events}" if verdict.read_whole else ""
+        lines.append(f"rejected at line {event.line} (event {verdict.explained + 1}{of}): {event}")
         lines.append(
             f"  the {verdict.explained} events before it are explained{partial}; here no candidate configuration "
             "has a step the event describes:"
@@ -45,4 +50,6 @@ def verdict_lines(verdict: TraceVerdict, partial: str = "") -> list[str]:
         lines.append(
             f"  line {line}: fields the format does not define, kept: {json.dumps(fields, ensure_ascii=False)}"
         )
+    if verdict.unknown_more:
+        lines.append(f"  (and {verdict.unknown_more} more lines with fields the format does not define)")
     return lines + [f"  {remark}" for remark in verdict.end]

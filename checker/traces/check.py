@@ -32,7 +32,7 @@ what each candidate offered instead and why the event's rule could not fire.
 from __future__ import annotations
 
 import gc
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sized
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
@@ -72,6 +72,14 @@ class DerivationStep:
     label: str
     instance: dict[str, Any]
 
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "line": self.event.line if self.event else None,
+            "inserted": self.event is None,
+            "label": self.label,
+            "instance": self.instance,
+        }
+
 
 @dataclass
 class TraceVerdict:
@@ -90,6 +98,10 @@ class TraceVerdict:
     """Remarks on the last configuration (requests never served, …)."""
     stop: str = ""
     """For ``unknown``: the bound (or interruption) that ended the replay."""
+    read_whole: bool = True
+    """Whether ``events`` counts the whole trace (a stream stopped early: those read)."""
+    unknown_more: int = 0
+    """The lines with undefined fields past the first UNKNOWN_SHOWN (counted, not listed)."""
 
     def to_json(self) -> dict:
         return {
@@ -102,16 +114,9 @@ class TraceVerdict:
             if self.rejected_at is None
             else {"line": self.rejected_at.line, "event": self.rejected_at.data},
             "reasons": self.reasons,
-            "derivation": [
-                {
-                    "line": s.event.line if s.event else None,
-                    "inserted": s.event is None,
-                    "label": s.label,
-                    "instance": s.instance,
-                }
-                for s in self.derivation
-            ],
+            "derivation": [s.to_json() for s in self.derivation],
             "unknown_fields": [{"line": line, "fields": fields} for line, fields in self.unknown_fields],
+            **({"unknown_fields_more": self.unknown_more} if self.unknown_more else {}),
             "end": self.end,
             **({"stopped": self.stop} if self.stop else {}),
         }
@@ -130,6 +135,11 @@ class _EventMatcher:
         """Each event's value fields, by (line, field), as read."""
         self.bigraphs: dict[int, Bigraph] = {}
         """Each event's ``state.bigraph``, by line, as read."""
+
+    def forget(self) -> None:
+        """Drop what was read of the events before (the next event is another line)."""
+        self.values.clear()
+        self.bigraphs.clear()
 
     def value(self, event: Event, name: str) -> Value:
         return _once(self.values, (event.line, name), lambda: self._read_value(event, name))
@@ -294,6 +304,18 @@ class _Candidates:
         return 1 if self._lone is not None else len(self._table)
 
 
+UNKNOWN_SHOWN = 20
+"""The lines with fields the format does not define that a verdict lists (the others it
+counts): a trace of a million events, each with such a field, is not reported whole."""
+
+Sink = Callable[[DerivationStep], None]
+"""Where a derivation goes, step by step, as the trace determines it."""
+
+# A derivation being built, as a chain back to where it was last given to the sink:
+# (the node before, or None; the steps since, each (event or None if inserted, label, instance)).
+_Node = tuple[Any, list[tuple[Event | None, Label, dict]]]
+
+
 def check_trace(
     system: System,
     trace: Trace,
@@ -302,53 +324,76 @@ def check_trace(
     max_inserted: int = 2,
     timeout: float | None = None,
     max_memory_mb: float | None = None,
+    derivation: Sink | None = None,
 ) -> TraceVerdict:
     """Replay ``trace`` from the system's initial configuration.  Raises ValueError for
     an event whose content cannot be read (an input error).  A time or memory bound, or
-    Ctrl-C, ends the replay with verdict ``unknown`` and the events explained so far."""
+    Ctrl-C, ends the replay with verdict ``unknown`` and the events explained so far.
+
+    The trace is read once, as its events come (:func:`~checker.traces.reading.open_trace`
+    reads them from the file as they are taken).  Each step of the derivation is given
+    to ``derivation`` as soon as it is certain — when one candidate configuration is
+    left, every step before it is — and then forgotten, so that memory does not grow
+    with the trace; without ``derivation`` the steps are kept in the verdict."""
     # The trace and the system live as long as the replay: moved out of the collector's
     # sight, they are not walked at every collection (a third of the time otherwise).
     freezing = gc.get_freeze_count() == 0
     if freezing:
         gc.freeze()
+    verdict = TraceVerdict("accepted", 0, 0)
+    sink = derivation if derivation is not None else verdict.derivation.append
     try:
         with limits(timeout, max_memory_mb):
-            return _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted)
+            _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted, verdict, sink)
     finally:
         if freezing:
             gc.unfreeze()
+    return verdict
 
 
-def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> TraceVerdict:
+def _replay(system: System, trace: Trace, partial: bool, max_inserted: int, verdict: TraceVerdict, sink: Sink) -> None:
     matcher = _EventMatcher(system)
-    verdict = TraceVerdict("accepted", len(trace.events), 0)
-    verdict.unknown_fields = [(e.line, e.unknown) for e in trace.events if e.unknown]
-    c0 = system.initial()
-    back: list[tuple[int, list[tuple[Event | None, Label, dict]]] | None] = [None]
     frontier = _Candidates()
-    frontier.add(c0, 0)
+    frontier.add(system.initial(), (None, []))
+    events = iter(trace.events)
+    length = len(trace.events) if isinstance(trace.events, Sized) else None  # a stream's is known at its end
     try:
-        for k, event in enumerate(trace.events):
+        for k, event in enumerate(events):
+            verdict.events = length if length is not None else k + 1
+            if event.unknown:
+                if len(verdict.unknown_fields) < UNKNOWN_SHOWN:
+                    verdict.unknown_fields.append((event.line, event.unknown))
+                else:
+                    verdict.unknown_more += 1
             budget.check()  # the bounds hold along a trace, however long (a rule of one bigActor checks none)
             rule = rule_named(system, event.rule)
             if rule is None:
                 raise ValueError(f"line {event.line}: the {system.semantics} semantics has no rule {event.rule}")
+            matcher.forget()  # what it read of the event before
             following = _Candidates()
-            for c, cid in frontier.items():
+            for c, node in frontier.items():
                 for path, t in _instances(system, c, event, rule, matcher, max_inserted if partial else 0):
-                    target = t.target
-                    if target in following:
+                    if t.target in following:
                         continue
-                    # labels are printed only for the derivation that is reported
-                    tid = len(back)
-                    back.append((cid, [*((None, s.label, s.event) for s in path), (event, t.label, t.event)]))
-                    following.add(target, tid)
+                    # labels are printed only for the steps given to the sink
+                    steps = [*((None, s.label, s.event) for s in path), (event, t.label, t.event)]
+                    following.add(t.target, (node, steps))
             if not following:
                 verdict.verdict = "rejected"
                 verdict.explained = k
                 verdict.rejected_at = event
                 verdict.reasons = _reasons(system, frontier, event, rule, matcher)
-                break
+                _give(next(iter(frontier.items()))[1], verdict, sink)
+                if trace.followed:
+                    verdict.read_whole = False
+                elif length is None:
+                    verdict.events += sum(1 for _ in events)  # the rest is read (and checked against the format)
+                return
+            if len(following) == 1:  # every step up to here is certain
+                (c, node), *_ = following.items()
+                _give(node, verdict, sink)
+                following = _Candidates()
+                following.add(c, (None, []))
             frontier = following
             verdict.max_frontier = max(verdict.max_frontier, len(frontier))
             verdict.explained = k + 1
@@ -357,20 +402,26 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int) -> T
     except STOPPING as e:
         verdict.verdict = "unknown"
         verdict.stop = str(stop_of(e))
-        return verdict
-    if verdict.verdict == "accepted":
-        last, tid = next(iter(frontier.items()))
-        verdict.derivation = _derivation(back, tid)
-        verdict.inserted = sum(1 for s in verdict.derivation if s.event is None)
-        if last.requests:
-            verdict.end.append(
-                f"{len(last.requests)} request(s) are still pending at the end: "
-                + ", ".join(str(r) for r in last.requests)
-            )
-    else:
-        _, tid = next(iter(frontier.items()))
-        verdict.derivation = _derivation(back, tid)
-    return verdict
+        verdict.read_whole = length is not None
+        return
+    last, node = next(iter(frontier.items()))
+    _give(node, verdict, sink)
+    if last.requests:
+        verdict.end.append(
+            f"{len(last.requests)} request(s) are still pending at the end: " + ", ".join(str(r) for r in last.requests)
+        )
+
+
+def _give(node: _Node, verdict: TraceVerdict, sink: Sink) -> None:
+    """The steps of the chain ending at ``node``, first to last, to the sink."""
+    chunks = []
+    while node is not None:
+        node, steps = node
+        chunks.append(steps)
+    for steps in reversed(chunks):
+        for event, label, instance in steps:
+            verdict.inserted += event is None
+            sink(DerivationStep(event, str(label), dict(instance)))
 
 
 def derivation_steps(system: System, verdict: TraceVerdict) -> Path:
@@ -395,18 +446,6 @@ def load_checked(system: System, path: str) -> TraceVerdict:
         return check_trace(system, trace)
     except ValueError as e:
         raise UserError(f"{path}: {e}") from None
-
-
-def _derivation(back, tid: int) -> list[DerivationStep]:
-    chunks = []
-    while back[tid] is not None:
-        tid, steps = back[tid]
-        chunks.append(steps)
-    return [
-        DerivationStep(event, str(label), dict(instance))
-        for chunk in reversed(chunks)
-        for event, label, instance in chunk
-    ]
 
 
 def _instances(system, c, event, rule, matcher, inserting) -> Iterator[tuple[list[Transition], Transition]]:

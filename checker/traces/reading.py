@@ -11,10 +11,13 @@ A malformed line is an input error naming its line; unknown fields are kept.
 from __future__ import annotations
 
 import json
+import time
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
-from checker.loading import UserError, read_text
+from checker.loading import UserError, input_limit, open_input
+from semantics import budget
 
 RULE_FIELDS = {
     "bigactor": {
@@ -62,7 +65,10 @@ class Event:
 class Trace:
     source: str
     header: dict[str, Any]
-    events: list[Event]
+    events: Iterable[Event]
+    """A list (:func:`read_trace`), or read as it is checked (:func:`open_trace`)."""
+    followed: bool = False
+    """Whether the events come as a file is written (they end when the reader stops)."""
 
     @property
     def semantics(self) -> str:
@@ -80,12 +86,61 @@ def looks_like_state_log(text: str) -> bool:
     return False
 
 
+def first_line(path: str) -> str:
+    """The first line that is not blank ("" if none): what tells a state log from JSON Lines."""
+    return next((line for _, line in _raw_lines(path, follow=False) if line.strip()), "")
+
+
+FOLLOW_POLL = 0.2
+"""How often (seconds) a followed trace is looked at again for new lines."""
+
+
 def read_trace(path: str, semantics: str | None = None) -> Trace:
-    """A JSON Lines trace, checked line by line against the format."""
-    text = read_text(path)
+    """A JSON Lines trace, checked line by line against the format, read whole."""
+    trace = open_trace(path, semantics)
+    return Trace(trace.source, trace.header, list(trace.events))
+
+
+def open_trace(path: str, semantics: str | None = None, *, follow: bool = False) -> Trace:
+    """A JSON Lines trace whose events are read as they are taken, one line at a time
+    (a line longer than the ``--max-input`` bound is an error), so that a trace of any
+    length is checked in constant memory.  ``follow``: at the end of the file, wait for
+    more lines (a trace still being written) — for ever, until the reader stops."""
+    lines = _lines(path, follow)
     header: dict[str, Any] = {}
-    events: list[Event] = []
-    for number, line in enumerate(text.splitlines(), start=1):
+    first: tuple[int, dict] | None = None
+    for number, data in lines:
+        if "format" in data:
+            header = _header(path, number, data)
+        else:
+            first = (number, data)
+        break
+
+    def events() -> Iterator[Event]:
+        chosen = semantics or header.get("semantics", "bigactor")
+        if first is not None:
+            yield _event(path, *first, chosen)
+        for number, data in lines:
+            yield _event(path, number, data, chosen)
+
+    return Trace(path, header, events(), follow)
+
+
+def _header(path: str, number: int, data: dict) -> dict:
+    if data.get("format") != "bigactor-trace":
+        raise UserError(f"{path}:{number}: the header's format is {data.get('format')!r}, not 'bigactor-trace'")
+    if data.get("version") != 1:
+        raise UserError(f"{path}:{number}: trace format version {data.get('version')!r}; this checker reads version 1")
+    if data.get("semantics", "bigactor") not in RULE_FIELDS:
+        raise UserError(
+            f"{path}:{number}: unknown semantics {data.get('semantics')!r} (known: bigactor, actor, logical-space)"
+        )
+    return data
+
+
+def _lines(path: str, follow: bool) -> Iterator[tuple[int, dict]]:
+    """Each non-empty line's number and JSON object."""
+    for number, line in _raw_lines(path, follow):
         if not line.strip():
             continue
         try:
@@ -94,21 +149,32 @@ def read_trace(path: str, semantics: str | None = None) -> Trace:
             raise UserError(f"{path}:{number}: not JSON ({e.msg}, column {e.colno})") from None
         if not isinstance(data, dict):
             raise UserError(f"{path}:{number}: an event is a JSON object, not {type(data).__name__}")
-        if "format" in data and not events and not header:
-            if data.get("format") != "bigactor-trace":
-                raise UserError(f"{path}:{number}: the header's format is {data.get('format')!r}, not 'bigactor-trace'")
-            if data.get("version") != 1:
-                raise UserError(
-                    f"{path}:{number}: trace format version {data.get('version')!r}; this checker reads version 1"
-                )
-            if data.get("semantics", "bigactor") not in RULE_FIELDS:
-                raise UserError(
-                    f"{path}:{number}: unknown semantics {data.get('semantics')!r} (known: bigactor, actor, logical-space)"
-                )
-            header = data
-            continue
-        events.append(_event(path, number, data, semantics or header.get("semantics", "bigactor")))
-    return Trace(path, header, events)
+        yield number, data
+
+
+def _raw_lines(path: str, follow: bool) -> Iterator[tuple[int, str]]:
+    limit = input_limit()
+    f = open_input(path)
+    with f:
+        number, pending = 0, b""
+        while True:
+            chunk = f.readline(limit + 1 - len(pending))
+            pending += chunk
+            if follow and not pending.endswith(b"\n") and len(pending) <= limit:
+                if not chunk:  # the end for now (or a line being written): the rest comes later
+                    time.sleep(FOLLOW_POLL)
+                    budget.check()  # the bounds (and Ctrl-C) hold while the trace is awaited
+                continue
+            if not pending:
+                return
+            line, pending = pending, b""
+            number += 1
+            if len(line) > limit:
+                raise UserError(f"{path}:{number}: a line longer than {limit} bytes (--max-input MB raises the bound)")
+            try:
+                yield number, line.decode("utf-8")
+            except UnicodeDecodeError as e:
+                raise UserError(f"{path}:{number}: not UTF-8 text (byte {e.start})") from None
 
 
 def _check_state(path: str, number: int, state: Any) -> None:
