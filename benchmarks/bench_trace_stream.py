@@ -46,12 +46,25 @@ def command(spec: str, trace: str, *extra: str) -> tuple[float, float, str]:
     return seconds, usage.ru_maxrss / 1024, first
 
 
+def write_traces(name: str, lengths: list[int], scratch: str) -> None:
+    """The traces of a run, one file per length (prefixes of one run)."""
+    longest = run(name, lengths[-1])
+    for n in lengths:
+        with (Path(scratch) / f"{name}_{n}.jsonl").open("w", encoding="utf-8") as f:
+            f.write(json.dumps(HEADER) + "\n")
+            for e in longest[:n]:
+                f.write(json.dumps(e, ensure_ascii=False) + "\n")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max", type=int, default=1_000_000)
     parser.add_argument("--examples", nargs="*", default=["thm3_3_grabbers", "ex3_9_backchannel"])
+    parser.add_argument("--write", nargs=2, metavar=("NAME", "DIR"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     lengths = [n for n in (10_000, 100_000, 1_000_000) if n <= args.max]
+    if args.write:
+        return write_traces(args.write[0], lengths, args.write[1])
     print(
         "| example | events | trace (MiB) | `--derivation F`: events/s | peak RSS | kept and printed: events/s | peak RSS |"
     )
@@ -59,13 +72,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as scratch:
         for name in args.examples:
             spec = str(ROOT / "paper_examples" / f"{name}.bas")
-            longest = run(name, lengths[-1])
+            # written by a process of their own: a check-trace process forked from one that
+            # holds a million events would count them in its peak (Linux keeps it across exec)
+            subprocess.run(
+                [sys.executable, __file__, "--max", str(args.max), "--write", name, scratch], check=True, cwd=ROOT
+            )
             for n in lengths:
                 trace = Path(scratch) / f"{name}_{n}.jsonl"
-                with trace.open("w", encoding="utf-8") as f:
-                    f.write(json.dumps(HEADER) + "\n")
-                    for e in longest[:n]:
-                        f.write(json.dumps(e, ensure_ascii=False) + "\n")
                 streamed, streamed_peak, first = command(
                     spec, str(trace), "--derivation", str(Path(scratch) / "d.jsonl")
                 )

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -177,3 +178,31 @@ def test_a_bigraph_cannot_be_changed_once_built():
     with pytest.raises(AttributeError, match="immutable"):
         del b.edges
     assert (b.fingerprint(), hash(b), str(b)) == before and b.regions == 1
+
+
+def test_a_bigraph_pickled_under_another_hash_seed_hashes_as_this_process_hashes_it():
+    """Bigraphs cross between processes (checker's --workers, --ray): their hash comes
+    along only from a process of the same hash seed (a forked worker), else it is
+    computed again — a Ray worker's would not find this process's states."""
+    import pickle
+
+    code = (
+        "import pickle, sys; from semantics.bigraphs.terms import parse_term; "
+        "from semantics.bigraphs.signature import Signature; "
+        "b = parse_term('/e (T[e,f] | L[x])', Signature.of(L=1, T=2)); hash(b); "
+        "sys.stdout.buffer.write(pickle.dumps(b))"
+    )
+    here = parse_term("/e (T[e,f] | L[x])", Signature.of(L=1, T=2))
+    for seed in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        sent = subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            check=True,
+            env=env,
+            cwd=Path(__file__).resolve().parents[1],
+        ).stdout
+        arrived = pickle.loads(sent)
+        assert arrived == here and hash(arrived) == hash(here) and {here: 1}[arrived] == 1
+    same = pickle.loads(pickle.dumps(here))
+    assert same._hash == hash(here)  # from this process: kept, not computed again

@@ -26,6 +26,7 @@ from checker.engine.bigmc_properties import check_model
 from checker.engine.budget import STOPPING, limits, stop_of
 from checker.engine.checking import UnknownProperty, explore_system, property_names
 from checker.engine.explore import Bounds, StateSpace
+from checker.engine.on_ray import RayUnavailable
 from checker.engine.properties import Verdict, backchannel_condition
 from checker.engine.theorems import check_theorem
 from checker.loading import UserError, load_model, load_system, write_text
@@ -48,6 +49,15 @@ EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
 
 
 def explore_command(args: Namespace) -> int:
+    if args.dfs and (args.ray or (args.workers or 1) > 1):
+        raise UserError("--workers and --ray explore breadth-first: not with --dfs")
+    try:
+        return _explore(args)
+    except RayUnavailable as e:
+        raise UserError(str(e)) from None
+
+
+def _explore(args: Namespace) -> int:
     bounds = Bounds(args.max_states, args.max_depth, args.timeout, args.max_memory)
     order = "dfs" if args.dfs else "bfs"
     progress = _progress(args) if args.stderr.isatty() else None
@@ -75,6 +85,7 @@ def explore_command(args: Namespace) -> int:
         keep_edges=args.dot is not None,
         reduce=args.reduce,
         workers=args.workers,
+        ray=args.ray,
     )
     return report(
         args,
@@ -93,6 +104,12 @@ def explore_command(args: Namespace) -> int:
 def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system: System | None) -> int:
     """Print the report, write the files asked for, and say the exit status."""
     print_report(Shown(args.stdout, args.json, args.dfs, args.ascii), space, found, header)
+    if (args.ray or (args.workers or 1) > 1) and space.workers == 1 and space.states > 1:
+        print(
+            "(one process explored: a monitor or the partial-order reduction reads whole transitions, which "
+            "workers do not send; --reduce none and no --check, --schedule or --theorem let them work)",
+            file=args.stderr,
+        )
     _write_outputs(args, space, found, system)
     return exit_status(space, found)
 
@@ -105,7 +122,13 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
             "--check and --schedule are for BigActor specs; a BGM model is checked against its %property lines"
         )
     space, found = check_model(
-        model, order=order, bounds=bounds, keep_edges=args.dot is not None, progress=progress, workers=args.workers
+        model,
+        order=order,
+        bounds=bounds,
+        keep_edges=args.dot is not None,
+        progress=progress,
+        workers=args.workers,
+        ray=args.ray,
     )
     return report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
 

@@ -250,6 +250,14 @@ def _parser() -> argparse.ArgumentParser:
         "transitions (the space and its counterexamples are those of one process); default auto: the "
         f"machine's cores once {PARALLEL_FROM} states are reached",
     )
+    p.add_argument(
+        "--ray",
+        nargs="?",
+        const="local",
+        metavar="ADDRESS",
+        help="the workers as Ray actors on the cluster at ADDRESS (without one: a Ray instance started on this "
+        "machine); as many as --workers, or as the cluster has CPUs (pip install '.[ray]'; docs/scaling.md)",
+    )
     bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")

@@ -40,10 +40,11 @@ def explore_system(
     start: Configuration | None = None,
     reduce: Sequence[str] = REDUCTIONS,
     workers: int | None = 1,
+    ray: str | None = None,
 ) -> tuple[StateSpace, list[Verdict]]:
     """Explore from ``start`` (the initial configuration by default) and decide the
     properties ``names`` (built-in ones and the spec's invariants), with the reductions
-    ``reduce`` where they are sound, by ``workers`` processes (as explore's)."""
+    ``reduce`` where they are sound, by ``workers`` processes or on ``ray`` (as explore's)."""
     model = BigActorSystem(system, start, eta_as_multiset="eta" in reduce)
     restrict = [m] if (m := schedule_monitor(schedule)) else []
     check: list[Monitor] = [CHECK_MONITORS[n].under(system.readings) for n in names if n in CHECK_MONITORS]
@@ -65,6 +66,7 @@ def explore_system(
         goals=frozenset(n for n in names if n != "terminates"),
         partial_order="por" in reduce,
         workers=workers,
+        ray=ray,
     )
     found = verdicts(space, names)
     extra = {"no-backchannel": backchannel_condition(system)} if "no-backchannel" in names else {}

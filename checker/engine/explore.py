@@ -50,7 +50,7 @@ from typing import Any
 from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
 from checker.engine.monitors import Monitor
 from checker.engine.partial_order import AmpleSets
-from checker.engine.workers import Expansions, Step, cores
+from checker.engine.workers import Expansions, Processes, Step, Transport, cores
 from semantics import budget
 from semantics.transitions import Model, Path, StateProperty
 
@@ -152,6 +152,7 @@ def explore(
     stop_early: bool = True,
     partial_order: bool = False,
     workers: int | None = 1,
+    ray: str | None = None,
 ) -> StateSpace:
     """Explore every state ``ts`` can reach under the restricting monitors.
 
@@ -162,7 +163,10 @@ def explore(
     ``stop_early`` is false: then every stuck state is found).  ``partial_order``: expand
     by one step where checker.engine.partial_order allows.  ``workers``: processes that
     expand states ahead (checker.engine.workers), breadth-first only; None: the
-    machine's cores once the space passes ``PARALLEL_FROM`` states.  Ctrl-C stops
+    machine's cores once the space passes ``PARALLEL_FROM`` states.  ``ray``: the
+    workers are Ray actors on the cluster at that address (checker.engine.on_ray;
+    ``"local"``: a Ray instance on this machine), as many as ``workers`` or as the
+    cluster has CPUs.  Ctrl-C stops
     cleanly: the space says ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
@@ -176,8 +180,9 @@ def explore(
 
     config_key = _itself if unordered is None else unordered
     # the workers report steps, not transitions: enough unless a monitor or the reduction reads them
-    wanted = (cores() if workers is None else workers) if order == "bfs" and not monitors and not ample else 1
-    parallel_from = PARALLEL_FROM if workers is None else 0
+    parallel = order == "bfs" and not monitors and not ample
+    wanted = (cores() if workers is None else workers) if parallel else 1
+    parallel_from = PARALLEL_FROM if workers is None and ray is None else 0
     expansions: Expansions | None = None
 
     started = time.monotonic()
@@ -222,9 +227,9 @@ def explore(
                 c, states = space.configurations[s], space.keys[s][1]  # the configuration reached, not its key
                 states_before = space.states
                 allowed = False  # whether the relation (the schedule) allows some step
-                if expansions is None and wanted > 1 and space.states >= parallel_from:
-                    expansions = pool.enter_context(Expansions(ts, wanted, config_key))
-                    space.workers = wanted
+                if expansions is None and parallel and (wanted > 1 or ray) and space.states >= parallel_from:
+                    expansions = pool.enter_context(Expansions(_transport(ts, workers, wanted, config_key, ray)))
+                    space.workers = expansions.transport.workers
                 ahead = None  # the transitions with their targets' keys, if computed ahead
                 if expansions is not None:
                     ahead = expansions.of(s, space.configurations, space.keys)
@@ -294,6 +299,14 @@ def explore(
         space.stop = Stop("violated")
     space.elapsed = time.monotonic() - started
     return space
+
+
+def _transport(ts: Model, workers: int | None, wanted: int, config_key, ray: str | None) -> Transport:
+    if ray is None:
+        return Processes(ts, wanted, config_key)
+    from checker.engine.on_ray import RayActors
+
+    return RayActors(ts, workers, config_key, ray)
 
 
 def _itself(c: Any) -> Any:

@@ -21,7 +21,7 @@ transition.
     >>> from semantics.bigactors.executions import BigActorSystem
     >>> ts = BigActorSystem(load_spec("paper_examples/ex3_10_grabber.bas"))
     >>> c0 = ts.initial_states()[0]
-    >>> with Expansions(ts, 2, lambda c: c) as ahead:
+    >>> with Expansions(Processes(ts, 2, lambda c: c)) as ahead:
     ...     expansion = ahead.of(0, [c0], [(c0, ())])
     >>> [str(t.label) for t in expansion.steps] == [str(t.label) for t in ts.transitions(c0)]
     True
@@ -38,7 +38,7 @@ import threading
 from collections import deque
 from collections.abc import Callable, Hashable, Sequence
 from multiprocessing.connection import Connection
-from typing import Any
+from typing import Any, Protocol
 
 from semantics import budget
 from semantics.transitions import Label, Model, Transition
@@ -82,46 +82,58 @@ class Expansion:
     """(worker, its number for the target)."""
 
 
-def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
-    """A worker: expand the states asked for — each a number of this worker's, or a
-    configuration sent whole, as ``(c,)`` — until asked for nothing.  Configurations and labels
-    are numbered, each sent once: (label number, the label the first time, target
-    number, the target and its key the first time)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the explorer's: it stops the workers
-    held: list[Any] = []
-    number: dict[Hashable, int] = {}
-    labels: dict[tuple[Label, str | None], int] = {}  # with what it shows: equal labels may show apart
+class Worker:
+    """What a worker holds and does: it expands the states asked for — each a number of
+    its own, or a configuration sent whole, as ``(c,)`` — and keeps every configuration
+    it meets under a number.  Configurations and labels are numbered, each sent once:
+    each step is (label number, the label the first time, target number, the target
+    and its key the first time)."""
 
-    def hold(c: Any, key: Hashable) -> tuple[int, bool]:
-        n = number.get(key)
+    def __init__(self, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
+        self.ts, self.config_key = ts, config_key
+        self.held: list[Any] = []
+        self.number: dict[Hashable, int] = {}
+        self.labels: dict[tuple[Label, str | None], int] = {}  # with what it shows: equal labels may show apart
+
+    def _hold(self, c: Any, key: Hashable) -> tuple[int, bool]:
+        n = self.number.get(key)
         if n is not None:
             return n, False
-        number[key] = n = len(held)
-        held.append(c)
+        self.number[key] = n = len(self.held)
+        self.held.append(c)
         return n, True
 
-    while (batch := conn.recv()) is not None:
+    def expand(self, batch: list) -> tuple[str, Any]:
+        """("done", an expansion per state), or ("error", what expanding raised)."""
         try:
             done = []
             for item in batch:
                 if isinstance(item, int):
-                    c, entered = held[item], False
+                    c, entered = self.held[item], False
                 else:  # (c,): held from now on, as the explorer will know it
                     (c,) = item
-                    entered = hold(c, config_key(c))[1]
+                    entered = self._hold(c, self.config_key(c))[1]
                 expansion = []
-                for t in ts.transitions(c):
-                    key = config_key(t.target)
-                    n, new = hold(t.target, key)
-                    label, first = labels.get((t.label, t.label.shown)), None
+                for t in self.ts.transitions(c):
+                    key = self.config_key(t.target)
+                    n, new = self._hold(t.target, key)
+                    label, first = self.labels.get((t.label, t.label.shown)), None
                     if label is None:
-                        label = labels[(t.label, t.label.shown)] = len(labels)
+                        label = self.labels[(t.label, t.label.shown)] = len(self.labels)
                         first = t.label
                     expansion.append((label, first, n, t.target if new else None, key if new else None))
                 done.append((entered, expansion))
-            conn.send(("done", done))
+            return ("done", done)
         except Exception as e:  # the explorer raises it, as it would have raised it itself
-            conn.send(("error", e))
+            return ("error", e)
+
+
+def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
+    """A worker process: batches from the explorer, until asked for nothing."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the explorer's: it stops the workers
+    worker = Worker(ts, config_key)
+    while (batch := conn.recv()) is not None:
+        conn.send(worker.expand(batch))
 
 
 def _forward(outbox: queue.SimpleQueue, conn: Connection) -> None:
@@ -136,16 +148,28 @@ def _forward(outbox: queue.SimpleQueue, conn: Connection) -> None:
             return
 
 
-class Expansions:
-    """``of(s, configurations)``: the transitions of state s and the keys of their
-    targets, s being the next state to expand breadth-first, computed ahead by
-    ``workers`` processes.  A context manager: leaving it stops them."""
+class Transport(Protocol):
+    """How batches reach the workers and their expansions come back, in the order sent."""
+
+    workers: int
+
+    def send(self, w: int, batch: list) -> None: ...
+
+    def receive(self, w: int) -> tuple[str, Any]:
+        """The oldest expansion of worker w not yet received (waiting, within the bounds)."""
+        ...
+
+    def close(self) -> None: ...
+
+
+class Processes:
+    """Worker processes forked from the explorer, a pipe each."""
 
     def __init__(self, ts: Model, workers: int, config_key: Callable[[Any], Hashable]) -> None:
-        self.config_key = config_key
         # forked, the workers start with the model as the explorer has it (nothing is sent)
-        # and with its hash seed, so that they order every step as it would
+        # and with its hash seed
         context = multiprocessing.get_context("fork")
+        self.workers = workers
         self.conns: list[Connection] = []
         self.processes = []
         self.outboxes: list[queue.SimpleQueue] = []
@@ -164,6 +188,36 @@ class Expansions:
             sender.start()
             self.outboxes.append(outbox)
             self.senders.append(sender)
+
+    def send(self, w: int, batch: list) -> None:
+        self.outboxes[w].put(batch)
+
+    def receive(self, w: int) -> tuple[str, Any]:
+        conn = self.conns[w]
+        while not conn.poll(WAIT):
+            budget.check()  # the bounds hold while the explorer waits
+        return conn.recv()
+
+    def close(self) -> None:
+        for outbox in self.outboxes:
+            outbox.put(None)
+        for process in self.processes:
+            process.join(1)
+            if process.is_alive():
+                process.terminate()
+                process.join()
+        for sender in self.senders:
+            sender.join()
+
+
+class Expansions:
+    """``of(s, configurations)``: the transitions of state s and the keys of their
+    targets, s being the next state to expand breadth-first, computed ahead by
+    ``workers`` processes.  A context manager: leaving it stops them."""
+
+    def __init__(self, transport: Transport) -> None:
+        self.transport = transport
+        workers = transport.workers
         self.ahead = workers * AHEAD
         self.sent = 0  # the states sent out so far are 0 … sent - 1
         # in flight, per worker: each state, its configuration and key
@@ -178,15 +232,7 @@ class Expansions:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        for outbox in self.outboxes:
-            outbox.put(None)
-        for process in self.processes:
-            process.join(1)
-            if process.is_alive():
-                process.terminate()
-                process.join()
-        for sender in self.senders:
-            sender.join()
+        self.transport.close()
 
     def of(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> Expansion:
         """``keys``: the explorer's, each a configuration's key and the monitors' states."""
@@ -201,16 +247,16 @@ class Expansions:
 
     def _send(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
         stop = min(len(configurations), s + self.ahead)
-        batches: list[list[int]] = [[] for _ in self.conns]
+        batches: list[list[int]] = [[] for _ in range(self.transport.workers)]
         for i in range(self.sent, stop):
-            w = hash(keys[i][0]) % len(self.conns)
+            w = hash(keys[i][0]) % self.transport.workers
             self.owner[i] = w
             batches[w].append(i)
         for w, states in enumerate(batches):
             if states:
                 numbers = [self.numbers.get(i, {}).get(w) for i in states]
-                self.outboxes[w].put(
-                    [(configurations[i],) if n is None else n for i, n in zip(states, numbers, strict=True)]
+                self.transport.send(
+                    w, [(configurations[i],) if n is None else n for i, n in zip(states, numbers, strict=True)]
                 )
                 self.batches[w].append([(i, configurations[i], keys[i][0]) for i in states])
         for i in range(self.sent, stop):
@@ -218,10 +264,7 @@ class Expansions:
         self.sent = stop
 
     def _receive(self, w: int) -> None:
-        conn = self.conns[w]
-        while not conn.poll(WAIT):
-            budget.check()  # the bounds hold while the explorer waits
-        kind, done = conn.recv()
+        kind, done = self.transport.receive(w)
         if kind == "error":
             raise done
         known, labels = self.known[w], self.labels[w]

@@ -28,7 +28,7 @@ from functools import wraps
 
 from semantics.bigactors.behaviour import Stmt, next_step, unfold
 from semantics.bigactors.values import Value, canonical, show
-from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.bigraph import HASH_SEED, Bigraph
 from semantics.bigraphs.queries import Query
 from semantics.bigraphs.signature import Signature
 
@@ -301,6 +301,17 @@ class Configuration:
                 repr((self.key(), self.bigraph.fingerprint())).encode(), digest_size=16
             ).hexdigest()
         return found
+
+    def __getstate__(self) -> dict:
+        # the cached hash travels with the seed it was made under: a process of another
+        # (a Ray worker's) computes its own
+        return {**self.__dict__, "_cache": {**self._cache, "seed": HASH_SEED}}
+
+    def __setstate__(self, state: dict) -> None:
+        cache = dict(state["_cache"])
+        if cache.pop("seed", None) != HASH_SEED:
+            cache.pop("hash", None)
+        self.__dict__.update(state, _cache=cache)
 
     def __hash__(self) -> int:
         # Within a process Python's hash is enough to bucket; fingerprint() is the

@@ -107,8 +107,14 @@ _PICKLED = (
     "edges",
     "regions",
     "_key",
-    "_hash",
+    "_canonical",
 )
+"""What a pickled bigraph keeps: its components, its key and canonical form (their
+digests are the same in every process), and its hash with the seed it was made under."""
+
+HASH_SEED = hash("hash seed")
+"""Stands for this process's hash seed: a hash from a process whose seed is another (a
+Ray worker; a forked one shares it) is not this process's hash, and is not kept."""
 
 
 def is_anonymous(node: str) -> bool:
@@ -287,17 +293,17 @@ class Bigraph:
         raise AttributeError(f"a bigraph is immutable: {name} cannot be deleted")
 
     def __getstate__(self) -> tuple[object, ...]:
-        # the components and the key and hash, not the indexes: a worker process's states
-        # (checker's --workers) arrive ready to hash and compare, and are indexed only
-        # where something reads them
-        self.__hash__()
-        return tuple(getattr(self, name) for name in _PICKLED)
+        # the components and the key, not the indexes: a worker process's states
+        # (checker's --workers) arrive ready to compare, and are indexed only where
+        # something reads them
+        return (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
 
     def __setstate__(self, state: tuple[object, ...]) -> None:
-        for name, value in zip(_PICKLED, state, strict=True):
+        *kept, hashed, seed = state
+        for name, value in zip(_PICKLED, kept, strict=True):
             _set(self, name, value)
-        for cache in ("_canonical", "_text"):
-            _set(self, cache, None)
+        _set(self, "_hash", hashed if seed == HASH_SEED else None)
+        _set(self, "_text", None)
 
     def __getattr__(self, name: str) -> object:
         # only for a slot never set: the indexes of an unpickled bigraph

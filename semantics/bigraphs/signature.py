@@ -82,6 +82,10 @@ class Signature(Mapping[str, Control]):
     def __hash__(self) -> int:
         return self._hash
 
+    def __reduce__(self) -> tuple:
+        # built again where it is unpickled: its hash is that process's (another hash seed)
+        return (Signature, (tuple(self._controls.values()),))
+
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Signature):
             return NotImplemented
