@@ -13,7 +13,7 @@ states and time beside the whole space's and Maude's full ``search`` — the sam
 configurations, so the same verdict.
 
     pip install maude       # the peer (optional: without it only ours is timed)
-    python benchmarks/bench_explore.py
+    python benchmarks/bench_explore.py [grabbers,dining]
 """
 
 from __future__ import annotations
@@ -198,10 +198,11 @@ def reduced_row(name: str, full: dict, reduced: dict, peer: dict | None) -> str:
 
 
 def main() -> None:
+    systems = sys.argv[1].split(",") if len(sys.argv) > 1 else ["grabbers", "dining"]
     print("| system | states | ours: states/s | ours: bytes/state | Maude: states/s | ours ÷ Maude (time) | times |")
     print("|---|---:|---:|---:|---:|---:|---|")
     grabbers = {}
-    for n, m in [(2, 2), (2, 3), (3, 3), (3, 4), (4, 4)]:
+    for n, m in [(2, 2), (2, 3), (3, 3), (3, 4), (4, 4)] if "grabbers" in systems else []:
         our = ours("bas", grabbers_spec(n, m))
         actors = " ".join(f"a({i}, 0)" for i in range(n))
         hosts = " ".join(f"h({i})" for i in range(n))
@@ -212,7 +213,7 @@ def main() -> None:
         grabbers[(n, m)] = (our, ours("bas", grabbers_spec(n, m), reduced=True), peer)
         print(row(f"grabbers N={n} M={m}", our, peer))
     dining = {}
-    for n in [3, 4, 5, 6, 7, 8, 9]:
+    for n in [3, 4, 5, 6, 7, 8, 9] if "dining" in systems else []:
         our = ours("bgm", dining_model(n))
         soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
         dining[n] = peer = maude_count(MAUDE_DINING, "DINING", soup)
@@ -227,7 +228,7 @@ def main() -> None:
     print()
     print("| system | ours: states to the violation | ours: time to it | Maude, whole (`search`) | ours ÷ Maude |")
     print("|---|---:|---:|---:|---:|")
-    for n in [6, 7, 8]:
+    for n in [6, 7, 8] if "dining" in systems else []:
         our = ours("bgm-property", dining_model(n) + "%property deadlock_free !terminal();\n")
         peer = dining[n]
         ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"

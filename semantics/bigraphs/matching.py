@@ -115,10 +115,10 @@ class _Matcher:
             pool: Iterable[str] = (v,) if v in B else ()
         elif isinstance(parent, str):
             pool = B.node_children(self.f[parent])
-        elif (linked := self._linked(v)) is not None:
-            pool = linked
         elif (place := self.places[parent.index]) is not None:
             pool = B.node_children(place)
+        elif (linked := self._linked(v)) is not None:  # a region's first node, linked to one placed
+            pool = linked
         else:
             pool = B.nodes_of_control(control)
         for w in pool:
