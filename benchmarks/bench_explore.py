@@ -75,13 +75,16 @@ else:
 start = time.perf_counter()
 if kind == "bgm-property":  # to the first violation of its %property lines, as `explore` runs it
     from checker.engine.bigmc_properties import check_model
-    space, _ = check_model(ts.system)
+    space, _ = check_model(ts.system, symmetry=reduced)
+elif kind == "bgm" and reduced:  # the whole space, one state per orbit of the ring's rotations
+    from checker.engine.bigmc_properties import check_model
+    space, _ = check_model(ts.system, symmetry=True)
 else:
     space = explore(ts, partial_order=reduced)
 seconds = time.perf_counter() - start
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 states, traced = space.states, None
-if states <= {traced_up_to} and kind != "bgm-property":
+if states <= {traced_up_to} and kind == "bas":
     # the memory the explored space keeps, exactly: a second, untimed exploration traced
     del space
     tracemalloc.start()
@@ -89,8 +92,11 @@ if states <= {traced_up_to} and kind != "bgm-property":
     traced = tracemalloc.get_traced_memory()[0]
     tracemalloc.stop()
     assert again.states == states
-print(json.dumps({{"states": states, "seconds": seconds, "kb": after - before, "traced": traced}}))
+print(json.dumps({{"states": states, "seconds": seconds, "kb": after - before, "traced": traced,
+    "in_orbits": space.symmetric}}))
 """
+
+DEADLOCK = "%property deadlock_free !terminal();\n"
 
 TRACED_UP_TO = 25_000
 """Spaces up to this size are explored a second time under tracemalloc (2–3× slower) to
@@ -226,14 +232,20 @@ def main() -> None:
     for (n, m), (full, reduced, peer) in grabbers.items():
         print(reduced_row(f"grabbers N={n} M={m}", full, reduced, peer))
     print()
-    print("| system | ours: states to the violation | ours: time to it | Maude, whole (`search`) | ours ÷ Maude |")
+    print("| system | ours: states (orbits) | ours: time | Maude, whole (`search`) | ours ÷ Maude |")
     print("|---|---:|---:|---:|---:|")
-    for n in [6, 7, 8] if "dining" in systems else []:
-        our = ours("bgm-property", dining_model(n) + "%property deadlock_free !terminal();\n")
+    for n in [6, 7, 8, 9] if "dining" in systems else []:
+        rows = [
+            ("whole space, `--symmetry`", ours("bgm", dining_model(n), reduced=True)),
+            ("`deadlock_free`, on the fly", ours("bgm-property", dining_model(n) + DEADLOCK)),
+            ("`deadlock_free`, on the fly, `--symmetry`", ours("bgm-property", dining_model(n) + DEADLOCK, True)),
+        ]
         peer = dining[n]
-        ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"
-        whole = f"{peer['seconds']:.3f} s" if peer else "–"
-        print(f"| dining N={n}, `deadlock_free` | {our['states']} | {our['seconds']:.2f} s | {whole} | {ratio} |")
+        for what, our in rows:
+            ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"
+            whole = f"{peer['seconds']:.3f} s" if peer else "–"
+            orbits = f" ({our['in_orbits']} in all)" if our["in_orbits"] else ""
+            print(f"| dining N={n}, {what} | {our['states']}{orbits} | {our['seconds']:.2f} s | {whole} | {ratio} |")
 
 
 if __name__ == "__main__":

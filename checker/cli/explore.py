@@ -66,6 +66,8 @@ def _explore(args: Namespace) -> int:
         if args.theorem:
             raise UserError("--theorem needs a BigActor spec (.bas), not a BGM model")
         return _explore_model(args, load_model(args.file, bigmc=args.bigmc), bounds, order, progress)
+    if args.symmetry:
+        raise UserError("--symmetry reduces BGM models (renamings of names); a spec's symmetries are not looked for")
     system = load_system(args.file, args.reading)
     if args.without and not args.theorem:
         raise UserError("--without leaves out a hypothesis of a theorem: it needs --theorem")
@@ -129,6 +131,7 @@ def _explore_model(args: Namespace, model: Model, bounds: Bounds, order: str, pr
         progress=progress,
         workers=args.workers,
         ray=args.ray,
+        symmetry=args.symmetry,
     )
     return report(args, space, found, {"model": args.file, "semantics": "brs"}, None)
 

@@ -251,6 +251,13 @@ def _parser() -> argparse.ArgumentParser:
         f"machine's cores once {PARALLEL_FROM} states are reached",
     )
     p.add_argument(
+        "--symmetry",
+        action="store_true",
+        help="BGM models: explore one state per orbit of the renamings of names that map the model term onto "
+        "itself and move no name a rule or a property reads (BigMC's dining ring: its rotations); the report "
+        "gives the states both ways",
+    )
+    p.add_argument(
         "--ray",
         nargs="?",
         const="local",

@@ -23,6 +23,7 @@ property still undecided, with a shortest execution to it (as BigMC's checker do
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 from checker.engine.explore import ExpansionCheck, StateSpace, explore
@@ -32,6 +33,7 @@ from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.reactive_system import ReactiveSystem
+from semantics.bigraphs.symmetry import name_symmetries, rename_names
 from semantics.bigraphs.syntax import (
     PBinary,
     PCall,
@@ -99,6 +101,36 @@ class _Evaluation:
         return any(len(o.image) == len(b) and not any(o.parameters) for o in found)  # equal
 
 
+def _symmetries(model: Model, ts: ReactiveSystem, evaluation: _Evaluation) -> list[dict[str, str]]:
+    """The renamings of the agent's names that are symmetries of the model and of its
+    properties: none moves a name that a rule (its redex or reactum) or a property's
+    pattern names (a declared name that none names is free to move, as any other)."""
+    agent = ts.initial()
+    read: set[str] = set()
+    for rule in ts.rules(agent):
+        read |= rule.redex.outer | rule.reactum.outer
+    for prop in model.properties:
+        read |= {
+            y
+            for call in _calls(prop.expr)
+            if call.function in ("matches", "equal")
+            for y in evaluation.pattern(call).outer
+        }
+    return name_symmetries(agent, frozenset(read))
+
+
+def _calls(expr: PropertyExpr) -> list[PCall]:
+    if isinstance(expr, PCall):
+        return [expr]
+    if isinstance(expr, PPred):
+        return [expr.call]
+    if isinstance(expr, PNot):
+        return _calls(expr.operand)
+    if isinstance(expr, PBinary):
+        return _calls(expr.left) + _calls(expr.right)
+    return []
+
+
 def _reads_pred(expr: PropertyExpr) -> bool:
     if isinstance(expr, PPred):
         return True
@@ -141,11 +173,18 @@ def _at_expansion(prop: PropertyDecl, evaluation: _Evaluation) -> ExpansionCheck
     return ExpansionCheck(prop.name, check)
 
 
-def check_model(model: Model, *, stop_early: bool = True, **options) -> tuple[StateSpace, list[Verdict]]:
+def check_model(
+    model: Model, *, stop_early: bool = True, symmetry: bool = False, **options
+) -> tuple[StateSpace, list[Verdict]]:
     """Explore ``model`` (``options`` as :func:`~checker.engine.explore.explore`'s),
-    checking every ``%property`` on the fly; a verdict per property, in order."""
+    checking every ``%property`` on the fly; a verdict per property, in order.
+    ``symmetry``: one state per orbit of the renamings of names that map the agent
+    onto itself and move no name a rule or a property reads
+    (:mod:`semantics.bigraphs.symmetry`)."""
     ts = ReactiveSystem(model)
     evaluation = _Evaluation(model)
+    if symmetry:
+        options["symmetry"] = [partial(rename_names, renaming=g) for g in _symmetries(model, ts, evaluation)[1:]]
     at_reactions = [_AtReactions(p, evaluation, ts) for p in model.properties if _reads_pred(p.expr)]
     at_expansion = [_at_expansion(p, evaluation) for p in model.properties if not _reads_pred(p.expr)]
     names = [p.name for p in model.properties]

@@ -80,11 +80,11 @@ class Violation:
 @dataclass(frozen=True)
 class ExpansionCheck:
     """A property of a state that reads its steps (BigMC's ``terminal()``), checked when
-    the state is expanded: ``check(state, steps)`` is None where it holds, else why not."""
+    the state is expanded: ``check(state, n)``, n the number of its steps, is None where
+    it holds, else why not."""
 
     name: str
     check: Callable[[Any, int], str | None]
-    """Given the state and how many steps it has."""
 
 
 @dataclass
@@ -116,6 +116,11 @@ class StateSpace:
     """How many states the partial-order reduction expanded by one step alone."""
     workers: int = 1
     """How many processes expanded states (checker.engine.workers)."""
+    symmetric: int = 0
+    """With a symmetry: the states the orbits explored hold, together (each orbit is
+    one state of ``states``); 0 without one."""
+    symmetries: int = 1
+    """The order of the symmetry group (1: none)."""
     elapsed: float = 0.0
 
     @property
@@ -153,6 +158,7 @@ def explore(
     partial_order: bool = False,
     workers: int | None = 1,
     ray: str | None = None,
+    symmetry: Sequence[Callable[[Any], Any]] = (),
 ) -> StateSpace:
     """Explore every state ``ts`` can reach under the restricting monitors.
 
@@ -166,8 +172,11 @@ def explore(
     machine's cores once the space passes ``PARALLEL_FROM`` states.  ``ray``: the
     workers are Ray actors on the cluster at that address (checker.engine.on_ray;
     ``"local"``: a Ray instance on this machine), as many as ``workers`` or as the
-    cluster has CPUs.  Ctrl-C stops
-    cleanly: the space says ``stop = "interrupted"``."""
+    cluster has CPUs.  ``symmetry``: the other elements of a group of symmetries of the
+    model (each a function on configurations that commutes with every step and keeps
+    every property and monitor state), one state explored per orbit; the monitors must
+    keep no state that a symmetry would move.  Ctrl-C stops cleanly: the space says
+    ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
@@ -196,6 +205,11 @@ def explore(
             space.stop = space.stop or Stop("max-states", bounds.max_states)
             return None
         index[key] = len(space.configurations)
+        if symmetry:  # its orbit: every image is this state (the images may coincide)
+            images = {key[0]} | {config_key(g(config)) for g in symmetry}
+            for image in images:
+                index.setdefault((image, key[1]), index[key])
+            space.symmetric += len(images)
         space.keys.append(key)
         space.configurations.append(config)
         space.parent.append(parent)
@@ -233,8 +247,7 @@ def explore(
                 ahead = None  # the transitions with their targets' keys, if computed ahead
                 if expansions is not None:
                     ahead = expansions.of(s, space.configurations, space.keys)
-                    steps = ahead.steps
-                    known = {id(t): k for k, t in enumerate(steps)}
+                    steps = ahead.steps  # in their order: the reduction, which reorders, is off
                 else:
                     steps = ts.transitions(c)
                 for p in expansion_checks:
@@ -268,15 +281,14 @@ def explore(
                         new_states.append(step.state if step.ok else states[k])
                     space.transitions += 1
                     space.rules[t.label.name] += 1
-                    k = None if ahead is None else known[id(t)]
-                    key = (config_key(t.target) if ahead is None else ahead.keys[k], tuple(new_states))
+                    key = (config_key(t.target) if ahead is None else ahead.keys[n], tuple(new_states))
                     target = index.get(key)
                     if target is None:
                         target = add(key, t.target, (s, t), space.depth[s] + 1)
                         if target is not None:
                             frontier.append(target)
-                    if ahead is not None and target is not None:
-                        expansions.holds(target, space.configurations[target], ahead.held[k])
+                    if ahead is not None and expansions is not None and target is not None:
+                        expansions.holds(target, space.configurations[target], ahead.held[n])
                     if keep_edges and target is not None:
                         space.edges.append((s, str(t.label), target))
                 if not allowed:
@@ -294,6 +306,9 @@ def explore(
             space.stop = stop_of(e)
     if space.reduced:  # it applied where it took a step alone somewhere
         space.reductions += ("por",)
+    if symmetry:
+        space.reductions += ("symmetry",)
+        space.symmetries = len(symmetry) + 1
     if frontier and space.stop is None:
         space.complete = False
         space.stop = Stop("violated")

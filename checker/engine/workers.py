@@ -211,9 +211,9 @@ class Processes:
 
 
 class Expansions:
-    """``of(s, configurations)``: the transitions of state s and the keys of their
-    targets, s being the next state to expand breadth-first, computed ahead by
-    ``workers`` processes.  A context manager: leaving it stops them."""
+    """``of(s, configurations, keys)``: the steps of state s, the keys of their targets
+    and where each is held, s being the next state to expand breadth-first, computed
+    ahead by the transport's workers.  A context manager: leaving it stops them."""
 
     def __init__(self, transport: Transport) -> None:
         self.transport = transport
@@ -241,8 +241,10 @@ class Expansions:
             self._send(s, configurations, keys)
         while s not in self.ready:
             self._receive(self.owner[s])
+        del self.owner[s]
         for skipped in [i for i in self.ready if i < s]:  # past --max-depth: never asked for
             del self.ready[skipped]
+            self.owner.pop(skipped, None)
         return self.ready.pop(s)
 
     def _send(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:

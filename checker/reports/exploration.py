@@ -132,7 +132,17 @@ def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
 REDUCTION_WORDS = {
     "eta": "η as a multiset (nothing reads its order)",
     "por": "partial order ({reduced} expanded by a bigActor's own steps alone)",
+    "symmetry": "symmetry ({orbits}, one per orbit of {symmetries} renamings of names: {symmetric} states in all)",
 }
+
+
+def _reduction_words(space: StateSpace, reduction: str) -> str:
+    return REDUCTION_WORDS[reduction].format(
+        reduced=_plural(space.reduced, "state"),
+        orbits=_plural(space.states, "state"),
+        symmetries=space.symmetries,
+        symmetric=space.symmetric,
+    )
 
 
 def _plural(n: int, noun: str) -> str:
@@ -146,7 +156,7 @@ def statistics(space: StateSpace) -> str:
         f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
         f"{space.elapsed:.2f} s ({rate:,.0f} states/s){f', {space.workers} workers' if space.workers > 1 else ''}",
         f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
-        f"  reductions: {', '.join(REDUCTION_WORDS[r].format(reduced=_plural(space.reduced, 'state')) for r in space.reductions) or 'none'}",
+        f"  reductions: {', '.join(_reduction_words(space, r) for r in space.reductions) or 'none'}",
     ]
     if not space.complete:
         lines.append(f"  incomplete: stopped at {stop_text(space.stop)}")
@@ -171,6 +181,7 @@ def report_json(shown: Shown, space: StateSpace, found: list[Verdict], header: d
             "reductions": list(space.reductions),
             "expanded_by_one_step": space.reduced,
             "workers": space.workers,
+            **({"states_in_orbits": space.symmetric, "symmetries": space.symmetries} if space.symmetric else {}),
             "pruned": dict(sorted(space.pruned.items())),
             "first_cut": dict(sorted(space.first_cut.items())),
         },

@@ -1,0 +1,114 @@
+"""Symmetries of a reactive system that rename its names: permutations π of the outer
+names of the initial agent B0 with π(B0) = B0 (an automorphism of B0 that moves names;
+its nodes up to support, as bigraphs are equal), moving no name a rule or a property
+reads.  Such a π commutes with every reaction — a rule that mentions none of the names
+moved matches π(B) exactly where it matches B, and reacts to π of the result — so the
+states π maps onto each other have the same futures up to π: one representative per
+orbit is explored (checker's ``--symmetry``).  BigMC's dining philosophers are the
+example: rotating the ring's names is a symmetry of order N.
+
+    >>> from semantics.bigraphs.terms import parse_term
+    >>> from semantics.bigraphs.signature import Signature
+    >>> K = Signature.of(P=2)
+    >>> ring = parse_term("P[a,b] | P[b,c] | P[c,a]", K)
+    >>> sorted(tuple(sorted(g.items())) for g in name_symmetries(ring, frozenset()))  # the rotations
+    [(('a', 'a'), ('b', 'b'), ('c', 'c')), (('a', 'b'), ('b', 'c'), ('c', 'a')), (('a', 'c'), ('b', 'a'), ('c', 'b'))]
+    >>> rename_names(ring, {"a": "b", "b": "c", "c": "a"}) == ring
+    True
+    >>> name_symmetries(ring, frozenset({"a"}))  # a name a rule reads stays
+    [{'a': 'a', 'b': 'b', 'c': 'c'}]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+
+from semantics import budget
+from semantics.bigraphs.bigraph import Bigraph, is_anonymous
+
+MAX_AUTOMORPHISMS = 5000
+"""Automorphisms of B0 looked at, at most: an agent with many interchangeable nodes has
+factorially many, most of them moving no name.  The renamings found within the bound
+are symmetries all the same (each is checked), so the reduction stays sound; it may
+merge fewer states."""
+
+
+def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str]]:
+    """The renamings of ``agent``'s outer names, none of ``fixed``, that map it onto
+    itself: a group (closed under composition), the identity first."""
+    import networkx as nx
+    from networkx.algorithms.isomorphism import DiGraphMatcher
+
+    graph = nx.DiGraph()
+    for v in agent.nodes:
+        graph.add_node(("node", v), label=(agent.control_name(v), "" if is_anonymous(v) else v))
+        parent = agent.parent(v)
+        graph.add_edge(("node", parent) if isinstance(parent, str) else ("region", parent.index), ("node", v), rel="in")
+        for i, link in enumerate(agent.ports(v)):
+            graph.add_edge(("node", v), ("link", link), rel=i)
+    for r in range(agent.regions):
+        graph.add_node(("region", r), label=("region", r))
+    for y in agent.outer:  # a name is any name, unless it is fixed
+        graph.add_node(("link", y), label=("name", y if y in fixed else ""))
+    for e in agent.edges:  # a closed edge is no name: its own name is support
+        graph.add_node(("link", e), label=("edge", ""))
+    matcher = DiGraphMatcher(graph, graph, node_match=lambda a, b: a["label"] == b["label"], edge_match=_same_rel)
+    found: dict[tuple, dict[str, str]] = {}
+    for k, mapping in enumerate(matcher.isomorphisms_iter()):
+        budget.check()
+        if k == MAX_AUTOMORPHISMS:
+            break
+        renaming = {y: mapping[("link", y)][1] for y in agent.outer}
+        found.setdefault(_key(renaming), renaming)
+    group = _closure([g for g in found.values() if rename_names(agent, g) == agent])
+    identity = {y: y for y in agent.outer}
+    return [identity, *(g for g in group if g != identity)]
+
+
+def _same_rel(a: Mapping, b: Mapping) -> bool:
+    return a["rel"] == b["rel"]
+
+
+def _key(renaming: Mapping[str, str]) -> tuple:
+    return tuple(sorted(renaming.items()))
+
+
+def _closure(generators: list[dict[str, str]]) -> list[dict[str, str]]:
+    """The group the renamings generate (they are permutations of one set of names)."""
+    group = {_key(g): g for g in generators}
+    frontier = list(group.values())
+    while frontier:
+        budget.check()
+        g = frontier.pop()
+        for h in generators:
+            composed = {y: h[g[y]] for y in g}
+            if _key(composed) not in group:
+                group[_key(composed)] = composed
+                frontier.append(composed)
+    return list(group.values())
+
+
+def rename_names(b: Bigraph, renaming: Mapping[str, str]) -> Bigraph:
+    """``b`` with its outer names renamed (a permutation of them; the others kept)."""
+
+    def link(y: str) -> str:
+        return renaming.get(y, y) if y in b.outer else y
+
+    return Bigraph.trusted(
+        b.signature,
+        dict(b._control),
+        dict(b._parent),
+        {v: tuple(link(y) for y in links) for v, links in b._ports.items()},
+        b._site_parent,
+        b.regions,
+        frozenset(link(y) for y in b.outer),
+        b.edges,
+        {x: link(y) for x, y in b.inner.items()},
+    )
+
+
+def orbit(b: Bigraph, group: list[dict[str, str]]) -> Iterator[Bigraph]:
+    """π(b) for every π of the group (the identity first: b itself)."""
+    yield b
+    for g in group[1:]:
+        yield rename_names(b, g)
