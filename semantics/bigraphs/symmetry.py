@@ -39,7 +39,7 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
     import networkx as nx
     from networkx.algorithms.isomorphism import DiGraphMatcher
 
-    graph = nx.DiGraph()
+    graph: nx.DiGraph = nx.DiGraph()
     for v in agent.nodes:
         graph.add_node(("node", v), label=(agent.control_name(v), "" if is_anonymous(v) else v))
         parent = agent.parent(v)
