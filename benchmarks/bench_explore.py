@@ -84,7 +84,7 @@ else:
 seconds = time.perf_counter() - start
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 states, traced = space.states, None
-if states <= {traced_up_to} and kind == "bas":
+if states <= {traced_up_to} and (kind == "bas" or kind == "bgm" and not reduced):  # the plain space
     # the memory the explored space keeps, exactly: a second, untimed exploration traced
     del space
     tracemalloc.start()
