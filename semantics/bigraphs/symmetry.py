@@ -48,9 +48,9 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
             graph.add_edge(("node", v), ("link", link), rel=i)
     for r in range(agent.regions):
         graph.add_node(("region", r), label=("region", r))
-    for y in agent.outer:  # a name is any name, unless it is fixed
+    for y in sorted(agent.outer):  # a name is any name, unless it is fixed
         graph.add_node(("link", y), label=("name", y if y in fixed else ""))
-    for e in agent.edges:  # a closed edge is no name: its own name is support
+    for e in sorted(agent.edges):  # a closed edge is no name: its own name is support
         graph.add_node(("link", e), label=("edge", ""))
     matcher = DiGraphMatcher(graph, graph, node_match=lambda a, b: a["label"] == b["label"], edge_match=_same_rel)
     found: dict[tuple, dict[str, str]] = {}
@@ -58,10 +58,10 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
         budget.check()
         if k == MAX_AUTOMORPHISMS:
             break
-        renaming = {y: mapping[("link", y)][1] for y in agent.outer}
+        renaming = {y: mapping[("link", y)][1] for y in sorted(agent.outer)}
         found.setdefault(_key(renaming), renaming)
     group = _closure([g for g in found.values() if rename_names(agent, g) == agent])
-    identity = {y: y for y in agent.outer}
+    identity = {y: y for y in sorted(agent.outer)}
     return [identity, *(g for g in group if g != identity)]
 
 
