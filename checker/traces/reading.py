@@ -154,8 +154,7 @@ def _lines(path: str, follow: bool) -> Iterator[tuple[int, dict]]:
 
 def _raw_lines(path: str, follow: bool) -> Iterator[tuple[int, str]]:
     limit = input_limit()
-    f = open_input(path)
-    with f:
+    with open_input(path) as f:
         number, pending = 0, b""
         while True:
             chunk = f.readline(limit + 1 - len(pending))

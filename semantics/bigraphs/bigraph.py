@@ -96,22 +96,6 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
-_PICKLED = (
-    "signature",
-    "_control",
-    "_parent",
-    "_site_parent",
-    "_ports",
-    "_inner",
-    "outer",
-    "edges",
-    "regions",
-    "_key",
-    "_canonical",
-)
-"""What a pickled bigraph keeps: its components, its key and canonical form (their
-digests are the same in every process), and its hash with the seed it was made under."""
-
 HASH_SEED = hash("hash seed")
 """Stands for this process's hash seed: a hash from a process whose seed is another (a
 Ray worker; a forked one shares it) is not this process's hash, and is not kept."""
@@ -458,6 +442,11 @@ class Bigraph:
 
     def __repr__(self) -> str:
         return f"Bigraph({str(self)!r})"
+
+
+_PICKLED = tuple(name for name in Bigraph.__slots__ if name not in (*_INDEXES, "_hash", "_text"))
+"""What a pickled bigraph keeps: its components, its key and canonical form (their
+digests are the same in every process), and its hash with the seed it was made under."""
 
 
 def _validate(
