@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import io
 import multiprocessing
+import signal
 import time
 from pathlib import Path
 
@@ -18,6 +19,7 @@ from strategies import bigactor_specs
 from checker.cli.main import main
 from checker.engine import explore as explore_module
 from checker.engine.bigmc_properties import check_model
+from checker.engine.budget import stoppable
 from checker.engine.explore import Bounds, Stop, explore
 from checker.engine.monitors import FCFS
 from checker.engine.workers import cores
@@ -129,6 +131,46 @@ def test_the_time_bound_holds_while_the_explorer_waits_for_the_workers():
     assert space.stop == Stop("timeout", 0.5) and not space.complete
     assert time.monotonic() - started < 5
     assert not multiprocessing.active_children()  # the workers are stopped
+
+
+class Wide(Counter):
+    """Many initial states, each with one large successor: a worker whose results the
+    explorer is not reading yet (it waits for state 0, slow) blocks sending them."""
+
+    def initial_states(self):
+        return list(range(200))
+
+    def transitions(self, n):
+        if isinstance(n, tuple):
+            return []
+        if n == 0:
+            time.sleep(3)
+        return [Transition(Label(RuleName.REACT, "", ("grow",)), (n, b"x" * 1_000_000), {})]
+
+
+def test_a_worker_blocked_sending_is_stopped_under_the_commands_signal_handlers():
+    """Forked, a worker has the command's SIGTERM handler (a request to stop the
+    computation): the worker must put the default back, or, blocked in a send, it would
+    never end and the explorer would wait for it past the time bound (found on CI)."""
+
+    def hung(signum, frame):
+        raise AssertionError("the explorer still waits for its workers")
+
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(20)
+    try:
+        started = time.monotonic()
+        with stoppable():
+            space = explore(Wide(0), workers=2, bounds=Bounds(timeout=1))
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+        left = multiprocessing.active_children()
+        for process in left:  # failing, not to hang the suite's end as well
+            process.kill()
+    assert space.stop == Stop("timeout", 1)
+    assert time.monotonic() - started < 5
+    assert not left
 
 
 def test_by_default_the_workers_start_once_the_space_is_large(monkeypatch):

@@ -131,6 +131,9 @@ class Worker:
 def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
     """A worker process: batches from the explorer, until asked for nothing."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the explorer's: it stops the workers
+    # forked, a worker has the command's handler, which only asks a computation to stop:
+    # one blocked sending its results would outlive the explorer's terminate()
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     worker = Worker(ts, config_key)
     while (batch := conn.recv()) is not None:
         conn.send(worker.expand(batch))
@@ -199,15 +202,18 @@ class Processes:
         return conn.recv()
 
     def close(self) -> None:
+        # the workers hold nothing of value: stopped at once, whether idle, busy or
+        # blocked sending what is no longer wanted (a time bound is not kept waiting)
         for outbox in self.outboxes:
-            outbox.put(None)
+            outbox.put(None)  # ends the sender threads
         for process in self.processes:
-            process.join(1)
-            if process.is_alive():
-                process.terminate()
-                process.join()
+            process.terminate()
+        for process in self.processes:
+            process.join()
         for sender in self.senders:
             sender.join()
+        for conn in self.conns:
+            conn.close()
 
 
 class Expansions:
