@@ -20,7 +20,7 @@ from checker.engine.budget import Stop
 from checker.engine.explore import explore
 from checker.engine.monitors import Feedback, Partitioning, SingleActor
 from checker.engine.spatial_properties import PartitioningControl, UnobtrusiveEnvironment
-from checker.engine.theorems import HYPOTHESES, check_theorem
+from checker.engine.theorems import HYPOTHESES, REPAIRED, check_theorem
 from conftest import PAPER, paper_system, read_as
 from semantics.bigactors.configuration import Configuration, ControlRequest, Request
 from semantics.bigactors.executions import BigActorSystem, successors
@@ -58,6 +58,19 @@ NEEDED = [
     ("3.4", "partitioning", "race_once.bas", "vacuous"),
     ("3.4", "feedback", "blind_second.bas", "holds"),
     ("3.4", "fcfs", "thm3_2_overtaken.bas", "holds"),
+    # the repaired statements (docs/ERRATA.md): the hypotheses they add are needed too
+    ("3.2r", "single-actor", "race_once.bas", "vacuous"),
+    ("3.2r", "feedback", "blind_second.bas", "holds"),
+    ("3.2r", "strict-fcfs", "thm3_2_overtaken.bas", "holds"),
+    ("3.2r", "total-host", "thm3_2_host_step.bas", "holds"),
+    ("3.3r", "strict-atomic-rw", "thm3_3_open_window.bas", "holds"),
+    ("3.3r", "feedback", "blind_second.bas", "holds"),
+    ("3.3r", "strict-fcfs", "thm3_2_overtaken.bas", "holds"),
+    ("3.3r", "total-host", "thm3_2_host_step.bas", "holds"),
+    ("3.4r", "partitioning", "race_once.bas", "vacuous"),
+    ("3.4r", "feedback", "blind_second.bas", "holds"),
+    ("3.4r", "strict-fcfs", "thm3_2_overtaken.bas", "holds"),
+    ("3.4r", "total-host", "thm3_2_host_step.bas", "holds"),
 ]
 
 
@@ -110,7 +123,7 @@ def test_each_clause_of_feedback_is_needed(clause, program, verdict):
     assert clause in space.violations["feedback"].reason
 
 
-@pytest.mark.parametrize("theorem", ["3.2", "3.3", "3.4"])
+@pytest.mark.parametrize("theorem", ["3.2", "3.3", "3.4", "3.2r", "3.3r", "3.4r"])
 def test_the_hypotheses_on_c0_are_needed(theorem):
     """η = μ = ∅: from a c0 with GRAB(t1) pending (t1 nowhere) and a step left, the
     waiter takes the step and is stuck.  c0 safe: with no step left, c0 itself is stuck."""
@@ -129,11 +142,10 @@ def test_the_hypotheses_on_c0_are_needed(theorem):
     assert both.verdict == "violated" and not both.conclusion.counterexample.steps
 
 
-def test_every_hypothesis_of_theorems_3_1_to_3_4_is_shown_needed():
-    shown = {(th, h) for th, h, _, _ in NEEDED} | {
-        (th, h) for th in ("3.2", "3.3", "3.4") for h in ("empty-start", "safe-start")
-    }
-    assert shown == {(th, h) for th in ("3.1", "3.2", "3.3", "3.4") for h in HYPOTHESES[th]}
+def test_every_hypothesis_of_theorems_3_1_to_3_4_and_their_repairs_is_shown_needed():
+    progress = ("3.2", "3.3", "3.4", *REPAIRED)
+    shown = {(th, h) for th, h, _, _ in NEEDED} | {(th, h) for th in progress for h in ("empty-start", "safe-start")}
+    assert shown == {(th, h) for th in ("3.1", *progress) for h in HYPOTHESES[th]}
 
 
 def test_a_hypothesis_the_theorem_does_not_have_is_refused():
@@ -231,7 +243,7 @@ def test_theorem_5_4_is_about_logical_space_specs():
 
 
 def test_an_unknown_theorem_is_refused_with_the_known_ones():
-    with pytest.raises(ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4\)$"):
+    with pytest.raises(ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4, 3.2r, 3.3r, 3.4r\)$"):
         check_theorem("9.9", spec("race_once.bas"))
 
 

@@ -159,6 +159,7 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         "initial": [{"hypothesis": h, "holds": ok} for h, ok in report.initial],
         "verdict": report.verdict,
         "details": report.details,
+        "obligations": [{"name": v.name, "verdict": v.verdict, "reason": v.reason} for v in report.obligations],
         "violations": [
             {
                 "counterexample": [str(t.label) for t in v.counterexample],
@@ -197,6 +198,9 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
             )
             for name, reason in sorted(space.first_cut.items()):
                 print(f"    the first cut by {name}: {reason}", file=out)
+        for obligation in report.obligations:
+            reason = f" — {obligation.reason}" if obligation.reason else ""
+            print(f"  proof obligation {obligation.name}: {obligation.verdict}{reason}", file=out)
         conclusion = report.conclusion
         if report.verdict == "violated" and not report.violations:  # 5.3: a trajectory that does not exist
             print(f"VIOLATED: {conclusion.reason}; the theorem, as stated, is false for this system.", file=out)

@@ -45,6 +45,7 @@ from checker.cli.terms import parse_command, query_command, react_command
 from checker.engine.budget import stop_of, stoppable
 from checker.engine.explore import PARALLEL_FROM, REDUCTIONS
 from checker.engine.scheduling import SCHEDULES
+from checker.engine.theorems import THEOREMS
 from checker.loading import MAX_INPUT, UserError, limit_inputs, silence_stdout
 from checker.pictures.render import render_command
 from checker.repl.shell import repl_command
@@ -210,13 +211,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--check",
         metavar="P,…",
-        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), or an "
+        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), current-observations (the proof obligation of Thms 3.2r, 3.3r), or an "
         "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)",
     )
     p.add_argument(
         "--theorem",
-        choices=["3.1", "3.2", "3.3", "3.4", "5.3", "5.4"],
-        help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11)",
+        choices=THEOREMS,
+        help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11); "
+        "3.2r, 3.3r, 3.4r: the repaired statements of docs/ERRATA.md",
     )
     p.add_argument(
         "--without",

@@ -32,15 +32,21 @@ from dataclasses import dataclass
 
 from semantics.bigactors.areas import area_of_influence, links_of
 from semantics.bigactors.behaviour import ControlCommand, Migrate, Send
-from semantics.bigactors.configuration import Configuration, Request
+from semantics.bigactors.configuration import (
+    Configuration,
+    ControlRequest,
+    MigrateRequest,
+    Request,
+    SendRequest,
+)
 from semantics.bigactors.executions import explain, successors
 from semantics.bigactors.host_language import EvalError
-from semantics.bigactors.rules import empty_observation, request_command
+from semantics.bigactors.rules import empty_observation, fun, request_command
 from semantics.bigactors.system import System
 from semantics.bigraphs.algebra import compose
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.readings import Readings
-from semantics.transitions import ACTING, RuleName, Transition
+from semantics.transitions import ACTING, Refusal, RuleName, Transition
 
 
 @dataclass(frozen=True)
@@ -247,6 +253,64 @@ class SingleActor(Monitor):
         # it judges α after each step: a step that changes who is alive, or any step
         # once more than one is
         return len(t.target.actors) > 1 or {a for a, _ in c.actors} != {a for a, _ in t.target.actors}
+
+
+class TotalHost(Monitor):
+    """The assumption the proof of Thm 3.2 makes without stating it — "fun, and term are
+    internal to the actor and can not generate a transition to an unsafe configuration"
+    — as a hypothesis of the repaired theorems (docs/ERRATA.md): every host-language step
+    a bigActor comes to is defined (``E →λ E'`` exists).  A step after which a bigActor's
+    next ⟨fun⟩ has no E' leaves it (a ⟨rcv⟩ can hand an observer a plain message)."""
+
+    name = "total host language"
+
+    def step(self, system, state, c, t):
+        before = dict(c.actors)
+        for a, actor in t.target.actors:
+            if before.get(a) is not actor:  # only a bigActor's own steps change its E and next
+                undefined = undefined_host_step(system, t.target, a)
+                if undefined is not None:
+                    return refused(f"after {t.label}, {undefined} (the host language is assumed total)")
+        return KEPT
+
+
+def undefined_host_step(system: System, c: Configuration, a: str) -> str | None:
+    """Why a's next host-language step has no E' in c, or None if it has one (or is
+    not a host-language step)."""
+    return next((str(o) for o in fun(system, c, only=a) if isinstance(o, Refusal)), None)
+
+
+class CurrentObservations(Monitor):
+    """The step of Thm 3.2's proof that fails under Def 3.4 as written, as an invariant:
+    "the bigraph B_i at configuration c_i can be decomposed as B_i = C ∘ B_obs ∘ d where
+    B_obs is the last observation prior to r" — every pending control, migrate or send
+    request rests on a current observation: B, and its bigActor's host, are what they
+    were when a's last ⟨obs⟩ before the ⟨req⟩ was served.  State: each bigActor's last
+    observation (B, host), and each such pending request with the one it rests on."""
+
+    name = "current-observations"
+
+    def start(self, system, c0):
+        return frozenset(), frozenset()
+
+    def step(self, system, state, c, t):
+        last, pending = state
+        target, a = t.target, t.label.actor
+        if t.rule is RuleName.OBS:
+            last = frozenset({(b, seen) for b, seen in last if b != a} | {(a, (target.bigraph, target.host(a)))})
+        if t.served is not None:
+            pending = frozenset(p for p in pending if p[0] != t.served)
+        if t.rule is RuleName.REQ:
+            seen = dict(last).get(a)
+            added = [r for r in target.requests if r not in c.requests and isinstance(r.command, _ACTS)]
+            pending |= {(r, seen) for r in added if seen is not None}
+        for r, (B, host) in pending:
+            if target.bigraph != B or target.host(r.actor) != host:
+                return refused(f"after {t.label}, {r} rests on an observation no longer current (Thm 3.2's proof)")
+        return MonitorStep(True, (last, pending))
+
+
+_ACTS = (ControlRequest, MigrateRequest, SendRequest)
 
 
 @dataclass(frozen=True)

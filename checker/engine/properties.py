@@ -36,6 +36,7 @@ from checker.engine.monitors import (
     FCFS,
     KEPT,
     AtomicReadWrite,
+    CurrentObservations,
     FCFSPerActor,
     Feedback,
     Monitor,
@@ -58,6 +59,7 @@ BIGACTOR_PROPERTIES = (
     "fcfs",
     "fcfs-actor",
     "atomic-rw",
+    "current-observations",
 )
 
 
@@ -134,15 +136,27 @@ CHECK_MONITORS: dict[str, type[Monitor]] = {
     "fcfs": FCFS,
     "fcfs-actor": FCFSPerActor,
     "atomic-rw": AtomicReadWrite,
+    # the proof obligation of the repaired Thms 3.2r and 3.3r (docs/ERRATA.md)
+    "current-observations": CurrentObservations,
 }
 """The properties of executions ``--check`` decides, each a monitor made with
 ``CHECK_MONITORS[name].under(readings)``."""
 
 
-def backchannel_condition(system: System) -> list[str]:
+@dataclass(frozen=True)
+class AreasOfPair:
+    """Thm 3.1's hypothesis for one ordered pair: Â_a ∩ Ô_a' at c0, in words."""
+
+    line: str
+    disjoint: bool
+    complete: bool
+    """Both reachable areas were searched to the end (else a disjointness is not known)."""
+
+
+def backchannel_pairs(system: System) -> list[AreasOfPair]:
     """Thm 3.1's hypothesis at c0, pair by pair: Â_a and Ô_a' disjoint."""
     c0 = system.initial()
-    lines = []
+    pairs = []
     names = [a for a, _ in c0.actors]
     influence = {a: reachable_influence(system, c0, a) for a in names}
     observation = {a: reachable_observation(system, c0, a) for a in names}
@@ -151,12 +165,19 @@ def backchannel_condition(system: System) -> list[str]:
             if a == b:
                 continue
             shared = influence[a].nodes & observation[b].nodes
-            bound = "" if influence[a].complete and observation[b].complete else " (search bounded)"
+            complete = influence[a].complete and observation[b].complete
+            bound = "" if complete else " (search bounded)"
             if shared:
-                lines.append(f"Â({a}) ∩ Ô({b}) = {{{', '.join(sorted(shared))}}}: Thm 3.1 does not apply{bound}")
+                line = f"Â({a}) ∩ Ô({b}) = {{{', '.join(sorted(shared))}}}: Thm 3.1 does not apply{bound}"
             else:
-                lines.append(f"Â({a}) ∩ Ô({b}) = ∅: {a} cannot back-channel to {b}{bound}")
-    return lines
+                line = f"Â({a}) ∩ Ô({b}) = ∅: {a} cannot back-channel to {b}{bound}"
+            pairs.append(AreasOfPair(line, not shared, complete))
+    return pairs
+
+
+def backchannel_condition(system: System) -> list[str]:
+    """Thm 3.1's hypothesis at c0, pair by pair, in words."""
+    return [pair.line for pair in backchannel_pairs(system)]
 
 
 def verdicts(space: StateSpace, names: list[str]) -> list[Verdict]:
@@ -174,11 +195,16 @@ def verdicts(space: StateSpace, names: list[str]) -> list[Verdict]:
             if name == "progress":
                 details = [str(r) for r in space.ts.explain(space.configurations[violation.state])]
             found.append(Verdict(name, "violated", violation.reason, steps, violation.state, details=details))
-        elif space.complete:
-            found.append(Verdict(name, "holds"))
         else:
-            found.append(Verdict(name, "unknown", f"not violated in the {space.states} states explored ({space.stop})"))
+            found.append(verdicts_without_violation(space, name))
     return found
+
+
+def verdicts_without_violation(space: StateSpace, name: str) -> Verdict:
+    """The verdict on a property nothing explored violates: it holds if the space is complete."""
+    if space.complete:
+        return Verdict(name, "holds")
+    return Verdict(name, "unknown", f"not violated in the {space.states} states explored ({space.stop})")
 
 
 def _terminates(space: StateSpace) -> Verdict:

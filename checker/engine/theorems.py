@@ -11,6 +11,8 @@ first: then the theorem, as stated, is false for this system.
 * 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
 * 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
 * 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 3.2r, 3.3r, 3.4r — the repaired statements (docs/ERRATA.md): FCFS, and for 3.3
+  atomic read-write, as the strict disciplines;
 * 5.3 — an agent that observes and then requests a control has a trajectory from c0 in
   which the request is made and actuated: searched for, the shortest one reported
   (logical-space specs);
@@ -27,20 +29,42 @@ first: then the theorem, as stated, is false for this system.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass, field
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
 
-from checker.engine.budget import limits
+from checker.engine.budget import STOPPING, limits, stop_of
 from checker.engine.explore import REDUCTIONS, Bounds, StateSpace, explore
-from checker.engine.monitors import FCFS, AtomicReadWrite, Feedback, Monitor, Partitioning, SingleActor
-from checker.engine.properties import NoBackchannel, Verdict, backchannel_condition, verdicts
+from checker.engine.monitors import (
+    FCFS,
+    AtomicReadWrite,
+    CurrentObservations,
+    Feedback,
+    Monitor,
+    OldestFirst,
+    Partitioning,
+    SingleActor,
+    TotalHost,
+    undefined_host_step,
+)
+from checker.engine.properties import NoBackchannel, Verdict, backchannel_pairs, verdicts, verdicts_without_violation
+from semantics.bigactors.behaviour import Ready
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import RuleName, StateProperty
 
-THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4")
+REPAIRED: dict[str, str] = {"3.2r": "3.2", "3.3r": "3.3", "3.4r": "3.4"}
+"""The repaired statements (docs/ERRATA.md), each of the theorem it repairs: its
+hypotheses are the thesis's with FCFS (and, for 3.3, atomic read-write) as the strict
+disciplines — the ones the proofs use — whatever the readings say of the definitions,
+and the host language total (TotalHost), which the proof of 3.2 assumes."""
+STRICT = {
+    "strict-fcfs": "fcfs, strictly (nothing younger is served while an older request waits)",
+    "strict-atomic-rw": "atomic-rw, strictly (no other bigActor acts inside an open window)",
+}
+THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4", *REPAIRED)
 HYPOTHESES: dict[str, tuple[str, ...]] = {
     "3.1": ("disjoint-areas",),
     "3.2": ("single-actor", "feedback", "fcfs", "empty-start", "safe-start"),
@@ -48,6 +72,9 @@ HYPOTHESES: dict[str, tuple[str, ...]] = {
     "3.4": ("fcfs", "partitioning", "feedback", "empty-start", "safe-start"),
     "5.3": (),
     "5.4": ("partitioning-control", "unobtrusive", "consistent-start"),
+    "3.2r": ("single-actor", "feedback", "strict-fcfs", "total-host", "empty-start", "safe-start"),
+    "3.3r": ("strict-fcfs", "strict-atomic-rw", "feedback", "total-host", "empty-start", "safe-start"),
+    "3.4r": ("strict-fcfs", "partitioning", "feedback", "total-host", "empty-start", "safe-start"),
 }
 """Each theorem's hypotheses, by the names ``without`` (``--without``) drops them by: a
 hypothesis is worth stating only if some system needs it, which dropping it shows."""
@@ -75,6 +102,9 @@ class TheoremReport:
     each with a shortest execution to it (the first is ``conclusion``'s)."""
     start: Configuration | None = None
     """The configuration the executions start from (c0, unless a session's)."""
+    obligations: list[Verdict] = field(default_factory=list)
+    """The invariants the repaired statement's proof rests on (OBLIGATIONS), each checked
+    in every configuration the hypotheses reach."""
     dropped: tuple[str, ...] = ()
     """The hypotheses left out (``without``): the report is then about a weaker theorem."""
 
@@ -135,8 +165,24 @@ def check_theorem(
 
 
 def _theorem_3_1(system: System, ts, bounds: Bounds, order: str, progress, without: frozenset[str]) -> TheoremReport:
-    details = backchannel_condition(system)
-    applies = "disjoint-areas" in without or all(": Thm 3.1 does not apply" not in line for line in details)
+    dropped = "disjoint-areas" in without
+    undecided = ""
+    started = time.monotonic()
+    if dropped:
+        details: list[str] = []
+    else:
+        try:
+            with limits(bounds.timeout, bounds.max_memory_mb):  # Â, Ô may be large: bounded too
+                pairs = backchannel_pairs(system)
+        except STOPPING as e:
+            pairs, undecided = [], f"Â and Ô were not computed ({stop_of(e)})"
+        details = [pair.line for pair in pairs]
+        if not undecided and all(p.disjoint for p in pairs) and not all(p.complete for p in pairs):
+            # a disjointness seen in part of Â or Ô is not one: the hypothesis is not known
+            undecided = "Â or Ô was searched within a bound: their disjointness is not known"
+    applies = dropped or all(p.disjoint for p in pairs)
+    if bounds.timeout is not None:  # the time bound is the whole check's
+        bounds = replace(bounds, timeout=max(0.0, bounds.timeout - (time.monotonic() - started)))
     space = explore(
         ts,
         check=[NoBackchannel()],
@@ -146,10 +192,12 @@ def _theorem_3_1(system: System, ts, bounds: Bounds, order: str, progress, witho
         goals=frozenset({"no-backchannel"}),
     )
     (conclusion,) = verdicts(space, ["no-backchannel"])
-    initial = [] if "disjoint-areas" in without else [("Â_a ∩ Ô_a' = ∅", applies)]
+    if undecided:
+        conclusion = Verdict("no-backchannel", "unknown", f"Thm 3.1's hypothesis is undecided: {undecided}")
+    initial = [] if dropped else [("Â_a ∩ Ô_a' = ∅", applies)]
     return TheoremReport(
         "3.1",
-        [] if "disjoint-areas" in without else ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"],
+        [] if dropped else ["Â_a ∩ Ô_a' = ∅ for every a ≠ a' (at c0)"],
         initial,
         space,
         conclusion,
@@ -178,10 +226,14 @@ def _theorem_3_2_to_3_4(
         "fcfs": FCFS.under(readings),
         "atomic-rw": AtomicReadWrite.under(readings),
         "partitioning": Partitioning(),
+        "strict-fcfs": OldestFirst(),
+        "strict-atomic-rw": AtomicReadWrite(strict=True),
+        "total-host": TotalHost(),
     }
-    monitors = [on_executions[h] for h in HYPOTHESES[theorem] if h in on_executions and h not in without]
+    kept = [h for h in HYPOTHESES[theorem] if h in on_executions and h not in without]
+    monitors = [on_executions[h] for h in kept]
     problems = []
-    if theorem == "3.4":
+    if REPAIRED.get(theorem, theorem) == "3.4":
         with limits(bounds.timeout, bounds.max_memory_mb):  # the areas at c0 may be costly: bounded too
             problems = Partitioning().violations_at_start(system, c0)
     on_c0 = [
@@ -189,28 +241,61 @@ def _theorem_3_2_to_3_4(
         ("safe-start", "c0 is safe", is_safe(system, c0)),
         ("single-actor", "a single bigActor at c0", single.holds_at(c0)),
         ("partitioning", "partitioned at c0" + (f" ({problems[0]})" if problems else ""), not problems),
+        (
+            "total-host",
+            "every host-language step at c0 defined",
+            all(undefined_host_step(system, c0, a) is None for a, _ in c0.actors),
+        ),
     ]
     initial = [(text, ok) for h, text, ok in on_c0 if h in HYPOTHESES[theorem] and h not in without]
     # every violation is wanted, not only the first: exploration goes on past it
+    obligations = [CurrentObservations()] if theorem in OBLIGATIONS else []
     space = explore(
         ts,
         hypotheses=monitors,
+        check=obligations,
         order=order,
         bounds=bounds,
         progress=progress,
-        goals=frozenset({"progress"}),
+        goals=frozenset({"progress", *(m.name for m in obligations)}),
         stop_early=False,
         partial_order=partial_order,  # it keeps every stuck configuration
     )
     (conclusion,) = verdicts(space, ["progress"])
+    excused = _left_letters if theorem in LETTERS_LEFT else None
+    violations = _stuck(space, conclusion, excused)
+    if conclusion.verdict == "violated" and not violations:  # every stuck one excused
+        conclusion = verdicts_without_violation(space, "progress")
+    elif violations:
+        conclusion = violations[0]
     # with every step of c0 cut, no execution but c0 itself is within the hypotheses; a
     # c0 with no step at all is an execution, and the conclusion speaks of it
     vacuous = not all(ok for _, ok in initial) or (space.transitions == 0 and bool(space.pruned))
     start = {"η = μ = ∅ at c0": "η = μ = ∅", "c0 is safe": "c0 safe"}
     stated = [start[text] for text, _ in initial if text in start]
-    names = [m.name for m in monitors] + ([" and ".join(stated)] if stated else [])
-    return TheoremReport(
-        theorem, names, initial, space, conclusion, vacuous, monitors=monitors, violations=_stuck(space, conclusion)
+    names = [STRICT.get(h, m.name) for h, m in zip(kept, monitors, strict=True)]
+    names += [" and ".join(stated)] if stated else []
+    report = TheoremReport(theorem, names, initial, space, conclusion, vacuous, monitors=monitors, violations=violations)
+    report.obligations = verdicts(space, [m.name for m in obligations])
+    return report
+
+
+OBLIGATIONS = ("3.2r", "3.3r")
+"""The repairs whose proof (docs/ERRATA.md) rests on CurrentObservations: every pending
+control, migrate or send request rests on a current observation."""
+LETTERS_LEFT = ("3.3r", "3.4r")
+"""The repairs whose conclusion is weaker: bigActors may end (3.2's α_i = {a} is not a
+hypothesis), and one that ends leaves the messages sent to it in μ, which Def 3.9's
+μ = ∅ counts against termination; the proofs reduce to Thm 3.2, where nobody ends."""
+
+
+def _left_letters(c: Configuration) -> bool:
+    """Terminal but for messages to bigActors that have ended (Def 3.9 otherwise)."""
+    alive = {a for a, _ in c.actors}
+    return (
+        not c.requests
+        and all(m.to not in alive for m in c.messages)
+        and all(isinstance(actor.next, Ready) for _, actor in c.actors)
     )
 
 
@@ -300,15 +385,15 @@ def _theorem_5_4(system: System, ts, bounds: Bounds, order: str, progress, witho
     )
 
 
-def _stuck(space: StateSpace, first: Verdict) -> list[Verdict]:
+def _stuck(space: StateSpace, first: Verdict, excused: Callable[[Configuration], bool] | None = None) -> list[Verdict]:
     """One violation per distinct stuck configuration, shortest first (breadth-first
-    numbering), ``first`` among them."""
+    numbering), ``first`` among them — but those ``excused`` says the conclusion allows."""
     if first.verdict != "violated":
         return []
     found: dict = {}
     for s in sorted(space.stuck):
         c = space.configurations[s]
-        if c not in found:
+        if c not in found and not (excused and excused(c)):
             details = [str(r) for r in space.ts.explain(c)]
             found[c] = Verdict("progress", "violated", first.reason, space.path(s), s, details=details)
     return list(found.values())
