@@ -31,7 +31,12 @@ from specs.generated import Scope, Seeded, every_system, system  # noqa: E402
 from specs.language import read_spec  # noqa: E402
 
 BOUNDS = Bounds(max_states=3000, timeout=20, max_memory_mb=3000)
-SCOPES = {"3.1": Scope(actors=(2, 3)), "3.2": Scope(actors=(1, 1)), "3.3": Scope(actors=(2, 3)), "3.4": Scope(actors=(2, 3))}
+SCOPES = {
+    "3.1": Scope(actors=(2, 3)),
+    "3.2": Scope(actors=(1, 1)),
+    "3.3": Scope(actors=(2, 3)),
+    "3.4": Scope(actors=(2, 3)),
+}
 SMALL = Scope(nodes=3, actors=(1, 1), rules=1, commands=3, depth=0)
 """The exhaustive scope of the single-actor theorem (3.2)."""
 READINGS = {"default": "", "feedback=whole": "reading feedback = whole;\n"}

@@ -243,7 +243,9 @@ def test_theorem_5_4_is_about_logical_space_specs():
 
 
 def test_an_unknown_theorem_is_refused_with_the_known_ones():
-    with pytest.raises(ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4, 3.2r, 3.3r, 3.4r\)$"):
+    with pytest.raises(
+        ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4, 3.2r, 3.3r, 3.4r\)$"
+    ):
         check_theorem("9.9", spec("race_once.bas"))
 
 

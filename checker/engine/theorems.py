@@ -275,7 +275,9 @@ def _theorem_3_2_to_3_4(
     stated = [start[text] for text, _ in initial if text in start]
     names = [STRICT.get(h, m.name) for h, m in zip(kept, monitors, strict=True)]
     names += [" and ".join(stated)] if stated else []
-    report = TheoremReport(theorem, names, initial, space, conclusion, vacuous, monitors=monitors, violations=violations)
+    report = TheoremReport(
+        theorem, names, initial, space, conclusion, vacuous, monitors=monitors, violations=violations
+    )
     report.obligations = verdicts(space, [m.name for m in obligations])
     return report
 
