@@ -7,7 +7,7 @@ Per theorem and readings the table counts the systems where the hypotheses hold 
 check is not vacuous), where the literal statement is violated, where the repaired one
 is (it must be 0), and where a bound left the verdict unknown.
 
-    python benchmarks/bench_theorems.py [--count 10000] [--jobs 2] [--exhaustive]
+    python benchmarks/bench_theorems.py [--count 10000] [--jobs 2] [--theorems 3.1,…] [--timeout S] [--exhaustive]
 
 Prints JSON lines (one per theorem, readings and kind of run), then the table.
 """
@@ -20,6 +20,7 @@ import multiprocessing
 import sys
 import time
 from collections import Counter
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -74,12 +75,15 @@ def tally(theorem: str, readings: str, texts: list[str], jobs: int) -> dict:
 
 
 def main() -> None:
+    global BOUNDS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=10_000)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--theorems", default="3.1,3.2,3.3,3.4")
     parser.add_argument("--exhaustive", action="store_true", help=f"also every system of {SMALL}, for 3.2")
+    parser.add_argument("--timeout", type=float, default=BOUNDS.timeout, help="seconds per check (a bound: unknown)")
     args = parser.parse_args()
+    BOUNDS = replace(BOUNDS, timeout=args.timeout)  # forked, the pool's processes have it
     rows = []
     for theorem in args.theorems.split(","):
         texts = [system(Seeded(seed), SCOPES[theorem]) for seed in range(args.count)]
@@ -100,7 +104,7 @@ def main() -> None:
         repaired = next((r for r, t in REPAIRED.items() if t == row["theorem"]), None)
 
         def count(key: str) -> str:
-            return str(row.get(key, 0)) if repaired else "—"
+            return str(row.get(key, "—"))  # "—": no such statement (3.1), or no obligation (3.4r)
 
         print(
             f"| {row['run']} | {row['theorem']} | {row['readings']} | {row['systems']} | {row['hypotheses hold']} "

@@ -32,6 +32,7 @@ BOTH_WAYS = {
     "fcfs": (("ex3_10_grabber.bas", {}), ("thm3_2_overtaken.bas", {}), "(Def 3.4)"),
     "fcfs-actor": (("race_once.bas", {}), ("ex3_11_grabbers.bas", {}), "before grabberBA0's older"),
     "atomic-rw": (("race_once.bas", {}), ("race_once.bas", {"atomic_rw": "strict"}), "(Def 3.13)"),
+    "current-observations": (("def3_13_req.bas", {}), ("thm3_2_overtaken.bas", {}), "no longer current"),
 }
 
 
