@@ -9,7 +9,7 @@ from __future__ import annotations
 from functools import partial
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from checker.engine import theorems
@@ -32,7 +32,7 @@ class Drawn:
         return self.data.draw(st.integers(0, n - 1))
 
 
-SYSTEMS = settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SYSTEMS = settings(max_examples=100, deadline=None)
 
 
 def never_violated(statement: str, text: str) -> None:
