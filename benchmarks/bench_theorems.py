@@ -3,7 +3,7 @@ theorem, ``--count`` systems of ``specs/generated.py`` (seeds 0 … count-1), ea
 against the thesis's statement and against its repair, under the default readings and
 under ``feedback = whole``; and every system of a small scope, enumerated.
 
-Per theorem and readings the table counts the systems where the hypotheses hold (the
+Per theorem and readings the table counts the systems *checked* (the hypotheses hold: the
 check is not vacuous), where the literal statement is violated, where the repaired one
 is (it must be 0), and where a bound left the verdict unknown.
 
@@ -63,7 +63,7 @@ def tally(theorem: str, readings: str, texts: list[str], jobs: int) -> dict:
     for found in results:
         counts["systems"] += 1
         literal = found[theorem]
-        counts["hypotheses hold"] += literal in ("holds", "violated")
+        counts["checked"] += literal in ("holds", "violated")
         counts["literal violated"] += literal == "violated"
         counts["unknown"] += literal == "unknown"
         for repaired, verdict in found.items():
@@ -96,7 +96,7 @@ def main() -> None:
             rows.append({"run": f"every system of {SMALL}", **tally("3.2", readings, texts, args.jobs)})
             print(json.dumps(rows[-1]), flush=True)
     print(
-        "\n| run | theorem | readings | systems | hypotheses hold | literal violated | unknown "
+        "\n| run | theorem | readings | systems | checked | literal violated | unknown "
         "| repaired holds | repaired violated | obligation violated | s |"
     )
     print("|---|---|---|---|---|---|---|---|---|---|---|")
@@ -107,7 +107,7 @@ def main() -> None:
             return str(row.get(key, "—"))  # "—": no such statement (3.1), or no obligation (3.4r)
 
         print(
-            f"| {row['run']} | {row['theorem']} | {row['readings']} | {row['systems']} | {row['hypotheses hold']} "
+            f"| {row['run']} | {row['theorem']} | {row['readings']} | {row['systems']} | {row['checked']} "
             f"| {row['literal violated']} | {row['unknown']} | {count(f'{repaired} holds')} "
             f"| {count(f'{repaired} violated')} | {count(f'{repaired} current-observations violated')} "
             f"| {row['seconds']} |"
