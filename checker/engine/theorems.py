@@ -11,8 +11,10 @@ first: then the theorem, as stated, is false for this system.
 * 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
 * 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
 * 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
-* 3.2r, 3.3r, 3.4r — the repaired statements (docs/ERRATA.md): FCFS, and for 3.3
-  atomic read-write, as the strict disciplines;
+* 3.2r, 3.3r, 3.4r — the repaired statements (docs/ERRATA.md E1–E4): FCFS, and for 3.3
+  atomic read-write, as the strict disciplines, the host language total; for 3.3r and
+  3.4r, messages left to bigActors that have ended allowed at the end; 3.2r and 3.3r
+  check their proof obligation, ``current-observations``, as they go;
 * 5.3 — an agent that observes and then requests a control has a trajectory from c0 in
   which the request is made and actuated: searched for, the shortest one reported
   (logical-space specs);
