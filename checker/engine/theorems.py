@@ -50,7 +50,6 @@ from checker.engine.monitors import (
     undefined_host_step,
 )
 from checker.engine.properties import NoBackchannel, Verdict, backchannel_pairs, verdicts, verdicts_without_violation
-from semantics.bigactors.behaviour import Ready
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
@@ -294,13 +293,9 @@ hypothesis), and one that ends leaves the messages sent to it in μ, which Def 3
 
 
 def _left_letters(c: Configuration) -> bool:
-    """Terminal but for messages to bigActors that have ended (Def 3.9 otherwise)."""
+    """Terminal (Def 3.9) once the messages to bigActors that have ended are set aside."""
     alive = {a for a, _ in c.actors}
-    return (
-        not c.requests
-        and all(m.to not in alive for m in c.messages)
-        and all(isinstance(actor.next, Ready) for _, actor in c.actors)
-    )
+    return c.replace(messages=[m for m in c.messages if m.to in alive]).is_terminal()
 
 
 def _theorem_5_3(ts, bounds: Bounds, order: str, progress) -> TheoremReport:
