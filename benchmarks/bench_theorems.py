@@ -40,7 +40,11 @@ SCOPES = {
 }
 SMALL = Scope(nodes=3, actors=(1, 1), rules=1, commands=3, depth=0)
 """The exhaustive scope of the single-actor theorem (3.2)."""
-READINGS = {"default": "", "feedback=whole": "reading feedback = whole;\n"}
+READINGS = {
+    "default": "",
+    "feedback=whole": "reading feedback = whole;\n",
+    "backchannel=observed": "reading backchannel = observed;\n",
+}
 
 
 def verdicts(job: tuple[str, str, str]) -> dict:
@@ -50,8 +54,8 @@ def verdicts(job: tuple[str, str, str]) -> dict:
     for statement in [theorem] + [r for r, t in REPAIRED.items() if t == theorem]:
         report = check_theorem(statement, read_spec(text + READINGS[readings]), bounds=BOUNDS)
         found[statement] = report.verdict
-        for obligation in report.obligations:
-            found[f"{statement} {obligation.name}"] = obligation.verdict
+        for obligation in report.obligations:  # each repair has one at most
+            found[f"{statement} obligation"] = obligation.verdict
     return found
 
 
@@ -80,6 +84,7 @@ def main() -> None:
     parser.add_argument("--count", type=int, default=10_000)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--theorems", default="3.1,3.2,3.3,3.4")
+    parser.add_argument("--readings", default="default,feedback=whole", help="which of: " + ", ".join(READINGS))
     parser.add_argument("--exhaustive", action="store_true", help=f"also every system of {SMALL}, for 3.2")
     parser.add_argument("--timeout", type=float, default=BOUNDS.timeout, help="seconds per check (a bound: unknown)")
     args = parser.parse_args()
@@ -87,12 +92,12 @@ def main() -> None:
     rows = []
     for theorem in args.theorems.split(","):
         texts = [system(Seeded(seed), SCOPES[theorem]) for seed in range(args.count)]
-        for readings in READINGS:
+        for readings in args.readings.split(","):
             rows.append({"run": f"{args.count} seeded", **tally(theorem, readings, texts, args.jobs)})
             print(json.dumps(rows[-1]), flush=True)
     if args.exhaustive:
         texts = sorted(set(every_system(SMALL)))
-        for readings in READINGS:
+        for readings in args.readings.split(","):
             rows.append({"run": f"every system of {SMALL}", **tally("3.2", readings, texts, args.jobs)})
             print(json.dumps(rows[-1]), flush=True)
     print(
@@ -104,12 +109,12 @@ def main() -> None:
         repaired = next((r for r, t in REPAIRED.items() if t == row["theorem"]), None)
 
         def count(key: str) -> str:
-            return str(row.get(key, "—"))  # "—": no such statement (3.1), or no obligation (3.4r)
+            return str(row.get(key, "—"))  # "—": no such statement, or no obligation
 
         print(
             f"| {row['run']} | {row['theorem']} | {row['readings']} | {row['systems']} | {row['checked']} "
             f"| {row['literal violated']} | {row['unknown']} | {count(f'{repaired} holds')} "
-            f"| {count(f'{repaired} violated')} | {count(f'{repaired} current-observations violated')} "
+            f"| {count(f'{repaired} violated')} | {count(f'{repaired} obligation violated')} "
             f"| {row['seconds']} |"
         )
 

@@ -12,6 +12,7 @@ from specs.language import load_spec
 
 OVERTAKEN = load_spec(str(PAPER / "errata" / "thm3_2_overtaken.bas"))
 HOSTED_AT = load_spec(str(PAPER / "errata" / "thm3_1_hosted_at.bas"))
+CREATED = load_spec(str(PAPER / "errata" / "thm3_1_created_in_view.bas"))
 
 
 def labels(report) -> list[str]:
@@ -23,12 +24,22 @@ def test_theorem_3_1_holds_on_example_3_9():
     assert report.verdict == "holds" and report.space.complete
 
 
-def test_theorem_3_1_fails_through_hosted_at():
-    """§3.5: back-channelling is "one can modify the bigraph and the other can observe
-    such modification".  a has no rule (Â_a = ∅, so the hypothesis holds), yet its
-    migration changes what b's HOSTED_AT observes: Def 3.6's areas leave migrations out."""
-    report = check_theorem("3.1", HOSTED_AT)
+def test_theorem_3_1_fails_through_a_node_created_in_view():
+    """Def 3.7's O^B_a is the nodes of [[q]]: CHILDREN(HOST) of an empty room observes none,
+    so the hypothesis holds, yet maker's MAKE creates a box there (docs/ERRATA.md E14)."""
+    report = check_theorem("3.1", CREATED)
     assert all(ok for _, ok in report.initial)
+    assert report.verdict == "violated" and labels(report)[-1] == "⟨ctr : maker, MAKE⟩"
+    assert "changes what watcher observes with CHILDREN(HOST)" in report.conclusion.reason
+
+
+def test_a_migration_back_channels_only_if_the_hosting_counts():
+    """§3.5: back-channelling is "one can modify the bigraph and the other can observe
+    such modification".  a has no rule (Â_a = ∅, so the hypothesis holds), and its
+    migration changes what b's HOSTED_AT observes but modifies no bigraph: Thm 3.1 holds
+    as written, and fails under ``backchannel = observed`` (E7)."""
+    assert check_theorem("3.1", HOSTED_AT).verdict == "holds"
+    report = check_theorem("3.1", read_as(HOSTED_AT, backchannel="observed"))
     assert report.verdict == "violated" and labels(report)[-1] == "⟨mgrt : a, b1⟩"
     assert "changes what b observes with HOSTED_AT(CHILDREN(PARENT(HOST)))" in report.conclusion.reason
 

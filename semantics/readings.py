@@ -117,6 +117,20 @@ READINGS: tuple[Reading, ...] = (
         ),
     ),
     Reading(
+        "backchannel",
+        "§3.5, Thm 3.1",
+        "Communication back-channelling is the explicit use of the bigraph between two bigActors for "
+        "exchanging information: one can modify the bigraph and the other can observe such modification.",
+        (
+            ("bigraph", "a step that modifies the bigraph (⟨ctr⟩) changes what another bigActor observes (as written)"),
+            (
+                "observed",
+                "any step changes what another bigActor observes: a migration, a creation or an ending too, "
+                "which change what HOSTED_AT sees",
+            ),
+        ),
+    ),
+    Reading(
         "undefined-query",
         "§2.2, D3",
         "⟨obs⟩ needs [[q]]^B_host(a) defined (q ∈ Q); PARENT of a node whose parent is a region is undefined.",

@@ -28,12 +28,13 @@ def run(argv: str, monkeypatch) -> str:
 
 def test_the_page_has_its_entries_and_their_commands():
     entries = re.findall(r"^## (E\d+) ", ERRATA, re.MULTILINE)
-    assert entries == [f"E{k}" for k in range(1, 13)]
+    assert entries == [f"E{k}" for k in range(1, 16)]
     for section in re.split(r"^## ", ERRATA, flags=re.MULTILINE)[2:]:  # after the summary
         assert "**Reproduce.**" in section and CLAIM.search(section), section.splitlines()[0]
     # every errata spec is on the page, and every spec the page names exists
-    named = set(re.findall(r"paper_examples/errata/(\w+)\.bas", ERRATA))
-    assert named == {p.stem for p in (ROOT / "paper_examples" / "errata").glob("*.bas")}
+    named = set(re.findall(r"paper_examples/errata/((?:printed/)?\w+)\.bas", ERRATA))
+    errata = ROOT / "paper_examples" / "errata"
+    assert named == {str(p.relative_to(errata).with_suffix("")) for p in errata.rglob("*.bas")}
 
 
 @pytest.mark.parametrize(("argv", "verdict", "words"), CLAIMS, ids=[c[0] for c in CLAIMS])

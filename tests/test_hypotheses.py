@@ -59,6 +59,7 @@ NEEDED = [
     ("3.4", "feedback", "blind_second.bas", "holds"),
     ("3.4", "fcfs", "thm3_2_overtaken.bas", "holds"),
     # the repaired statements (docs/ERRATA.md): the hypotheses they add are needed too
+    ("3.1r", "disjoint-reached-areas", "thm3_1_given_back.bas", "vacuous"),
     ("3.2r", "single-actor", "race_once.bas", "vacuous"),
     ("3.2r", "feedback", "blind_second.bas", "holds"),
     ("3.2r", "strict-fcfs", "thm3_2_overtaken.bas", "holds"),
@@ -143,9 +144,9 @@ def test_the_hypotheses_on_c0_are_needed(theorem):
 
 
 def test_every_hypothesis_of_theorems_3_1_to_3_4_and_their_repairs_is_shown_needed():
-    progress = ("3.2", "3.3", "3.4", *REPAIRED)
+    progress = ("3.2", "3.3", "3.4", *(r for r in REPAIRED if REPAIRED[r] != "3.1"))
     shown = {(th, h) for th, h, _, _ in NEEDED} | {(th, h) for th in progress for h in ("empty-start", "safe-start")}
-    assert shown == {(th, h) for th in ("3.1", *progress) for h in HYPOTHESES[th]}
+    assert shown == {(th, h) for th in ("3.1", "3.1r", *progress) for h in HYPOTHESES[th]}
 
 
 def test_a_hypothesis_the_theorem_does_not_have_is_refused():
@@ -244,7 +245,7 @@ def test_theorem_5_4_is_about_logical_space_specs():
 
 def test_an_unknown_theorem_is_refused_with_the_known_ones():
     with pytest.raises(
-        ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4, 3.2r, 3.3r, 3.4r\)$"
+        ValueError, match=r"^unknown theorem 9.9 \(known: 3.1, 3.2, 3.3, 3.4, 5.3, 5.4, 3.1r, 3.2r, 3.3r, 3.4r\)$"
     ):
         check_theorem("9.9", spec("race_once.bas"))
 

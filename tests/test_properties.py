@@ -28,7 +28,7 @@ BOTH_WAYS = {
     "terminates": (("thm3_2_ends.bas", {}), ("thm3_4_grabbers.bas", {}), "it reaches a cycle"),
     "feedback": (("thm3_2_ends.bas", {"feedback": "whole"}), ("blind_second.bas", {}), "(Def 3.12)"),
     "partitioning": (("ex3_10_grabber.bas", {}), ("race_once.bas", {}), "(Def 3.14)"),
-    "no-backchannel": (("ex3_10_grabber.bas", {}), ("thm3_1_hosted_at.bas", {}), "changes what b observes"),
+    "no-backchannel": (("ex3_10_grabber.bas", {}), ("thm3_1_created_in_view.bas", {}), "changes what watcher"),
     "fcfs": (("ex3_10_grabber.bas", {}), ("thm3_2_overtaken.bas", {}), "(Def 3.4)"),
     "fcfs-actor": (("race_once.bas", {}), ("ex3_11_grabbers.bas", {}), "before grabberBA0's older"),
     "atomic-rw": (("race_once.bas", {}), ("race_once.bas", {"atomic_rw": "strict"}), "(Def 3.13)"),
@@ -36,8 +36,25 @@ BOTH_WAYS = {
 }
 
 
+LAWS = {
+    # a property no system breaks unless the checker is wrong: shown violated by breaking
+    # the checker (a mutation), in the test named, and holding here on a system it reads
+    "query-frame": ("thm3_1_hosted_at.bas", "test_repaired_theorems.py::test_the_frame_is_what_3_1r_rests_on"),
+}
+
+
 def test_every_property_is_in_the_table():
-    assert set(BOTH_WAYS) == set(BIGACTOR_PROPERTIES)
+    assert set(BOTH_WAYS) | set(LAWS) == set(BIGACTOR_PROPERTIES)
+    assert not set(BOTH_WAYS) & set(LAWS)
+
+
+@pytest.mark.parametrize("name", sorted(LAWS))
+def test_a_law_holds_and_a_test_breaks_it(name):
+    good, breaker = LAWS[name]
+    _, (holds,) = explore_system(system(good), [name], bounds=Bounds(max_states=5000))
+    assert holds.verdict == "holds", holds.reason
+    module, test = breaker.split("::")
+    assert f"def {test}(" in (Path(__file__).parent / module).read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize("name", sorted(BOTH_WAYS))

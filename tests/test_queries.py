@@ -8,16 +8,21 @@ from hypothesis import strategies as st
 from oracle import identical
 from strategies import SIGNATURE, bigraphs
 
+from semantics.bigraphs.bigraph import Bigraph, Region
 from semantics.bigraphs.decomposition import decompose
 from semantics.bigraphs.queries import (
     ChildrenOf,
     Host,
+    HostedAt,
     LinkedTo,
     ParentOf,
     QueryUndefined,
+    bigraph_changes,
     interpret,
     locate,
+    observed_regions,
     parse_query,
+    read_parts,
     size,
 )
 from semantics.bigraphs.terms import parse_term
@@ -124,3 +129,79 @@ def test_edges_become_outer_names_of_the_observation():
     assert observed.outer == {"y_e"}  # Def: an outer name y_e for each edge e of the host
     linked = interpret(parse_query("LINKED_TO(HOST)"), B, "a")
     assert set(linked.nodes) == {"b"} and linked.outer == {"y_e"}
+
+
+@st.composite
+def perturbed(draw, B):
+    """B with one or two of its nodes changed: moved, relinked, given another control of
+    the same arity, deleted (a leaf), or a node created — the changes a reaction makes."""
+    controls = {v: B.control_name(v) for v in B.nodes}
+    parent = {v: B.parent(v) for v in B.nodes}
+    ports = {v: list(B.ports(v)) for v in B.nodes}
+    links = sorted(B.outer | {"e0", "e1"})
+    places = lambda: [Region(i) for i in range(B.regions)] + sorted(controls)  # noqa: E731
+    for _ in range(draw(st.integers(1, 2))):
+        change = draw(st.sampled_from(["move", "relink", "control", "delete", "create"]))
+        nodes = sorted(controls)
+        if change == "create" or not nodes:
+            v = f"n{len(controls)}"
+            control = draw(st.sampled_from(list(SIGNATURE.values())))
+            controls[v], parent[v] = control.name, draw(st.sampled_from(places()))
+            ports[v] = [draw(st.sampled_from(links)) for _ in range(control.arity)]
+            continue
+        v = draw(st.sampled_from(nodes))
+        if change == "move":
+            below = {u for u in nodes if v in _ancestors(parent, u)} | {v}
+            parent[v] = draw(st.sampled_from([p for p in places() if p not in below]))
+        elif change == "relink" and ports[v]:
+            ports[v][draw(st.integers(0, len(ports[v]) - 1))] = draw(st.sampled_from(links))
+        elif change == "control":
+            arity = SIGNATURE[controls[v]].arity
+            controls[v] = draw(st.sampled_from([c.name for c in SIGNATURE.values() if c.arity == arity]))
+        elif change == "delete" and not any(p == v for p in parent.values()):
+            del controls[v], parent[v], ports[v]
+    return Bigraph(
+        SIGNATURE, controls=controls, parent=parent, ports=ports, regions=B.regions, outer=B.outer, edges={"e0", "e1"}
+    )
+
+
+def _ancestors(parent, u):
+    while isinstance(u, str):
+        u = parent[u]
+        yield u
+
+
+def _value(query, B, host, hosted):
+    try:
+        return interpret(query, B, host, hosted)
+    except QueryUndefined:
+        return None
+
+
+@settings(max_examples=500, deadline=None)
+@given(bigraphs(ground=True, max_nodes=7), queries().flatmap(lambda q: st.sampled_from([q, HostedAt(q)])), st.data())
+def test_a_query_depends_on_the_parts_it_reads_alone(B, query, data):
+    """The frame of Thm 3.1r (docs/ERRATA.md E14): when none of the parts ``read_parts``
+    names is among those that differ between B and B1 (and the hosting of the nodes it
+    reads is the same), ``[[q]]`` is the same in both — or undefined in both (D3)."""
+    assume(len(B))
+    host = data.draw(st.sampled_from(sorted(B.nodes)))
+    B1 = data.draw(perturbed(B))
+    assume(host in B1)
+    nodes = sorted(set(B.nodes) | set(B1.nodes))
+    hosted = {v: ["a"] for v in nodes if data.draw(st.booleans())}
+    hosted1 = {v: ["a"] for v in nodes if data.draw(st.booleans())}
+    changed = bigraph_changes(B, B1) | {("hosted", v) for v in nodes if (v in hosted) != (v in hosted1)}
+    if not read_parts(query, B, host) & changed:
+        assert _value(query, B, host, hosted) == _value(query, B1, host, hosted1)
+
+
+def test_the_frame_reads_the_place_whose_children_a_query_observes():
+    """Def 3.7's O^B_a — the nodes of [[q]] — leaves out the node whose children
+    CHILDREN(n) observes: a node created in it changes the observation (E14)."""
+    B = parse_term("r:Room.(x:Bot[w]) | s:Room")
+    B1 = parse_term("r:Room.(x:Bot[w]) | s:Room.(n:Box)")
+    query = parse_query("CHILDREN(HOST)")
+    assert {v for _, nodes in observed_regions(query, B, "s") for v in nodes} == set()
+    assert ("content", "s") in read_parts(query, B, "s") & bigraph_changes(B, B1)
+    assert interpret(query, B, "s") != interpret(query, B1, "s")

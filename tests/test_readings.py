@@ -127,6 +127,16 @@ def test_undefined_query():
     assert flips(spec, "progress", "undefined-query") == ("violated", "holds")
 
 
+def test_backchannel():
+    """§3.5: a migration modifies no bigraph, yet it changes what HOSTED_AT observes:
+    back-channelling only under ``backchannel = observed`` (docs/ERRATA.md E7)."""
+    spec = MODEL + (
+        "bigactor a hosted_at b0 { migrate(b1); } "
+        "bigactor b hosted_at b2 { observe(HOSTED_AT(CHILDREN(PARENT(HOST)))); ready(x); }"
+    )
+    assert flips(spec, "no-backchannel", "backchannel") == ("holds", "violated")
+
+
 def test_every_reading_has_its_test():
     tested = {name.removeprefix("test_").replace("_", "-") for name in globals() if name.startswith("test_")}
     assert {r.name for r in READINGS} <= tested

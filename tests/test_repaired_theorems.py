@@ -1,6 +1,7 @@
-"""The repaired Theorems 3.2r, 3.3r, 3.4r (docs/ERRATA.md) on generated BigActor systems
-(specs/generated.py): a few hundred, drawn by Hypothesis, explored exhaustively — never a
-violation of a repaired statement, nor of its proof obligation (current-observations);
+"""The repaired Theorems 3.1r, 3.2r, 3.3r, 3.4r (docs/ERRATA.md) on generated BigActor
+systems (specs/generated.py): a few hundred, drawn by Hypothesis, explored exhaustively —
+never a violation of a repaired statement, nor of its proof obligation (query-frame,
+current-observations);
 and what each repair adds is shown needed.  benchmarks/bench_theorems.py runs ten
 thousand per theorem."""
 
@@ -39,6 +40,12 @@ def never_violated(statement: str, text: str) -> None:
     report = check_theorem(statement, read_spec(text + "reading feedback = whole;\n"), bounds=BOUNDS)
     assert report.verdict != "violated", (text, report.conclusion.reason)
     assert all(o.verdict != "violated" for o in report.obligations), (text, report.obligations)
+
+
+@SYSTEMS
+@given(st.data())
+def test_theorem_3_1r_holds_on_generated_systems(data):
+    never_violated("3.1r", system(Drawn(data), Scope(actors=(2, 3))))
 
 
 @SYSTEMS
@@ -113,7 +120,45 @@ def test_the_weaker_conclusion_of_3_3r_is_needed(monkeypatch):
     assert [check_theorem(t, letter).verdict for t in ("3.3r", "3.4r")] == ["violated", "violated"]
 
 
-@pytest.mark.parametrize("theorem", ["3.2r", "3.3r", "3.4r"])
+def test_the_literal_theorem_3_1_fails_where_3_1r_does_not_apply():
+    """E13, E14: the thesis's areas are disjoint, the parts meet, and the conclusion fails."""
+    for name in ("thm3_1_given_back", "thm3_1_created_in_view", "thm3_1_migrate_then_control"):
+        spec = load_spec(str(PAPER / "errata" / f"{name}.bas"))
+        assert check_theorem("3.1", spec).verdict == "violated", name
+        assert check_theorem("3.1r", spec).verdict == "vacuous", name
+        weaker = check_theorem("3.1r", spec, without=frozenset({"disjoint-reached-areas"}))
+        assert weaker.verdict == "violated", name
+
+
+def test_the_frame_is_what_3_1r_rests_on(monkeypatch):
+    """Read_parts without the hosting HOSTED_AT reads (E7): the proof obligation fails,
+    and so does 3.1r itself — its hypothesis then holds where a migration is seen."""
+    from checker.engine import properties
+    from semantics.bigactors import areas
+    from semantics.bigraphs import queries
+
+    def blind(query, B, host):
+        return frozenset(p for p in queries.read_parts(query, B, host) if p[0] != "hosted")
+
+    migrated = load_spec(str(PAPER / "errata" / "thm3_1_hosted_at.bas"))
+    assert check_theorem("3.1r", migrated).verdict == "vacuous"
+    monkeypatch.setattr(properties, "read_parts", blind)
+    monkeypatch.setattr(areas, "read_parts", blind)
+    report = check_theorem("3.1r", migrated)
+    assert report.verdict == "violated"
+    assert [o.verdict for o in report.obligations] == ["violated"]
+
+
+def test_an_unfinished_search_leaves_3_1r_undecided():
+    """Â⁺ and Ô⁺ are over the configurations reached: cut the search, and disjoint areas
+    say nothing of the rest."""
+    example = load_spec(str(PAPER / "ex3_9_backchannel.bas"))
+    assert check_theorem("3.1r", example).verdict == "holds"
+    report = check_theorem("3.1r", example, bounds=Bounds(max_states=20))
+    assert report.verdict == "unknown" and "undecided" in report.conclusion.reason
+
+
+@pytest.mark.parametrize("theorem", ["3.1r", "3.2r", "3.3r", "3.4r"])
 def test_every_paper_example_keeps_the_repaired_theorems(theorem):
     for path in sorted(PAPER.glob("*.bas")) + sorted(PAPER.glob("errata/*.bas")):
         spec = load_spec(str(path))
@@ -121,6 +166,7 @@ def test_every_paper_example_keeps_the_repaired_theorems(theorem):
             continue
         report = check_theorem(theorem, spec, bounds=BOUNDS)
         assert report.verdict != "violated", (path.name, report.conclusion.reason)
+        assert all(o.verdict != "violated" for o in report.obligations), (path.name, report.obligations)
 
 
 def test_an_undecided_hypothesis_of_theorem_3_1_gives_no_verdict(monkeypatch):

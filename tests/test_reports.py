@@ -32,7 +32,7 @@ REPORTS = {
         "explore", "paper_examples/thm3_4_grabbers.bas", "--theorem", "3.4", "--reading", "fcfs=strict",
         "--reading", "feedback=whole",
     ],
-    "thm3_1_violated": ["explore", "paper_examples/errata/thm3_1_hosted_at.bas", "--theorem", "3.1", "--json"],
+    "thm3_1_violated": ["explore", "paper_examples/errata/thm3_1_created_in_view.bas", "--theorem", "3.1", "--json"],
     "thm3_2_violated": ["explore", "paper_examples/errata/thm3_2_overtaken.bas", "--theorem", "3.2"],
     "thm3_3_without": [
         "explore", "tests/specs/race_once.bas", "--theorem", "3.3", "--without", "atomic-rw",

@@ -211,14 +211,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--check",
         metavar="P,…",
-        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), current-observations (the proof obligation of Thms 3.2r, 3.3r), or an "
+        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), current-observations (the proof obligation of Thms 3.2r–3.4r), query-frame (of Thm 3.1r), or an "
         "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)",
     )
     p.add_argument(
         "--theorem",
         choices=THEOREMS,
         help="check a theorem: its hypotheses as monitors, its conclusion in every state they reach (D11); "
-        "3.2r, 3.3r, 3.4r: the repaired statements of docs/ERRATA.md",
+        "3.1r, 3.2r, 3.3r, 3.4r: the repaired statements of docs/ERRATA.md",
     )
     p.add_argument(
         "--without",
@@ -227,7 +227,8 @@ def _parser() -> argparse.ArgumentParser:
         metavar="HYPOTHESIS",
         help="with --theorem, leave a hypothesis out (repeatable), to see whether this system needs it: "
         "3.1 disjoint-areas; 3.2 single-actor, feedback, fcfs, empty-start, safe-start; 3.3 and 3.4 the "
-        "same with atomic-rw or partitioning for single-actor; 5.4 partitioning-control, unobtrusive, consistent-start",
+        "same with atomic-rw or partitioning for single-actor; 5.4 partitioning-control, unobtrusive, consistent-start; "
+        "3.1r disjoint-reached-areas; 3.2r–3.4r as 3.2–3.4 with strict-fcfs, strict-atomic-rw and total-host",
     )
     order = p.add_mutually_exclusive_group()
     order.add_argument("--bfs", action="store_true", help="breadth-first (the default: shortest counterexamples)")

@@ -12,6 +12,8 @@ their verdicts.
   conclusion of Thm 3.1), with Thm 3.1's sufficient condition reported beside;
 * ``fcfs``, ``fcfs-actor``, ``atomic-rw`` — every execution keeps the schedule (Defs 3.4,
   3.13): the monitors ``--schedule`` imposes, only checking;
+* ``current-observations``, ``query-frame`` — the proof obligations of the repaired
+  Thms 3.2r, 3.3r and 3.1r (docs/ERRATA.md);
 * the spec's invariants, by name, in every reachable configuration.
 
 For a plain BRS (a BGM file) the properties are its ``%property`` lines (BigMC).
@@ -43,11 +45,12 @@ from checker.engine.monitors import (
     Partitioning,
     refused,
 )
-from semantics.bigactors.areas import program_of, reachable_influence, reachable_observation
+from semantics.bigactors.areas import changed_parts, program_of, reachable_influence, reachable_observation
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.rules import observation_value
 from semantics.bigactors.system import System
-from semantics.bigraphs.queries import Query, QueryUndefined, interpret
+from semantics.bigraphs.queries import Part, Query, QueryUndefined, interpret, read_parts
+from semantics.readings import Readings
 from semantics.transitions import Path, RuleName
 
 BIGACTOR_PROPERTIES = (
@@ -60,6 +63,7 @@ BIGACTOR_PROPERTIES = (
     "fcfs-actor",
     "atomic-rw",
     "current-observations",
+    "query-frame",
 )
 
 
@@ -79,15 +83,8 @@ class Verdict:
     details: list[str] = field(default_factory=list)
 
 
-class NoBackchannel(Monitor):
-    """Thm 3.1's conclusion, no back-channelling, as §3.5 defines it: "one can modify
-    the bigraph and the other can observe such modification".  A step of a that changes
-    the world — a reaction (⟨ctr⟩), a migration, a creation or an ending (which change
-    what HOSTED_AT observes) — back-channels to another bigActor a′ when one of a′'s
-    queries (Def 3.7's, from a′'s program) observes something else after it than before:
-    a node entering or leaving its view, a node's place or links, the bigActors hosted."""
-
-    name = "no-backchannel"
+class _Observers(Monitor):
+    """A monitor that compares what the bigActors' queries observe before and after a step."""
 
     def __init__(self) -> None:
         self._last: tuple[Configuration, list[tuple[str, Query, object]]] | None = None
@@ -106,14 +103,76 @@ class NoBackchannel(Monitor):
             self._last = (c, views)
         return self._last[1]
 
+
+class NoBackchannel(_Observers):
+    """Thm 3.1's conclusion, no back-channelling, as §3.5 defines it: "one can modify
+    the bigraph and the other can observe such modification".  A step of a that modifies
+    the bigraph — a reaction (⟨ctr⟩); under the reading ``backchannel = observed``, a
+    migration, a creation or an ending too (which change what HOSTED_AT observes) —
+    back-channels to another bigActor a′ when one of a′'s queries (Def 3.7's, from a′'s
+    program) observes something else after it than before: a node entering or leaving
+    its view, a node's place or links, the bigActors hosted."""
+
+    name = "no-backchannel"
+
+    def __init__(self, hosting: bool = False) -> None:
+        super().__init__()
+        self.hosting = hosting
+        """Whether steps that change the hosting alone count (``backchannel = observed``)."""
+
+    @classmethod
+    def under(cls, readings: Readings) -> NoBackchannel:
+        return cls(hosting=readings["backchannel"] == "observed")
+
     def step(self, system: System, state, c, t):
         writes = t.footprint.writes
-        if not (writes.places or writes.links or writes.hosts or t.rule in (RuleName.NEW, RuleName.NIL)):
+        hosting = self.hosting and (writes.hosts or t.rule in (RuleName.NEW, RuleName.NIL))
+        if not (writes.places or writes.links or hosting):
             return KEPT
         a = t.label.actor
         for other, query, before in self._views(system, c):
             if other != a and before != _view(query, t.target, other):
                 return refused(f"{t.label} changes what {other} observes with {query} (§3.5, Thm 3.1)")
+        return KEPT
+
+
+class QueryFrame(_Observers):
+    """The proof obligation of Thm 3.1r (docs/ERRATA.md E14): a query's value depends on
+    the parts it reads alone — no step changes what a bigActor's query observes without
+    changing one of the parts ``read_parts`` says it reads (or the observer's host)."""
+
+    name = "query-frame"
+
+    def step(self, system: System, state, c, t):
+        changed = changed_parts(c, t.target)
+        if not changed:
+            return KEPT
+        for b, query, before in self._views(system, c):
+            host = c.host(b)
+            assert host is not None, "_views takes the hosted bigActors only"
+            if (
+                before != _view(query, t.target, b)
+                and not (read_parts(query, c.bigraph, host) | {("host", b)}) & changed
+            ):
+                return refused(
+                    f"{t.label} changes what {b} observes with {query}, and none of the parts {query} reads there"
+                )
+        return KEPT
+
+
+class ReachedInfluence(Monitor):
+    """Collects Â⁺ of Thm 3.1r (docs/ERRATA.md): for each bigActor, the parts its steps
+    change, over every step the exploration takes.  It judges no step (it keeps them
+    all): the areas are the whole state space's, not one execution's."""
+
+    name = "reached-influence"
+
+    def __init__(self) -> None:
+        self.parts: dict[str, set[Part]] = {}
+
+    def step(self, system: System, state, c, t):
+        if changed := changed_parts(c, t.target):
+            self.parts.setdefault(t.label.actor, set()).update(changed)
         return KEPT
 
 
@@ -136,8 +195,10 @@ CHECK_MONITORS: dict[str, type[Monitor]] = {
     "fcfs": FCFS,
     "fcfs-actor": FCFSPerActor,
     "atomic-rw": AtomicReadWrite,
-    # the proof obligation of the repaired Thms 3.2r and 3.3r (docs/ERRATA.md)
+    # the proof obligation of the repaired Thms 3.2r, 3.3r and 3.4r (docs/ERRATA.md)
     "current-observations": CurrentObservations,
+    # the proof obligation of the repaired Thm 3.1r
+    "query-frame": QueryFrame,
 }
 """The properties of executions ``--check`` decides, each a monitor made with
 ``CHECK_MONITORS[name].under(readings)``."""

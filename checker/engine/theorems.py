@@ -11,9 +11,13 @@ first: then the theorem, as stated, is false for this system.
 * 3.2 — a single feedback bigActor, FCFS, η = μ = ∅ and c0 safe ⇒ every c_n safe;
 * 3.3 — FCFS, atomic read-write, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
 * 3.4 — FCFS, partitioning, every bigActor feedback, η = μ = ∅, c0 safe ⇒ safe;
+* 3.1r — the repaired 3.1 (docs/ERRATA.md E6, E7, E13, E14): Â⁺_a ∩ Ô⁺_a' = ∅ for all
+  a ≠ a', where Â⁺_a is every part of the configuration a's steps change and Ô⁺_a' every
+  part a''s queries read, over every configuration reached ⇒ no back-channelling; it
+  checks its proof obligation, ``query-frame``, as it goes;
 * 3.2r, 3.3r, 3.4r — the repaired statements (docs/ERRATA.md E1–E4): FCFS, and for 3.3
   atomic read-write, as the strict disciplines, the host language total; for 3.3r and
-  3.4r, messages left to bigActors that have ended allowed at the end; 3.2r and 3.3r
+  3.4r, messages left to bigActors that have ended allowed at the end; 3.2r–3.4r
   check their proof obligation, ``current-observations``, as they go;
 * 5.3 — an agent that observes and then requests a control has a trajectory from c0 in
   which the request is made and actuated: searched for, the shortest one reported
@@ -49,18 +53,29 @@ from checker.engine.monitors import (
     TotalHost,
     undefined_host_step,
 )
-from checker.engine.properties import NoBackchannel, Verdict, backchannel_pairs, verdicts, verdicts_without_violation
+from checker.engine.properties import (
+    NoBackchannel,
+    QueryFrame,
+    ReachedInfluence,
+    Verdict,
+    backchannel_pairs,
+    verdicts,
+    verdicts_without_violation,
+)
+from semantics.bigactors.areas import observed_parts
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import RuleName, StateProperty
 
-REPAIRED: dict[str, str] = {"3.2r": "3.2", "3.3r": "3.3", "3.4r": "3.4"}
-"""The repaired statements (docs/ERRATA.md), each of the theorem it repairs: its
-hypotheses are the thesis's with FCFS (and, for 3.3, atomic read-write) as the strict
+REPAIRED: dict[str, str] = {"3.1r": "3.1", "3.2r": "3.2", "3.3r": "3.3", "3.4r": "3.4"}
+"""The repaired statements (docs/ERRATA.md), each of the theorem it repairs.  3.2r–3.4r:
+the thesis's hypotheses with FCFS (and, for 3.3, atomic read-write) as the strict
 disciplines — the ones the proofs use — whatever the readings say of the definitions,
-and the host language total (TotalHost), which the proof of 3.2 assumes."""
+and the host language total (TotalHost), which the proof of 3.2 assumes.  3.1r: the
+areas taken as the parts a bigActor's steps change and its queries read, over every
+configuration the system reaches (E6, E7, E13, E14)."""
 STRICT = {
     "strict-fcfs": "fcfs, strictly (nothing younger is served while an older request waits)",
     "strict-atomic-rw": "atomic-rw, strictly (no other bigActor acts inside an open window)",
@@ -73,6 +88,7 @@ HYPOTHESES: dict[str, tuple[str, ...]] = {
     "3.4": ("fcfs", "partitioning", "feedback", "empty-start", "safe-start"),
     "5.3": (),
     "5.4": ("partitioning-control", "unobtrusive", "consistent-start"),
+    "3.1r": ("disjoint-reached-areas",),
     "3.2r": ("single-actor", "feedback", "strict-fcfs", "total-host", "empty-start", "safe-start"),
     "3.3r": ("strict-fcfs", "strict-atomic-rw", "feedback", "total-host", "empty-start", "safe-start"),
     "3.4r": ("strict-fcfs", "partitioning", "feedback", "total-host", "empty-start", "safe-start"),
@@ -154,6 +170,8 @@ def check_theorem(
     ts = BigActorSystem(system, start, eta_as_multiset="eta" in reduce)
     if theorem == "3.1":
         report = _theorem_3_1(system, ts, bounds, order, progress, without)
+    elif theorem == "3.1r":
+        report = _theorem_3_1r(system, ts, bounds, order, progress, without)
     elif theorem == "5.4":
         report = _theorem_5_4(system, ts, bounds, order, progress, without)
     elif theorem == "5.3":
@@ -186,7 +204,7 @@ def _theorem_3_1(system: System, ts, bounds: Bounds, order: str, progress, witho
         bounds = replace(bounds, timeout=max(0.0, bounds.timeout - (time.monotonic() - started)))
     space = explore(
         ts,
-        check=[NoBackchannel()],
+        check=[NoBackchannel.under(system.readings)],
         order=order,
         bounds=bounds,
         progress=progress,
@@ -206,6 +224,62 @@ def _theorem_3_1(system: System, ts, bounds: Bounds, order: str, progress, witho
         details=details,
         violations=[conclusion] if conclusion.verdict == "violated" else [],
     )
+
+
+def _theorem_3_1r(system: System, ts, bounds: Bounds, order: str, progress, without: frozenset[str]) -> TheoremReport:
+    """Thm 3.1r: the areas are over the whole state space, so the whole of it is explored
+    (no goal stops it early), collecting Â⁺ as it goes and Ô⁺ from every configuration."""
+    dropped = "disjoint-reached-areas" in without
+    influence = ReachedInfluence()
+    obligation = QueryFrame()
+    space = explore(
+        ts,
+        check=[NoBackchannel.under(system.readings), obligation, influence],
+        order=order,
+        bounds=bounds,
+        progress=progress,
+    )
+    conclusion, frame = verdicts(space, ["no-backchannel", obligation.name])
+    details: list[str] = []
+    meet = []
+    if not dropped:
+        observation: dict[str, set] = {}
+        for c in space.configurations:
+            for b, _ in c.actors:
+                observation.setdefault(b, set()).update(observed_parts(system, c, b))
+        names = sorted({*influence.parts, *observation})
+        for a in names:
+            for b in names:
+                if a == b:
+                    continue
+                shared = influence.parts.get(a, set()) & observation.get(b, set())
+                if shared:
+                    meet.append(f"{a}→{b}")
+                    shown = ", ".join(f"{kind} {value}" for kind, value in sorted(shared, key=str)[:4])
+                    more = f", … ({len(shared)} in all)" if len(shared) > 4 else ""
+                    details.append(f"Â⁺({a}) ∩ Ô⁺({b}) = {{{shown}{more}}}: Thm 3.1r does not apply")
+                else:
+                    details.append(f"Â⁺({a}) ∩ Ô⁺({b}) = ∅: {a} cannot back-channel to {b}")
+        if not meet and not space.complete:  # the unexplored configurations may make them meet
+            conclusion = Verdict(
+                "no-backchannel",
+                "unknown",
+                f"Thm 3.1r's hypothesis is undecided: Â⁺ and Ô⁺ are over the configurations reached, "
+                f"and the search stopped ({space.stop})",
+            )
+    report = TheoremReport(
+        "3.1r",
+        [] if dropped else ["Â⁺_a ∩ Ô⁺_a' = ∅ for every a ≠ a', over the configurations reached"],
+        [],
+        space,
+        conclusion,
+        vacuous=bool(meet),
+        details=details,
+        violations=[conclusion] if conclusion.verdict == "violated" else [],
+        why_vacuous=f"the areas meet ({', '.join(meet)})",
+    )
+    report.obligations = [frame]
+    return report
 
 
 def _theorem_3_2_to_3_4(
@@ -250,7 +324,7 @@ def _theorem_3_2_to_3_4(
     ]
     initial = [(text, ok) for h, text, ok in on_c0 if h in HYPOTHESES[theorem] and h not in without]
     # every violation is wanted, not only the first: exploration goes on past it
-    obligations = [CurrentObservations()] if theorem in OBLIGATIONS else []
+    obligations = [CurrentObservations()] if theorem in OBLIGATIONS else []  # 3.1r has its own
     space = explore(
         ts,
         hypotheses=monitors,
@@ -283,9 +357,11 @@ def _theorem_3_2_to_3_4(
     return report
 
 
-OBLIGATIONS = ("3.2r", "3.3r")
+OBLIGATIONS = ("3.2r", "3.3r", "3.4r")
 """The repairs whose proof (docs/ERRATA.md) rests on CurrentObservations: every pending
-control, migrate or send request rests on a current observation."""
+control, migrate or send request rests on a current observation (3.4r's reduces to
+3.2r's for each bigActor, partitioning keeping the others out of what it observed).  (3.1r's rests on
+QueryFrame, which _theorem_3_1r checks.)"""
 LETTERS_LEFT = ("3.3r", "3.4r")
 """The repairs whose conclusion is weaker: bigActors may end (3.2's α_i = {a} is not a
 hypothesis), and one that ends leaves the messages sent to it in μ, which Def 3.9's

@@ -10,7 +10,10 @@ condition (Def 3.14) and the hypothesis of Theorem 3.1.
   host(a), of which host(a) is a node;
 * O^B_a (Def 3.7): the nodes of ``[[q]]^B_host(a)`` for q in Q_a;
 * Â^B_a, Ô^B_a (Defs 3.6, 3.8): the same over every bigraph reachable from B by the rules
-  of R_a (and, for observation, by a's migrations, if its program migrates).
+  of R_a (and, for observation, by a's migrations, if its program migrates);
+* the parts of Thm 3.1r (docs/ERRATA.md E6, E7, E13, E14): what a step changes
+  (:func:`changed_parts`) and what a bigActor's queries read (:func:`observed_parts`),
+  of which Â⁺ and Ô⁺ are the unions over the configurations a system reaches.
 
     >>> from specs.language import load_spec
     >>> system = load_spec("paper_examples/ex3_5_app2_social2.bas")
@@ -31,7 +34,7 @@ from semantics.bigactors.system import System
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.decomposition import react
 from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.queries import Query, QueryUndefined, observed_regions
+from semantics.bigraphs.queries import Part, Query, QueryUndefined, bigraph_changes, observed_regions, read_parts
 from semantics.errors import RuleError
 
 
@@ -196,3 +199,29 @@ def reachable_observation(system: System, c: Configuration, actor: str, limit: i
 def links_of(B: Bigraph, nodes: Iterable[str]) -> frozenset[str]:
     """The links of the ports of the nodes (Lks, Def 3.14)."""
     return frozenset(l for v in nodes if v in B for l in B.ports(v))
+
+
+def changed_parts(c: Configuration, after: Configuration) -> frozenset[Part]:
+    """The parts (``semantics.bigraphs.queries.Part``) that differ between c and
+    ``after``: those of the bigraph (``bigraph_changes``), each node whose hosted
+    bigActors differ, each bigActor whose host differs."""
+    changed = set(bigraph_changes(c.bigraph, after.bigraph))
+    hosted, hosted1 = c.hosted, after.hosted
+    changed.update(
+        ("hosted", v) for v in {*hosted, *hosted1} if sorted(hosted.get(v, ())) != sorted(hosted1.get(v, ()))
+    )
+    hosts, hosts1 = dict(c.hosts), dict(after.hosts)
+    changed.update(("host", a) for a in {*hosts, *hosts1} if hosts.get(a) != hosts1.get(a))
+    return frozenset(changed)
+
+
+def observed_parts(system: System, c: Configuration, actor: str) -> frozenset[Part]:
+    """The parts every query of the bigActor's program (Q_a, as Def 3.7 takes it) reads
+    at c, its own host among them: the amended O^B_a of Thm 3.1r."""
+    host = c.host(actor)
+    if host is None:
+        return frozenset()
+    read: set[Part] = {("host", actor)}
+    for query in program_of(system, c, actor).queries:
+        read |= read_parts(query, c.bigraph, host)
+    return frozenset(read)

@@ -157,6 +157,73 @@ def observed_regions(query: Query, B: Bigraph, host: str) -> list[tuple[Parent, 
     return [(B.parent(v), [v]) for v in linked]
 
 
+Part = tuple[str, object]
+"""A part of a configuration that a query can read and a step change: ``("node", v)``,
+v's control, place and ports; ``("content", p)``, which nodes sit in the place p;
+``("link", l)``, which points the link l joins; ``("hosted", v)``, which bigActors v
+hosts; ``("host", a)``, where a is hosted."""
+
+
+def read_parts(query: Query, B: Bigraph, host: str) -> frozenset[Part]:
+    """The parts of B (and of the hosting, for ``HOSTED_AT``) that ``[[query]]^B_host``
+    depends on: every node it goes through or observes, the content of each place whose
+    children it observes, the links whose points it observes — Def 3.7's nodes of
+    ``[[q]]`` and what it takes to find them (docs/ERRATA.md E14).  An undefined query
+    (D3) reads what it went through before it failed."""
+    read: set[Part] = set()
+
+    def through(q: NodeQuery) -> str | None:
+        if isinstance(q, Host):
+            read.add(("node", host))
+            return host if host in B else None
+        below = through(q.node)
+        if below is None:
+            return None
+        parent = B.parent(below)
+        if isinstance(parent, Region):
+            return None
+        read.add(("node", parent))
+        return parent
+
+    if isinstance(query, HostedAt):
+        try:
+            observed = {v for _, nodes in observed_regions(query.query, B, host) for v in nodes}
+        except QueryUndefined:
+            observed = set()
+        return read_parts(query.query, B, host) | {("hosted", v) for v in observed}
+    if isinstance(query, (Host, ParentOf)):
+        through(query)
+        return frozenset(read)
+    n = through(query.node)
+    if n is not None and isinstance(query, ChildrenOf):
+        read.add(("content", n))
+        read.update(("node", v) for v in B.node_children(n))
+    elif n is not None:
+        read.update(("link", link) for link in B.ports(n))
+        read.update(("node", p.node) for link in B.ports(n) for p in B.points(link) if isinstance(p, Port))
+    return frozenset(read)
+
+
+def bigraph_changes(B: Bigraph, B1: Bigraph) -> frozenset[Part]:
+    """The parts that differ between B and B1: each node whose control, place or ports
+    differ (created and deleted ones too), with the places it leaves and enters and the
+    links it leaves and joins.  The frame of a query: ``[[q]]^B_h = [[q]]^B1_h`` when
+    none of ``read_parts(q, B, h)`` is among them (tests/test_queries.py)."""
+    changed: set[Part] = set()
+    if B is B1:
+        return frozenset()
+    for v in {*B.nodes, *B1.nodes}:
+        was = (B.control_name(v), B.parent(v), B.ports(v)) if v in B else None
+        now = (B1.control_name(v), B1.parent(v), B1.ports(v)) if v in B1 else None
+        if was != now:
+            changed.add(("node", v))
+            for state in (was, now):
+                if state is not None:
+                    changed.add(("content", state[1]))
+                    changed.update(("link", link) for link in state[2])
+    return frozenset(changed)
+
+
 def interpret(
     query: Query,
     B: Bigraph,
