@@ -9,7 +9,7 @@ from dataclasses import replace
 import pytest
 
 from checker.cli.explore import explore_system
-from conftest import paper_system, replay
+from conftest import paper_system, read_as, replay
 from semantics.bigactors.executions import explain, successors
 from semantics.errors import SourceError
 from semantics.logical_space.physical import EnvironmentEvent
@@ -30,8 +30,11 @@ FIG_5_5 = [
 ]
 
 
-def test_example_5_4_the_execution_of_fig_5_5():
-    system = paper_system("ex5_4_oil_spill.bas")
+@pytest.mark.parametrize("actuate", ["exists", "centroid"])
+def test_example_5_4_the_execution_of_fig_5_5(actuate):
+    """Under both readings of ⟨actuate⟩'s P′ (Eq 5.8): the same labels, the same four
+    moments of Table 5.1 — P′ is left to the premises, which both meet."""
+    system = read_as(paper_system("ex5_4_oil_spill.bas"), actuate=actuate)
     execution = replay(system, FIG_5_5)
     assert [str(label) for label in execution.labels] == FIG_5_5
     configurations = execution.configurations
@@ -44,10 +47,19 @@ def test_example_5_4_the_execution_of_fig_5_5():
     # oilSpill0: no polygon at t0 and t1, one from t2 (the environment); β gives it at the sense step
     assert [c.physical.location("oilSpill0") is not None for c in t] == [False, False, True, True]
     assert "oilSpill0" not in dict(configurations[4].beta) and dict(configurations[5].beta)["oilSpill0"] == "oilSpill0"
-    # the actuator puts the UAV at the centroid of where it is sent (D13)
+    # the UAV is put at the centroid of where it is sent (D13), or at the nearest place
+    # inside it (exists): nearer than the centroid, from where it was
     area = configurations[0].physical.location("searchArea0").centroid
-    assert configurations[2].physical.location("uav0").coordinates == (area,)
+    (start,), (placed,) = (configurations[k].physical.location("uav0").coordinates for k in (0, 2))
+    if actuate == "centroid":
+        assert placed == area
+    else:
+        assert _l1(start, placed) < _l1(start, area)
     assert configurations[-1].is_terminal()
+
+
+def _l1(p, q) -> float:
+    return abs(p[0] - q[0]) + abs(p[1] - q[1])
 
 
 def test_example_5_4_every_interleaving_is_safe_and_ends():
@@ -105,20 +117,41 @@ def test_actuate_waits_when_a_physical_premise_fails():
     assert why.premise == "P_R ⊆P P" and why.reason == "uav0 is not in searchArea0"
 
 
+ASHORE = NESTED.replace(
+    "searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
+    "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]",
+)
+
+
 def test_the_centroid_can_land_in_a_nested_region_and_the_reactum_premise_fails():
-    """D13's actuator sends uav0 to searchArea0's centroid, which is inside the island:
-    P_R′ ⊆P P′ fails (parent_P′(uav0) = island, not searchArea0)."""
-    system = spatial("control(MOVE_HOST_TO(searchArea0));")
-    ashore = NESTED.replace(
-        "searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
-        "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]",
-    )
-    system = read_spec(ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));"), "t.bas")
+    """D13's actuator (``actuate = centroid``) sends uav0 to searchArea0's centroid,
+    which is inside the island: P_R′ ⊆P P′ fails (parent_P′(uav0) = island, not
+    searchArea0).  As written (``exists``), some P′ meets the premise: z3 places uav0 in
+    searchArea0 outside the island, and the request is actuated."""
+    system = read_spec(ASHORE.replace("BODY", "control(MOVE_HOST_TO(searchArea0));"), "t.bas")
     c = system.initial()
     assert c.structure.is_consistent()
     waiting = successors(system, c)[0].target
-    (why,) = [r for r in explain(system, waiting) if r.rule == "actuate"]
+    (why,) = [r for r in explain(read_as(system, actuate="centroid"), waiting) if r.rule == "actuate"]
     assert why.premise == "P_R′ ⊆P P′" and why.reason == "uav0 is not in searchArea0"
+    (done,) = [t.target for t in successors(system, waiting) if t.label.rule == "actuate"]
+    assert done.physical.parent("uav0") == "searchArea0" and done.structure.is_consistent()
+
+
+def test_with_no_place_left_in_the_region_the_refusal_names_what_conflicts():
+    """searchArea0 cut into two halves, each a smaller region: no point of it has
+    searchArea0 as its smallest container, and z3's unsat core says so."""
+    halves = ASHORE.replace("searchArea0:Loc.island:Loc", "searchArea0:Loc.(west:Loc | east:Loc)").replace(
+        "island: circle (36.99, -8.69) radius 0.01;",
+        "west: polygon (37.04, -8.69), (37.04, -8.79), (36.94, -8.79), (36.94, -8.69);\n"
+        "  east: polygon (37.04, -8.59), (37.04, -8.69), (36.94, -8.69), (36.94, -8.59);",
+    )
+    system = read_spec(halves.replace("BODY", "control(MOVE_HOST_TO(searchArea0));"), "t.bas")
+    assert system.initial().structure.is_consistent()
+    waiting = successors(system, system.initial())[0].target
+    (why,) = [r for r in explain(system, waiting) if r.rule == "actuate"]
+    assert why.premise == "P_R′ ⊆P P′ for some P′"
+    assert why.reason.startswith("no place for uav0 inside searchArea0 outside east, west")
 
 
 def test_sense_brings_the_observed_part_of_l_in_line_with_p():
@@ -210,7 +243,8 @@ def test_diff_shows_what_changed_in_p_and_beta():
 
     script = "step req_ctr\nstep actuate\ndiff\nstep env\nstep req_obs\nstep sense\ndiff\n"
     out = io.StringIO()
-    assert main(["repl", "paper_examples/ex5_4_oil_spill.bas"], stdout=out, stderr=out, stdin=io.StringIO(script)) == 0
+    argv = ["repl", "paper_examples/ex5_4_oil_spill.bas", "--reading", "actuate=centroid"]
+    assert main(argv, stdout=out, stderr=out, stdin=io.StringIO(script)) == 0
     text = out.getvalue()
     assert (
         "    P: uav0 moved to (36.99, -8.69) (was (37.15, -8.58))\n    P: uav0 is in searchArea0 (was in shore)\n"
@@ -361,17 +395,15 @@ def test_theorem_5_3_finds_the_trajectory_and_says_when_there_is_none():
     )
     assert to_spill.startswith("uav's MOVE_HOST_TO(oilSpill0): requested and actuated in 8 steps: ")
     assert "⟨sense : OBS(uav, CHILDREN(PARENT(HOST)))⟩" in to_spill  # it observes, then controls
-    # a request whose reactum premise can never hold (the centroid lands in the island)
-    ashore = NESTED.replace(
-        "searchArea0:Loc.(uav0:Uav[3G,ais0] | island:Loc) | shore:Loc",
-        "searchArea0:Loc.island:Loc | shore:Loc.uav0:Uav[3G,ais0]",
-    )
+    # a request whose reactum premise can never hold under D13's actuator (the centroid
+    # lands in the island), and does, as written: some P′ meets it
     system = read_spec(
-        ashore.replace("BODY", "control(MOVE_HOST_TO(searchArea0));").replace(
+        ASHORE.replace("BODY", "control(MOVE_HOST_TO(searchArea0));").replace(
             "environment { drift: move uav0 to (37.0, -8.62); }", ""
         ),
         "t.bas",
     )
-    report = check_theorem("5.3", system)
+    assert check_theorem("5.3", system).verdict == "holds"
+    report = check_theorem("5.3", read_as(system, actuate="centroid"))
     assert report.verdict == "violated"
     assert report.conclusion.reason == "no execution actuates uav's MOVE_HOST_TO(searchArea0)"

@@ -131,6 +131,22 @@ READINGS: tuple[Reading, ...] = (
         ),
     ),
     Reading(
+        "actuate",
+        "Eq 5.8, D13",
+        "R ⊆L L, R′ ⊆L L′, P_R ⊆P P, P_R′ ⊆P P′ ⇒ ⟨α | (L, P, β) | η, CTR(a, R ⇒ R′)⟩ → ⟨α | (L′, P′, β) | η⟩.",
+        (
+            (
+                "exists",
+                "some P′ meets the premises: z3 places each node whose logical parent changes inside its new "
+                "parent's region (the nearest place), or says why none exists (as written: P′ is left to the premises)",
+            ),
+            (
+                "centroid",
+                "D13's actuator model: the node's centroid goes to its new parent's centroid (§6.4's waypoint)",
+            ),
+        ),
+    ),
+    Reading(
         "undefined-query",
         "§2.2, D3",
         "⟨obs⟩ needs [[q]]^B_host(a) defined (q ∈ Q); PARENT of a node whose parent is a region is undefined.",

@@ -137,6 +137,28 @@ def test_backchannel():
     assert flips(spec, "no-backchannel", "backchannel") == ("holds", "violated")
 
 
+def test_actuate():
+    """Eq 5.8 leaves P′ to its premises: D13's centroid of the area lies in the island, so
+    the reactum premise fails and the request waits for ever (centroid); some P′ meets
+    it (exists)."""
+    spec = """semantics logical-space;
+model {
+  %active Loc : 0; %active Uav : 0;
+  %rule MOVE_HOST_TO(loc) HOST.$0 || loc.$1 -> nil || loc.(HOST.$0 | $1);
+  nil;
+}
+bigraph { area:Loc.island:Loc | shore:Loc.uav0:Uav }
+physical {
+  area: polygon (37.04, -8.59), (37.04, -8.79), (36.94, -8.79), (36.94, -8.59);
+  island: circle (36.99, -8.69) radius 0.01;
+  shore: polygon (37.17, -8.61), (37.17, -8.56), (37.11, -8.56), (37.11, -8.61);
+  uav0: point (37.15, -8.58);
+}
+bigactor uav hosted_at uav0 { control(MOVE_HOST_TO(area)); }
+"""
+    assert flips(spec, "progress", "actuate") == ("holds", "violated")
+
+
 def test_every_reading_has_its_test():
     tested = {name.removeprefix("test_").replace("_", "-") for name in globals() if name.startswith("test_")}
     assert {r.name for r in READINGS} <= tested

@@ -9,10 +9,11 @@ one function each, over configurations ⟨α | S | η⟩ (Def 5.9), S = (L, P, �
 * ⟨rcv_obs : a, react(x)⟩ (5.6) — a, at react(x) (``ready(x)`` in a spec), takes its
   READY;
 * ⟨req_ctr : a, control(R ⇒ R′)⟩ (5.7) — CTR(a, R ⇒ R′) joins η;
-* ⟨actuate : CTR(a, R ⇒ R′)⟩ (5.8, D13) — L′ = C ∘ R′ ∘ d, P′ from the actuator model
-  (a node whose logical parent changes to p moves to the centroid of β(p)), if
-  R ⊆L L, R′ ⊆L L′, P_R ⊆P P and P_R′ ⊆P P′; otherwise the request waits, and the
-  refusal says which premise fails;
+* ⟨actuate : CTR(a, R ⇒ R′)⟩ (5.8, D13) — L′ = C ∘ R′ ∘ d and some P′, if R ⊆L L,
+  R′ ⊆L L′, P_R ⊆P P and P_R′ ⊆P P′; otherwise the request waits, and the refusal says
+  which premise fails.  P′: a node whose logical parent changes to p is placed inside
+  β(p), where z3 finds a place (the reading ``actuate = exists``, as written), or at the
+  centroid of β(p) (``centroid``, D13's actuator model);
 * ⟨env : e⟩ (5.10, D14) — one of the spec's named environment events changes P.
 
 Chapter 5 has no ⟨nil⟩: an agent whose behaviour is done stays, ended, in α.
@@ -52,6 +53,7 @@ from semantics.bigraphs.queries import QueryUndefined, interpret
 from semantics.errors import BigraphError, RuleError
 from semantics.logical_space.configuration import SpatialConfiguration
 from semantics.logical_space.physical import PhysicalModel
+from semantics.logical_space.placement import NoPlacement, placement
 from semantics.logical_space.spatial import Relations, image, logical_relations, physical_relations
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
@@ -286,17 +288,25 @@ def reactum_relations(rule, after: Bigraph) -> Relations:
     )
 
 
-def actuated(P: PhysicalModel, beta: dict[str, str], before: Bigraph, after: Bigraph) -> PhysicalModel:
-    """The actuator model (D13): each interpreted node whose logical parent changed to an
-    interpreted region is moved so that its centroid is that region's centroid."""
+def actuated(
+    P: PhysicalModel, beta: dict[str, str], before: Bigraph, after: Bigraph, reading: str = "exists"
+) -> PhysicalModel | NoPlacement:
+    """P′: each interpreted node whose logical parent changed to an interpreted region is
+    placed in that region — as z3 finds a place (``actuate = exists``: the nearest one,
+    semantics.logical_space.placement), or, by D13's actuator model (``centroid``), so
+    that its centroid is the region's.  NoPlacement when no place exists."""
     for v in sorted(after.nodes):
         if is_anonymous(v) or v not in before or before.parent(v) == after.parent(v):
             continue
         p = after.parent(v)
         here = P.location(beta.get(v, ""))
         there = P.location(beta.get(p, "")) if isinstance(p, str) else None
-        if here is not None and there is not None and there.is_region:
-            P = P.with_location(here.moved_to(there.centroid))
+        if here is None or there is None or not there.is_region:
+            continue
+        moved = here.moved_to(there.centroid) if reading == "centroid" else placement(P, here, there)
+        if isinstance(moved, NoPlacement):
+            return moved
+        P = P.with_location(moved)
     return P
 
 
@@ -325,7 +335,10 @@ def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
             except RuleError as e:
                 yield waits(RuleName.ACTUATE, r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
                 continue
-            moved = actuated(P, beta, L, after)
+            moved = actuated(P, beta, L, after, system.readings["actuate"])
+            if isinstance(moved, NoPlacement):
+                yield waits(RuleName.ACTUATE, r, "P_R′ ⊆P P′ for some P′", str(moved))
+                continue
             R, R2 = redex_relations(rule, occurrence, L), reactum_relations(rule, after)
             premises = [
                 ("R ⊆L L", R, logical),
