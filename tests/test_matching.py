@@ -7,6 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from oracle import brute_occurrences, identical
+from smt_oracle import smt_occurrences
 from strategies import SIGNATURE, bigraphs
 
 from semantics.bigraphs.algebra import identity
@@ -35,6 +36,15 @@ def test_the_matcher_finds_exactly_the_occurrences_brute_force_finds(case):
     keys = {o.key() for o in found}
     assert len(keys) == len(found)  # no occurrence twice
     assert keys == brute_occurrences(agent, redex, literal)
+
+
+@settings(max_examples=300, deadline=None)
+@given(agent_and_redex())
+def test_the_matcher_finds_exactly_the_occurrences_z3_finds(case):
+    """The conditions of Def 2.7 as constraints (tests/smt_oracle.py), every solution
+    enumerated: sites, link variables (outer names not literal), passive controls."""
+    agent, redex, literal = case
+    assert {o.key() for o in occurrences(agent, redex, literal)} == smt_occurrences(agent, redex, literal)
 
 
 @settings(max_examples=300, deadline=None)
