@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from checker.engine import theorems
 from checker.engine.explore import Bounds
 from checker.engine.theorems import check_theorem
-from conftest import PAPER
+from conftest import PAPER, read_as
 from specs.generated import Odometer, Scope, Seeded, every_system, system
 from specs.language import load_spec, read_spec
 
@@ -132,7 +132,8 @@ def test_the_literal_theorem_3_1_fails_where_3_1r_does_not_apply():
 
 def test_the_frame_is_what_3_1r_rests_on(monkeypatch):
     """Read_parts without the hosting HOSTED_AT reads (E7): the proof obligation fails,
-    and so does 3.1r itself — its hypothesis then holds where a migration is seen."""
+    and so does 3.1r itself, counting the migration seen as back-channelling (the
+    reading backchannel = observed) — its hypothesis then holds."""
     from checker.engine import properties
     from semantics.bigactors import areas
     from semantics.bigraphs import queries
@@ -140,7 +141,7 @@ def test_the_frame_is_what_3_1r_rests_on(monkeypatch):
     def blind(query, B, host):
         return frozenset(p for p in queries.read_parts(query, B, host) if p[0] != "hosted")
 
-    migrated = load_spec(str(PAPER / "errata" / "thm3_1_hosted_at.bas"))
+    migrated = read_as(load_spec(str(PAPER / "errata" / "thm3_1_hosted_at.bas")), backchannel="observed")
     assert check_theorem("3.1r", migrated).verdict == "vacuous"
     monkeypatch.setattr(properties, "read_parts", blind)
     monkeypatch.setattr(areas, "read_parts", blind)

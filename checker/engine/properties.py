@@ -45,7 +45,13 @@ from checker.engine.monitors import (
     Partitioning,
     refused,
 )
-from semantics.bigactors.areas import changed_parts, program_of, reachable_influence, reachable_observation
+from semantics.bigactors.areas import (
+    changed_parts,
+    observed_parts,
+    program_of,
+    reachable_influence,
+    reachable_observation,
+)
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.rules import observation_value
 from semantics.bigactors.system import System
@@ -233,6 +239,40 @@ def backchannel_pairs(system: System) -> list[AreasOfPair]:
             else:
                 line = f"Â({a}) ∩ Ô({b}) = ∅: {a} cannot back-channel to {b}{bound}"
             pairs.append(AreasOfPair(line, not shared, complete))
+    return pairs
+
+
+@dataclass(frozen=True)
+class ReachedAreas:
+    """Thm 3.1r's hypothesis for one ordered pair (a → a′): Â⁺_a ∩ Ô⁺_a′, in words."""
+
+    name: str
+    line: str
+    disjoint: bool
+
+
+def reached_area_pairs(system: System, space: StateSpace, influence: ReachedInfluence) -> list[ReachedAreas]:
+    """Thm 3.1r's hypothesis, pair by pair: the parts each bigActor's steps changed
+    (``influence``, collected over ``space``) against those the others' queries read in
+    the configurations of ``space``."""
+    observation: dict[str, set[Part]] = {}
+    for c in space.configurations:
+        for b, _ in c.actors:
+            observation.setdefault(b, set()).update(observed_parts(system, c, b))
+    names = sorted({*influence.parts, *observation})
+    pairs = []
+    for a in names:
+        for b in names:
+            if a == b:
+                continue
+            shared = influence.parts.get(a, set()) & observation.get(b, set())
+            if shared:
+                shown = ", ".join(f"{kind} {value}" for kind, value in sorted(shared, key=str)[:4])
+                more = f", … ({len(shared)} in all)" if len(shared) > 4 else ""
+                line = f"Â⁺({a}) ∩ Ô⁺({b}) = {{{shown}{more}}}: Thm 3.1r does not apply"
+            else:
+                line = f"Â⁺({a}) ∩ Ô⁺({b}) = ∅: {a} cannot back-channel to {b}"
+            pairs.append(ReachedAreas(f"{a}→{b}", line, not shared))
     return pairs
 
 

@@ -59,10 +59,10 @@ from checker.engine.properties import (
     ReachedInfluence,
     Verdict,
     backchannel_pairs,
+    reached_area_pairs,
     verdicts,
     verdicts_without_violation,
 )
-from semantics.bigactors.areas import observed_parts
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
@@ -240,33 +240,15 @@ def _theorem_3_1r(system: System, ts, bounds: Bounds, order: str, progress, with
         progress=progress,
     )
     conclusion, frame = verdicts(space, ["no-backchannel", obligation.name])
-    details: list[str] = []
-    meet = []
-    if not dropped:
-        observation: dict[str, set] = {}
-        for c in space.configurations:
-            for b, _ in c.actors:
-                observation.setdefault(b, set()).update(observed_parts(system, c, b))
-        names = sorted({*influence.parts, *observation})
-        for a in names:
-            for b in names:
-                if a == b:
-                    continue
-                shared = influence.parts.get(a, set()) & observation.get(b, set())
-                if shared:
-                    meet.append(f"{a}→{b}")
-                    shown = ", ".join(f"{kind} {value}" for kind, value in sorted(shared, key=str)[:4])
-                    more = f", … ({len(shared)} in all)" if len(shared) > 4 else ""
-                    details.append(f"Â⁺({a}) ∩ Ô⁺({b}) = {{{shown}{more}}}: Thm 3.1r does not apply")
-                else:
-                    details.append(f"Â⁺({a}) ∩ Ô⁺({b}) = ∅: {a} cannot back-channel to {b}")
-        if not meet and not space.complete:  # the unexplored configurations may make them meet
-            conclusion = Verdict(
-                "no-backchannel",
-                "unknown",
-                f"Thm 3.1r's hypothesis is undecided: Â⁺ and Ô⁺ are over the configurations reached, "
-                f"and the search stopped ({space.stop})",
-            )
+    pairs = [] if dropped else reached_area_pairs(system, space, influence)
+    meet = [pair.name for pair in pairs if not pair.disjoint]
+    if not dropped and not meet and not space.complete:  # the unexplored configurations may make them meet
+        conclusion = Verdict(
+            "no-backchannel",
+            "unknown",
+            f"Thm 3.1r's hypothesis is undecided: Â⁺ and Ô⁺ are over the configurations reached, "
+            f"and the search stopped ({space.stop})",
+        )
     report = TheoremReport(
         "3.1r",
         [] if dropped else ["Â⁺_a ∩ Ô⁺_a' = ∅ for every a ≠ a', over the configurations reached"],
@@ -274,7 +256,7 @@ def _theorem_3_1r(system: System, ts, bounds: Bounds, order: str, progress, with
         space,
         conclusion,
         vacuous=bool(meet),
-        details=details,
+        details=[pair.line for pair in pairs],
         violations=[conclusion] if conclusion.verdict == "violated" else [],
         why_vacuous=f"the areas meet ({', '.join(meet)})",
     )
