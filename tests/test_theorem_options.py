@@ -12,7 +12,7 @@ import pytest
 from checker.engine.budget import Stop
 from checker.engine.explore import Bounds
 from checker.engine.theorems import check_theorem
-from conftest import PAPER
+from conftest import PAPER, read_as
 from specs.language import load_spec, read_spec
 
 SPECS = Path(__file__).resolve().parent / "specs"
@@ -37,7 +37,7 @@ def system_named(spec: str):
 
 def test_theorem_3_1_is_explored_in_the_order_asked():
     """Depth-first reaches a longer first violation than breadth-first's shortest one."""
-    system = load_spec(str(PAPER / "errata" / "thm3_1_hosted_at.bas"))
+    system = read_as(load_spec(str(PAPER / "errata" / "thm3_1_hosted_at.bas")), backchannel="observed")
     bfs, dfs = (check_theorem("3.1", system, order=order) for order in ("bfs", "dfs"))
     assert bfs.verdict == dfs.verdict == "violated"
     assert len(bfs.conclusion.counterexample) < len(dfs.conclusion.counterexample)

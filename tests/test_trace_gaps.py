@@ -258,15 +258,19 @@ bigactor a hosted_at b0 { migrate(b1); observe(CHILDREN(PARENT(HOST))); ready(x)
 """
 
 
-def no_backchannel(text: str, name: str):
-    (verdict,) = explore_system(read_spec(text, name), ["no-backchannel"])[1]
+def no_backchannel(text: str, name: str, backchannel: str = "bigraph"):
+    (verdict,) = explore_system(read_spec(text + f"\nreading backchannel = {backchannel};", name), ["no-backchannel"])[
+        1
+    ]
     return verdict
 
 
 def test_an_ending_actor_changes_what_hosted_at_observes():
-    """a's ⟨nil⟩ removes it from what HOSTED_AT sees: b's later observation changes, a
-    back-channel the check reports with the step and the query."""
-    verdict = no_backchannel(NIL_BACKCHANNEL, "nilbc.bas")
+    """a's ⟨nil⟩ removes it from what HOSTED_AT sees: b's later observation changes — a
+    back-channel the check reports with the step and the query when the hosting counts
+    (``backchannel = observed``); as §3.5 words it, no bigraph was modified."""
+    assert no_backchannel(NIL_BACKCHANNEL, "nilbc.bas").verdict == "holds"
+    verdict = no_backchannel(NIL_BACKCHANNEL, "nilbc.bas", "observed")
     assert verdict.verdict == "violated"
     assert "⟨nil : a⟩ changes what b observes with HOSTED_AT(CHILDREN(PARENT(HOST)))" in verdict.reason
 
@@ -274,7 +278,7 @@ def test_an_ending_actor_changes_what_hosted_at_observes():
 def test_an_actor_changing_its_own_view_is_no_backchannel():
     """A bigActor migrating and then observing its new surroundings is not a
     back-channel to itself."""
-    assert no_backchannel(OWN_MIGRATION, "selfview.bas").verdict == "holds"
+    assert no_backchannel(OWN_MIGRATION, "selfview.bas", "observed").verdict == "holds"
 
 
 def test_a_counterexample_path_starts_at_the_initial_configuration():

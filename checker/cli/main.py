@@ -211,7 +211,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--check",
         metavar="P,…",
-        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), current-observations (the proof obligation of Thms 3.2r–3.4r), query-frame (of Thm 3.1r), or an "
+        help="properties: progress, terminates, feedback, partitioning, no-backchannel, fcfs, fcfs-actor, atomic-rw (checked, not imposed), current-observations (the proof obligation of Thms 3.2r, 3.3r), query-frame (of Thm 3.1r), or an "
         "invariant of the spec (default: progress and the spec's invariants; a BGM model: its %%property lines)",
     )
     p.add_argument(

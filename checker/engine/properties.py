@@ -201,7 +201,7 @@ CHECK_MONITORS: dict[str, type[Monitor]] = {
     "fcfs": FCFS,
     "fcfs-actor": FCFSPerActor,
     "atomic-rw": AtomicReadWrite,
-    # the proof obligation of the repaired Thms 3.2r, 3.3r and 3.4r (docs/ERRATA.md)
+    # the proof obligation of the repaired Thms 3.2r and 3.3r (docs/ERRATA.md)
     "current-observations": CurrentObservations,
     # the proof obligation of the repaired Thm 3.1r
     "query-frame": QueryFrame,

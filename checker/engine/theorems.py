@@ -17,7 +17,7 @@ first: then the theorem, as stated, is false for this system.
   checks its proof obligation, ``query-frame``, as it goes;
 * 3.2r, 3.3r, 3.4r — the repaired statements (docs/ERRATA.md E1–E4): FCFS, and for 3.3
   atomic read-write, as the strict disciplines, the host language total; for 3.3r and
-  3.4r, messages left to bigActors that have ended allowed at the end; 3.2r–3.4r
+  3.4r, messages left to bigActors that have ended allowed at the end; 3.2r and 3.3r
   check their proof obligation, ``current-observations``, as they go;
 * 5.3 — an agent that observes and then requests a control has a trajectory from c0 in
   which the request is made and actuated: searched for, the shortest one reported
@@ -339,10 +339,10 @@ def _theorem_3_2_to_3_4(
     return report
 
 
-OBLIGATIONS = ("3.2r", "3.3r", "3.4r")
+OBLIGATIONS = ("3.2r", "3.3r")
 """The repairs whose proof (docs/ERRATA.md) rests on CurrentObservations: every pending
-control, migrate or send request rests on a current observation (3.4r's reduces to
-3.2r's for each bigActor, partitioning keeping the others out of what it observed).  (3.1r's rests on
+control, migrate or send request rests on a current observation.  Not 3.4r: partitioning
+lets another bigActor change B outside what one observed (docs/ERRATA.md, E1).  (3.1r's rests on
 QueryFrame, which _theorem_3_1r checks.)"""
 LETTERS_LEFT = ("3.3r", "3.4r")
 """The repairs whose conclusion is weaker: bigActors may end (3.2's α_i = {a} is not a
