@@ -90,24 +90,34 @@ class Verdict:
 
 
 class _Observers(Monitor):
-    """A monitor that compares what the bigActors' queries observe before and after a step."""
+    """A monitor that compares what the bigActors' queries observe before and after a
+    step.  The views of a configuration, and what a step changes, are computed once
+    however many of these monitors judge it (Thm 3.1r runs three): the explorer checks
+    a state's steps one after another, and every monitor on each step before the next."""
 
-    def __init__(self) -> None:
-        self._last: tuple[Configuration, list[tuple[str, Query, object]]] | None = None
+    _views_of: tuple[System, Configuration, list[tuple[str, Query, object]]] | None = None
+    _changes_of: tuple[Configuration, object, frozenset[Part]] | None = None
 
     def _views(self, system: System, c: Configuration) -> list[tuple[str, Query, object]]:
-        """(b, q, what q observes for b at c) for every hosted bigActor b: computed once per
-        configuration, however many of its steps are checked (the explorer checks a
-        state's steps one after another)."""
-        if self._last is None or self._last[0] is not c:
+        """(b, q, what q observes for b at c) for every hosted bigActor b."""
+        last = _Observers._views_of
+        if last is None or last[0] is not system or last[1] is not c:
             views = [
                 (b, q, _view(q, c, b))
                 for b, _ in c.actors
                 if c.host(b) is not None
                 for q in program_of(system, c, b).queries
             ]
-            self._last = (c, views)
-        return self._last[1]
+            last = _Observers._views_of = (system, c, views)
+        return last[2]
+
+    @staticmethod
+    def _changes(c: Configuration, t) -> frozenset[Part]:
+        """changed_parts(c, t.target), for the step t from c."""
+        last = _Observers._changes_of
+        if last is None or last[0] is not c or last[1] is not t:
+            last = _Observers._changes_of = (c, t, changed_parts(c, t.target))
+        return last[2]
 
 
 class NoBackchannel(_Observers):
@@ -122,7 +132,6 @@ class NoBackchannel(_Observers):
     name = "no-backchannel"
 
     def __init__(self, hosting: bool = False) -> None:
-        super().__init__()
         self.hosting = hosting
         """Whether steps that change the hosting alone count (``backchannel = observed``)."""
 
@@ -150,7 +159,7 @@ class QueryFrame(_Observers):
     name = "query-frame"
 
     def step(self, system: System, state, c, t):
-        changed = changed_parts(c, t.target)
+        changed = self._changes(c, t)
         if not changed:
             return KEPT
         for b, query, before in self._views(system, c):
@@ -166,7 +175,7 @@ class QueryFrame(_Observers):
         return KEPT
 
 
-class ReachedInfluence(Monitor):
+class ReachedInfluence(_Observers):
     """Collects Â⁺ of Thm 3.1r (docs/ERRATA.md): for each bigActor, the parts its steps
     change, over every step the exploration takes.  It judges no step (it keeps them
     all): the areas are the whole state space's, not one execution's."""
@@ -177,7 +186,7 @@ class ReachedInfluence(Monitor):
         self.parts: dict[str, set[Part]] = {}
 
     def step(self, system: System, state, c, t):
-        if changed := changed_parts(c, t.target):
+        if changed := self._changes(c, t):
             self.parts.setdefault(t.label.actor, set()).update(changed)
         return KEPT
 

@@ -289,7 +289,7 @@ def reactum_relations(rule, after: Bigraph) -> Relations:
 
 
 def actuated(
-    P: PhysicalModel, beta: dict[str, str], before: Bigraph, after: Bigraph, reading: str = "exists"
+    P: PhysicalModel, beta: dict[str, str], before: Bigraph, after: Bigraph, reading: str
 ) -> PhysicalModel | NoPlacement:
     """P′: each interpreted node whose logical parent changed to an interpreted region is
     placed in that region — as z3 finds a place (``actuate = exists``: the nearest one,
