@@ -100,6 +100,8 @@ class Scope:
     """Commands of each behaviour, at most (an observation and its ready are two)."""
     depth: int = 2
     """How deep conditionals, loops and ``new`` nest."""
+    new: bool = True
+    """Whether a behaviour may create bigActors (bmc's fragment has no ``new``)."""
 
 
 RULES: dict[str, tuple[str, str | None]] = {
@@ -165,12 +167,14 @@ def system(choices: Choices, scope: Scope = Scope()) -> str:
         f"locality {pick(choices, LOCALITIES)};",
     ]
     for a, host in zip(actors, bots, strict=False):
-        body = _behaviour(choices, world, scope.commands, scope.depth, observed=False)[0]
+        body = _behaviour(choices, world, scope.commands, scope.depth, observed=False, new=scope.new)[0]
         lines.append(f"bigactor {a} hosted_at {host} {{ {' '.join(body)} }}")
     return "\n".join(lines) + "\n"
 
 
-def _behaviour(choices: Choices, world: _World, budget: int, depth: int, observed: bool) -> tuple[list[str], int]:
+def _behaviour(
+    choices: Choices, world: _World, budget: int, depth: int, observed: bool, new: bool = True
+) -> tuple[list[str], int]:
     """Commands within ``budget`` (how many are left): the statements and what they used.
     ``observed``: ``seen`` holds an observation here."""
     program: list[str] = []
@@ -180,7 +184,7 @@ def _behaviour(choices: Choices, world: _World, budget: int, depth: int, observe
             break
         kinds = ["observe", "control", "migrate", "send", "ready"]
         if depth > 0 and budget - used >= 2:
-            kinds += ["if", "while", "new"]
+            kinds += ["if", "while", "new"] if new else ["if", "while"]
         kind = pick(choices, kinds)
         if kind == "observe" and budget - used >= 2:
             program += [f"observe({pick(choices, QUERIES)});", "ready(seen);"]
@@ -205,7 +209,7 @@ def _behaviour(choices: Choices, world: _World, budget: int, depth: int, observe
             program.append("ready(m);")
             used += 1
         elif kind in ("if", "while", "new"):
-            inner, cost = _behaviour(choices, world, budget - used - 1, depth - 1, observed)
+            inner, cost = _behaviour(choices, world, budget - used - 1, depth - 1, observed, new)
             used += 1 + cost
             if kind == "new":
                 program.append(f"new {{ {' '.join(inner)} }}")
@@ -213,7 +217,7 @@ def _behaviour(choices: Choices, world: _World, budget: int, depth: int, observe
                 k = f"k{depth}"
                 program += [f"{k} = 0;", f"while {k} < 2 {{ {' '.join(inner)} {k} = {k} + 1; }}"]
             else:
-                otherwise, more = _behaviour(choices, world, budget - used, depth - 1, observed)
+                otherwise, more = _behaviour(choices, world, budget - used, depth - 1, observed, new)
                 used += more
                 node = pick(choices, [*world.boxes, *world.bots] or world.rooms)
                 test = f"contains(seen, {node})" if observed else f"k{depth} == 0"

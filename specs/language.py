@@ -63,6 +63,7 @@ from semantics.bigactors.behaviour import (
     Var,
     While,
 )
+from semantics.bigactors.family import Family
 from semantics.bigactors.host_language import BUILTINS, EvalError, evaluate
 from semantics.bigactors.invariants import CONFIGURATION_FUNCTIONS, Invariant
 from semantics.bigactors.system import ActorSpec, Rule, System
@@ -218,6 +219,7 @@ class _Compiler:
             )
         if self.model is not None:
             self.nodes |= set(self.model.agent.nodes if self.model.agent else ()) | set(self.model.ids)
+        families = self.families([item for item in items if item.data == "family_decl"], semantics)
         if "locality_decl" in seen:
             locality = self.locality(seen["locality_decl"])
         definitions = {n: self.definition(n, *d) for n, d in self.definitions.items()}
@@ -253,7 +255,37 @@ class _Compiler:
                 beta=beta,
                 environment=environment,
             )
-        return System(*parts, readings=readings, rules=rules_of(semantics))
+        return System(*parts, readings=readings, rules=rules_of(semantics), families=families)
+
+    def families(self, items: list[Tree], semantics: str) -> tuple[Family, ...]:
+        """``family NAME: LOW..HIGH CONTROL in PLACE, …;``: checked against the model, its
+        nodes' names added to those the behaviours may use."""
+        found: list[Family] = []
+        for item in items:
+            if semantics != "bigactor":
+                raise self.error(f"family is for semantics bigactor, not {semantics}", item)
+            assert self.model is not None and self.model.agent is not None  # checked above for bigactor
+            name, low, high, control, *places = (str(t) for t in item.children)
+            family = Family(name, control, int(low), int(high), tuple(places), self.pos(item))
+            if family.low > family.high:
+                raise self.error(f"family {name}: {low}..{high} is empty ({low} > {high})", item)
+            signature = self.model.signature
+            if control not in signature:
+                raise self.error(f"family {name}: {control} is not a control of the model", item)
+            if signature[control].arity:
+                raise self.error(
+                    f"family {name}: {control} has {signature[control].arity} port(s); a family's nodes have none",
+                    item,
+                )
+            for place in places:
+                if place not in self.model.agent:
+                    raise self.error(f"family {name}: {place} is not a node of the initial bigraph", item)
+            clash = sorted(n for n in family.names if n in self.nodes)
+            if clash:
+                raise self.error(f"family {name}: {', '.join(clash)} is already a node name", item)
+            self.nodes.update(family.names)
+            found.append(family)
+        return tuple(found)
 
     # -- the physical model (logical-space semantics) -----------------------------------
 

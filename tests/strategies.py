@@ -155,3 +155,14 @@ INVARIANTS = [
     '!alive(a0) || env(a0, "n") != 3',
 ]
 """Invariants over each part of the configuration (η, μ, α, host, B, Def 3.9)."""
+
+
+class Drawn:
+    """Hypothesis's draws as the choices of specs/generated.py's generator: a failing
+    generated system shrinks to a small one."""
+
+    def __init__(self, data: st.DataObject) -> None:
+        self.data = data
+
+    def below(self, n: int) -> int:
+        return self.data.draw(st.integers(0, n - 1))

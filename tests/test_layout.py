@@ -19,6 +19,7 @@ LAYERS = (
     ("specs",),
     ("checker.loading",),
     ("checker.engine",),
+    ("checker.bmc",),
     ("checker.traces",),
     ("checker.reports",),
     ("checker.pictures",),

@@ -12,6 +12,7 @@ from functools import partial
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from strategies import Drawn
 
 from checker.engine import theorems
 from checker.engine.explore import Bounds
@@ -21,16 +22,6 @@ from specs.generated import Odometer, Scope, Seeded, every_system, system
 from specs.language import load_spec, read_spec
 
 BOUNDS = Bounds(max_states=2000, timeout=30)
-
-
-class Drawn:
-    """Hypothesis's draws as the generator's choices: a failure shrinks to a small system."""
-
-    def __init__(self, data: st.DataObject) -> None:
-        self.data = data
-
-    def below(self, n: int) -> int:
-        return self.data.draw(st.integers(0, n - 1))
 
 
 SYSTEMS = settings(max_examples=100, deadline=None)

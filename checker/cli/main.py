@@ -7,6 +7,7 @@
     bigactor show SPEC                            a spec's initial configuration
     bigactor run SPEC [--seed N] [--schedule S]   one execution, chosen by a seeded scheduler
     bigactor explore SPEC|FILE.bgm [--check P,…]  every interleaving; properties and theorems
+    bigactor bmc SPEC --depth K [--check P,…]     a violation within K steps, by z3 (or none)
     bigactor areas SPEC                           areas of influence and observation (Defs 3.5–3.8)
     bigactor check-trace SPEC TRACE               a recorded trace against the semantics
     bigactor repl SPEC [--script FILE]            step configurations by hand
@@ -37,6 +38,7 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
+from checker.cli.bmc import BMC_HELP, bmc_command
 from checker.cli.check_trace import check_trace_command
 from checker.cli.explore import areas_command, explore_command
 from checker.cli.readings import readings_command
@@ -279,6 +281,26 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     readings(p)
     p.set_defaults(run=explore_command)
+
+    p = commands.add_parser(
+        "bmc",
+        help="bounded model checking with z3: a violation within K steps",
+        description="Encode a .bas spec's transition relation (Fig 3.13's rules, ground over the values "
+        "its components take within K steps) for z3, and ask for a violation within K steps: a stuck "
+        "configuration (progress) within K−1 steps, as explore --max-depth K expands them, or a broken "
+        "invariant within K.  A violation is printed as explore prints it, a shortest one, taken again "
+        "by the rules themselves.  Exit 0: none within K steps; 1: a violation; 2: bad input, or a "
+        "construct outside bmc's fragment (new, the semantics of Fig 3.6 and Ch. 5); 3: a bound (or "
+        "Ctrl-C) before depth K.",
+    )
+    p.add_argument("file", metavar="SPEC")
+    p.add_argument("--depth", type=_positive, required=True, metavar="K", help="the steps to look within")
+    p.add_argument("--check", metavar="P,…", help=BMC_HELP)
+    bounded(p)
+    p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.add_argument("--ascii", action="store_true", help="ASCII labels")
+    readings(p)
+    p.set_defaults(run=bmc_command)
 
     p = commands.add_parser(
         "areas",

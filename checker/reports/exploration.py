@@ -16,6 +16,7 @@ JSON.
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, TextIO
 
@@ -23,6 +24,7 @@ from checker.engine.explore import StateSpace, Stop
 from checker.engine.properties import Verdict
 from checker.reports.pretty import configuration_text, label_text
 from semantics.bigraphs.bigraph import Bigraph
+from semantics.transitions import Transition
 
 
 @dataclass(frozen=True)
@@ -109,23 +111,45 @@ def counterexample_words(space: StateSpace, v: Verdict, dfs: bool) -> str:
 
 
 def _counterexample(shown: Shown, space: StateSpace, v: Verdict) -> None:
+    state = space.configurations[v.state] if v.state is not None else None
+    words = counterexample_words(space, v, shown.dfs).rstrip(",")
+    several = sum(1 for p in space.parent if p is None) > 1  # a spec's family: say which member
+    start = v.counterexample.start if several and v.counterexample is not None else None
+    print_counterexample(shown, words, v.name, v.counterexample or [], state, v.details, v.cycle, start)
+
+
+def print_counterexample(
+    shown: Shown,
+    words: str,
+    name: str,
+    steps: Sequence[Transition],
+    state: Any,
+    details: Sequence[str],
+    cycle: Sequence[object] | None = None,
+    start: object = None,
+) -> None:
+    """An execution to a violation of property ``name``, step by step — from
+    ``start``, when there were several initial configurations to start from (a spec's
+    family) — the configuration it reaches (for progress), and why what waits there
+    waits (what ``explore`` and ``bmc`` print alike)."""
     out = shown.out
-    steps = v.counterexample or []
     count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
-    print(f"  {counterexample_words(space, v, shown.dfs).rstrip(',')} ({count}):", file=out)
+    print(f"  {words} ({count}):", file=out)
+    if start is not None:
+        B = getattr(start, "bigraph", start)
+        print(f"    from the initial bigraph {B}", file=out)
     for k, t in enumerate(steps, 1):
         print(f"    {k}. {label_text(t.label, shown.ascii)}", file=out)
-    if v.cycle:
+    if cycle:
         print("  then for ever:", file=out)
-        for k, label in enumerate(v.cycle, 1):
+        for k, label in enumerate(cycle, 1):
             print(f"    {k}. {label}", file=out)
-    state = space.configurations[v.state] if v.state is not None else None
-    if state is not None and v.name in ("progress", "terminates") and not isinstance(state, Bigraph):
+    if state is not None and name in ("progress", "terminates") and not isinstance(state, Bigraph):
         print("  reaching:", file=out)
         print("\n".join("    " + line for line in configuration_text(state, shown.ascii).splitlines()), file=out)
     elif isinstance(state, Bigraph):
         print(f"  reaching: {state}", file=out)
-    for d in v.details:
+    for d in details:
         print(f"  {d}", file=out)
 
 

@@ -98,7 +98,9 @@ class BigActorSystem:
         return self.system.initial() if self.start is None else self.start
 
     def initial_states(self) -> list[Configuration]:
-        return [self.initial()]
+        """Where executions start: ``start``, or every initial configuration of the spec
+        (one per member of its families)."""
+        return [self.start] if self.start is not None else list(self.system.initial_configurations())
 
     def transitions(self, c: Configuration) -> list[Transition]:
         return successors(self.system, c)

@@ -52,7 +52,7 @@ class Invariant:
     @cached_property
     def functions(self) -> frozenset[str]:
         """The configuration functions the expression calls."""
-        return frozenset(f for f in _applied(self.expr) if f in CONFIGURATION_FUNCTIONS)
+        return frozenset(call.function for call in applications(self.expr) if call.function in CONFIGURATION_FUNCTIONS)
 
     def sees(self, t: Transition) -> bool:
         """Whether step t may change the invariant's value: it writes a part of the
@@ -82,16 +82,16 @@ class Invariant:
         return None
 
 
-def _applied(node: object) -> Iterator[str]:
-    """The names of the functions an expression applies, at any depth."""
+def applications(node: object) -> Iterator[Apply]:
+    """The function calls in an expression, at any depth."""
     if isinstance(node, Apply):
-        yield node.function
+        yield node
     if isinstance(node, tuple):
         for item in node:
-            yield from _applied(item)
+            yield from applications(item)
     elif is_dataclass(node):
         for f in fields(node):
-            yield from _applied(getattr(node, f.name))
+            yield from applications(getattr(node, f.name))
 
 
 def _actor(value: Value, function: str) -> str:

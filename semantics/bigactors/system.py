@@ -12,12 +12,13 @@ actors).  Its :meth:`~System.initial` configuration is where executions start
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from semantics.bigactors.behaviour import Definition, Stmt
 from semantics.bigactors.configuration import Actor, ActorConfiguration, Configuration
+from semantics.bigactors.family import Family, members
 from semantics.bigactors.invariants import Invariant
 from semantics.bigactors.values import Value
 from semantics.bigraphs.bgm import Model
@@ -66,19 +67,30 @@ class System:
     (:mod:`semantics.readings`)."""
     rules: tuple[Rule, ...] = ()
     """The rules of the semantics, in its figure's order."""
+    families: tuple[Family, ...] = ()
+    """Where the spec leaves its initial bigraph open (``family``): each member is an
+    initial configuration (:mod:`semantics.bigactors.family`)."""
 
     @property
     def _specs(self) -> dict[str, ActorSpec]:
         return {a.name: a for a in self.actors}
 
     def initial(self) -> Configuration:
-        """``⟨α | host | ∅ | ∅ | B⟩``; ``⟨α | ∅⟩`` for plain actors (no model, no bigraph)."""
+        """``⟨α | host | ∅ | ∅ | B⟩``; ``⟨α | ∅⟩`` for plain actors (no model, no bigraph).
+        With families, the first of :meth:`initial_configurations` (the smallest)."""
+        return next(self.initial_configurations())
+
+    def initial_configurations(self) -> Iterator[Configuration]:
+        """Every initial configuration: one per member of the spec's families (one
+        when it has none)."""
         alpha = {a.name: Actor.make(dict(a.env), a.body) for a in self.actors}
         if self.model is None:
-            return ActorConfiguration.of(alpha)
+            yield ActorConfiguration.of(alpha)
+            return
         assert self.model.agent is not None, "a spec's model has an agent (the spec reader checks it)"
         hosts = {a.name: a.host for a in self.actors if a.host is not None}
-        return Configuration.make(alpha, hosts, (), (), self.model.agent)
+        for B in members(self.model.agent, self.families):
+            yield Configuration.make(alpha, hosts, (), (), B)
 
     def locality_of(self, actor: str) -> Locality:
         """The locality policy of a bigActor: its own, its creator's (``a.1`` is a's

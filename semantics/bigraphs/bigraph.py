@@ -372,6 +372,27 @@ class Bigraph:
         """Lks(v): the links of the ports of ``node`` (Def 3.14)."""
         return frozenset(self._ports[node])
 
+    def with_nodes(self, added: Mapping[str, tuple[str, Parent]]) -> Bigraph:
+        """This bigraph with more nodes, each ``name: (control, parent)``, of controls
+        without ports (a family of initial bigraphs adds them: specs' ``family``).
+
+            >>> K = Signature.of(Bag=0, Token=0)
+            >>> b = Bigraph(K, controls={"bag0": "Bag"}, parent={"bag0": Region(0)})
+            >>> b.with_nodes({"t0": ("Token", "bag0")}).node_children("bag0")
+            ('t0',)
+        """
+        return Bigraph(
+            self.signature,
+            controls={**self._control, **{v: control for v, (control, _) in added.items()}},
+            parent={**self._parent, **{v: place for v, (_, place) in added.items()}},
+            ports=self._ports,
+            site_parents=self._site_parent,
+            regions=self.regions,
+            outer=self.outer,
+            edges=self.edges,
+            inner=self._inner,
+        )
+
     def nodes_of_control(self, control: str) -> tuple[str, ...]:
         return self._by_control.get(control, ())
 

@@ -11,6 +11,7 @@ beside it.  Its initial configuration is ⟨α | (L, P, β) | ∅⟩ (Def 5.9).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from semantics.bigactors.system import System
@@ -28,7 +29,11 @@ class SpatialSystem(System):
     """The named environment events ⟨env⟩ can perform (D14)."""
 
     def initial(self) -> SpatialConfiguration:
-        c = System.initial(self)
-        return SpatialConfiguration(
-            c.actors, c.hosts, c.messages, c.requests, c.bigraph, physical=self.physical, beta=self.beta
-        )
+        return next(self.initial_configurations())
+
+    def initial_configurations(self) -> Iterator[SpatialConfiguration]:
+        """The configuration with P and β beside (a logical-space spec has no family)."""
+        for c in System.initial_configurations(self):
+            yield SpatialConfiguration(
+                c.actors, c.hosts, c.messages, c.requests, c.bigraph, physical=self.physical, beta=self.beta
+            )

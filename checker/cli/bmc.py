@@ -1,0 +1,119 @@
+"""``bigactor bmc``: bounded model checking with z3 — a violation within K steps, or
+"none within K".
+
+``--depth K`` asks what ``explore --max-depth K`` asks: a stuck configuration
+(progress, Def 3.10) among those within K−1 steps, which explore expands, and an
+invariant broken within K steps; the counterexample is a shortest one, printed as
+explore prints it.
+
+Exit status: 0 no violation within K steps; 1 a violation; 2 bad input, or a construct
+of the spec outside bmc's fragment (said with its place); 3 a bound (``--timeout``,
+``--max-memory``) or Ctrl-C before the depth was reached.
+
+    >>> import io
+    >>> from checker.cli.main import main
+    >>> out = io.StringIO()
+    >>> main(["bmc", "paper_examples/ex3_10_grabber.bas", "--depth", "5"], stdout=out)
+    1
+    >>> print("\\n".join(out.getvalue().splitlines()[4:6]))
+    progress: violated — no rule applies and the configuration is not terminal (Def 3.10)
+      shortest counterexample (4 steps):
+"""
+
+from __future__ import annotations
+
+import json
+from argparse import Namespace
+
+from checker.bmc.ground import OutsideFragment
+from checker.bmc.search import BMC_PROPERTIES, BmcReport, bmc
+from checker.engine.budget import limits
+from checker.engine.checking import UnknownProperty, property_names
+from checker.loading import UserError, load_system
+from checker.reports.exploration import Shown, print_counterexample, readings_text
+from semantics.bigactors.system import System
+
+
+def bmc_command(args: Namespace) -> int:
+    system = load_system(args.file, args.reading)
+    try:
+        names = property_names(system, args.check, "--check ")
+    except UnknownProperty as e:
+        raise UserError(str(e)) from None
+    try:
+        with limits(args.timeout, args.max_memory):
+            report = bmc(system, names, args.depth)
+    except OutsideFragment as e:
+        raise UserError(str(e)) from None
+    if args.json:
+        print(json.dumps(_json(args, system, report), indent=2, ensure_ascii=False), file=args.stdout)
+    else:
+        _print(args, system, report)
+    verdicts = {f.verdict for f in report.findings}
+    return 1 if "violated" in verdicts else 3 if "unknown" in verdicts else 0
+
+
+def _size(report: BmcReport) -> str:
+    g = report.ground
+    if g is None:
+        return "  stopped while finding the ground instances"
+    valued = sum(1 for k in g.values)
+    return (
+        f"  {len(g.instances)} ground instances over {valued + len(g.counted)} components "
+        f"({len(g.values[('B',)])} bigraphs, {len(g.counted)} requests and messages), {report.elapsed:.2f} s "
+        f"({report.solving:.2f} s in z3)"
+    )
+
+
+def _print(args: Namespace, system: System, report: BmcReport) -> None:
+    out = args.stdout
+    print(f"bounded model checking of {args.file} (bigactor, depth {report.depth}, z3)", file=out)
+    print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
+    print(_size(report), file=out)
+    starts = 0 if report.ground is None else len(report.ground.initial)
+    print(
+        f"  executions of at most {report.depth} steps from {starts} initial configuration{'s' if starts != 1 else ''} "
+        f"(stuck ones looked for within {report.depth - 1}, as explore --max-depth {report.depth} expands them)",
+        file=out,
+    )
+    for f in report.findings:
+        if f.verdict == "none":
+            print(f"{f.name}: none within {report.depth} steps", file=out)
+            continue
+        print(f"{f.name}: {f.verdict} — {f.reason}", file=out)
+        if f.verdict == "violated" and f.counterexample is not None:
+            shown = Shown(out, ascii=args.ascii)
+            steps = list(f.counterexample)
+            start = f.counterexample.start if system.families else None
+            print_counterexample(shown, "shortest counterexample", f.name, steps, f.state, f.details, start=start)
+
+
+def _json(args: Namespace, system: System, report: BmcReport) -> dict:
+    g = report.ground
+    return {
+        "spec": args.file,
+        "semantics": system.semantics,
+        "readings": dict(system.readings.all()),
+        "depth": report.depth,
+        "instances": None if g is None else len(g.instances),
+        "elapsed": round(report.elapsed, 3),
+        "solving": round(report.solving, 3),
+        "stop": None if report.stop is None else str(report.stop),
+        "properties": [
+            {
+                "name": f.name,
+                "verdict": f.verdict,
+                "reason": f.reason,
+                "counterexample": None if f.counterexample is None else [str(t.label) for t in f.counterexample],
+                "initial": None if f.counterexample is None else str(f.counterexample.start.bigraph),
+                "details": f.details,
+            }
+            for f in report.findings
+        ],
+    }
+
+
+BMC_HELP = (
+    f"properties: {', '.join(BMC_PROPERTIES)}, or an invariant of the spec (default: progress and the spec's "
+    "invariants); the properties of executions (feedback, fcfs, …) are explore's"
+)
