@@ -72,9 +72,11 @@ class Encoding:
         return self.states[i]
 
     def domains(self, i: int) -> Any:
+        """State i holds values found within i rounds of the closure (the steps imply
+        it; said, it prunes)."""
         z3 = self.z3
         s = self.state(i)
-        bounds = [z3.And(0 <= s[k], s[k] < len(self.ground.values[k])) for k in self.valued]
+        bounds = [z3.And(0 <= s[k], s[k] < self.ground.bound(k, i)) for k in self.valued]
         bounds += [s[k] >= 0 for k in self.counted]
         return z3.And(bounds)
 
@@ -106,25 +108,31 @@ class Encoding:
         sel = z3.Int(f"sel{i}")
         if len(self.choices) <= i:
             self.choices.append(sel)
-        count = len(self.ground.instances)
+        count = self.ground.available(i)  # the others need values state i cannot hold
         parts = [0 <= sel, sel < count]
         parts += [z3.Implies(sel == n, self.premises(i, n)) for n in range(count)]
         for k in self.valued:
             after = s[k]
             for v, instances in self.writers.get(k, {}).items():
-                after = z3.If(self._chosen(sel, instances), v, after)
+                if (chosen := self._chosen(sel, instances, count)) is not None:
+                    after = z3.If(chosen, v, after)
             parts.append(t[k] == after)
         for k in self.counted:
             delta = 0
-            if k in self.adders:
-                delta = delta + z3.If(self._chosen(sel, self.adders[k]), 1, 0)
-            if k in self.takers:
-                delta = delta - z3.If(self._chosen(sel, self.takers[k]), 1, 0)
+            if (added := self._chosen(sel, self.adders.get(k, []), count)) is not None:
+                delta = delta + z3.If(added, 1, 0)
+            if (taken := self._chosen(sel, self.takers.get(k, []), count)) is not None:
+                delta = delta - z3.If(taken, 1, 0)
             parts.append(t[k] == s[k] + delta)
+        parts.append(self.domains(i + 1))
         return z3.And(parts)
 
-    def _chosen(self, sel: Any, instances: list[int]) -> Any:
-        return self.z3.Or([sel == n for n in instances]) if len(instances) > 1 else sel == instances[0]
+    def _chosen(self, sel: Any, instances: list[int], count: int) -> Any:
+        """sel is one of the instances (those below count), or None if none is."""
+        here = [n for n in instances if n < count]
+        if not here:
+            return None
+        return self.z3.Or([sel == n for n in here]) if len(here) > 1 else sel == here[0]
 
     # -- predicates of a state ----------------------------------------------------------
 
@@ -143,7 +151,7 @@ class Encoding:
     def stuck(self, i: int) -> Any:
         """Def 3.10's unsafe configuration: not terminal, and no instance applies."""
         z3 = self.z3
-        enabled = [self.premises(i, n) for n in range(len(self.ground.instances))]
+        enabled = [self.premises(i, n) for n in range(self.ground.available(i))]
         return z3.And(z3.Not(self.terminal(i)), z3.Not(z3.Or(enabled)))
 
     def violates(self, i: int, invariant: Invariant) -> Any:
@@ -152,7 +160,7 @@ class Encoding:
         z3 = self.z3
         s = self.state(i)
         keys = self._reads(invariant)
-        domains = [self.ground.values[k] for k in keys]
+        domains = [self.ground.values[k][: self.ground.bound(k, i)] for k in keys]
         size = 1
         for d in domains:
             size *= len(d)
@@ -162,7 +170,7 @@ class Encoding:
                 f"bmc tabulates at most {MAX_TABLE:,}",
                 invariant.position,
             )
-        bad = []
+        bad = []  # over the values state i may hold: none, and z3 need not be asked
         for values in itertools.product(*domains):
             assignment = dict(zip(keys, values, strict=True))
             if invariant.check(self._configuration(assignment)) is not None:

@@ -32,6 +32,7 @@ of bigActors is the spec's), and the semantics of Fig 3.6 and Ch. 5.
 
 from __future__ import annotations
 
+import bisect
 import itertools
 from collections import Counter
 from collections.abc import Hashable, Iterable, Iterator, Mapping
@@ -99,6 +100,13 @@ class Ground:
     counted: list[Key]
     """The ("eta", r) and ("mu", m) components."""
     instances: list[Instance]
+    """In the order of the rounds they were found in."""
+    found_in: list[int]
+    """The round each instance was found in: none applies at a configuration fewer steps
+    from the start (it needs a value found in that round)."""
+    sizes: list[dict[Key, int]]
+    """How many values each component had at the start of each round: the values a
+    configuration j steps from the start can hold are the first ``sizes[j][k]``."""
     initial: list[tuple[dict[Key, Hashable], Counter]]
     rounds: int
     """How many rounds of the closure changed something (≤ K)."""
@@ -106,6 +114,15 @@ class Ground:
     """K: no request or message has more copies than K (each step adds one at most)."""
     ready: dict[str, frozenset[tuple[Stmt, ...]]] = field(default_factory=dict)
     """Each bigActor's continuations at ready(x) (Def 3.9's terminal configurations)."""
+
+    def bound(self, key: Key, j: int) -> int:
+        """How many of the component's values a configuration j steps from the start
+        may hold (the first ones)."""
+        return self.sizes[min(j, len(self.sizes) - 1)].get(key, 0)
+
+    def available(self, j: int) -> int:
+        """How many instances (the first ones) may apply j steps from the start."""
+        return bisect.bisect_right(self.found_in, j)
 
 
 def components(ground_actors: Iterable[str], variables: Mapping[str, tuple[str, ...]], c: Configuration):
@@ -347,8 +364,13 @@ def ground(system: System, initial: list[Configuration], depth: int) -> Ground:
             closure.counted.setdefault(k, None)
     rounds = 0
     instances: list[Instance] = []
-    for _ in range(depth + 1):
+    first: dict[Instance, int] = {}  # the round each instance was first found in
+    sizes: list[dict[Key, int]] = []
+    for r in range(depth + 1):
+        sizes.append({k: len(v) for k, v in closure.values.items()})
         instances = _instances_at(closure)
+        for instance in instances:
+            first.setdefault(instance, r)
         grown = False
         for instance in instances:
             for k, v in instance.writes:
@@ -360,6 +382,9 @@ def ground(system: System, initial: list[Configuration], depth: int) -> Ground:
         if not grown:
             break
         rounds += 1
+    if grown:
+        sizes.append({k: len(v) for k, v in closure.values.items()})
+    instances.sort(key=first.__getitem__)  # stable: within a round, as found
     for a in actors:
         for x in variables[a]:
             closure.add(("env", a, x), UNBOUND)
@@ -378,6 +403,8 @@ def ground(system: System, initial: list[Configuration], depth: int) -> Ground:
         {k: list(v.values()) for k, v in closure.values.items()},
         list(closure.counted),
         instances,
+        [first[i] for i in instances],
+        sizes,
         starts,
         rounds,
         depth,

@@ -96,6 +96,8 @@ def bmc(system: System, names: Sequence[str], depth: int, initial: Sequence[Conf
                 if name in found or (name == "progress" and i == depth):
                     continue
                 bad = encoding.stuck(i) if name == "progress" else encoding.violates(i, invariants[name])
+                if z3.is_false(z3.simplify(bad)):
+                    continue
                 solver.push()
                 solver.add(bad)
                 t0 = time.monotonic()
