@@ -23,9 +23,12 @@ from strategies import Drawn
 from checker.bmc import ground as ground_module
 from checker.bmc.ground import OutsideFragment, check_fragment
 from checker.bmc.search import EncodingDisagrees, bmc
+from checker.bmc.theorem import THEOREMS, bmc_theorem
+from checker.cli.bmc import BMC_THEOREMS
 from checker.cli.main import main
 from checker.engine.checking import explore_system, property_names
 from checker.engine.explore import Bounds
+from checker.engine.theorems import check_theorem
 from semantics.bigactors.family import Family
 from semantics.bigactors.system import System
 from semantics.errors import SourceError
@@ -143,6 +146,74 @@ def test_the_cross_check_fails_when_a_host_step_reads_what_the_encoding_leaves_o
         except (AssertionError, EncodingDisagrees):
             failures += 1
     assert failures > 0
+
+
+# ---- theorems ------------------------------------------------------------------------------
+
+
+def theorem_lengths(s: System, theorem: str, depth: int) -> tuple[tuple[str, int | None], tuple[str, int | None]]:
+    """(bmc's verdict, its counterexample's length), and explore's, the verdicts in
+    explore's words (bmc's "none" is explore's "holds" or "unknown")."""
+    mine = bmc_theorem(s, theorem, depth)
+    theirs = check_theorem(theorem, s, bounds=Bounds(max_depth=depth), reduce=("eta",))
+    verdict = {"none": "neither"}.get(mine.verdict, mine.verdict)
+    other = "neither" if theirs.verdict in ("holds", "unknown") else theirs.verdict
+    length = len(theirs.conclusion.counterexample or ()) if theirs.verdict == "violated" else None
+    return (verdict, len(mine.counterexample) if mine.counterexample else None), (other, length)
+
+
+THEOREM_SPECS = sorted(
+    p
+    for p in [*ROOT.glob("paper_examples/thm3_*.bas"), *ROOT.glob("paper_examples/errata/thm3_[234]*.bas")]
+    if p in IN_FRAGMENT
+)
+
+
+@pytest.mark.parametrize("path", THEOREM_SPECS, ids=lambda p: p.name)
+def test_bmc_decides_the_theorems_as_explore_does(path):
+    s = load_spec(str(path))
+    for theorem in BMC_THEOREMS:
+        for depth in (6, 10):
+            mine, theirs = theorem_lengths(s, theorem, depth)
+            assert mine == theirs, (path.name, theorem, depth)
+
+
+def test_the_theorem_cross_check_sees_violations_and_cuts():
+    s = load_spec(str(ROOT / "paper_examples" / "errata" / "thm3_2_overtaken.bas"))
+    literal, repaired = bmc_theorem(s, "3.2", 10), bmc_theorem(s, "3.2r", 10)
+    assert (literal.verdict, len(literal.counterexample or ())) == ("violated", 9)  # ERRATA E1
+    assert repaired.verdict == "none" and repaired.cut > 0  # strict FCFS cuts what z3 proposes
+
+
+def test_the_hypotheses_are_what_cuts(monkeypatch):
+    """With the monitors' verdicts ignored, bmc finds the execution strict FCFS rules
+    out, which explore does not: the hypotheses are checked, not assumed."""
+    from checker.engine.monitors import KEPT, OldestFirst
+
+    monkeypatch.setattr(OldestFirst, "step", lambda self, system, state, c, t: KEPT)
+    s = load_spec(str(ROOT / "paper_examples" / "errata" / "thm3_2_overtaken.bas"))
+    assert bmc_theorem(s, "3.2r", 10).verdict == "violated"
+
+
+@GENERATED
+@given(st.data(), st.sampled_from(BMC_THEOREMS))
+def test_bmc_decides_the_theorems_as_explore_does_on_generated_systems(data, theorem):
+    s = read_spec(system(Drawn(data), Scope(actors=(1, 2), new=False)), "generated")
+    mine, theirs = theorem_lengths(s, theorem, 6)
+    assert mine == theirs
+
+
+def test_bmc_knows_the_theorems_the_command_offers():
+    assert BMC_THEOREMS == THEOREMS
+
+
+def test_a_theorem_bmc_does_not_decide_is_said_plainly():
+    with pytest.raises(OutsideFragment, match="Theorem 3.1 is explore's"):
+        bmc_theorem(load_spec(str(ROOT / "paper_examples" / "ex3_9_backchannel.bas")), "3.1", 4)
+    status, _, err = run(
+        "bmc", str(ROOT / "paper_examples" / "ex3_9_backchannel.bas"), "--depth", "3", "--theorem", "3.1"
+    )
+    assert status == 2 and "Theorem 3.1 is explore's (bigactor explore SPEC --theorem 3.1)" in err
 
 
 # ---- families of initial bigraphs --------------------------------------------------------

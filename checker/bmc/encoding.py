@@ -22,7 +22,7 @@ from collections import defaultdict
 from collections.abc import Hashable, Mapping
 from typing import Any, cast
 
-from checker.bmc.ground import UNBOUND, Ground, Key, OutsideFragment, tag
+from checker.bmc.ground import UNBOUND, Ground, Key, OutsideFragment, components, tag
 from semantics.bigactors.behaviour import Lit
 from semantics.bigactors.configuration import Actor, Configuration
 from semantics.bigactors.invariants import Invariant, applications
@@ -93,6 +93,27 @@ class Encoding:
     def initial(self) -> Any:
         return self.z3.Or([self.holds(0, values, counts) for values, counts in self.ground.initial])
 
+    def decoded(self, model: Any, i: int) -> tuple[dict[Key, Hashable], dict[Key, int]]:
+        """State i of a model of z3's: its values and counts."""
+        s = self.state(i)
+        values = {k: self.ground.values[k][model.eval(s[k], model_completion=True).as_long()] for k in self.valued}
+        counts = {k: model.eval(s[k], model_completion=True).as_long() for k in self.counted}
+        return values, counts
+
+    def chosen(self, model: Any, i: int) -> int:
+        """The instance step i of a model takes."""
+        return model.eval(self.choices[i], model_completion=True).as_long()
+
+    def agrees(self, c: Configuration, values: Mapping[Key, Hashable], counts: Mapping[Key, int]) -> bool:
+        """Whether configuration c has the components of a state of a model (a dead
+        bigActor's continuation and E are no component of it)."""
+        mine, my_counts = components(self.ground.actors, self.ground.variables, c)
+        if any(k not in counts for k in my_counts):
+            return False
+        if any(my_counts.get(k, 0) != n for k, n in counts.items()):
+            return False
+        return all(k in values and tag(v) == tag(values[k]) for k, v in mine.items())
+
     # -- steps -------------------------------------------------------------------------
 
     def premises(self, i: int, n: int) -> Any:
@@ -136,11 +157,18 @@ class Encoding:
 
     # -- predicates of a state ----------------------------------------------------------
 
-    def terminal(self, i: int) -> Any:
-        """Def 3.9: μ = ∅, η = ∅, and every live bigActor is at ready(x)."""
+    def terminal(self, i: int, letters_left: bool = False) -> Any:
+        """Def 3.9: μ = ∅, η = ∅, and every live bigActor is at ready(x); with
+        ``letters_left`` (the conclusion of Thms 3.3r, 3.4r), μ may keep messages to
+        bigActors that have ended."""
         z3 = self.z3
         s = self.state(i)
-        empty = [s[k] == 0 for k in self.counted]
+        empty = [s[k] == 0 for k in self.counted if not (letters_left and k[0] == "mu")]
+        for k in self.counted if letters_left else ():
+            if k[0] == "mu":
+                to = k[1].to
+                dead = s[("alive", to)] == self.value(("alive", to), False) if to in self.ground.actors else True
+                empty.append(z3.Or(s[k] == 0, dead))
         waiting = []
         for a in self.ground.actors:
             alive = s[("alive", a)] == self.value(("alive", a), True)
@@ -148,11 +176,11 @@ class Encoding:
             waiting.append(z3.Implies(alive, z3.Or(ready)))
         return z3.And(empty + waiting)
 
-    def stuck(self, i: int) -> Any:
+    def stuck(self, i: int, letters_left: bool = False) -> Any:
         """Def 3.10's unsafe configuration: not terminal, and no instance applies."""
         z3 = self.z3
         enabled = [self.premises(i, n) for n in range(self.ground.available(i))]
-        return z3.And(z3.Not(self.terminal(i)), z3.Not(z3.Or(enabled)))
+        return z3.And(z3.Not(self.terminal(i, letters_left)), z3.Not(z3.Or(enabled)))
 
     def violates(self, i: int, invariant: Invariant) -> Any:
         """State i breaks the invariant: one of the combinations of the values it reads

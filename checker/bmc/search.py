@@ -23,11 +23,11 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Hashable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from checker.bmc.encoding import Encoding
-from checker.bmc.ground import Ground, Key, OutsideFragment, components, ground, tag
+from checker.bmc.ground import Ground, OutsideFragment, ground
 from checker.engine.budget import STOPPING, Stop, stop_of
 from semantics import budget
 from semantics.bigactors.configuration import Configuration
@@ -101,7 +101,7 @@ def bmc(system: System, names: Sequence[str], depth: int, initial: Sequence[Conf
                 solver.push()
                 solver.add(bad)
                 t0 = time.monotonic()
-                answer = _check(solver)
+                answer = solve(solver)
                 solving += time.monotonic() - t0
                 if answer == z3.sat:
                     found[name] = _finding(system, encoding, solver.model(), i, name, starts)
@@ -123,7 +123,7 @@ def bmc(system: System, names: Sequence[str], depth: int, initial: Sequence[Conf
     return BmcReport(depth, g, findings, time.monotonic() - started, solving, stop)
 
 
-def _check(solver):
+def solve(solver):
     """solver.check(), interrupted when the command's budget is (``--timeout``,
     ``--max-memory``, Ctrl-C: semantics.budget), which then raises as everywhere."""
     import z3
@@ -149,37 +149,17 @@ def _check(solver):
     return answer
 
 
-def _decoded(encoding: Encoding, model, i: int) -> tuple[dict[Key, Hashable], dict[Key, int]]:
-    s = encoding.state(i)
-    values = {k: encoding.ground.values[k][model.eval(s[k], model_completion=True).as_long()] for k in encoding.valued}
-    counts = {k: model.eval(s[k], model_completion=True).as_long() for k in encoding.counted}
-    return values, counts
-
-
-def _agrees(encoding: Encoding, c: Configuration, values: dict[Key, Hashable], counts: dict[Key, int]) -> bool:
-    """Whether configuration c has the components of a state of the model (a dead
-    bigActor's continuation and E are no component of it)."""
-    mine, my_counts = components(encoding.ground.actors, encoding.ground.variables, c)
-    if any(k not in counts for k in my_counts):
-        return False
-    if any(my_counts.get(k, 0) != n for k, n in counts.items()):
-        return False
-    return all(
-        k in values and encoding.index[k].get(tag(v)) == encoding.index[k].get(tag(values[k])) for k, v in mine.items()
-    )
-
-
 def _finding(system: System, encoding: Encoding, model, last: int, name: str, starts) -> Finding:
-    values, counts = _decoded(encoding, model, 0)
-    c = next((c for c in starts if _agrees(encoding, c, values, counts)), None)
+    values, counts = encoding.decoded(model, 0)
+    c = next((c for c in starts if encoding.agrees(c, values, counts)), None)
     if c is None:
         raise EncodingDisagrees("z3's state 0 is no initial configuration")
     path: Path = Path(c)
     for i in range(1, last + 1):
-        values, counts = _decoded(encoding, model, i)
-        step = next((t for t in successors(system, c) if _agrees(encoding, t.target, values, counts)), None)
+        values, counts = encoding.decoded(model, i)
+        step = next((t for t in successors(system, c) if encoding.agrees(t.target, values, counts)), None)
         if step is None:
-            instance = encoding.ground.instances[model.eval(encoding.choices[i - 1]).as_long()]
+            instance = encoding.ground.instances[encoding.chosen(model, i - 1)]
             raise EncodingDisagrees(f"step {i} of z3's execution, {instance.label}, is no step of the rules from {c}")
         path, c = path.then(step), step.target
     if name == "progress":

@@ -24,18 +24,28 @@ from __future__ import annotations
 
 import json
 from argparse import Namespace
+from typing import TYPE_CHECKING
 
-from checker.bmc.ground import OutsideFragment
-from checker.bmc.search import BMC_PROPERTIES, BmcReport, bmc
-from checker.engine.budget import limits
-from checker.engine.checking import UnknownProperty, property_names
 from checker.loading import UserError, load_system
-from checker.reports.exploration import Shown, print_counterexample, readings_text
-from semantics.bigactors.system import System
+
+if TYPE_CHECKING:  # the modules bmc runs on are imported when it runs: `bigactor --help` starts fast
+    from checker.bmc.search import BmcReport
+    from semantics.bigactors.system import System
 
 
 def bmc_command(args: Namespace) -> int:
+    from checker.bmc.ground import OutsideFragment
+    from checker.bmc.search import bmc
+    from checker.engine.budget import limits
+    from checker.engine.checking import UnknownProperty, property_names
+
     system = load_system(args.file, args.reading)
+    if args.without and not args.theorem:
+        raise UserError("--without leaves out a hypothesis of a theorem: it needs --theorem")
+    if args.theorem:
+        if args.check:
+            raise UserError("--theorem decides the theorem's conclusion: not with --check")
+        return _theorem(args, system)
     try:
         names = property_names(system, args.check, "--check ")
     except UnknownProperty as e:
@@ -53,6 +63,73 @@ def bmc_command(args: Namespace) -> int:
     return 1 if "violated" in verdicts else 3 if "unknown" in verdicts else 0
 
 
+def _theorem(args: Namespace, system: System) -> int:
+    from checker.bmc.ground import OutsideFragment
+    from checker.bmc.theorem import bmc_theorem
+    from checker.engine.budget import limits
+    from checker.engine.theorems import OBLIGATIONS
+    from checker.reports.exploration import Shown, print_counterexample, readings_text
+
+    try:
+        with limits(args.timeout, args.max_memory):
+            found = bmc_theorem(system, args.theorem, args.depth, frozenset(args.without))
+    except OutsideFragment as e:
+        raise UserError(str(e)) from None
+    out = args.stdout
+    if args.json:
+        data = {
+            "spec": args.file,
+            "theorem": found.theorem,
+            "readings": dict(system.readings.all()),
+            "depth": args.depth,
+            "hypotheses": found.hypotheses,
+            "initial": [{"hypothesis": h, "meet": k, "of": n} for h, k, n in found.initial],
+            "verdict": found.verdict,
+            "reason": found.reason,
+            "cut": found.cut,
+            "counterexample": None if found.counterexample is None else [str(t.label) for t in found.counterexample],
+            "details": found.details,
+        }
+        print(json.dumps(data, indent=2, ensure_ascii=False), file=out)
+    else:
+        weaker = f" without {', '.join(args.without)}" if args.without else ""
+        print(f"Theorem {found.theorem}{weaker} on {args.file} (bmc, depth {args.depth}, z3)", file=out)
+        print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
+        print(f"  hypotheses on executions: {', '.join(found.hypotheses) or 'none'}", file=out)
+        for h, k, n in found.initial:
+            print(f"  {h}: {'yes' if k == n else 'NO' if k == 0 else f'{k} of {n} initial configurations'}", file=out)
+        print(
+            f"  executions of at most {args.depth} steps; {found.cut} that z3 proposed left a hypothesis and were cut, "
+            f"{found.elapsed:.2f} s",
+            file=out,
+        )
+        if found.theorem in OBLIGATIONS:
+            print("  proof obligation current-observations: not checked by bmc (explore --theorem checks it)", file=out)
+        if found.verdict == "violated" and found.counterexample is not None:
+            print(
+                f"VIOLATED: an execution satisfying every hypothesis breaks the conclusion ({found.reason}); "
+                + (
+                    f"this system needs {', '.join(args.without)}: without, the theorem fails."
+                    if args.without
+                    else "the theorem, as stated, is false for this system."
+                ),
+                file=out,
+            )
+            start = found.counterexample.start if system.families else None
+            steps = list(found.counterexample)
+            shown = Shown(out, ascii=args.ascii)
+            print_counterexample(
+                shown, "shortest counterexample", "progress", steps, found.state, found.details, start=start
+            )
+        elif found.verdict == "vacuous":
+            print(f"WARNING: vacuous — {found.reason}; the theorem says nothing here.", file=out)
+        elif found.verdict == "none":
+            print(f"none within {args.depth} steps: {found.reason}", file=out)
+        else:
+            print(f"unknown: {found.reason}", file=out)
+    return {"violated": 1, "none": 0, "vacuous": 3, "unknown": 3}[found.verdict]
+
+
 def _size(report: BmcReport) -> str:
     g = report.ground
     if g is None:
@@ -66,6 +143,8 @@ def _size(report: BmcReport) -> str:
 
 
 def _print(args: Namespace, system: System, report: BmcReport) -> None:
+    from checker.reports.exploration import Shown, print_counterexample, readings_text
+
     out = args.stdout
     print(f"bounded model checking of {args.file} (bigactor, depth {report.depth}, z3)", file=out)
     print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
@@ -114,6 +193,9 @@ def _json(args: Namespace, system: System, report: BmcReport) -> dict:
 
 
 BMC_HELP = (
-    f"properties: {', '.join(BMC_PROPERTIES)}, or an invariant of the spec (default: progress and the spec's "
-    "invariants); the properties of executions (feedback, fcfs, …) are explore's"
+    "properties: progress, or an invariant of the spec (default: progress and the spec's invariants); the "
+    "properties of executions (feedback, fcfs, …) are explore's"
 )
+"""What --check takes (checker.bmc.search.BMC_PROPERTIES, and the invariants)."""
+BMC_THEOREMS = ("3.2", "3.3", "3.4", "3.2r", "3.3r", "3.4r")
+"""What --theorem takes (checker.bmc.theorem.THEOREMS; tests/test_bmc.py asserts they agree)."""

@@ -38,7 +38,7 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
-from checker.cli.bmc import BMC_HELP, bmc_command
+from checker.cli.bmc import BMC_HELP, BMC_THEOREMS, bmc_command
 from checker.cli.check_trace import check_trace_command
 from checker.cli.explore import areas_command, explore_command
 from checker.cli.readings import readings_command
@@ -296,6 +296,20 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("file", metavar="SPEC")
     p.add_argument("--depth", type=_positive, required=True, metavar="K", help="the steps to look within")
     p.add_argument("--check", metavar="P,…", help=BMC_HELP)
+    p.add_argument(
+        "--theorem",
+        choices=THEOREMS,
+        help=f"Theorem {', '.join(BMC_THEOREMS)} (the others are explore's): its hypotheses on c0 choose the initial configurations, those on "
+        "executions (explore's monitors) are checked on each execution z3 proposes, and the shortest within them "
+        "to an unsafe configuration is the answer",
+    )
+    p.add_argument(
+        "--without",
+        action="append",
+        default=[],
+        metavar="HYPOTHESIS",
+        help="with --theorem, leave a hypothesis out (repeatable), as explore's --without",
+    )
     bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--ascii", action="store_true", help="ASCII labels")

@@ -264,18 +264,13 @@ def _theorem_3_1r(system: System, ts, bounds: Bounds, order: str, progress, with
     return report
 
 
-def _theorem_3_2_to_3_4(
-    theorem: str,
-    system: System,
-    ts,
-    bounds: Bounds,
-    order: str,
-    progress,
-    without: frozenset[str],
-    partial_order: bool,
-) -> TheoremReport:
+def hypotheses_of(
+    theorem: str, system: System, c0: Configuration, without: frozenset[str], bounds: Bounds
+) -> tuple[list[str], list[Monitor], list[tuple[str, bool]]]:
+    """Theorems 3.2–3.4 and their repairs: the hypotheses on executions kept (names and
+    monitors), and those on c0 with whether c0 meets each (what ``explore`` and ``bmc``
+    check alike)."""
     readings = system.readings
-    c0 = ts.initial()
     single = SingleActor.under(readings)
     on_executions: dict[str, Monitor] = {
         "single-actor": single,
@@ -305,6 +300,21 @@ def _theorem_3_2_to_3_4(
         ),
     ]
     initial = [(text, ok) for h, text, ok in on_c0 if h in HYPOTHESES[theorem] and h not in without]
+    return kept, monitors, initial
+
+
+def _theorem_3_2_to_3_4(
+    theorem: str,
+    system: System,
+    ts,
+    bounds: Bounds,
+    order: str,
+    progress,
+    without: frozenset[str],
+    partial_order: bool,
+) -> TheoremReport:
+    c0 = ts.initial()
+    kept, monitors, initial = hypotheses_of(theorem, system, c0, without, bounds)
     # every violation is wanted, not only the first: exploration goes on past it
     obligations = [CurrentObservations()] if theorem in OBLIGATIONS else []  # 3.1r has its own
     space = explore(

@@ -1,0 +1,180 @@
+"""Theorems 3.2–3.4 and their repairs within K steps (``bigactor bmc --theorem``).
+
+A theorem's hypotheses on c0 choose the initial configurations it speaks of (each member
+of a family is judged alone).  Its hypotheses on executions — FCFS, feedback, atomic
+read-write, partitioning, a single bigActor, a total host language — are explore's
+monitors (checker/engine/monitors.py), run on the executions z3 proposes, not encoded:
+z3 is asked for an execution of at most K steps to a configuration that breaks the
+conclusion (an unsafe one, Def 3.10; for 3.3r and 3.4r, messages left to bigActors that
+have ended excused), its steps are taken again by the rules — every way they can be
+where η's order tells them apart, which the monitors read — and if no way keeps every
+hypothesis, the shortest prefix none keeps is cut from z3's problem and z3 is asked
+again.  The answer is the shortest execution within the hypotheses that breaks the
+conclusion, as ``explore --theorem T --max-depth K`` finds it (tests/test_bmc.py), or
+none within K.  The proof obligations (``current-observations``) are explore's.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass, field
+
+from checker.bmc.encoding import Encoding
+from checker.bmc.ground import OutsideFragment, ground
+from checker.bmc.search import EncodingDisagrees, solve
+from checker.engine.budget import STOPPING, Stop, stop_of
+from checker.engine.explore import Bounds
+from checker.engine.monitors import Monitor
+from checker.engine.theorems import HYPOTHESES, LETTERS_LEFT, STRICT, hypotheses_of
+from semantics.bigactors.configuration import Configuration
+from semantics.bigactors.executions import explain, successors
+from semantics.bigactors.system import System
+from semantics.transitions import Path
+
+THEOREMS = ("3.2", "3.3", "3.4", "3.2r", "3.3r", "3.4r")
+"""The theorems bmc decides: those whose conclusion is a configuration's safety.  3.1 and
+3.1r speak of areas over the whole state space, and Ch. 5's of logical space: explore's."""
+
+
+@dataclass
+class TheoremFinding:
+    theorem: str
+    verdict: str
+    """``violated``, ``none`` (within K), ``vacuous`` (no c0 meets the hypotheses on
+    c0, or none of their steps keeps those on executions) or ``unknown`` (a bound)."""
+    reason: str
+    hypotheses: list[str]
+    initial: list[tuple[str, int, int]]
+    """Each hypothesis on c0: how many initial configurations meet it, of how many."""
+    counterexample: Path | None = None
+    state: Configuration | None = None
+    details: list[str] = field(default_factory=list)
+    cut: int = 0
+    """How many executions z3 proposed that a hypothesis rules out."""
+    elapsed: float = 0.0
+    stop: Stop | None = None
+
+
+def bmc_theorem(system: System, theorem: str, depth: int, without: frozenset[str] = frozenset()) -> TheoremFinding:
+    import z3
+
+    if theorem not in THEOREMS:
+        raise OutsideFragment(
+            f"bmc decides Theorems {', '.join(THEOREMS)}, whose conclusion is a configuration's safety; Theorem "
+            f"{theorem} is explore's (bigactor explore SPEC --theorem {theorem})"
+        )
+    unknown = sorted(without - set(HYPOTHESES[theorem]))
+    if unknown:
+        raise OutsideFragment(f"Theorem {theorem} has no hypothesis {', '.join(unknown)}")
+    started = time.monotonic()
+    starts = list(system.initial_configurations())
+    judged = [(c, hypotheses_of(theorem, system, c, without, Bounds())) for c in starts]
+    kept, monitors, _ = judged[0][1]
+    names = [STRICT.get(h, m.name) for h, m in zip(kept, monitors, strict=True)]
+    texts = [text for text, _ in judged[0][1][2]]
+    initial = [
+        (text, sum(1 for _, (_, _, on_c0) in judged if on_c0[k][1]), len(starts)) for k, text in enumerate(texts)
+    ]
+    members = [c for c, (_, _, on_c0) in judged if all(ok for _, ok in on_c0)]
+    finding = TheoremFinding(
+        theorem, "none", f"no execution within the hypotheses breaks it within {depth} steps", names, initial
+    )
+    if not members:
+        finding.verdict, finding.reason = "vacuous", "no initial configuration meets the hypotheses on c0"
+        return finding
+    if not any(_kept_steps(system, monitors, c) for c in members) and any(successors(system, c) for c in members):
+        finding.verdict, finding.reason = "vacuous", "every step from c0 leaves the hypotheses"
+        return finding
+    letters = theorem in LETTERS_LEFT
+    reached = -1
+    try:
+        g = ground(system, members, depth)
+        encoding = Encoding(g)
+        solver = z3.SolverFor("QF_LIA")
+        solver.add(encoding.domains(0), encoding.initial())
+        for i in range(depth):
+            bad = encoding.stuck(i, letters)
+            while not z3.is_false(z3.simplify(bad)):
+                solver.push()
+                solver.add(bad)
+                answer = solve(solver)
+                model = solver.model() if answer == z3.sat else None
+                solver.pop()
+                if model is None:
+                    break
+                outcome = _realize(system, encoding, monitors, model, i, members, letters)
+                if isinstance(outcome, int):  # no way of the first `outcome` steps keeps the hypotheses
+                    solver.add(z3.Not(_prefix(encoding, model, outcome)))
+                    finding.cut += 1
+                    continue
+                path, c = outcome
+                finding.verdict = "violated"
+                finding.reason = "no rule applies and the configuration is not terminal (Def 3.10)"
+                finding.counterexample, finding.state = path, c
+                finding.details = [str(r) for r in explain(system, c)]
+                finding.elapsed = time.monotonic() - started
+                return finding
+            reached = i
+            solver.add(encoding.step(i))
+    except STOPPING as e:
+        finding.stop = stop_of(e)
+        finding.verdict = "unknown"
+        within = f"none within {reached + 1} steps" if reached >= 0 else "not decided"
+        finding.reason = f"{within}: stopped at {finding.stop}"
+    finding.elapsed = time.monotonic() - started
+    return finding
+
+
+def _kept_steps(system: System, monitors: Sequence[Monitor], c0: Configuration) -> bool:
+    states = [m.start(system, c0) for m in monitors]
+    return any(
+        all(m.step(system, s, c0, t).ok for m, s in zip(monitors, states, strict=True)) for t in successors(system, c0)
+    )
+
+
+def _prefix(encoding: Encoding, model, steps: int):
+    """The model's initial state and its first ``steps`` choices: an execution prefix."""
+    import z3
+
+    s0 = encoding.state(0)
+    start = [s0[k] == model.eval(s0[k], model_completion=True) for k in (*encoding.valued, *encoding.counted)]
+    chosen = [encoding.choices[j] == encoding.chosen(model, j) for j in range(steps)]
+    return z3.And(start + chosen)
+
+
+def _realize(system: System, encoding: Encoding, monitors: Sequence[Monitor], model, last: int, members, letters):
+    """The model's execution taken by the rules, every way that keeps every hypothesis:
+    (a path, its last configuration) when one does to the end and that configuration
+    breaks the conclusion, else how many steps no way gets past (the prefix to cut)."""
+    values, counts = encoding.decoded(model, 0)
+    c0 = next((c for c in members if encoding.agrees(c, values, counts)), None)
+    if c0 is None:
+        raise EncodingDisagrees("z3's state 0 is no initial configuration the theorem speaks of")
+    ways: dict[tuple, tuple[Configuration, tuple[Hashable, ...], Path]] = {
+        (c0, tuple(m.start(system, c0) for m in monitors)): (c0, tuple(m.start(system, c0) for m in monitors), Path(c0))
+    }
+    for j in range(1, last + 1):
+        values, counts = encoding.decoded(model, j)
+        after: dict[tuple, tuple[Configuration, tuple[Hashable, ...], Path]] = {}
+        matched = False
+        for c, states, path in ways.values():
+            for t in successors(system, c):
+                if not encoding.agrees(t.target, values, counts):
+                    continue
+                matched = True
+                steps = [m.step(system, s, c, t) for m, s in zip(monitors, states, strict=True)]
+                if all(step.ok for step in steps):
+                    kept = tuple(step.state for step in steps)
+                    after.setdefault((t.target, kept), (t.target, kept, path.then(t)))
+        if not matched:
+            raise EncodingDisagrees(f"step {j} of z3's execution is no step of the rules")
+        if not after:
+            return j
+        ways = after
+    c, _, path = next(iter(ways.values()))
+    alive = {a for a, _ in c.actors}
+    ended_letters = c.replace(messages=[m for m in c.messages if m.to in alive]) if letters else c
+    if ended_letters.is_terminal() or successors(system, c):
+        raise EncodingDisagrees(f"z3's unsafe configuration after {last} steps is not unsafe")
+    return path, c
