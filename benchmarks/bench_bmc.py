@@ -3,8 +3,10 @@
 ``--cross-check N``: the systems of ``specs/generated.py`` with seeds 0 … N−1 (no
 ``new``: bmc's fragment) and every spec of the repository inside the fragment, at every
 depth 1 … K: bmc's verdict on each property and the length of its counterexample
-against ``explore --max-depth K --reduce eta``'s.  Prints the counts, and every
-disagreement (there must be none).
+against ``explore --max-depth K --reduce eta``'s; then (and with ``--theorems N`` alone)
+each theorem bmc decides on the generated systems at ``--theorem-depth`` (6), against
+``explore --theorem``.  Prints the counts,
+and every disagreement (there must be none).
 
 ``--families``: tests/specs/token_family.bas with its family of 0 … n tokens, each loose
 in the room or in bag1 (Σ 2^k members), for growing n: the time bmc takes to check the
@@ -13,6 +15,7 @@ one search) and against one explore per member — all at the same depth, with t
 verdict (asserted).
 
     python benchmarks/bench_bmc.py --cross-check 200 --depth 8
+    python benchmarks/bench_bmc.py --theorems 300 --theorem-depth 10
     python benchmarks/bench_bmc.py --families 1,3,5,7 --depth 16
 """
 
@@ -28,8 +31,10 @@ sys.path.insert(0, str(ROOT))
 
 from checker.bmc.ground import OutsideFragment, check_fragment  # noqa: E402
 from checker.bmc.search import bmc  # noqa: E402
+from checker.bmc.theorem import THEOREMS, bmc_theorem  # noqa: E402
 from checker.engine.checking import explore_system, property_names  # noqa: E402
 from checker.engine.explore import Bounds  # noqa: E402
+from checker.engine.theorems import check_theorem  # noqa: E402
 from semantics.bigactors.system import System  # noqa: E402
 from specs.generated import Scope, Seeded, system  # noqa: E402
 from specs.language import load_spec, read_spec  # noqa: E402
@@ -88,6 +93,38 @@ def cross_check(count: int, depth: int) -> None:
         )
 
 
+def theorem_cross_check(count: int, depth: int) -> None:
+    """``bmc --theorem T`` against ``explore --theorem T`` on the generated systems."""
+    pairs = agreements = violated = cut = 0
+    took_bmc = took_explore = 0.0
+    for seed in range(count):
+        s = read_spec(system(Seeded(seed), Scope(actors=(1, 3), new=False)), f"seed{seed}")
+        for theorem in THEOREMS:
+            t0 = time.perf_counter()
+            mine = bmc_theorem(s, theorem, depth)
+            t1 = time.perf_counter()
+            theirs = check_theorem(theorem, s, bounds=Bounds(max_depth=depth), reduce=("eta",))
+            took_bmc += t1 - t0
+            took_explore += time.perf_counter() - t1
+            length = len(theirs.conclusion.counterexample or ()) if theirs.verdict == "violated" else None
+            pairs += 1
+            cut += mine.cut
+            if (mine.verdict == "violated", len(mine.counterexample or ()) or None, mine.verdict == "vacuous") == (
+                theirs.verdict == "violated",
+                length,
+                theirs.verdict == "vacuous",
+            ):
+                agreements += 1
+                violated += mine.verdict == "violated"
+            else:
+                print(f"DISAGREE seed {seed} {theorem}: bmc {mine.verdict}, explore {theirs.verdict} {length}")
+    print(
+        f"theorems: {count} systems × {len(THEOREMS)} theorems at depth {depth}: {pairs} pairs, {agreements} agree "
+        f"({violated} violated), {cut} executions cut by a hypothesis, bmc {took_bmc:.1f} s, explore {took_explore:.1f} s",
+        flush=True,
+    )
+
+
 def families(sizes: list[int], depth: int) -> None:
     text = FAMILY.read_text(encoding="utf-8")
     print("| tokens | members | verdict | bmc | explore, the family at once | explore, member by member |")
@@ -119,10 +156,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--cross-check", type=int, metavar="N", help="generated systems, seeds 0 … N−1")
     parser.add_argument("--families", metavar="n,…", help="family sizes: 0 … n tokens")
+    parser.add_argument("--theorems", type=int, metavar="N", help="the theorems only, on seeds 0 … N−1")
     parser.add_argument("--depth", type=int, default=8)
+    parser.add_argument("--theorem-depth", type=int, default=6)
     args = parser.parse_args()
     if args.cross_check:
         cross_check(args.cross_check, args.depth)
+    if args.cross_check or args.theorems:
+        theorem_cross_check(args.theorems or args.cross_check, args.theorem_depth)
     if args.families:
         families([int(n) for n in args.families.split(",")], args.depth)
 

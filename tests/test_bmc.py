@@ -256,6 +256,13 @@ def test_explore_explores_every_member_and_names_the_one_it_starts_from():
     assert space_all.states > 10 * space_one.states
 
 
+def test_a_theorem_over_a_family_is_bmcs(tmp_path):
+    status, _, err = run("explore", str(FAMILY), "--theorem", "3.2")
+    assert status == 2 and "bigactor bmc --theorem 3.2 judges each member" in err
+    status, out, _ = run("bmc", str(FAMILY), "--theorem", "3.2", "--depth", "4")
+    assert status == 0 and "η = μ = ∅ at c0: yes" in out and "none within 4 steps" in out
+
+
 @pytest.mark.parametrize(
     "line, words",
     [

@@ -299,7 +299,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--theorem",
         choices=THEOREMS,
-        help=f"Theorem {', '.join(BMC_THEOREMS)} (the others are explore's): its hypotheses on c0 choose the initial configurations, those on "
+        metavar="T",
+        help=f"Theorem {', '.join(BMC_THEOREMS)} (the others are explore's; vacuous: exit 3): its hypotheses on c0 choose the initial configurations, those on "
         "executions (explore's monitors) are checked on each execution z3 proposes, and the shortest within them "
         "to an unsafe configuration is the answer",
     )

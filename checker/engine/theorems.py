@@ -167,6 +167,11 @@ def check_theorem(
     if unknown:
         known = ", ".join(HYPOTHESES[theorem]) or "none"
         raise ValueError(f"Theorem {theorem} has no hypothesis {', '.join(unknown)} (its hypotheses: {known})")
+    if system.families and start is None:
+        raise ValueError(
+            f"{system.source} has a family of initial configurations, and a theorem's hypotheses on c0 speak of "
+            f"one: bigactor bmc --theorem {theorem} judges each member, or give the spec one initial bigraph"
+        )
     ts = BigActorSystem(system, start, eta_as_multiset="eta" in reduce)
     if theorem == "3.1":
         report = _theorem_3_1(system, ts, bounds, order, progress, without)
