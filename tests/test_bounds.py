@@ -56,7 +56,7 @@ def test_a_timeout_holds_inside_one_matching(slow):
 
 def test_explore_stops_inside_the_expansion_of_its_first_state(slow):
     status, out, _, took = run("explore", slow, "--timeout", "0.5")
-    assert status == 3 and "stopped at --timeout" in out and "1 states, 0 transitions" in out
+    assert status == 3 and "stopped at --timeout" in out and "1 state, 0 transitions" in out
     assert took < 5
 
 

@@ -217,5 +217,51 @@ def test_run_writes_its_whole_trace_even_when_the_reader_of_its_output_leaves(tm
         f"--trace-out {trace} | head -1"
     )
     done = subprocess.run(command, shell=True, capture_output=True, text=True, timeout=120)
-    assert done.stdout == "1. ⟨req : a2, observe(HOST)⟩\n" and done.stderr == ""
+    assert done.stdout == "1. ⟨req : a2, observe(HOST)⟩\n"
+    assert done.stderr == f"wrote {trace} (the execution as a trace, 300 steps)\n"  # and nothing else
     assert len(trace.read_text().splitlines()) == 301  # the header and 300 events
+
+
+# ---- conventions (issue 18) ---------------------------------------------------------------
+
+
+def test_the_version_and_every_exit_status_are_in_the_top_level_help(capsys):
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == "bigactor 0.1.0"
+    assert main(["--help"]) == 0
+    words = " ".join(capsys.readouterr().out.split())
+    assert all(f"{code} " in words for code in ("0", "1", "2", "3", "70", "130"))
+
+
+def test_every_argument_of_every_command_has_help():
+    from checker.cli.main import _commands, _parser
+
+    bare = [
+        f"{name} {action.metavar or action.dest}"
+        for name, command in _commands(_parser()).choices.items()
+        for action in command._actions
+        if not action.help and action.dest != "help"
+    ]
+    assert bare == []
+
+
+def test_a_misspelt_option_is_told_with_the_commands_usage(capsys):
+    assert main(["explore", "paper_examples/ex3_10_grabber.bas", "--chek", "progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("usage: bigactor explore")
+    assert "unrecognized arguments: --chek progress (did you mean --check?)" in err
+
+
+def test_the_files_explore_and_run_write_are_said(tmp_path):
+    files = [tmp_path / "g.dot", tmp_path / "t.jsonl", tmp_path / "p.html"]
+    status, _, err = run(
+        "explore", "paper_examples/ex3_10_grabber.bas", "--dot", str(files[0]), "--trace-out", str(files[1]),
+        "--html", str(files[2]),
+    )  # fmt: skip
+    assert status == 1 and all(f.exists() for f in files)
+    assert f"wrote {files[0]} (the state graph, 6 states)" in err
+    assert f"wrote {files[1]} (the counterexample to progress as a trace, 4 steps)" in err
+    assert f"wrote {files[2]} (the counterexample to progress as a page)" in err
+    trace = tmp_path / "run.jsonl"
+    status, _, err = run("run", "paper_examples/ex3_10_grabber.bas", "--trace-out", str(trace))
+    assert trace.exists() and f"wrote {trace} (the execution as a trace" in err

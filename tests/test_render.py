@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 
@@ -127,7 +128,8 @@ def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexampl
         main(["explore", "paper_examples/ex3_11_grabbers.bas", "--dot", str(graph)], stdout=io.StringIO(), stderr=err)
         == 1
     )
-    assert err.getvalue() == "" and "color=red, penwidth=2" in graph.read_text()
+    assert err.getvalue().startswith(f"wrote {graph} (the state graph, ") and "drawn:" not in err.getvalue()
+    assert "color=red, penwidth=2" in graph.read_text()
     picture = tmp_path / "states.svg"
     assert main(["render", str(graph), "-o", str(picture)], stdout=io.StringIO()) == 0
     ET.fromstring(picture.read_text())
@@ -142,3 +144,25 @@ def test_a_state_graph_renders_and_a_large_one_is_drawn_around_its_counterexampl
         and f"drawn: the counterexample's path and its neighbours, {drawn} states)" in err.getvalue()
     )
     assert f"// {drawn} of " in text and text.count("color=red, penwidth=2") == 9  # the counterexample's 9 steps
+
+
+def test_the_output_says_what_it_is(tmp_path, monkeypatch):
+    """--format dot writes a .dot file by default; -o - writes to the standard output and
+    makes no file; a suffix render does not write is refused, and so is one against --format."""
+    monkeypatch.chdir(tmp_path)
+    city = str(Path(__file__).resolve().parent.parent / "paper_examples" / "fig2_3_city.bgm")
+    out = io.StringIO()
+    assert main(["render", city, "--format", "dot"], stdout=out) == 0
+    assert out.getvalue() == "wrote fig2_3_city.dot (DOT)\n"
+    assert (tmp_path / "fig2_3_city.dot").read_text().startswith("digraph")
+    out = io.StringIO()
+    assert main(["render", city, "-o", "-"], stdout=out) == 0
+    assert out.getvalue().startswith("<?xml") and not (tmp_path / "-").exists()
+    for argv, words in (
+        (["-o", "f.png"], "f.png: render writes SVG (.svg) or DOT (.dot), not .png"),
+        (["-o", "x.svg", "--format", "dot"], "x.svg: --format dot writes a .dot file"),
+    ):
+        err = io.StringIO()
+        assert main(["render", city, *argv], stdout=io.StringIO(), stderr=err) == 2
+        assert words in err.getvalue()
+    assert not (tmp_path / "f.png").exists()

@@ -27,6 +27,7 @@ from argparse import Namespace
 from typing import TYPE_CHECKING
 
 from checker.loading import UserError, load_system
+from semantics.words import plural
 
 if TYPE_CHECKING:  # the modules bmc runs on are imported when it runs: `bigactor --help` starts fast
     from checker.bmc.search import BmcReport
@@ -151,7 +152,7 @@ def _print(args: Namespace, system: System, report: BmcReport) -> None:
     print(_size(report), file=out)
     starts = 0 if report.ground is None else len(report.ground.initial)
     print(
-        f"  executions of at most {report.depth} steps from {starts} initial configuration{'s' if starts != 1 else ''} "
+        f"  executions of at most {report.depth} steps from {plural(starts, 'initial configuration')} "
         f"(stuck ones looked for within {report.depth - 1}, as explore --max-depth {report.depth} expands them)",
         file=out,
     )

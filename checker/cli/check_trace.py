@@ -30,6 +30,7 @@ from checker.reports.trace_verdicts import step_line, verdict_lines
 from checker.traces.check import DerivationStep, TraceVerdict, check_trace
 from checker.traces.reading import first_line, looks_like_state_log, open_trace
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
+from semantics.words import plural
 
 EXIT_FOR = {"accepted": 0, "rejected": 1, "unknown": 3}
 
@@ -146,7 +147,7 @@ def _state_log(args: Namespace) -> int:
             file=out,
         )
     elif verdict.verdict == "accepted":
-        print(f"accepted against {model.source}: {verdict.states} states, each step one reaction", file=out)
+        print(f"accepted against {model.source}: {plural(verdict.states, 'state')}, each step one reaction", file=out)
         for line, rule in verdict.derivation:
             print(f"  line {line}: {rule}", file=out)
     else:

@@ -44,6 +44,7 @@ from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.system import System
 from semantics.bigraphs.bgm import Model
 from semantics.logical_space.system import SpatialSystem
+from semantics.words import plural
 
 EXIT_FOR = {"holds": 0, "violated": 1, "unknown": 3, "vacuous": 3}
 
@@ -257,7 +258,7 @@ def _theorem_violations(args: Namespace, report, system) -> None:
     )
     for i, v in enumerate(found[:SHOWN_VIOLATIONS], 1):
         steps = v.counterexample
-        print(f"  violation {i} ({len(steps)} step{'' if len(steps) == 1 else 's'}):", file=out)
+        print(f"  violation {i} ({plural(len(steps), 'step')}):", file=out)
         for k, (t, states) in enumerate(zip(steps, report.trail(system, steps), strict=False), 1):
             print(f"    {k}. {label_text(t.label, args.ascii)}", file=out)
             if states:
@@ -285,12 +286,15 @@ def _write_outputs(args: Namespace, space: StateSpace, found: list[Verdict], sys
             raise UserError(f"{option} is for BigActor specs; a BGM model's counterexample is printed instead")
         elif option == "--trace-out":
             write_trace(path, trace_text(system, args.file, violated[0].counterexample))
+            steps = plural(len(violated[0].counterexample), "step")
+            print(f"wrote {path} (the counterexample to {violated[0].name} as a trace, {steps})", file=args.stderr)
         else:
             from checker.pictures.trace_page import trace_page
 
             v = violated[0]
             note = f"The {counterexample_words(space, v, args.dfs)} to {v.name}: {v.reason}."
             write_text(path, trace_page(f"{system.name}: {v.name} violated", v.counterexample, note))
+            print(f"wrote {path} (the counterexample to {v.name} as a page)", file=args.stderr)
 
 
 DRAWN_STATES = 400
@@ -340,6 +344,8 @@ def _write_dot(path: str, space: StateSpace, found: list[Verdict], stderr) -> No
         lines.append(f"  s{src} -> s{dst} [label={json.dumps(label, ensure_ascii=False)}{extra}];")
     lines.append("}")
     write_text(path, "\n".join(lines) + "\n", "the graph")
+    drawn = space.states if kept is None else len(kept)
+    print(f"wrote {path} (the state graph, {plural(drawn, 'state')})", file=stderr)
 
 
 def _progress(args: Namespace):

@@ -59,8 +59,10 @@ def _parser() -> argparse.ArgumentParser:
         prog="bigactor",
         description="BigActors over bigraphs: the reference semantics of Pereira's thesis.",
         epilog="Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 3 a bound reached "
-        "before an answer (or Ctrl-C).",
+        "before an answer (or Ctrl-C), 70 an internal error (a bug: BIGACTOR_DEBUG=1 shows its traceback), "
+        "130 interrupted while nothing was being computed.",
     )
+    top.add_argument("--version", action="version", version=f"bigactor {_version()}")
     top.add_argument(
         "--max-input",
         type=_positive,
@@ -121,7 +123,7 @@ def _parser() -> argparse.ArgumentParser:
         "them normalised: siblings sorted, nodes as id:Control.  A model reads with the "
         "concrete reading (id_Control is an id and a control), a state log with BigMC's.",
     )
-    p.add_argument("files", nargs="+", metavar="FILE")
+    p.add_argument("files", nargs="+", metavar="FILE", help="BGM model files, or state logs")
     reading(p)
     p.add_argument("--state-log", action="store_true", help="read every FILE as a state log")
     p.add_argument("--concrete", action="store_true", help="read state logs with the concrete reading")
@@ -133,8 +135,8 @@ def _parser() -> argparse.ArgumentParser:
         description="Print [[QUERY]] at NODE in FILE's model term (thesis §2.2), with its interface. "
         "QUERY is HOST, PARENT(q), CHILDREN(q), LINKED_TO(q) or HOSTED_AT(q).",
     )
-    p.add_argument("file", metavar="FILE")
-    p.add_argument("query", metavar="QUERY")
+    p.add_argument("file", metavar="FILE", help="a BGM model file (its model term is the bigraph)")
+    p.add_argument("query", metavar="QUERY", help="the query, e.g. 'CHILDREN(PARENT(HOST))'")
     p.add_argument("--host", required=True, metavar="NODE", help="the node the query is relative to")
     p.add_argument(
         "--actor",
@@ -153,7 +155,7 @@ def _parser() -> argparse.ArgumentParser:
         description="List every occurrence (decomposition B = C∘(R⊗id)∘d) of each rule of FILE in "
         "its model term, numbered from 1; with --apply K, print the result of the K-th.",
     )
-    p.add_argument("file", metavar="FILE")
+    p.add_argument("file", metavar="FILE", help="a BGM model file (its rules, applied to its model term)")
     p.add_argument(
         "--rule",
         metavar="RULE",
@@ -172,7 +174,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Print the initial configuration ⟨α | host | μ | η | B⟩ of a .bas spec: the "
         "bigActors with their next command and environment, μ, η in request order, the bigraph.",
     )
-    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     p.add_argument("--ascii", action="store_true", help="ASCII only (<, >, <=)")
     readings(p)
     p.set_defaults(run=show_command)
@@ -185,7 +187,7 @@ def _parser() -> argparse.ArgumentParser:
         "the final configuration.  Exit 0: terminal; 1: stuck (not terminal, no rule applies: the "
         "waiting premises are printed); 3: --max-steps, --timeout or --max-memory reached, or Ctrl-C (the steps so far are printed and written).",
     )
-    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     p.add_argument("--seed", type=int, default=0, help="the scheduler's seed (default 0)")
     p.add_argument("--schedule", choices=SCHEDULES, default="any", help="scheduling discipline (default any)")
     p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
@@ -203,7 +205,7 @@ def _parser() -> argparse.ArgumentParser:
         "is reported with a shortest execution to it.  Exit 0: every checked property holds over the "
         "whole space; 1: a violation; 2: bad input; 3: a bound was reached (or Ctrl-C) before a verdict.",
     )
-    p.add_argument("file", metavar="SPEC|FILE.bgm")
+    p.add_argument("file", metavar="SPEC|FILE.bgm", help="a BigActor spec (.bas), or a BGM model")
     p.add_argument(
         "--schedule",
         choices=SCHEDULES,
@@ -293,7 +295,7 @@ def _parser() -> argparse.ArgumentParser:
         "construct outside bmc's fragment (new, the semantics of Fig 3.6 and Ch. 5); 3: a bound (or "
         "Ctrl-C) before depth K.",
     )
-    p.add_argument("file", metavar="SPEC")
+    p.add_argument("file", metavar="SPEC", help="a BigActor spec (.bas)")
     p.add_argument("--depth", type=_positive, required=True, metavar="K", help="the steps to look within")
     p.add_argument("--check", metavar="P,…", help=BMC_HELP)
     p.add_argument(
@@ -324,7 +326,7 @@ def _parser() -> argparse.ArgumentParser:
         "(Def 3.5) and reachable area (Def 3.6), its area of observation (Def 3.7) and reachable area "
         "(Def 3.8), and Theorem 3.1's condition for every pair.",
     )
-    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     bounded(p)
     readings(p)
     p.set_defaults(run=areas_command)
@@ -338,8 +340,8 @@ def _parser() -> argparse.ArgumentParser:
         "wrote them) is checked against a BGM model instead: SPEC is then the model, or a directory whose "
         "models are the candidates.  Exit 0 accepted, 1 rejected, 2 input error, 3 unknown: --timeout, --max-memory or Ctrl-C came first (the events explained so far are said).",
     )
-    p.add_argument("spec", metavar="SPEC")
-    p.add_argument("trace", metavar="TRACE")
+    p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
+    p.add_argument("trace", metavar="TRACE", help="a trace (docs/TRACE_FORMAT.md), a state log, or a directory of them")
     p.add_argument(
         "--format", choices=["auto", "jsonl", "state-log"], default="auto", help="the trace's format (default: auto)"
     )
@@ -379,7 +381,7 @@ def _parser() -> argparse.ArgumentParser:
         "it reads one command per line and prints the session's transcript.  Exit 0: every command was "
         "carried out; 2: one was not (its error is printed, the session goes on).",
     )
-    p.add_argument("spec", metavar="SPEC")
+    p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
     bounded(p)  # each check and run of the session
     readings(p)
@@ -393,23 +395,55 @@ def _parser() -> argparse.ArgumentParser:
         "ports as dots, links as lines (outer names on top), each bigActor as a badge on its host and μ, η "
         "beside.  Laid out by Graphviz's dot, or graphviz-pure (installed with this project).",
     )
-    p.add_argument("file", metavar="FILE|SPEC")
+    p.add_argument("file", metavar="FILE|SPEC", help="a BGM model file, or a BigActor spec (.bas)")
     p.add_argument(
         "-o",
         "--output",
         metavar="OUT",
-        help="where to write (default: FILE's name with .svg, or the trace's with .html, here)",
+        help="where to write: a .svg or .dot file, or - for the standard output (default: FILE's name with "
+        ".svg or .dot, or the trace's with .html, here)",
     )
     p.add_argument(
         "--trace",
         metavar="TRACE",
         help="draw a trace of SPEC (JSON Lines: a run, a counterexample, a saved REPL path) as an HTML page that steps through it",
     )
-    p.add_argument("--format", choices=["svg", "dot"], default="svg", help="svg (default) or the DOT text")
+    p.add_argument(
+        "--format",
+        choices=["svg", "dot"],
+        help="svg, or the DOT text (default: from OUT's suffix, else svg)",
+    )
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     readings(p)
     p.set_defaults(run=render_command)
     return top
+
+
+def _commands(parser: argparse.ArgumentParser) -> argparse._SubParsersAction:
+    """The parser's subcommands (argparse keeps them among its actions)."""
+    return next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+
+
+def _did_you_mean(parser: argparse.ArgumentParser, extra: list[str]) -> str:
+    """`` (did you mean --check?)`` for a misspelt option, or nothing."""
+    import difflib
+
+    options = [o for a in parser._actions for o in a.option_strings]
+    for word in extra:
+        if word.startswith("--"):
+            close = difflib.get_close_matches(word.split("=")[0], options, n=1)
+            if close:
+                return f" (did you mean {close[0]}?)"
+    return ""
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("bigactor-semantics")
+    except PackageNotFoundError:  # run from a checkout that was never installed
+        return "unknown (not installed)"
 
 
 def _positive(text: str) -> int:
@@ -505,7 +539,10 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     stdin = stdin or sys.stdin
     parser = _parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:  # said with the command's usage, not the top level's
+            command = _commands(parser).choices[args.command]
+            command.error(f"unrecognized arguments: {' '.join(extra)}{_did_you_mean(command, extra)}")
     except SystemExit as e:  # argparse has printed the usage error or the help
         return int(e.code or 0)
     args.stdout, args.stderr, args.stdin = Printable(stdout), Printable(stderr), stdin

@@ -30,6 +30,7 @@ from semantics.bigactors.executions import BigActorSystem, explain
 from semantics.bigactors.system import System
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import Transition
+from semantics.words import plural
 
 
 def show_command(args: Namespace) -> int:
@@ -77,6 +78,7 @@ def run_command(args: Namespace) -> int:
     # the steps taken are an execution either way
     if args.trace_out:
         write_trace(args.trace_out, trace_text(system, args.spec, run.path))
+        print(f"wrote {args.trace_out} (the execution as a trace, {plural(len(run.path), 'step')})", file=args.stderr)
     c, steps = run.path.last, len(run.path)
     print("", file=args.stdout)
     print(f"readings: {readings_text(dict(system.readings.all()))}", file=args.stdout)

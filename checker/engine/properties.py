@@ -58,6 +58,7 @@ from semantics.bigactors.system import System
 from semantics.bigraphs.queries import Part, Query, QueryUndefined, interpret, read_parts
 from semantics.readings import Readings
 from semantics.transitions import Path, RuleName
+from semantics.words import plural
 
 BIGACTOR_PROPERTIES = (
     "progress",
@@ -314,7 +315,7 @@ def verdicts_without_violation(space: StateSpace, name: str) -> Verdict:
     """The verdict on a property nothing explored violates: it holds if the space is complete."""
     if space.complete:
         return Verdict(name, "holds")
-    return Verdict(name, "unknown", f"not violated in the {space.states} states explored ({space.stop})")
+    return Verdict(name, "unknown", f"not violated in the {plural(space.states, 'state')} explored ({space.stop})")
 
 
 def _terminates(space: StateSpace) -> Verdict:
@@ -348,11 +349,13 @@ def _terminates(space: StateSpace) -> Verdict:
         return Verdict(
             "terminates",
             "unknown",
-            f"no terminal configuration among the {space.states} states explored ({space.stop})",
+            f"no terminal configuration among the {plural(space.states, 'state')} explored ({space.stop})",
         )
     if not space.complete:
         return Verdict(
-            "terminates", "unknown", f"no cycle or stuck state in the {space.states} states explored ({space.stop})"
+            "terminates",
+            "unknown",
+            f"no cycle or stuck state in the {plural(space.states, 'state')} explored ({space.stop})",
         )
     return Verdict(
         "terminates", "holds", f"every maximal execution ends terminal ({len(space.terminal)} terminal configurations)"

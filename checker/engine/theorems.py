@@ -68,6 +68,7 @@ from semantics.bigactors.executions import BigActorSystem, is_safe
 from semantics.bigactors.system import System
 from semantics.logical_space.system import SpatialSystem
 from semantics.transitions import RuleName, StateProperty
+from semantics.words import plural
 
 REPAIRED: dict[str, str] = {"3.1r": "3.1", "3.2r": "3.2", "3.3r": "3.3", "3.4r": "3.4"}
 """The repaired statements (docs/ERRATA.md), each of the theorem it repairs.  3.2r–3.4r:
@@ -397,7 +398,9 @@ def _theorem_5_3(ts, bounds: Bounds, order: str, progress) -> TheoremReport:
         conclusion = Verdict("trajectory", "violated", f"no execution actuates {', '.join(missing)}")
     elif missing:
         conclusion = Verdict(
-            "trajectory", "unknown", f"none found for {', '.join(missing)} in {space.states} states ({space.stop})"
+            "trajectory",
+            "unknown",
+            f"none found for {', '.join(missing)} in {plural(space.states, 'state')} ({space.stop})",
         )
     else:
         conclusion = Verdict("trajectory", "holds")

@@ -77,19 +77,38 @@ def render_command(args: Namespace) -> int:
         if model.agent is None:
             raise UserError(f"{path}: the model has no model term to draw")
         dot = bigraph_dot(model.agent, Path(path).stem)
-    out = args.output or str(Path(path).with_suffix(".svg").name)
-    if args.format == "dot" or out.endswith(".dot"):
-        write_text(out, dot)
-        print(f"wrote {out} (DOT)", file=args.stdout)
-        return 0
+    fmt = args.format or ("dot" if (args.output or "").endswith(".dot") else "svg")
+    out = args.output or str(Path(path).with_suffix(f".{fmt}").name)
+    if out != "-":
+        suffix = Path(out).suffix
+        if suffix not in (".svg", ".dot"):
+            raise UserError(
+                f"{out}: render writes SVG (.svg) or DOT (.dot), not {suffix or 'a file without a suffix'} "
+                "(-o - writes to standard output)"
+            )
+        if suffix != f".{fmt}":
+            raise UserError(f"{out}: --format {fmt} writes a .{fmt} file")
+    if fmt == "dot":
+        return _written(args, out, dot, "DOT")
     try:
         text = svg(dot)
     except NoLayout as e:
-        fallback = str(Path(out).with_suffix(".dot"))
-        write_text(fallback, dot)
+        fallback = "the standard output" if out == "-" else str(Path(out).with_suffix(".dot"))
+        if out == "-":
+            print(dot, file=args.stdout)
+        else:
+            write_text(fallback, dot)
         raise UserError(f"{e}; the DOT text is in {fallback}") from None
-    write_text(out, text)
-    print(f"wrote {out}", file=args.stdout)
+    return _written(args, out, text, "")
+
+
+def _written(args: Namespace, out: str, text: str, what: str) -> int:
+    """Write ``text`` to ``out`` (``-``: the standard output), and say where."""
+    if out == "-":
+        args.stdout.write(text if text.endswith("\n") else text + "\n")
+    else:
+        write_text(out, text)
+        print(f"wrote {out}" + (f" ({what})" if what else ""), file=args.stdout)
     return 0
 
 

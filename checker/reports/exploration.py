@@ -25,6 +25,7 @@ from checker.engine.properties import Verdict
 from checker.reports.pretty import configuration_text, label_text
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import Transition
+from semantics.words import plural
 
 
 @dataclass(frozen=True)
@@ -133,7 +134,7 @@ def print_counterexample(
     family) — the configuration it reaches (for progress), and why what waits there
     waits (what ``explore`` and ``bmc`` print alike)."""
     out = shown.out
-    count = f"{len(steps)} step{'' if len(steps) == 1 else 's'}"
+    count = plural(len(steps), "step")
     print(f"  {words} ({count}):", file=out)
     if start is not None:
         B = getattr(start, "bigraph", start)
@@ -162,22 +163,18 @@ REDUCTION_WORDS = {
 
 def _reduction_words(space: StateSpace, reduction: str) -> str:
     return REDUCTION_WORDS[reduction].format(
-        reduced=_plural(space.reduced, "state"),
-        orbits=_plural(space.states, "state"),
+        reduced=plural(space.reduced, "state"),
+        orbits=plural(space.states, "state"),
         symmetries=space.symmetries,
         symmetric=space.symmetric,
     )
-
-
-def _plural(n: int, noun: str) -> str:
-    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 def statistics(space: StateSpace) -> str:
     rate = space.states / space.elapsed if space.elapsed > 0 else float("inf")
     rules = ", ".join(f"{r} {n}" for r, n in sorted(space.rules.items()))
     lines = [
-        f"  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
+        f"  {plural(space.states, 'state')}, {plural(space.transitions, 'transition')}, depth {space.max_depth}, "
         f"{space.elapsed:.2f} s ({rate:,.0f} states/s){f', {space.workers} workers' if space.workers > 1 else ''}",
         f"  {len(space.terminal)} terminal, {len(space.stuck)} stuck; transitions by rule: {rules or 'none'}",
         f"  reductions: {', '.join(_reduction_words(space, r) for r in space.reductions) or 'none'}",
