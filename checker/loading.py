@@ -20,16 +20,16 @@ import os
 import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
-from typing import BinaryIO, TextIO
+from typing import TYPE_CHECKING, BinaryIO, TextIO
 
-from semantics.bigactors.system import System
-from semantics.bigraphs.bgm import Model, read_model
-from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigraphs.signature import Signature
-from semantics.bigraphs.syntax import parse
-from semantics.bigraphs.terms import TermReader
 from semantics.errors import BigraphError, RuleError, SourceError
 from semantics.readings import parse_choice
+
+if TYPE_CHECKING:  # the readers are imported where they read: every command imports this module
+    from semantics.bigactors.system import System
+    from semantics.bigraphs.bgm import Model
+    from semantics.bigraphs.bigraph import Bigraph
+    from semantics.bigraphs.signature import Signature
 
 
 class UserError(Exception):
@@ -158,6 +158,8 @@ def open_output(path: str, what: str = "it") -> Iterator[Output]:
 
 def load_model(path: str, *, bigmc: bool = False) -> Model:
     """Read a BGM model file, or raise :class:`UserError`."""
+    from semantics.bigraphs.bgm import read_model
+
     text = read_text(path)
     try:
         return read_model(text, path, bigmc=bigmc)
@@ -183,6 +185,9 @@ def read_state_log(
     them; TRACE_FORMAT.md, *State logs*).  Blank lines are skipped.  By default each
     ``id_Control`` token is a control, as BigMC read it; with no signature the controls
     are inferred, consistently across all lines."""
+    from semantics.bigraphs.syntax import parse
+    from semantics.bigraphs.terms import TermReader
+
     reader = TermReader(signature, bigmc=bigmc)
     states = []
     for number, line in enumerate(read_text(path).split("\n"), start=1):

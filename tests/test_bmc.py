@@ -24,9 +24,9 @@ from checker.bmc import ground as ground_module
 from checker.bmc.ground import OutsideFragment, check_fragment
 from checker.bmc.search import EncodingDisagrees, bmc
 from checker.bmc.theorem import THEOREMS, bmc_theorem
-from checker.cli.bmc import BMC_THEOREMS
 from checker.cli.main import main
 from checker.engine.checking import explore_system, property_names
+from checker.engine.choices import BMC_THEOREMS
 from checker.engine.explore import Bounds
 from checker.engine.theorems import check_theorem
 from semantics.bigactors.family import Family

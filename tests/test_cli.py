@@ -265,3 +265,33 @@ def test_the_files_explore_and_run_write_are_said(tmp_path):
     trace = tmp_path / "run.jsonl"
     status, _, err = run("run", "paper_examples/ex3_10_grabber.bas", "--trace-out", str(trace))
     assert trace.exists() and f"wrote {trace} (the execution as a trace" in err
+
+
+def test_the_choices_the_command_line_offers_are_the_ones_implemented():
+    """checker/engine/choices.py names them apart, for a fast start: they must agree."""
+    from checker.engine import choices, theorems
+    from checker.engine.monitors import SCHEDULE_MONITORS
+
+    assert choices.SCHEDULES == ("any", *SCHEDULE_MONITORS)
+    assert choices.REPAIRED == tuple(theorems.REPAIRED)
+    assert set(choices.THEOREMS) == set(theorems.HYPOTHESES)
+    assert set(choices.BMC_THEOREMS) <= set(choices.THEOREMS)
+
+
+def test_the_command_line_starts_without_the_engine():
+    """`bigactor --help` imports no command's modules (benchmarks/RESULTS.md times it)."""
+    code = (
+        "import json, sys, checker.cli.main; print(json.dumps(sorted(m for m in sys.modules if m.startswith("
+        "('checker.', 'specs', 'z3', 'lark', 'shapely', 'networkx', 'prompt_toolkit')))))"
+    )
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert json.loads(loaded) == sorted(
+        [
+            "checker.cli",
+            "checker.cli.main",
+            "checker.engine",
+            "checker.engine.budget",
+            "checker.engine.choices",
+            "checker.loading",
+        ]
+    )

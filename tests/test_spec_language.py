@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from semantics.bigactors.behaviour import If, Migrate, New, Ready, While
@@ -182,3 +184,25 @@ def test_a_sorting_in_a_spec_is_def_2_2():
         "node b1 (sort b) breaks 'a b-node is atomic': it has the child r2",
         "node b1 (sort b) breaks 'all children of a r-root have sort r': it is in region 0",
     ]
+
+
+@pytest.mark.parametrize(
+    "body, where, words",
+    [
+        ("x = 1;\n  if x = 1 { print(x); }", "4:8", "unexpected '=': to compare, write =="),
+        (
+            "ready(m);\n  receive m { case 1 => print(1); print(2); }",
+            "4:35",
+            "a case with more than one statement takes braces",
+        ),
+        ("x = 1\n  print(x);", "4:3", "is a ; missing at the end of line 3?"),
+    ],
+)
+def test_the_common_mistakes_are_named(body, where, words):
+    """Issue 18: the parser's refusal is said as the mistake it usually is, not as the
+    grammar's list of what could come next."""
+    text = f'model "../paper_examples/fig3_20_tokens.bgm";\nbigactor a hosted_at bag0 {{\n  {body}\n}}\n'
+    with pytest.raises(SourceError) as e:
+        read_spec(text, "mistake.bas", base=Path(__file__).parent)
+    assert f"mistake.bas:{where}: " in str(e.value) and words in str(e.value)
+    assert "ADD" not in str(e.value) and "; expected" not in str(e.value)

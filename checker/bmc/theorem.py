@@ -24,6 +24,7 @@ from checker.bmc.encoding import Encoding
 from checker.bmc.ground import OutsideFragment, ground
 from checker.bmc.search import EncodingDisagrees, solve
 from checker.engine.budget import STOPPING, Stop, stop_of
+from checker.engine.choices import BMC_THEOREMS
 from checker.engine.explore import Bounds
 from checker.engine.monitors import Monitor
 from checker.engine.theorems import HYPOTHESES, LETTERS_LEFT, STRICT, hypotheses_of
@@ -32,7 +33,7 @@ from semantics.bigactors.executions import explain, successors
 from semantics.bigactors.system import System
 from semantics.transitions import Path
 
-THEOREMS = ("3.2", "3.3", "3.4", "3.2r", "3.3r", "3.4r")
+THEOREMS = BMC_THEOREMS
 """The theorems bmc decides: those whose conclusion is a configuration's safety.  3.1 and
 3.1r speak of areas over the whole state space, and Ch. 5's of logical space: explore's."""
 

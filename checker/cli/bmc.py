@@ -191,12 +191,3 @@ def _json(args: Namespace, system: System, report: BmcReport) -> dict:
             for f in report.findings
         ],
     }
-
-
-BMC_HELP = (
-    "properties: progress, or an invariant of the spec (default: progress and the spec's invariants); the "
-    "properties of executions (feedback, fcfs, …) are explore's"
-)
-"""What --check takes (checker.bmc.search.BMC_PROPERTIES, and the invariants)."""
-BMC_THEOREMS = ("3.2", "3.3", "3.4", "3.2r", "3.3r", "3.4r")
-"""What --theorem takes (checker.bmc.theorem.THEOREMS; tests/test_bmc.py asserts they agree)."""

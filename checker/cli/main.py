@@ -38,20 +38,28 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
-from checker.cli.bmc import BMC_HELP, BMC_THEOREMS, bmc_command
-from checker.cli.check_trace import check_trace_command
-from checker.cli.explore import areas_command, explore_command
-from checker.cli.readings import readings_command
-from checker.cli.run import run_command, show_command
-from checker.cli.terms import parse_command, query_command, react_command
 from checker.engine.budget import stop_of, stoppable
-from checker.engine.explore import PARALLEL_FROM, REDUCTIONS
-from checker.engine.scheduling import SCHEDULES
-from checker.engine.theorems import THEOREMS
+from checker.engine.choices import BMC_THEOREMS, PARALLEL_FROM, REDUCTIONS, SCHEDULES, THEOREMS
 from checker.loading import MAX_INPUT, UserError, limit_inputs, silence_stdout
-from checker.pictures.render import render_command
-from checker.repl.shell import repl_command
 from semantics.budget import OverBudget
+
+BMC_HELP = (
+    "properties: progress, or an invariant of the spec (default: progress and the spec's invariants); the "
+    "properties of executions (feedback, fcfs, …) are explore's"
+)
+"""What bmc's --check takes (checker.bmc.search.BMC_PROPERTIES, and the invariants)."""
+
+
+def _command(module: str, function: str):
+    """A command's function, imported when it runs: ``bigactor --help`` and every
+    command pay only for their own modules."""
+
+    def run(args: argparse.Namespace) -> int:
+        import importlib
+
+        return getattr(importlib.import_module(f"checker.{module}"), function)(args)
+
+    return run
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -114,7 +122,7 @@ def _parser() -> argparse.ArgumentParser:
         "a command with --reading NAME=VALUE; every report says which readings it ran under.",
     )
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.set_defaults(run=readings_command)
+    p.set_defaults(run=_command("cli.readings", "readings_command"))
 
     p = commands.add_parser(
         "parse",
@@ -127,7 +135,7 @@ def _parser() -> argparse.ArgumentParser:
     reading(p)
     p.add_argument("--state-log", action="store_true", help="read every FILE as a state log")
     p.add_argument("--concrete", action="store_true", help="read state logs with the concrete reading")
-    p.set_defaults(run=parse_command)
+    p.set_defaults(run=_command("cli.terms", "parse_command"))
 
     p = commands.add_parser(
         "query",
@@ -147,7 +155,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--json", action="store_true", help="print a JSON object")
     reading(p)
-    p.set_defaults(run=query_command)
+    p.set_defaults(run=_command("cli.terms", "query_command"))
 
     p = commands.add_parser(
         "react",
@@ -166,7 +174,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     bounded(p)
     reading(p)
-    p.set_defaults(run=react_command)
+    p.set_defaults(run=_command("cli.terms", "react_command"))
 
     p = commands.add_parser(
         "show",
@@ -177,7 +185,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     p.add_argument("--ascii", action="store_true", help="ASCII only (<, >, <=)")
     readings(p)
-    p.set_defaults(run=show_command)
+    p.set_defaults(run=_command("cli.run", "show_command"))
 
     p = commands.add_parser(
         "run",
@@ -195,7 +203,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
     bounded(p)
     readings(p)
-    p.set_defaults(run=run_command)
+    p.set_defaults(run=_command("cli.run", "run_command"))
 
     p = commands.add_parser(
         "explore",
@@ -282,7 +290,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--ascii", action="store_true", help="ASCII labels")
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     readings(p)
-    p.set_defaults(run=explore_command)
+    p.set_defaults(run=_command("cli.explore", "explore_command"))
 
     p = commands.add_parser(
         "bmc",
@@ -317,7 +325,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--ascii", action="store_true", help="ASCII labels")
     readings(p)
-    p.set_defaults(run=bmc_command)
+    p.set_defaults(run=_command("cli.bmc", "bmc_command"))
 
     p = commands.add_parser(
         "areas",
@@ -329,7 +337,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     bounded(p)
     readings(p)
-    p.set_defaults(run=areas_command)
+    p.set_defaults(run=_command("cli.explore", "areas_command"))
 
     p = commands.add_parser(
         "check-trace",
@@ -369,7 +377,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     bounded(p)
     readings(p)
-    p.set_defaults(run=check_trace_command)
+    p.set_defaults(run=_command("cli.check_trace", "check_trace_command"))
 
     p = commands.add_parser(
         "repl",
@@ -385,7 +393,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--script", metavar="FILE", help="read the commands from FILE instead of the terminal")
     bounded(p)  # each check and run of the session
     readings(p)
-    p.set_defaults(run=repl_command)
+    p.set_defaults(run=_command("repl.shell", "repl_command"))
 
     p = commands.add_parser(
         "render",
@@ -415,7 +423,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     readings(p)
-    p.set_defaults(run=render_command)
+    p.set_defaults(run=_command("pictures.render", "render_command"))
     return top
 
 

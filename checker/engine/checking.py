@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-from checker.engine.explore import REDUCTIONS, UNBOUNDED, Bounds, StateSpace, explore
+from checker.engine.choices import REDUCTIONS
+from checker.engine.explore import UNBOUNDED, Bounds, StateSpace, explore
 from checker.engine.monitors import Monitor
 from checker.engine.properties import BIGACTOR_PROPERTIES, CHECK_MONITORS, Verdict, backchannel_condition, verdicts
 from checker.engine.scheduling import schedule_monitor

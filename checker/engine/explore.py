@@ -48,6 +48,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
+from checker.engine.choices import PARALLEL_FROM
 from checker.engine.monitors import Monitor
 from checker.engine.partial_order import AmpleSets
 from checker.engine.workers import Expansions, Processes, Step, Transport, cores
@@ -57,13 +58,6 @@ from semantics.transitions import Model, Path, StateProperty
 PROGRESS_EVERY = 500
 """``progress`` is called each time the states reached pass a multiple of this (a state's
 expansion may add many at once, so not at the multiple itself)."""
-
-PARALLEL_FROM = 2000
-"""With ``workers=None``, the states reached before the workers start: a smaller space is
-explored sooner by one process than the workers can be started."""
-
-REDUCTIONS = ("eta", "por")
-"""Every reduction (``--reduce``), each applied where it is sound; all by default."""
 
 
 @dataclass(frozen=True)

@@ -22,12 +22,11 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
+from checker.engine.choices import SCHEDULES
 from checker.engine.monitors import SCHEDULE_MONITORS, Monitor
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.system import System
 from semantics.transitions import Transition
-
-SCHEDULES = ("any", *SCHEDULE_MONITORS)
 
 
 def schedule_monitor(schedule: str) -> Monitor | None:

@@ -40,7 +40,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
 from checker.engine.budget import STOPPING, limits, stop_of
-from checker.engine.explore import REDUCTIONS, Bounds, StateSpace, explore
+from checker.engine.choices import REDUCTIONS, THEOREMS
+from checker.engine.explore import Bounds, StateSpace, explore
 from checker.engine.monitors import (
     FCFS,
     AtomicReadWrite,
@@ -81,7 +82,6 @@ STRICT = {
     "strict-fcfs": "fcfs, strictly (nothing younger is served while an older request waits)",
     "strict-atomic-rw": "atomic-rw, strictly (no other bigActor acts inside an open window)",
 }
-THEOREMS = ("3.1", "3.2", "3.3", "3.4", "5.3", "5.4", *REPAIRED)
 HYPOTHESES: dict[str, tuple[str, ...]] = {
     "3.1": ("disjoint-areas",),
     "3.2": ("single-actor", "feedback", "fcfs", "empty-start", "safe-start"),

@@ -26,8 +26,9 @@ from typing import TextIO
 
 from checker.engine.budget import UNBOUNDED, Bounds, anew
 from checker.engine.checking import UnknownProperty, explore_system, property_names
+from checker.engine.choices import SCHEDULES
 from checker.engine.properties import BIGACTOR_PROPERTIES
-from checker.engine.scheduling import SCHEDULES, SeededScheduler
+from checker.engine.scheduling import SeededScheduler
 from checker.engine.simulate import simulate
 from checker.loading import UserError, write_text
 from checker.pictures.drawing import configuration_dot

@@ -355,6 +355,8 @@ _READABLE = {
     "IDLE_LINK": "-",
     "PRED": "$pred",
     "CMP": "a comparison",
+    "ADD": "+ or -",
+    "MUL": "*, / or %",
     "$END": "end of input",
 }
 
@@ -390,12 +392,29 @@ def _refusal(parser: Lark, text: str, source: str, e: UnexpectedInput, offset: i
         return SourceError(f"unexpected end of input; expected {expected}", Position(source, line + offset, column))
     if isinstance(e, UnexpectedToken):
         expected = _describe_expected(parser, e.expected)
-        message = f"unexpected {e.token.value!r}; expected {expected}"
+        hint = _hint(text, e)
+        message = (
+            f"unexpected {e.token.value!r}: {hint}" if hint else f"unexpected {e.token.value!r}; expected {expected}"
+        )
     elif isinstance(e, UnexpectedCharacters):
         message = f"unexpected character {e.char!r}"  # lark's text[e.pos_in_stream]
     else:  # any other lark refusal still names its place
         message = str(e).splitlines()[0]
     return SourceError(message, Position(source, e.line + offset, e.column))
+
+
+def _hint(text: str, e: UnexpectedToken) -> str:
+    """What the common mistakes behind a refusal look like, said: ``=`` for ``==``, a
+    case with several statements and no braces, a missing ``;``."""
+    lines = text.split("\n")
+    here = lines[e.line - 1] if 0 < e.line <= len(lines) else ""
+    if e.token.value == "=" and "CMP" in e.expected:
+        return "to compare, write == (a single = assigns, in a statement: x = e;)"
+    if set(e.expected) <= {"CASE", "RBRACE"} and "=>" in here[: e.column - 1]:
+        return "a case with more than one statement takes braces (case v => { s1; s2; })"
+    if "SEMICOLON" in e.expected and not here[: e.column - 1].strip() and e.line > 1:
+        return f"is a ; missing at the end of line {e.line - 1}?"
+    return ""
 
 
 TOO_DEEP = "the text nests deeper than this reader can follow (Python's recursion limit)"
