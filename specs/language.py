@@ -112,11 +112,13 @@ def _read(path: Path, at: Position | None) -> str:
     try:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise SourceError(f"cannot read {path}: no such file", at) from None
+        raise SourceError(f"{path}: no such file", at) from None
+    except IsADirectoryError:
+        raise SourceError(f"{path}: is a directory, not a file", at) from None
     except UnicodeDecodeError as e:
-        raise SourceError(f"cannot read {path}: not UTF-8 text (byte {e.start})", at) from None
-    except OSError as e:
-        raise SourceError(f"cannot read {path}: {e.strerror}", at) from None
+        raise SourceError(f"{path}: not UTF-8 text (byte {e.start})", at) from None
+    except OSError as e:  # worded as checker/loading.py words a file it cannot read
+        raise SourceError(f"{path}: cannot read it ({e.strerror})", at) from None
 
 
 def read_spec(text: str, source: str = "<spec>", *, base: Path | None = None) -> System:

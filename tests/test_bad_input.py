@@ -73,7 +73,7 @@ def test_a_nul_in_a_file_name_and_an_endless_file(tmp_path):
     status, _, err = run("--max-input", "1", "parse", str(big))
     assert (
         status == 2
-        and err == f"{big}: larger than 1 MiB, more than an input may be (--max-input MB raises the bound)\n"
+        and err == f"bigactor: {big}: larger than 1 MiB, more than an input may be (--max-input MB raises the bound)\n"
     )
     status, _, _ = run("--max-input", "3", "parse", str(big))
     assert status == 0

@@ -173,18 +173,18 @@ def test_a_bad_spec_is_one_line_with_its_position(tmp_path):
     bad = tmp_path / "bad.bas"
     bad.write_text('model "../nowhere.bgm";\n')
     status, _, err = run("run", str(bad))
-    assert status == 2 and err.startswith(f"bigactor: {bad}:1:1: cannot read") and "Traceback" not in err
+    assert status == 2 and err.startswith(f"bigactor: {bad}:1:1: ") and "nowhere.bgm: no such file" in err
 
 
 def test_input_nested_too_deep_or_numbers_too_long_are_input_errors(tmp_path):
     deep = tmp_path / "deep.bgm"
     deep.write_text("%active A : 0;\n" + "(" * 3000 + "A" + ")" * 3000 + ";\n")
     status, _, err = run("parse", str(deep))
-    assert status == 2 and err.startswith(f"{deep}:") and "nests deeper than this reader can follow" in err
+    assert status == 2 and err.startswith(f"bigactor: {deep}:") and "nests deeper than this reader can follow" in err
     chain = tmp_path / "chain.bgm"
     chain.write_text("%active A : 0;\n" + "A." * 3000 + "A;\n")
     status, _, err = run("parse", str(chain))
-    assert status == 2 and err.startswith(f"{chain}:2:") and "Traceback" not in err
+    assert status == 2 and err.startswith(f"bigactor: {chain}:2:") and "Traceback" not in err
     status, out, err = run("query", CITY, "--host", "sp", "PARENT(" * 800 + "HOST" + ")" * 800)
     assert status == 2 and "nests deeper" in err
     # a spec's numbers may grow past Python's 4300-digit guard on int-to-text conversion
@@ -295,3 +295,21 @@ def test_the_command_line_starts_without_the_engine():
             "checker.loading",
         ]
     )
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["show", "nosuch.bas"],
+        ["explore", "nosuch.bgm"],
+        ["bmc", "nosuch.bas", "--depth", "2"],
+        ["check-trace", "paper_examples/ex3_10_grabber.bas", "nosuch.jsonl"],
+        ["render", "nosuch.bgm"],
+        ["query", "nosuch.bgm", "--host", "x", "HOST"],
+        ["parse", "nosuch.bgm"],
+    ],
+)
+def test_a_missing_file_is_said_one_way(argv):
+    status, _, err = run(*argv)
+    missing = next(a for a in argv if a.startswith("nosuch"))
+    assert status == 2 and err == f"bigactor: {missing}: no such file\n"

@@ -83,7 +83,7 @@ def test_errors_are_one_line_and_the_session_goes_on():
 def test_a_bad_spec_is_one_line_and_exit_2():
     out = io.StringIO()
     assert main(["repl", "paper_examples/missing.bas"], stdout=out, stderr=out, stdin=io.StringIO("")) == 2
-    assert out.getvalue() == "bigactor: cannot read paper_examples/missing.bas: no such file\n"
+    assert out.getvalue() == "bigactor: paper_examples/missing.bas: no such file\n"
 
 
 def test_the_session_is_a_tree_and_nothing_visited_is_lost():

@@ -86,7 +86,7 @@ def test_a_model_error_points_into_the_model():
 
 
 def test_a_missing_model_file_is_named(tmp_path):
-    with pytest.raises(SourceError, match="cannot read .*nowhere.bgm: no such file"):
+    with pytest.raises(SourceError, match="nowhere.bgm: no such file"):
         read_spec('model "nowhere.bgm";', "x.bas", base=tmp_path)
 
 

@@ -53,7 +53,7 @@ def parse_command(args: Namespace) -> int:
             else:
                 text = format_model(load_model(path, bigmc=args.bigmc), bars=args.bars)
         except UserError as e:
-            print(e, file=args.stderr)
+            print(f"bigactor: {e}", file=args.stderr)
             failed = True
             continue
         if len(args.files) > 1:
