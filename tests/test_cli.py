@@ -313,3 +313,20 @@ def test_a_missing_file_is_said_one_way(argv):
     status, _, err = run(*argv)
     missing = next(a for a in argv if a.startswith("nosuch"))
     assert status == 2 and err == f"bigactor: {missing}: no such file\n"
+
+
+def test_show_run_and_areas_speak_json():
+    status, out, _ = run("show", "paper_examples/ex3_5_app2_social2.bas", "--json")
+    shown = json.loads(out)
+    assert status == 0 and [a["name"] for a in shown["configuration"]["bigactors"]] == ["app2", "social2"]
+    assert shown["configuration"]["bigactors"][1]["env"] == {"log": []} and shown["readings"]["nil"] == "keep-host"
+    status, out, _ = run("run", "paper_examples/ex3_10_grabber.bas", "--json")
+    ran = json.loads(out)
+    assert status == 1 and ran["status"] == "stuck" and len(ran["steps"]) == 4
+    assert ran["waiting"] and ran["configuration"]["requests"] == [
+        {"actor": "grabberBA", "command": "control(GRAB(t1))"}
+    ]
+    status, out, _ = run("areas", "paper_examples/ex3_9_backchannel.bas", "--json")
+    areas = json.loads(out)
+    assert status == 0 and areas["bigactors"][0]["observation"] == ["sp", "street2"]
+    assert areas["theorem_3_1"] and areas["stopped"] is None

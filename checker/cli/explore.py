@@ -38,6 +38,7 @@ from checker.reports.exploration import (
     readings_text,
     report_json,
     statistics,
+    stop_text,
 )
 from checker.reports.pretty import configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
@@ -380,35 +381,59 @@ def areas_command(args: Namespace) -> int:
     if system.semantics != "bigactor":
         raise UserError("areas are about bigActors: the spec's semantics is actor")
     c0 = system.initial()
-    out = args.stdout
-
-    def nodes(s) -> str:
-        return "{" + ", ".join(sorted(s)) + "}"
-
+    found: list[dict] = []
+    theorem: list[str] = []
+    stopped = None
     with limits(args.timeout, args.max_memory):
         try:
             for a, _ in c0.actors:
                 influence = area_of_influence(system, c0, a)
-                print(f"{a} at {c0.host(a)}", file=out)
-                print(
-                    f"  area of influence A (Def 3.5): {nodes(influence)}  links {nodes(links_of(c0.bigraph, influence))}",
-                    file=out,
-                )
+                entry: dict = {"name": a, "host": c0.host(a), "influence": sorted(influence)}
+                found.append(entry)
+                entry["influence_links"] = sorted(links_of(c0.bigraph, influence))
                 reach = reachable_influence(system, c0, a)
-                print(
-                    f"  reachable area of influence Â (Def 3.6): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
-                    file=out,
-                )
-                print(f"  area of observation O (Def 3.7): {nodes(area_of_observation(system, c0, a))}", file=out)
+                entry["reachable_influence"] = {"nodes": sorted(reach.nodes), "complete": reach.complete}
+                entry["observation"] = sorted(area_of_observation(system, c0, a))
                 reach = reachable_observation(system, c0, a)
-                print(
-                    f"  reachable area of observation Ô (Def 3.8): {nodes(reach.nodes)}{'' if reach.complete else ' (bounded)'}",
-                    file=out,
-                )
-            print("Theorem 3.1:", file=out)
-            for line in backchannel_condition(system):
-                print(f"  {line}", file=out)
+                entry["reachable_observation"] = {"nodes": sorted(reach.nodes), "complete": reach.complete}
+            theorem = backchannel_condition(system)
         except STOPPING as e:  # R_a ranges over every tuple of nodes: it can be long
-            print(f"stopped by {stop_of(e)}: what is not printed above was not computed", file=out)
-            return 3
-    return 0
+            stopped = stop_of(e)
+    if args.json:
+        data = {"spec": args.spec, "bigactors": found, "theorem_3_1": theorem, "stopped": stop_text(stopped)}
+        print(json.dumps(data, indent=2, ensure_ascii=False), file=args.stdout)
+    else:
+        _print_areas(args.stdout, found, theorem, stopped)
+    return 3 if stopped is not None else 0
+
+
+def _print_areas(out, found: list[dict], theorem: list[str], stopped) -> None:
+    def nodes(s) -> str:
+        return "{" + ", ".join(s) + "}"
+
+    def bounded(reach: dict) -> str:
+        return nodes(reach["nodes"]) + ("" if reach["complete"] else " (bounded)")
+
+    lines = {
+        "influence_links": None,  # printed with the area of influence
+        "influence": "area of influence A (Def 3.5)",
+        "reachable_influence": "reachable area of influence Â (Def 3.6)",
+        "observation": "area of observation O (Def 3.7)",
+        "reachable_observation": "reachable area of observation Ô (Def 3.8)",
+    }
+    for entry in found:
+        print(f"{entry['name']} at {entry['host']}", file=out)
+        for key, words in lines.items():
+            if words is None or key not in entry:
+                continue
+            value = entry[key]
+            text = bounded(value) if isinstance(value, dict) else nodes(value)
+            if key == "influence" and "influence_links" in entry:
+                text += f"  links {nodes(entry['influence_links'])}"
+            print(f"  {words}: {text}", file=out)
+    if stopped is not None:
+        print(f"stopped by {stopped}: what is not printed above was not computed", file=out)
+        return
+    print("Theorem 3.1:", file=out)
+    for line in theorem:
+        print(f"  {line}", file=out)

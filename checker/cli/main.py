@@ -184,6 +184,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
     p.add_argument("--ascii", action="store_true", help="ASCII only (<, >, <=)")
+    p.add_argument("--json", action="store_true", help="print the configuration as JSON")
     readings(p)
     p.set_defaults(run=_command("cli.run", "show_command"))
 
@@ -201,6 +202,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-steps", type=int, default=1000, metavar="N", help="stop after N steps (default 1000)")
     p.add_argument("--trace-out", metavar="FILE", help="write the execution in the trace format")
     p.add_argument("--ascii", action="store_true", help="ASCII labels (<req : a, …>)")
+    p.add_argument(
+        "--json", action="store_true", help="print the steps and the configuration reached as JSON, at the end"
+    )
     bounded(p)
     readings(p)
     p.set_defaults(run=_command("cli.run", "run_command"))
@@ -335,6 +339,7 @@ def _parser() -> argparse.ArgumentParser:
         "(Def 3.8), and Theorem 3.1's condition for every pair.",
     )
     p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
+    p.add_argument("--json", action="store_true", help="print the areas as JSON")
     bounded(p)
     readings(p)
     p.set_defaults(run=_command("cli.explore", "areas_command"))

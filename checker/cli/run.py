@@ -16,6 +16,7 @@ printed), 3 when it stops at ``--max-steps`` without either.
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 from argparse import Namespace
@@ -24,7 +25,7 @@ from checker.engine.scheduling import SeededScheduler
 from checker.engine.simulate import simulate
 from checker.loading import UserError, load_system, silence_stdout
 from checker.reports.exploration import readings_text
-from checker.reports.pretty import configuration_text, label_text
+from checker.reports.pretty import configuration_json, configuration_text, label_text
 from checker.traces.writing import trace_text, write_trace
 from semantics.bigactors.executions import BigActorSystem, explain
 from semantics.bigactors.system import System
@@ -35,6 +36,18 @@ from semantics.words import plural
 
 def show_command(args: Namespace) -> int:
     system = load_system(args.spec, args.reading)
+    if args.json:
+        c = system.initial()
+        data = {
+            "spec": args.spec,
+            "system": system.name,
+            "semantics": system.semantics,
+            "readings": dict(system.readings.all()),
+            "configuration": configuration_json(c),
+            "sorting": None if system.sorting is None else [str(v) for v in system.sorting.violations(c.bigraph)],
+        }
+        print(json.dumps(data, indent=2, ensure_ascii=False), file=args.stdout)
+        return 0
     print(f"{system.name} ({system.semantics} semantics, {args.spec})", file=args.stdout)
     print(configuration_text(system.initial(), args.ascii), file=args.stdout)
     _sorting_report(system, system.initial().bigraph, args)
@@ -61,6 +74,8 @@ def run_command(args: Namespace) -> int:
     scheduler = SeededScheduler(system, args.seed, args.schedule)
 
     def say(k: int, t: Transition) -> None:
+        if args.json:  # the steps are in the JSON, at the end
+            return
         line = f"{k}. {label_text(t.label, args.ascii)}"
         if t.output is not None:
             line += f"   printed: {t.output}"
@@ -80,6 +95,8 @@ def run_command(args: Namespace) -> int:
         write_trace(args.trace_out, trace_text(system, args.spec, run.path))
         print(f"wrote {args.trace_out} (the execution as a trace, {plural(len(run.path), 'step')})", file=args.stderr)
     c, steps = run.path.last, len(run.path)
+    if args.json:
+        return _run_json(args, system, run)
     print("", file=args.stdout)
     print(f"readings: {readings_text(dict(system.readings.all()))}", file=args.stdout)
     print(configuration_text(c, args.ascii), file=args.stdout)
@@ -104,6 +121,24 @@ def run_command(args: Namespace) -> int:
         return 3
     print(f"stopped at --max-steps {args.max_steps}: neither terminal nor stuck yet", file=args.stdout)
     return 3
+
+
+def _run_json(args: Namespace, system: System, run) -> int:
+    c = run.path.last
+    status = "stopped" if run.status not in ("terminal", "stuck") else run.status
+    data = {
+        "spec": args.spec,
+        "seed": args.seed,
+        "schedule": args.schedule,
+        "readings": dict(system.readings.all()),
+        "steps": [{"label": str(t.label), **({"printed": t.output} if t.output is not None else {})} for t in run.path],
+        "status": status,
+        "stopped": None if run.stop is None else str(run.stop),
+        "waiting": [str(r) for r in explain(system, c)] if run.status == "stuck" else [],
+        "configuration": configuration_json(c),
+    }
+    print(json.dumps(data, indent=2, ensure_ascii=False), file=args.stdout)
+    return {"terminal": 0, "stuck": 1}.get(run.status, 3)
 
 
 def _say(args: Namespace, line: str) -> None:

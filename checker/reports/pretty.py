@@ -12,7 +12,7 @@ hosts, μ, η in request order, the bigraph as an indented tree and as a term.
 from __future__ import annotations
 
 from semantics.bigactors.configuration import ActorConfiguration, Configuration
-from semantics.bigactors.values import show
+from semantics.bigactors.values import show, to_json
 from semantics.bigraphs.bigraph import Bigraph, Region, Site
 from semantics.bigraphs.terms import format_term
 from semantics.logical_space.configuration import SpatialConfiguration
@@ -115,6 +115,28 @@ def configuration_text(c: Configuration, ascii_only: bool = False) -> str:
     if not isinstance(c, ActorConfiguration):
         out += requests_lines(c) + bigraph_lines(c) + physical_lines(c)
     return as_text(out, ascii_only)
+
+
+def configuration_json(c: Configuration) -> dict:
+    """The configuration as JSON (``show --json``, ``run --json``): each bigActor with its
+    host, next statement and environment (values as the trace format writes them), μ,
+    η oldest first, and B as a term."""
+    data: dict = {
+        "bigactors": [
+            {
+                "name": a,
+                "host": c.host(a),
+                "next": str(actor.next) if actor.next is not None else "nil",
+                "env": {x: to_json(v) for x, v in actor.env},
+            }
+            for a, actor in c.actors
+        ],
+        "messages": [{"to": m.to, "value": to_json(m.value)} for m in c.messages],
+    }
+    if not isinstance(c, ActorConfiguration):
+        data["requests"] = [{"actor": r.actor, "command": r.evaluated} for r in c.requests]
+        data["bigraph"] = format_term(c.bigraph)
+    return data
 
 
 def as_text(lines: list[str], ascii_only: bool = False) -> str:
