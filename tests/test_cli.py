@@ -330,3 +330,27 @@ def test_show_run_and_areas_speak_json():
     areas = json.loads(out)
     assert status == 0 and areas["bigactors"][0]["observation"] == ["sp", "street2"]
     assert areas["theorem_3_1"] and areas["stopped"] is None
+
+
+class Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_a_long_command_shows_its_progress_on_a_terminal_and_clears_it(monkeypatch):
+    from checker.cli import progress
+    from checker.engine import explore
+
+    monkeypatch.setattr(progress, "EVERY", 0.0)
+    monkeypatch.setattr(explore, "PROGRESS_EVERY", 2)
+    out, err = io.StringIO(), Terminal()
+    assert main(["explore", "paper_examples/ex3_11_grabbers.bas"], stdout=out, stderr=err) == 1
+    shown = err.getvalue()
+    assert "\r  2 states, " in shown and " states/s, " in shown and " MB\033[K" in shown
+    assert shown.endswith("\r\033[K")  # cleared before the report
+    err = Terminal()
+    assert main(["bmc", "paper_examples/ex3_10_grabber.bas", "--depth", "5"], stdout=io.StringIO(), stderr=err) == 1
+    assert "depth 0 of 5, 4 ground instances" in err.getvalue() and err.getvalue().endswith("\r\033[K")
+    err = io.StringIO()  # not a terminal: nothing
+    assert main(["explore", "paper_examples/ex3_11_grabbers.bas"], stdout=io.StringIO(), stderr=err) == 1
+    assert err.getvalue() == ""

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from checker.bmc.encoding import Encoding
@@ -67,10 +67,16 @@ class BmcReport:
     """The bound or signal that stopped the search before the depth, if one did."""
 
 
-def bmc(system: System, names: Sequence[str], depth: int, initial: Sequence[Configuration] | None = None) -> BmcReport:
+def bmc(
+    system: System,
+    names: Sequence[str],
+    depth: int,
+    initial: Sequence[Configuration] | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> BmcReport:
     """Each property of ``names`` (``progress``, or an invariant of the spec) decided on
     every execution of at most ``depth`` steps from ``initial`` (the spec's initial
-    configuration by default)."""
+    configurations by default); ``progress`` is told each depth as it is reached."""
     import z3
 
     started = time.monotonic()
@@ -92,6 +98,8 @@ def bmc(system: System, names: Sequence[str], depth: int, initial: Sequence[Conf
         solver = z3.SolverFor("QF_LIA")  # 2–3 times faster here than the default portfolio
         solver.add(encoding.domains(0), encoding.initial())
         for i in range(depth + 1):
+            if progress is not None:
+                progress(f"depth {i} of {depth}, {len(g.instances)} ground instances, {solving:.1f} s in z3")
             for name in names:
                 if name in found or (name == "progress" and i == depth):
                     continue

@@ -17,7 +17,7 @@ none within K.  The proof obligations (``current-observations``) are explore's.
 from __future__ import annotations
 
 import time
-from collections.abc import Hashable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 
 from checker.bmc.encoding import Encoding
@@ -57,7 +57,15 @@ class TheoremFinding:
     stop: Stop | None = None
 
 
-def bmc_theorem(system: System, theorem: str, depth: int, without: frozenset[str] = frozenset()) -> TheoremFinding:
+def bmc_theorem(
+    system: System,
+    theorem: str,
+    depth: int,
+    without: frozenset[str] = frozenset(),
+    progress: Callable[[str], None] | None = None,
+) -> TheoremFinding:
+    """Theorem ``theorem`` on every execution of at most ``depth`` steps (``without``:
+    hypotheses left out); ``progress`` is told each depth and each cut."""
     import z3
 
     if theorem not in THEOREMS:
@@ -104,6 +112,8 @@ def bmc_theorem(system: System, theorem: str, depth: int, without: frozenset[str
                 solver.pop()
                 if model is None:
                     break
+                if progress is not None:
+                    progress(f"depth {i} of {depth}, {finding.cut} executions cut by a hypothesis")
                 outcome = _realize(system, encoding, monitors, model, i, members, letters)
                 if isinstance(outcome, int):  # no way of the first `outcome` steps keeps the hypotheses
                     solver.add(z3.Not(_prefix(encoding, model, outcome)))

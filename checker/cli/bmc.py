@@ -26,6 +26,7 @@ import json
 from argparse import Namespace
 from typing import TYPE_CHECKING
 
+from checker.cli.progress import ProgressLine
 from checker.loading import UserError, load_system
 from semantics.words import plural
 
@@ -52,8 +53,12 @@ def bmc_command(args: Namespace) -> int:
     except UnknownProperty as e:
         raise UserError(str(e)) from None
     try:
-        with limits(args.timeout, args.max_memory):
-            report = bmc(system, names, args.depth)
+        line = ProgressLine(args.stderr)
+        try:
+            with limits(args.timeout, args.max_memory):
+                report = bmc(system, names, args.depth, progress=line.show if line.live else None)
+        finally:
+            line.close()
     except OutsideFragment as e:
         raise UserError(str(e)) from None
     if args.json:
@@ -72,8 +77,14 @@ def _theorem(args: Namespace, system: System) -> int:
     from checker.reports.exploration import Shown, print_counterexample, readings_text
 
     try:
-        with limits(args.timeout, args.max_memory):
-            found = bmc_theorem(system, args.theorem, args.depth, frozenset(args.without))
+        line = ProgressLine(args.stderr)
+        try:
+            with limits(args.timeout, args.max_memory):
+                found = bmc_theorem(
+                    system, args.theorem, args.depth, frozenset(args.without), progress=line.show if line.live else None
+                )
+        finally:
+            line.close()
     except OutsideFragment as e:
         raise UserError(str(e)) from None
     out = args.stdout

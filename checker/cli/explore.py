@@ -18,10 +18,10 @@ run was interrupted, before a verdict.
 from __future__ import annotations
 
 import json
-import time
 from argparse import Namespace
 from pathlib import Path
 
+from checker.cli.progress import ProgressLine
 from checker.engine.bigmc_properties import check_model
 from checker.engine.budget import STOPPING, limits, stop_of
 from checker.engine.checking import UnknownProperty, explore_system, property_names
@@ -62,7 +62,7 @@ def explore_command(args: Namespace) -> int:
 def _explore(args: Namespace) -> int:
     bounds = Bounds(args.max_states, args.max_depth, args.timeout, args.max_memory)
     order = "dfs" if args.dfs else "bfs"
-    progress = _progress(args) if args.stderr.isatty() else None
+    progress = _progress(args)
     is_model = Path(args.file).suffix in (".bgm", ".bmg")
     if is_model:
         if args.theorem:
@@ -107,6 +107,7 @@ def _explore(args: Namespace) -> int:
 
 def report(args: Namespace, space: StateSpace, found: list[Verdict], header: dict, system: System | None) -> int:
     """Print the report, write the files asked for, and say the exit status."""
+    _clear_progress(args)
     print_report(Shown(args.stdout, args.json, args.dfs, args.ascii), space, found, header)
     if (args.ray or (args.workers or 1) > 1) and space.workers == 1 and space.states > 1:
         print(
@@ -151,6 +152,7 @@ def _theorem(args: Namespace, system, bounds: Bounds, order: str, progress) -> i
         )
     except ValueError as e:
         raise UserError(str(e)) from None
+    _clear_progress(args)
     space = report.space
     weaker = f" without {', '.join(report.dropped)}" if report.dropped else ""
     out = args.stdout
@@ -350,20 +352,24 @@ def _write_dot(path: str, space: StateSpace, found: list[Verdict], stderr) -> No
 
 
 def _progress(args: Namespace):
-    started = time.monotonic()
+    """The progress line's callback (the explorer calls it every PROGRESS_EVERY states);
+    the report clears the line (args.progress_line) before it prints."""
+    line = args.progress_line = ProgressLine(args.stderr)
 
     def show(space: StateSpace) -> None:
-        elapsed = time.monotonic() - started
-        rate = space.states / elapsed if elapsed else 0.0
-        print(
-            f"\r  {space.states} states, {space.transitions} transitions, depth {space.max_depth}, "
-            f"{rate:,.0f} states/s   ",
-            end="",
-            file=args.stderr,
-            flush=True,
+        rate = space.states / line.elapsed if line.elapsed else 0.0
+        line.show(
+            f"{plural(space.states, 'state')}, {plural(space.transitions, 'transition')}, depth {space.max_depth}, "
+            f"{rate:,.0f} states/s"
         )
 
-    return show
+    return show if line.live else None
+
+
+def _clear_progress(args: Namespace) -> None:
+    line = getattr(args, "progress_line", None)
+    if line is not None:
+        line.close()
 
 
 def areas_command(args: Namespace) -> int:
