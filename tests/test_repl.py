@@ -362,3 +362,15 @@ def test_a_missing_script_is_an_input_error_before_anything_is_printed():
     out, err = io.StringIO(), io.StringIO()
     assert main(["repl", GRABBERS, "--script", "nowhere.repl"], stdout=out, stderr=err, stdin=io.StringIO("")) == 2
     assert out.getvalue() == "" and err.getvalue() == "bigactor: nowhere.repl: no such file\n"
+
+
+def test_matches_names_an_unnamed_port_by_its_node():
+    """Issue 18: the reader's name for a port the redex leaves unnamed (``_sp_0``) is not
+    shown; the node and its port are."""
+    out = io.StringIO()
+    main(
+        ["repl", "paper_examples/ex3_5_app2_social2.bas"],
+        stdout=out,
+        stdin=io.StringIO("matches MOVE_HOST_TO(street1) at app2\n"),
+    )
+    assert "links sp[0]=e, r=road" in out.getvalue() and "_sp_0" not in out.getvalue()

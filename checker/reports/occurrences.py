@@ -11,6 +11,8 @@ they sit, the parameter d and the links (``bigactor react``, the REPL's ``matche
 
 from __future__ import annotations
 
+import re
+
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
 from semantics.bigraphs.decomposition import decompose
 from semantics.bigraphs.matching import Occurrence
@@ -23,13 +25,24 @@ def occurrence_text(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bo
     the parameter d and the links."""
     d = describe(agent, rule, occurrence, bars)
     nodes = ", ".join(f"{_redex_node(rule, r)}={b}" for r, b in d["nodes"].items()) or "no node"
-    links = ", ".join(f"{r}={b}" for r, b in d["links"].items())
+    links = ", ".join(f"{_link(rule, r)}={b}" for r, b in d["links"].items())
     parts = [f"{rule.label}: {nodes}", f"in {', '.join(d['places'])}"]
     if rule.redex.sites:
         parts.append(f"d = {d['parameter']}")
     if links:
         parts.append(f"links {links}")
     return "  ".join(parts)
+
+
+def _link(rule: Rule, name: str) -> str:
+    """A link of the redex as its rule has it: a name it was written with, or, for a port
+    it left unnamed (the reader calls it ``_sp_0``), the node and the port: ``sp[0]``."""
+    m = re.fullmatch(r"_(.+)_(\d+)", name)
+    if m is not None:
+        for node in (m.group(1), f"#{m.group(1)}"):
+            if node in rule.redex:
+                return f"{_redex_node(rule, node)}[{m.group(2)}]"
+    return name
 
 
 def describe(agent: Bigraph, rule: Rule, occurrence: Occurrence, bars: bool) -> dict:
