@@ -16,13 +16,14 @@ prints as it is (``FILE:LINE:COL: message`` for bad text).
 from __future__ import annotations
 
 import contextlib
+import itertools
 import os
 import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, BinaryIO, TextIO
 
-from semantics.errors import BigraphError, RuleError, SourceError
+from semantics.errors import BigraphError, Position, RuleError, SourceError
 from semantics.readings import parse_choice
 
 if TYPE_CHECKING:  # the readers are imported where they read: every command imports this module
@@ -33,7 +34,36 @@ if TYPE_CHECKING:  # the readers are imported where they read: every command imp
 
 
 class UserError(Exception):
-    """Bad input or usage: printed as one line, exit status 2."""
+    """Bad input or usage: printed as one line, exit status 2 — and, for text read from
+    a file, the line it is at with a caret under the column (:func:`excerpt`)."""
+
+    def __init__(self, message: str, position: Position | None = None) -> None:
+        super().__init__(message)
+        self.position = position
+
+
+def from_source(e: SourceError) -> UserError:
+    """A SourceError as the command line says it: its message, and where."""
+    return UserError(str(e), e.position)
+
+
+def excerpt(position: Position | None) -> str:
+    """The line of a file at ``position`` and a caret under its column, or "" (no such
+    file: a query given on the command line, a spec given as text)."""
+    if position is None or position.line < 1:
+        return ""
+    try:
+        with open(position.source, encoding="utf-8", errors="replace") as f:
+            text = next(itertools.islice(f, position.line - 1, None), None)
+    except (OSError, ValueError):
+        return ""
+    if text is None:
+        return ""
+    text = text.rstrip("\n")
+    if len(text) > 200:  # a minified line: the excerpt would be noise
+        return ""
+    lead = "".join(c if c == "\t" else " " for c in text[: position.column - 1])
+    return f"    {text}\n    {lead}^"
 
 
 def silence_stdout() -> None:
@@ -163,7 +193,9 @@ def load_model(path: str, *, bigmc: bool = False) -> Model:
     text = read_text(path)
     try:
         return read_model(text, path, bigmc=bigmc)
-    except (SourceError, RuleError, BigraphError) as e:
+    except SourceError as e:
+        raise from_source(e) from None
+    except (RuleError, BigraphError) as e:
         raise UserError(str(e)) from None
 
 
@@ -196,7 +228,7 @@ def read_state_log(
         try:
             states.append(StateLine(number, reader.read(parse(line, "term", path, number)).bigraph))
         except SourceError as e:
-            raise UserError(str(e)) from None
+            raise from_source(e) from None
     if not states:
         raise UserError(f"{path}: no state in it (a state log has a bigraph term on each line)")
     return states
@@ -211,7 +243,7 @@ def load_system(path: str, readings: Sequence[str] = ()) -> System:
         system = load_spec(path)
         chosen = system.readings.choose_all(parse_choice(text) for text in readings)
     except SourceError as e:
-        raise UserError(str(e)) from None
+        raise from_source(e) from None
     except ValueError as e:
         raise UserError(str(e)) from None
     return replace(system, readings=chosen) if chosen != system.readings else system

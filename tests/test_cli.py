@@ -36,7 +36,9 @@ def test_parse_prints_a_normalised_model_that_reads_back(tmp_path):
 def test_parse_refuses_bad_files_with_file_line_column():
     status, out, err = run("parse", str(corpus_root() / "bars-scala" / "oilSpill.bgm"), CITY)
     assert status == 2
-    assert err.strip().endswith("oilSpill.bgm:15:14: unexpected end of input; expected ';', '->'")
+    message, line, caret = err.strip("\n").split("\n")
+    assert message.endswith("oilSpill.bgm:15:14: unexpected end of input; expected ';', '->'")
+    assert line == "    emsa[network]" and caret == " " * 17 + "^"  # under column 14 of the line
     assert "# paper_examples/fig2_3_city.bgm" in out  # the good file is still printed
 
 

@@ -16,8 +16,8 @@
 
 Exit status: 0 success, 1 a negative answer, 2 bad input or usage, 70 an internal
 error (a bug: reported in one line; ``BIGACTOR_DEBUG=1`` shows the traceback).  Bad
-input is reported in one line (``FILE:LINE:COL: message`` for text), never as a
-traceback.
+input is reported in one line (``FILE:LINE:COL: message`` for text, then that line of the
+file with a caret under the column), never as a traceback.
 
 
     >>> import io
@@ -40,7 +40,7 @@ from typing import TextIO
 
 from checker.engine.budget import stop_of, stoppable
 from checker.engine.choices import BMC_THEOREMS, PARALLEL_FROM, REDUCTIONS, SCHEDULES, THEOREMS
-from checker.loading import MAX_INPUT, UserError, limit_inputs, silence_stdout
+from checker.loading import MAX_INPUT, UserError, excerpt, limit_inputs, silence_stdout
 from semantics.budget import OverBudget
 
 BMC_HELP = (
@@ -568,6 +568,8 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
             return args.run(args)
     except UserError as e:
         print(f"bigactor: {e}", file=stderr)
+        if shown := excerpt(e.position):
+            print(shown, file=stderr)
         return 2
     except RecursionError:
         print("bigactor: the input nests deeper than this reader can follow (Python's recursion limit)", file=stderr)

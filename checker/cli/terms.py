@@ -20,7 +20,7 @@ from argparse import Namespace
 from pathlib import Path
 
 from checker.engine.budget import STOPPING, limits, stop_of
-from checker.loading import UserError, load_model, read_state_log
+from checker.loading import UserError, excerpt, load_model, read_state_log
 from checker.reports.occurrences import describe, occurrence_text
 from checker.traces.state_logs import truncated_line
 from semantics.bigraphs.bgm import Model, format_model
@@ -54,6 +54,8 @@ def parse_command(args: Namespace) -> int:
                 text = format_model(load_model(path, bigmc=args.bigmc), bars=args.bars)
         except UserError as e:
             print(f"bigactor: {e}", file=args.stderr)
+            if shown := excerpt(e.position):
+                print(shown, file=args.stderr)
             failed = True
             continue
         if len(args.files) > 1:
