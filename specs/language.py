@@ -127,6 +127,17 @@ def read_spec(text: str, source: str = "<spec>", *, base: Path | None = None) ->
     return _Compiler(source, base or Path.cwd()).system(tree)
 
 
+def _written_out(e: Expr) -> bool:
+    """A literal, or a list, tuple or map of them: a value the text gives outright."""
+    if isinstance(e, Lit):
+        return True
+    if isinstance(e, (ListE, TupleE)):
+        return all(_written_out(item) for item in e.items)
+    if isinstance(e, MapE):
+        return all(_written_out(k) and _written_out(v) for k, v in e.pairs)
+    return False
+
+
 def parse_expression(text: str) -> Expr:
     """A host-language expression over literal values only (for tests and examples)."""
     spec = read_spec(f"semantics actor; actor probe {{ value = {text}; }}")
@@ -653,18 +664,36 @@ class _Compiler:
             pairs = [p for p in c if p is not None]
             return MapE(tuple((self.expr(p.children[0], scope), self.expr(p.children[1], scope)) for p in pairs), at)
         if kind == "binop":
-            return BinOp(str(c[1]), self.expr(c[0], scope), self.expr(c[2], scope), at)
+            return self.known(BinOp(str(c[1]), self.expr(c[0], scope), self.expr(c[2], scope), at), tree)
         if kind == "not_":
-            return Not(self.expr(c[0], scope), at)
+            return self.known(Not(self.expr(c[0], scope), at), tree)
         if kind == "negate":
-            return BinOp("-", Lit(0, at), self.expr(c[0], scope), at)
+            return self.known(BinOp("-", Lit(0, at), self.expr(c[0], scope), at), tree)
         if kind == "index":
-            return Index(self.expr(c[0], scope), self.expr(c[1], scope), at)
+            return self.known(Index(self.expr(c[0], scope), self.expr(c[1], scope), at), tree)
         if kind == "apply":
             return self.apply(tree, scope)
         if kind == "lambda_":
             raise self.error("a function x => … can only be the second argument of filter, map, any or all", tree)
         raise AssertionError(kind)  # pragma: no cover
+
+    def known(self, operation: BinOp | Not | Index, tree: Tree) -> Expr:
+        """An operator whose operands are all written out (literals, names of nodes) has
+        one value whatever the run: if it has none (``"a" + 1``), that is said now, not
+        when a run gets there and waits for ever."""
+        operands = (
+            (operation.left, operation.right)
+            if isinstance(operation, BinOp)
+            else (operation.operand,)
+            if isinstance(operation, Not)
+            else (operation.target, operation.index)
+        )
+        if all(_written_out(e) for e in operands):
+            try:
+                evaluate(operation, {}, "<spec>")
+            except EvalError as e:
+                raise self.error(f"{operation}: {e}", tree) from None
+        return operation
 
     def apply(self, tree: Tree, scope: set[str]) -> Expr:
         name_token, *args = tree.children

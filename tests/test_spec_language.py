@@ -56,7 +56,9 @@ def spec(body: str):
         ("actor a { nil; }", (7, 1), "in semantics bigactor, a must be a `bigactor … hosted_at NODE`"),
         ("bigactor a hosted_at b0 { nil; } bigactor a hosted_at b1 { nil; }", (7, 34), "bigActor a is declared twice"),
         ("bigactor a hosted_at b0 { loop { loop { } } }", (7, 34), "a loop needs a statement in its body"),
-        ("bigactor a hosted_at b0 with x = 1 / 0 { nil; }", (7, 30), "x = (1 / 0): 1 / 0 has no value"),
+        ("bigactor a hosted_at b0 with x = 1 / 0 { nil; }", (7, 34), "(1 / 0): 1 / 0 has no value"),
+        ('bigactor a hosted_at b0 { print("a" + 1); }', (7, 33), '("a" + 1): + needs two numbers, got "a" and 1'),
+        ("bigactor a hosted_at b0 { if !3 { nil; } }", (7, 30), "!3: "),
         (
             "bigactor a hosted_at b0 { receive m { case _ => nil; case 1 => nil; } }",
             (7, 39),
@@ -153,18 +155,25 @@ def test_the_host_language_evaluates(text, value):
 
 
 @pytest.mark.parametrize(
-    "text, message",
+    "text, message, when",
     [
-        ("1 + true", "+ needs two numbers, got 1 and true"),
-        ("first([])", "first() of an empty collection, []"),
-        ("[1][3]", "index 3 is outside [1] (1 elements)"),
-        ("1 :: 2", ":: needs a list on its right, got a number 2"),
-        ("!3", "! needs a boolean, got a number 3"),
-        ("get({1: 2}, 5)", "5 is not a key of {1: 2}"),
-        ("size(3)", "size() needs a list or an observation, got a number 3"),
+        ("1 + true", "+ needs two numbers, got 1 and true", "read"),
+        ("first([])", "first() of an empty collection, []", "run"),
+        ("[1][3]", "index 3 is outside [1] (1 elements)", "read"),
+        ("1 :: 2", ":: needs a list on its right, got a number 2", "read"),
+        ("!3", "! needs a boolean, got a number 3", "read"),
+        ("get({1: 2}, 5)", "5 is not a key of {1: 2}", "run"),
+        ("size(3)", "size() needs a list or an observation, got a number 3", "run"),
     ],
 )
-def test_the_host_language_says_why_an_expression_has_no_value(text, message):
+def test_the_host_language_says_why_an_expression_has_no_value(text, message, when):
+    """An operator on written-out values is judged when the spec is read (issue 18); a
+    function's value is the run's."""
+    if when == "read":
+        with pytest.raises(SourceError) as refused:
+            parse_expression(text)
+        assert refused.value.message.endswith(f": {message}")
+        return
     with pytest.raises(EvalError) as refused:
         evaluate(parse_expression(text), {}, "a")
     assert str(refused.value) == message
