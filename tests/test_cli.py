@@ -356,3 +356,14 @@ def test_a_long_command_shows_its_progress_on_a_terminal_and_clears_it(monkeypat
     err = io.StringIO()  # not a terminal: nothing
     assert main(["explore", "paper_examples/ex3_11_grabbers.bas"], stdout=io.StringIO(), stderr=err) == 1
     assert err.getvalue() == ""
+
+
+def test_exploring_a_bigactor_spec_loads_neither_shapely_nor_z3():
+    """Ch. 5's libraries are loaded by what uses them (README, "Dependencies")."""
+    code = (
+        "import json, sys; from checker.cli.main import main; "
+        "main(['explore', 'paper_examples/ex3_10_grabber.bas'], stdout=open('/dev/null', 'w')); "
+        "print(json.dumps(sorted({m.split('.')[0] for m in sys.modules} & {'shapely', 'z3', 'numpy'})))"
+    )
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert json.loads(loaded) == []

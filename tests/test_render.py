@@ -83,8 +83,9 @@ def test_without_a_layout_program_the_dot_text_is_written_and_the_message_says_s
     status = main(["render", CITY, "-o", str(tmp_path / "city.svg")], stdout=out, stderr=err)
     assert status == 2
     assert err.getvalue() == (
-        f"bigactor: no layout program: install graphviz-pure (pip install graphviz-pure) or "
-        f"Graphviz's dot; the DOT text is in {tmp_path / 'city.dot'}\n"
+        "bigactor: no layout program: install Graphviz's dot (apt install graphviz), or the pictures extra "
+        f"(pip install 'bigactor-semantics[pictures]', which brings graphviz-pure); the DOT text is in "
+        f"{tmp_path / 'city.dot'}\n"
     )
     assert (tmp_path / "city.dot").read_text().startswith("digraph")
     # and Jupyter falls back to text

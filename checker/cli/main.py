@@ -406,7 +406,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Draw a BGM model's term, or a spec's initial configuration, as the thesis draws them: "
         "regions as dashed rectangles, nodes as nested rounded shapes labelled id : Control, sites grey, "
         "ports as dots, links as lines (outer names on top), each bigActor as a badge on its host and μ, η "
-        "beside.  Laid out by Graphviz's dot, or graphviz-pure (installed with this project).",
+        "beside.  Laid out by Graphviz's dot, or graphviz-pure (the pictures extra).",
     )
     p.add_argument("file", metavar="FILE|SPEC", help="a BGM model file, or a BigActor spec (.bas)")
     p.add_argument(

@@ -43,7 +43,10 @@ def svg(dot: str) -> str:
     """Lay out DOT text as SVG; NoLayout if no layout program is installed."""
     program = layout_program()
     if program is None:
-        raise NoLayout("no layout program: install graphviz-pure (pip install graphviz-pure) or Graphviz's dot")
+        raise NoLayout(
+            "no layout program: install Graphviz's dot (apt install graphviz), or the pictures extra "
+            "(pip install 'bigactor-semantics[pictures]', which brings graphviz-pure)"
+        )
     done = subprocess.run([program, "-Tsvg"], input=dot, capture_output=True, text=True, timeout=120)
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["(no message)"])[-1]

@@ -23,10 +23,11 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field, replace
 from functools import cached_property
+from typing import TYPE_CHECKING
 
-from shapely import STRtree
-from shapely.geometry import Point, Polygon
-from shapely.geometry.base import BaseGeometry
+if TYPE_CHECKING:  # shapely (and numpy) is imported where a shape is made: a spec without one never pays for it
+    from shapely import STRtree
+    from shapely.geometry.base import BaseGeometry
 
 Coordinate = tuple[float, float]
 KINDS = ("point", "circle", "polygon")
@@ -57,6 +58,8 @@ class Location:
 
     @cached_property
     def geometry(self) -> BaseGeometry:
+        from shapely.geometry import Point, Polygon
+
         if self.kind == "point":
             return Point(self.coordinates[0])
         if self.kind == "circle":
@@ -133,6 +136,8 @@ class PhysicalModel:
     @cached_property
     def _regions(self) -> tuple[list[Location], STRtree]:
         """The polygons and circles, in a spatial index (containment queries in log time)."""
+        from shapely import STRtree
+
         regions = [l for l in self.locations if l.is_region]
         return regions, STRtree([r.geometry for r in regions])
 
