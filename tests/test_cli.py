@@ -367,3 +367,15 @@ def test_exploring_a_bigactor_spec_loads_neither_shapely_nor_z3():
     )
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert json.loads(loaded) == []
+
+
+def test_check_trace_shows_the_events_it_has_read_on_a_terminal(tmp_path, monkeypatch):
+    from checker.cli import progress
+
+    monkeypatch.setattr(progress, "EVERY", 0.0)
+    trace = tmp_path / "long.jsonl"
+    spec = "paper_examples/thm3_2_feedback.bas"  # a grabber that loops for ever
+    assert run("run", spec, "--max-steps", "2500", "--trace-out", str(trace))[0] == 3
+    err = Terminal()
+    assert main(["check-trace", spec, str(trace)], stdout=io.StringIO(), stderr=err) == 0
+    assert "\r  2,000 events read, " in err.getvalue() and err.getvalue().endswith("\r\033[K")

@@ -22,13 +22,16 @@ from __future__ import annotations
 import contextlib
 import json
 from argparse import Namespace
+from collections.abc import Iterable, Iterator
+from dataclasses import replace
 from pathlib import Path
 
+from checker.cli.progress import ProgressLine
 from checker.loading import UserError, load_model, load_system, open_output, read_state_log
 from checker.reports.exploration import readings_text
 from checker.reports.trace_verdicts import step_line, verdict_lines
 from checker.traces.check import DerivationStep, TraceVerdict, check_trace
-from checker.traces.reading import first_line, looks_like_state_log, open_trace
+from checker.traces.reading import Event, first_line, looks_like_state_log, open_trace
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 from semantics.words import plural
 
@@ -49,6 +52,9 @@ def check_trace_command(args: Namespace) -> int:
         raise UserError(f"--max-inserted {args.max_inserted}: must be 0 or more")
     system = load_system(args.spec, args.reading)
     trace = open_trace(args.trace, None, follow=args.follow)
+    line = ProgressLine(args.stderr)
+    if line.live and not args.follow:  # a followed trace prints its steps as they come
+        trace = replace(trace, events=_counted(trace.events, line))
     if trace.semantics != system.semantics:
         raise UserError(f"{args.trace} is a {trace.semantics} trace, but {args.spec} has {system.semantics} semantics")
     out = args.stdout
@@ -79,6 +85,8 @@ def check_trace_command(args: Namespace) -> int:
             )
         except ValueError as e:
             raise UserError(f"{args.trace}: {e}") from None
+        finally:
+            line.close()
     elsewhere = f"  derivation: {written[0]} steps written to {args.derivation}" if args.derivation else ""
     if args.json:
         shown = verdict.to_json()
@@ -114,6 +122,14 @@ def _exit(verdict: TraceVerdict, follow: bool) -> int:
     if follow and verdict.verdict == "unknown":
         return 0
     return EXIT_FOR[verdict.verdict]
+
+
+def _counted(events: Iterable[Event], line: ProgressLine) -> Iterator[Event]:
+    """The events, each counted on the progress line as the checker takes it."""
+    for n, event in enumerate(events, 1):
+        if n % 1000 == 0:
+            line.show(f"{n:,} events read, {n / line.elapsed:,.0f} events/s")
+        yield event
 
 
 def _state_log(args: Namespace) -> int:
