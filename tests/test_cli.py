@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -379,3 +380,15 @@ def test_check_trace_shows_the_events_it_has_read_on_a_terminal(tmp_path, monkey
     err = Terminal()
     assert main(["check-trace", spec, str(trace)], stdout=io.StringIO(), stderr=err) == 0
     assert "\r  2,000 events read, " in err.getvalue() and err.getvalue().endswith("\r\033[K")
+
+
+def test_the_shell_completes_commands_and_options():
+    """``bigactor --print-completion bash`` (shtab): commands, a command's options."""
+    script = (
+        "source <(bigactor --print-completion bash); "
+        'COMP_WORDS=(bigactor exp); COMP_CWORD=1; _shtab_bigactor; echo "${COMPREPLY[@]}"; '
+        'COMP_WORDS=(bigactor bmc --dep); COMP_CWORD=2; _shtab_bigactor; echo "${COMPREPLY[@]}"'
+    )
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    done = subprocess.run(["bash", "-c", script], capture_output=True, text=True, env=env, timeout=60)
+    assert done.stdout.split("\n")[:2] == ["explore", "--depth"], done.stderr

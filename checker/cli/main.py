@@ -38,6 +38,8 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
+import shtab
+
 from checker.engine.budget import stop_of, stoppable
 from checker.engine.choices import BMC_THEOREMS, PARALLEL_FROM, REDUCTIONS, SCHEDULES, THEOREMS
 from checker.loading import MAX_INPUT, UserError, excerpt, limit_inputs, silence_stdout
@@ -71,6 +73,12 @@ def _parser() -> argparse.ArgumentParser:
         "130 interrupted while nothing was being computed.",
     )
     top.add_argument("--version", action="version", version=f"bigactor {_version()}")
+    shtab.add_argument_to(
+        top,
+        ["--print-completion"],
+        help="print the shell's completion script for bigactor (bash, zsh or tcsh), e.g. "
+        'eval "$(bigactor --print-completion bash)" in ~/.bashrc',
+    )
     top.add_argument(
         "--max-input",
         type=_positive,
@@ -429,7 +437,17 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--bigmc", action="store_true", help="read a BGM model with BigMC's reading of id_Control (D1)")
     readings(p)
     p.set_defaults(run=_command("pictures.render", "render_command"))
+    for command in _commands(top).choices.values():  # the shell completes file names where a file goes
+        for action in command._actions:
+            if action.dest in FILE_ARGUMENTS:
+                action.complete = shtab.FILE  # type: ignore[attr-defined]
     return top
+
+
+FILE_ARGUMENTS = frozenset(
+    {"file", "files", "spec", "trace", "trace_out", "dot", "html", "output", "script", "derivation"}
+)
+"""The arguments that name files (for the shell's completion)."""
 
 
 def _commands(parser: argparse.ArgumentParser) -> argparse._SubParsersAction:
