@@ -374,3 +374,20 @@ def test_matches_names_an_unnamed_port_by_its_node():
         stdin=io.StringIO("matches MOVE_HOST_TO(street1) at app2\n"),
     )
     assert "links sp[0]=e, r=road" in out.getvalue() and "_sp_0" not in out.getvalue()
+
+
+def test_two_identical_pending_sends_are_both_explained(tmp_path):
+    """Issue 18: with two equal sends pending, why N says how each can be served, and a
+    stuck configuration's summary names the send that waits."""
+    spec = tmp_path / "two_sends.bas"
+    body = 'model "{model}";\nbigactor a hosted_at sp {{ send(b, 1); send(b, 1); }}\nbigactor b hosted_at {host} {{ ready(x); }}\n'
+    model = Path(__file__).resolve().parent.parent / "paper_examples" / "fig2_3_city.bgm"
+    spec.write_text(body.format(model=model, host="sp"))
+    out = io.StringIO()
+    main(["repl", str(spec)], stdout=out, stdin=io.StringIO("step req a\nstep req a\nwhy 1\nwhy 2\n"))
+    assert "(a, send(b, 1)) can be served: 2. ⟨snd : a, ⟨b ⇐ 1⟩⟩" in out.getvalue()
+    assert "(a, send(b, 1)) can be served: 3. ⟨snd : a, ⟨b ⇐ 1⟩⟩" in out.getvalue()
+    spec.write_text(body.format(model=model, host="srv"))  # no link between sp and srv: both wait
+    out = io.StringIO()
+    assert main(["explore", str(spec)], stdout=out) == 1
+    assert "⟨snd⟩ (a, send(b, 1)) waits: “host(a) and host(b) share a link or are equal”" in out.getvalue()
