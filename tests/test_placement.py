@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Point
@@ -65,6 +66,9 @@ def worlds(draw):
     return PhysicalModel.make([target, *others, node]), node, target
 
 
+# shapely's nearest_points divides by a zero length where the drawn point lies on the
+# target's boundary (numpy warns, the answer is right): the test's own geometry, not the code's
+@pytest.mark.filterwarnings("ignore:divide by zero encountered in shortest_line:RuntimeWarning")
 @settings(max_examples=60, deadline=None)
 @given(worlds())
 def test_a_place_found_has_the_target_as_its_parent_and_none_means_none(world):
