@@ -315,3 +315,14 @@ def test_the_time_bound_leaves_what_was_decided(monkeypatch):
     status, out, _ = run("bmc", str(FAMILY), "--depth", "40", "--timeout", "1")
     assert status == 3, out
     assert "progress: unknown — no violation within" in out and "the time bound of 1 s" in out
+
+
+def test_the_time_bound_leaves_what_a_theorem_check_decided():
+    status, out, _ = run(
+        "bmc", str(ROOT / "paper_examples" / "thm3_2_feedback.bas"), "--depth", "60", "--theorem", "3.2",
+        "--timeout", "1",
+    )  # fmt: skip
+    (verdict,) = [line for line in out.splitlines() if line.startswith("unknown: ")]
+    assert status == 3 and "none within" in verdict and "the time bound of 1 s" in verdict, out
+    within = int(verdict.split("none within ")[1].split(" steps")[0])
+    assert 0 <= within < 60

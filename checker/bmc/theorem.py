@@ -131,7 +131,7 @@ def bmc_theorem(
     except STOPPING as e:
         finding.stop = stop_of(e)
         finding.verdict = "unknown"
-        within = f"none within {reached + 1} steps" if reached >= 0 else "not decided"
+        within = f"none within {reached} steps" if reached >= 0 else "not decided"
         finding.reason = f"{within}: stopped at {finding.stop}"
     finding.elapsed = time.monotonic() - started
     return finding
