@@ -44,6 +44,7 @@ class Encoding:
         self.index = {k: {tag(v): n for n, v in enumerate(ground.values[k])} for k in self.valued}
         self.counted = list(ground.counted)
         self.states: list[dict[Key, Any]] = []
+        self._premises: dict[tuple[int, int], Any] = {}
         self.choices: list[Any] = []
         writers: dict[Key, dict[int, list[int]]] = defaultdict(lambda: defaultdict(list))
         self.adders: dict[Key, list[int]] = defaultdict(list)
@@ -117,10 +118,16 @@ class Encoding:
     # -- steps -------------------------------------------------------------------------
 
     def premises(self, i: int, n: int) -> Any:
-        z3 = self.z3
-        s = self.state(i)
-        instance = self.ground.instances[n]
-        return z3.And([s[k] == self.value(k, v) for k, v in instance.pre] + [s[k] >= 1 for k in instance.takes])
+        """Instance n's premises in state i (made once: the step and the stuck check
+        both need them)."""
+        found = self._premises.get((i, n))
+        if found is None:
+            s = self.state(i)
+            instance = self.ground.instances[n]
+            found = self._premises[(i, n)] = self.z3.And(
+                [s[k] == self.value(k, v) for k, v in instance.pre] + [s[k] >= 1 for k in instance.takes]
+            )
+        return found
 
     def step(self, i: int) -> Any:
         """State i —sel_i→ state i+1."""

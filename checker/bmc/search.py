@@ -157,19 +157,45 @@ def solve(solver):
     return answer
 
 
-def _finding(system: System, encoding: Encoding, model, last: int, name: str, starts) -> Finding:
+def replay(
+    system: System, encoding: Encoding, model, last: int, starts: Sequence[Configuration], monitors: Sequence = ()
+) -> Path | int:
+    """The first ``last`` steps of the model's execution taken by the rules, every way
+    that keeps every monitor (equal components, but η in another order, are other ways:
+    FCFS reads that order): a path when one way gets to the end, else how many steps no
+    way gets past.  A step no rule takes at all is :class:`EncodingDisagrees`."""
     values, counts = encoding.decoded(model, 0)
-    c = next((c for c in starts if encoding.agrees(c, values, counts)), None)
-    if c is None:
+    c0 = next((c for c in starts if encoding.agrees(c, values, counts)), None)
+    if c0 is None:
         raise EncodingDisagrees("z3's state 0 is no initial configuration")
-    path: Path = Path(c)
-    for i in range(1, last + 1):
-        values, counts = encoding.decoded(model, i)
-        step = next((t for t in successors(system, c) if encoding.agrees(t.target, values, counts)), None)
-        if step is None:
-            instance = encoding.ground.instances[encoding.chosen(model, i - 1)]
-            raise EncodingDisagrees(f"step {i} of z3's execution, {instance.label}, is no step of the rules from {c}")
-        path, c = path.then(step), step.target
+    start = tuple(m.start(system, c0) for m in monitors)
+    ways: dict[tuple, Path] = {(c0, start): Path(c0)}
+    for j in range(1, last + 1):
+        values, counts = encoding.decoded(model, j)
+        after: dict[tuple, Path] = {}
+        matched = False
+        for (c, states), path in ways.items():
+            for t in successors(system, c):
+                if not encoding.agrees(t.target, values, counts):
+                    continue
+                matched = True
+                steps = [m.step(system, s, c, t) for m, s in zip(monitors, states, strict=True)]
+                if all(step.ok for step in steps):
+                    after.setdefault((t.target, tuple(step.state for step in steps)), path.then(t))
+        if not matched:
+            instance = encoding.ground.instances[encoding.chosen(model, j - 1)]
+            raise EncodingDisagrees(f"step {j} of z3's execution, {instance.label}, is no step of the rules")
+        if not after:
+            return j
+        # without a monitor every way is as good: one is followed
+        ways = after if monitors else dict([next(iter(after.items()))])
+    return next(iter(ways.values()))
+
+
+def _finding(system: System, encoding: Encoding, model, last: int, name: str, starts) -> Finding:
+    path = replay(system, encoding, model, last, starts)
+    assert isinstance(path, Path), "with no monitor, every step z3 takes is a way"
+    c = path.last
     if name == "progress":
         if c.is_terminal() or successors(system, c):
             raise EncodingDisagrees(f"z3's stuck configuration after {last} steps is not stuck")

@@ -17,17 +17,17 @@ none within K.  The proof obligations (``current-observations``) are explore's.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Hashable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from checker.bmc.encoding import Encoding
 from checker.bmc.ground import OutsideFragment, ground
-from checker.bmc.search import EncodingDisagrees, solve
+from checker.bmc.search import EncodingDisagrees, replay, solve
 from checker.engine.budget import STOPPING, Stop, stop_of
 from checker.engine.choices import BMC_THEOREMS
 from checker.engine.explore import Bounds
 from checker.engine.monitors import Monitor
-from checker.engine.theorems import HYPOTHESES, LETTERS_LEFT, STRICT, hypotheses_of
+from checker.engine.theorems import HYPOTHESES, LETTERS_LEFT, STRICT, hypotheses_of, terminal_but_for_letters
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import explain, successors
 from semantics.bigactors.system import System
@@ -114,12 +114,15 @@ def bmc_theorem(
                     break
                 if progress is not None:
                     progress(f"depth {i} of {depth}, {finding.cut} executions cut by a hypothesis")
-                outcome = _realize(system, encoding, monitors, model, i, members, letters)
-                if isinstance(outcome, int):  # no way of the first `outcome` steps keeps the hypotheses
-                    solver.add(z3.Not(_prefix(encoding, model, outcome)))
+                path = replay(system, encoding, model, i, members, monitors)
+                if isinstance(path, int):  # no way of the first `path` steps keeps the hypotheses
+                    solver.add(z3.Not(_prefix(encoding, model, path)))
                     finding.cut += 1
                     continue
-                path, c = outcome
+                c = path.last
+                excused = terminal_but_for_letters(c) if letters else c.is_terminal()
+                if excused or successors(system, c):
+                    raise EncodingDisagrees(f"z3's unsafe configuration after {i} steps is not unsafe")
                 finding.verdict = "violated"
                 finding.reason = "no rule applies and the configuration is not terminal (Def 3.10)"
                 finding.counterexample, finding.state = path, c
@@ -152,40 +155,3 @@ def _prefix(encoding: Encoding, model, steps: int):
     start = [s0[k] == model.eval(s0[k], model_completion=True) for k in (*encoding.valued, *encoding.counted)]
     chosen = [encoding.choices[j] == encoding.chosen(model, j) for j in range(steps)]
     return z3.And(start + chosen)
-
-
-def _realize(system: System, encoding: Encoding, monitors: Sequence[Monitor], model, last: int, members, letters):
-    """The model's execution taken by the rules, every way that keeps every hypothesis:
-    (a path, its last configuration) when one does to the end and that configuration
-    breaks the conclusion, else how many steps no way gets past (the prefix to cut)."""
-    values, counts = encoding.decoded(model, 0)
-    c0 = next((c for c in members if encoding.agrees(c, values, counts)), None)
-    if c0 is None:
-        raise EncodingDisagrees("z3's state 0 is no initial configuration the theorem speaks of")
-    ways: dict[tuple, tuple[Configuration, tuple[Hashable, ...], Path]] = {
-        (c0, tuple(m.start(system, c0) for m in monitors)): (c0, tuple(m.start(system, c0) for m in monitors), Path(c0))
-    }
-    for j in range(1, last + 1):
-        values, counts = encoding.decoded(model, j)
-        after: dict[tuple, tuple[Configuration, tuple[Hashable, ...], Path]] = {}
-        matched = False
-        for c, states, path in ways.values():
-            for t in successors(system, c):
-                if not encoding.agrees(t.target, values, counts):
-                    continue
-                matched = True
-                steps = [m.step(system, s, c, t) for m, s in zip(monitors, states, strict=True)]
-                if all(step.ok for step in steps):
-                    kept = tuple(step.state for step in steps)
-                    after.setdefault((t.target, kept), (t.target, kept, path.then(t)))
-        if not matched:
-            raise EncodingDisagrees(f"step {j} of z3's execution is no step of the rules")
-        if not after:
-            return j
-        ways = after
-    c, _, path = next(iter(ways.values()))
-    alive = {a for a, _ in c.actors}
-    ended_letters = c.replace(messages=[m for m in c.messages if m.to in alive]) if letters else c
-    if ended_letters.is_terminal() or successors(system, c):
-        raise EncodingDisagrees(f"z3's unsafe configuration after {last} steps is not unsafe")
-    return path, c

@@ -146,9 +146,8 @@ def _size(report: BmcReport) -> str:
     g = report.ground
     if g is None:
         return "  stopped while finding the ground instances"
-    valued = sum(1 for k in g.values)
     return (
-        f"  {len(g.instances)} ground instances over {valued + len(g.counted)} components "
+        f"  {len(g.instances)} ground instances over {len(g.values) + len(g.counted)} components "
         f"({len(g.values[('B',)])} bigraphs, {len(g.counted)} requests and messages), {report.elapsed:.2f} s "
         f"({report.solving:.2f} s in z3)"
     )

@@ -335,7 +335,7 @@ def _theorem_3_2_to_3_4(
         partial_order=partial_order,  # it keeps every stuck configuration
     )
     (conclusion,) = verdicts(space, ["progress"])
-    excused = _left_letters if theorem in LETTERS_LEFT else None
+    excused = terminal_but_for_letters if theorem in LETTERS_LEFT else None
     violations = _stuck(space, conclusion, excused)
     if conclusion.verdict == "violated" and not violations:  # every stuck one excused
         conclusion = verdicts_without_violation(space, "progress")
@@ -366,7 +366,7 @@ hypothesis), and one that ends leaves the messages sent to it in μ, which Def 3
 μ = ∅ counts against termination; the proofs reduce to Thm 3.2, where nobody ends."""
 
 
-def _left_letters(c: Configuration) -> bool:
+def terminal_but_for_letters(c: Configuration) -> bool:
     """Terminal (Def 3.9) once the messages to bigActors that have ended are set aside."""
     alive = {a for a, _ in c.actors}
     return c.replace(messages=[m for m in c.messages if m.to in alive]).is_terminal()
