@@ -36,11 +36,11 @@ import bisect
 import itertools
 from collections import Counter
 from collections.abc import Hashable, Iterable, Iterator, Mapping
-from dataclasses import dataclass, field, fields, is_dataclass
+from dataclasses import dataclass, field
 from typing import Any, cast
 
 from semantics.bigactors.areas import statements
-from semantics.bigactors.behaviour import Assign, CallDef, New, Ready, Stmt, Var, next_step
+from semantics.bigactors.behaviour import Assign, CallDef, New, Ready, Stmt, Var, next_step, subterms
 from semantics.bigactors.configuration import (
     Actor,
     Configuration,
@@ -178,19 +178,10 @@ def _variables(system: System) -> dict[str, tuple[str, ...]]:
     return found
 
 
-def _free(node: object) -> Iterator[str]:
-    """The variables an expression (or a statement's own expressions) mentions: a
-    superset of those its value depends on (a lambda's parameters too)."""
-    if isinstance(node, Var):
-        yield node.name
-    elif isinstance(node, tuple):
-        for item in node:
-            if not isinstance(item, Stmt):  # a body: not this step's
-                yield from _free(item)
-    elif is_dataclass(node) and not isinstance(node, type):
-        for f in fields(node):
-            if f.name != "pos":
-                yield from _free(getattr(node, f.name))
+def _free(step: Stmt) -> Iterator[str]:
+    """The variables a statement's own expressions mention (not its body's): a superset
+    of those its step depends on (a lambda's parameters too)."""
+    return (n.name for n in subterms(step) if isinstance(n, Var))
 
 
 def tag(value: Hashable) -> tuple:
@@ -314,9 +305,7 @@ def _reads_of_request(closure: _Closure, r: Request) -> list[Key]:
 
 
 def _hosted_at(query: object) -> bool:
-    return isinstance(query, HostedAt) or any(
-        _hosted_at(getattr(query, f.name)) for f in (fields(query) if is_dataclass(query) else ())
-    )
+    return any(isinstance(n, HostedAt) for n in subterms(query))
 
 
 def _instances_at(closure: _Closure) -> list[Instance]:

@@ -22,7 +22,8 @@ fingerprints stable.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Iterator
+from dataclasses import dataclass, field, fields, is_dataclass
 
 from semantics.bigactors.values import Value, show
 from semantics.bigraphs.queries import Query
@@ -290,6 +291,24 @@ class Definition:
     params: tuple[str, ...]
     body: tuple[Stmt, ...]
     pos: Position | None = None
+
+
+def subterms(node: object) -> Iterator[object]:
+    """``node`` and every value inside it — a dataclass's fields, a tuple's items — at any
+    depth, but not the statements a tuple holds (a body: other steps than this one).
+
+        >>> step = Print(0, BinOp("+", Var("x"), Lit(1)))
+        >>> [n.name for n in subterms(step) if isinstance(n, Var)]
+        ['x']
+    """
+    yield node
+    if isinstance(node, tuple):
+        for item in node:
+            if not isinstance(item, Stmt):
+                yield from subterms(item)
+    elif is_dataclass(node) and not isinstance(node, type):
+        for f in fields(node):
+            yield from subterms(getattr(node, f.name))
 
 
 def unfold(continuation: tuple[Stmt, ...]) -> tuple[Stmt, ...]:

@@ -20,10 +20,10 @@ configuration ``⟨α | host | μ | η | B⟩``.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, fields, is_dataclass
+from dataclasses import dataclass
 from functools import cached_property
 
-from semantics.bigactors.behaviour import Apply, Expr
+from semantics.bigactors.behaviour import Apply, Expr, subterms
 from semantics.bigactors.configuration import Configuration, Message, Request
 from semantics.bigactors.host_language import BUILTINS, Builtin, EvalError, evaluate
 from semantics.bigactors.values import ActorName, ListV, NodeName, Value, show, type_name
@@ -84,14 +84,7 @@ class Invariant:
 
 def applications(node: object) -> Iterator[Apply]:
     """The function calls in an expression, at any depth."""
-    if isinstance(node, Apply):
-        yield node
-    if isinstance(node, tuple):
-        for item in node:
-            yield from applications(item)
-    elif is_dataclass(node):
-        for f in fields(node):
-            yield from applications(getattr(node, f.name))
+    return (n for n in subterms(node) if isinstance(n, Apply))
 
 
 def _actor(value: Value, function: str) -> str:
