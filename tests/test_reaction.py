@@ -6,6 +6,8 @@ reach, both give the same bigraph."""
 
 from __future__ import annotations
 
+import gc
+import weakref
 from pathlib import Path
 
 import pytest
@@ -15,6 +17,7 @@ from checker.engine.explore import Bounds, explore
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.decomposition import react, react_by_composition
 from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.reactions import reactions
 from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.errors import RuleError
 
@@ -40,3 +43,40 @@ def test_a_reaction_is_the_composition_the_definition_writes(path: Path):
                 assert rewritten == react_by_composition(b, rule, occurrence), f"{rule.label} at {occurrence.nodes}"
                 compared += 1
     assert compared > 0 or not brs.rules(model.agent)
+
+
+@pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)
+def test_the_reactions_kept_with_a_bigraph_are_the_ones_matching_and_rewriting_give(path: Path):
+    """semantics.bigraphs.reactions keeps each rule's reactions with the bigraph: the
+    same occurrences in the same order, the same results and refusals as matching and
+    rewriting again, and the same objects when asked twice."""
+    model = read_model(path.read_text(encoding="utf-8"), str(path), bigmc="bigmc" in path.parts)
+    brs = ReactiveSystem(model)
+    for b in explore(brs, bounds=Bounds(max_states=25)).configurations:
+        for rule in brs.rules(b):
+            kept = reactions(b, rule)
+            assert [i.reaction.occurrence for i in kept] == list(occurrences(b, rule.redex, rule.literal))
+            for instance in kept:
+                try:
+                    assert instance.after == react(b, rule, instance.reaction.occurrence)
+                except RuleError as e:
+                    assert str(instance.after) == str(e)
+            again = reactions(b, rule)
+            assert all(x.after is y.after and x.reaction is y.reaction for x, y in zip(kept, again, strict=True))
+
+
+def test_equal_results_without_support_are_one_object_and_are_not_kept_alive():
+    """Two reactions giving equal bigraphs with every node named and no closed edge give
+    one object (what is kept with it serves both); a result nobody holds is freed."""
+    model = read_model("%active A : 0; %active B : 0; %rule ab a:A -> a:B; %rule ba a:B -> a:A; a:A;")
+    start = model.agent
+    ab, ba = model.use("ab", (), start, None), model.use("ba", (), start, None)
+    [(_, there, _)] = reactions(start, ab)
+    [(_, back, _)] = reactions(there, ba)
+    assert back == start and back is not start  # the initial one was built, not reacted
+    assert reactions(back, ab)[0].after is there
+    freed = weakref.ref(there)
+    del there, back
+    gc.collect()
+    assert freed() is None
+    assert str(reactions(start, ab)[0].after) == "a:B"  # built again

@@ -28,7 +28,6 @@ explanations of what waits, are in :mod:`semantics.bigactors.executions`.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import replace
 from typing import TypeVar
 
 from semantics.bigactors.behaviour import (
@@ -61,10 +60,8 @@ from semantics.bigactors.host_language import EvalError, evaluate
 from semantics.bigactors.system import System
 from semantics.bigactors.values import ActorName, Atom, ListV, NodeName, show, to_json, type_name
 from semantics.bigraphs.bigraph import Bigraph, Parent
-from semantics.bigraphs.decomposition import Reaction, react
-from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.queries import QueryUndefined, interpret
-from semantics.bigraphs.reactive_system import reaction_footprint
+from semantics.bigraphs.reactions import reactions
 from semantics.errors import RuleError
 from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, Transition
 
@@ -399,7 +396,7 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         except RuleError as e:
             yield waits(RuleName.CTR, r, f"u = {call} is a rule R → R'", str(e))
             continue
-        found = list(occurrences(c.bigraph, rule.redex, rule.literal))
+        found = reactions(c.bigraph, rule)
         if not found:
             yield waits(
                 RuleName.CTR,
@@ -409,16 +406,13 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             )
             continue
         locality = system.locality_of(r.actor)
-        for k, occurrence in enumerate(found):
-            reaction = Reaction(rule, occurrence)
-            verdict = locality.check(rule, occurrence, c.bigraph, h, reaction.changed)
+        for k, (reaction, after, on_b) in enumerate(found):
+            verdict = locality.check(rule, reaction.occurrence, c.bigraph, h, reaction.changed)
             if not verdict.holds:
                 yield waits(RuleName.CTR, r, f"local({call}) at {h}", lambda verdict=verdict: verdict.reason)
                 continue
-            try:
-                after = react(c.bigraph, rule, occurrence)
-            except RuleError as e:
-                yield waits(RuleName.CTR, r, "B' = C ∘ R' ∘ d is a bigraph", str(e))
+            if isinstance(after, RuleError):
+                yield waits(RuleName.CTR, r, "B' = C ∘ R' ∘ d is a bigraph", str(after))
                 continue
             target = c.replace(requests=without_request(c, i), bigraph=after)
             event = {"rule": "ctr", "actor": r.actor, "reaction": call, "match": k}
@@ -428,7 +422,7 @@ def ctr(system: System, c: Configuration, only: str | None = None) -> Iterator[O
                 event,
                 served=r,
                 reaction=reaction,
-                footprint=reacting(c.bigraph, after, reaction, r.actor),
+                footprint=reacting(on_b, r.actor),
             )
 
 
@@ -554,11 +548,15 @@ def requesting(a: str) -> Footprint:
     return Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), requests=frozenset({a})))
 
 
-def reacting(before: Bigraph, after: Bigraph, reaction: Reaction, a: str) -> Footprint:
-    """⟨ctr⟩ (and ⟨actuate⟩): the reaction's footprint, and a's host and request."""
-    on_b = reaction_footprint(before, after, reaction)
+def reacting(on_b: Footprint, a: str) -> Footprint:
+    """⟨ctr⟩ (and ⟨actuate⟩): the reaction's footprint on the bigraph, and a's host and request."""
     mine = frozenset({a})
-    return Footprint(replace(on_b.reads, hosts=mine, requests=mine), replace(on_b.writes, requests=mine))
+    reads, writes = on_b.reads, on_b.writes
+    # built whole, not by dataclasses.replace: this is on every ⟨ctr⟩ step's path
+    return Footprint(
+        Parts(hosts=mine, places=reads.places, links=reads.links, requests=mine),
+        Parts(places=writes.places, links=writes.links, requests=mine),
+    )
 
 
 def _links(B: Bigraph, places) -> frozenset[str]:

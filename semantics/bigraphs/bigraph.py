@@ -31,6 +31,7 @@ from semantics.errors import BigraphError
 
 if TYPE_CHECKING:  # for annotations only: canonical imports this module
     from semantics.bigraphs.canonical import Canonical
+    from semantics.bigraphs.reactions import RuleReactions
 
 _T = TypeVar("_T")
 
@@ -96,6 +97,7 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
+_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions")
 HASH_SEED = hash("hash seed")
 """Stands for this process's hash seed: a hash from a process whose seed is another (a
 Ray worker; a forked one shares it) is not this process's hash, and is not kept."""
@@ -130,6 +132,8 @@ class Bigraph:
         "_key",
         "_hash",
         "_text",
+        "_reactions",
+        "__weakref__",
     )
 
     # The slots, as _setup fills them (past __setattr__).
@@ -151,6 +155,8 @@ class Bigraph:
     _key: tuple[object, ...] | None
     _hash: int | None
     _text: str | None
+    _reactions: dict[int, RuleReactions] | None
+    """Each rule's reactions in this bigraph, found once (semantics.bigraphs.reactions)."""
 
     def __init__(
         self,
@@ -235,7 +241,7 @@ class Bigraph:
         _set(self, "edges", frozenset(e for e in edges if e in linked))
         _set(self, "regions", regions)
         self._index()
-        for cache in ("_canonical", "_key", "_hash", "_text"):
+        for cache in _CACHES:
             _set(self, cache, None)
 
     def _index(self) -> None:
@@ -288,6 +294,7 @@ class Bigraph:
             _set(self, name, value)
         _set(self, "_hash", hashed if seed == HASH_SEED else None)
         _set(self, "_text", None)
+        _set(self, "_reactions", None)
 
     def __getattr__(self, name: str) -> object:
         # only for a slot never set: the indexes of an unpickled bigraph
@@ -297,7 +304,8 @@ class Bigraph:
         return getattr(self, name)
 
     def _cache(self, name: str, value: _T) -> _T:
-        """Remember a value computed from the bigraph (its canonical form, key, hash, text)."""
+        """Remember a value computed from the bigraph (its canonical form, key, hash,
+        text, reactions)."""
         _set(self, name, value)
         return value
 
@@ -465,7 +473,9 @@ class Bigraph:
         return f"Bigraph({str(self)!r})"
 
 
-_PICKLED = tuple(name for name in Bigraph.__slots__ if name not in (*_INDEXES, "_hash", "_text"))
+_PICKLED = tuple(
+    name for name in Bigraph.__slots__ if name not in (*_INDEXES, "_hash", "_text", "_reactions", "__weakref__")
+)
 """What a pickled bigraph keeps: its components, its key and canonical form (their
 digests are the same in every process), and its hash with the seed it was made under."""
 

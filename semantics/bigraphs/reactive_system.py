@@ -12,24 +12,10 @@ from __future__ import annotations
 
 from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigraphs.decomposition import Reaction, react
-from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.reactions import reactions
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
-from semantics.transitions import Footprint, Label, Parts, Refusal, RuleName, StateProperty, Transition
-
-
-def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> Footprint:
-    """A reaction reads the redex's image, the places it sits in and their links, and
-    writes the places it changes (§2.3's ``changed``) and their links before and after."""
-    occurrence = reaction.occurrence
-    changed = reaction.changed
-    read = occurrence.image | frozenset(occurrence.places) | changed
-    links = frozenset(occurrence.links.values()) | frozenset(occurrence.edges.values())
-    written = frozenset(
-        link for b in (before, after) for n in changed if isinstance(n, str) and n in b for link in b.ports(n)
-    )
-    return Footprint(Parts(places=read, links=links | written), Parts(places=changed, links=written))
+from semantics.transitions import Label, Refusal, RuleName, StateProperty, Transition
 
 
 class ReactiveSystem:
@@ -56,24 +42,21 @@ class ReactiveSystem:
         found = []
         seen = set()
         for rule in self.rules(b):
-            for k, occurrence in enumerate(occurrences(b, rule.redex, rule.literal)):
-                try:
-                    after = react(b, rule, occurrence)
-                except RuleError:
+            for k, (reaction, after, footprint) in enumerate(reactions(b, rule)):
+                if isinstance(after, RuleError):
                     continue
                 # every decomposition is a reaction; the state graph keeps one edge per result
                 key = (rule.name, after)
                 if key in seen:
                     continue
                 seen.add(key)
-                reaction = Reaction(rule, occurrence)
                 found.append(
                     Transition(
                         Label(RuleName.REACT, "", (rule.name,)),
                         after,
                         {"rule": rule.name, "match": k},
                         reaction=reaction,
-                        footprint=reaction_footprint(b, after, reaction),
+                        footprint=footprint,
                     )
                 )
         return found

@@ -47,9 +47,9 @@ from semantics.bigactors.rules import (
 )
 from semantics.bigactors.values import to_json
 from semantics.bigraphs.bigraph import Bigraph, Region, is_anonymous
-from semantics.bigraphs.decomposition import Reaction, react
-from semantics.bigraphs.matching import Occurrence, occurrences
+from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.queries import QueryUndefined, interpret
+from semantics.bigraphs.reactions import reactions
 from semantics.errors import BigraphError, RuleError
 from semantics.logical_space.configuration import SpatialConfiguration
 from semantics.logical_space.physical import PhysicalModel
@@ -323,17 +323,16 @@ def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
         except RuleError as e:
             yield waits(RuleName.ACTUATE, r, f"{call} is a rule R ⇒ R′", str(e))
             continue
-        found = list(occurrences(L, rule.redex, rule.literal))
+        found = reactions(L, rule)
         if not found:
             yield waits(
                 RuleName.ACTUATE, r, f"R ⊆L L for R = {rule.redex}", lambda rule=rule: why_no_occurrence(L, rule)
             )
             continue
-        for k, occurrence in enumerate(found):
-            try:
-                after = react(L, rule, occurrence)
-            except RuleError as e:
-                yield waits(RuleName.ACTUATE, r, "L′ = C ∘ R′ ∘ d is a bigraph", str(e))
+        for k, (reaction, after, on_b) in enumerate(found):
+            occurrence = reaction.occurrence
+            if isinstance(after, RuleError):
+                yield waits(RuleName.ACTUATE, r, "L′ = C ∘ R′ ∘ d is a bigraph", str(after))
                 continue
             moved = actuated(P, beta, L, after, system.readings["actuate"])
             if isinstance(moved, NoPlacement):
@@ -353,8 +352,7 @@ def actuate(system: SpatialSystem, c: SpatialConfiguration, only: str | None = N
                 continue
             target = c.replace(requests=without_request(c, i), bigraph=after, physical=moved)
             label = Label(RuleName.ACTUATE, r.actor, shown=f"CTR({r.actor}, {call})")
-            reaction = Reaction(rule, occurrence)
-            on_l = reacting(L, after, reaction, r.actor)
+            on_l = reacting(on_b, r.actor)
             footprint = Footprint(replace(on_l.reads, physical=True), replace(on_l.writes, physical=moved != P))
             yield Transition(
                 label,

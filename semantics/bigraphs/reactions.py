@@ -1,0 +1,108 @@
+"""Every reaction of a concrete rule in a bigraph (Def 2.5), computed once per bigraph.
+
+Exploring a BigActor system meets the same bigraph again and again: a step that is not
+a reaction (⟨fun⟩, ⟨req⟩, ⟨snd⟩, …) keeps it, and different interleavings of the same
+reactions rebuild equal ones.  The occurrences of a rule's redex and the bigraphs its
+reactions produce depend on nothing but the bigraph and the rule, so they are kept with
+the bigraph (it is immutable) and found again instead of matched and built again.
+
+Two reactions that produce equal bigraphs, if these have no support to rename (every
+node named, no closed edge: then equal means identical components), produce the *same*
+object, so that what is kept with one is there for the other.  Results are held weakly:
+what a caller keeps (an explored state space) stays found; a stream of configurations
+(trace checking) keeps nothing alive.
+
+    >>> from semantics.bigraphs.bgm import read_model
+    >>> m = read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A;")
+    >>> rule = m.use("r", (), m.agent, None)
+    >>> [str(found.after) for found in reactions(m.agent, rule)]
+    ['A | B', 'A | B']
+    >>> reactions(m.agent, rule)[0].after is reactions(m.agent, rule)[0].after
+    True
+"""
+
+from __future__ import annotations
+
+import weakref
+from typing import NamedTuple
+
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.canonical import exact_key
+from semantics.bigraphs.decomposition import Reaction, react
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.rules import Rule
+from semantics.errors import RuleError
+from semantics.transitions import Footprint, Parts
+
+NO_STEP = Footprint()
+"""The footprint of a refused reaction: no step, nothing read or written."""
+_INTERNED: weakref.WeakValueDictionary[tuple[object, ...], Bigraph] = weakref.WeakValueDictionary()
+
+
+class Instance(NamedTuple):
+    """One reaction and what it gives: ``B'`` and the reaction's footprint on B, or
+    the RuleError that says why there is no ``B'`` (and then nothing is touched)."""
+
+    reaction: Reaction
+    after: Bigraph | RuleError
+    footprint: Footprint
+
+
+class RuleReactions:
+    """A rule's reactions in one bigraph: each occurrence, its reaction, the result (a
+    weak reference to the bigraph, or the RuleError that refused it) and footprint."""
+
+    __slots__ = ("rule", "reactions", "results", "footprints")
+
+    def __init__(self, rule: Rule, b: Bigraph) -> None:
+        self.rule = rule  # held, so that the id keying it is not reused
+        self.reactions = [Reaction(rule, o) for o in occurrences(b, rule.redex, rule.literal)]
+        self.results: list[weakref.ref[Bigraph] | RuleError | None] = [None] * len(self.reactions)
+        self.footprints = [NO_STEP] * len(self.reactions)
+
+
+def reactions(b: Bigraph, rule: Rule) -> list[Instance]:
+    """Each reaction of ``rule`` in ``b``, in the order of its occurrences, with the
+    bigraph it gives (``B' = C ∘ R' ∘ d``) or the RuleError that says why there is none
+    (a created identity that already exists)."""
+    memo = b._reactions
+    if memo is None:
+        memo = b._cache("_reactions", {})
+    found = memo.get(id(rule))
+    if found is None or found.rule is not rule:
+        found = memo[id(rule)] = RuleReactions(rule, b)
+    out = []
+    for n, reaction in enumerate(found.reactions):
+        kept = found.results[n]
+        after = kept() if isinstance(kept, weakref.ref) else kept
+        if after is None:
+            try:
+                after = _interned(react(b, rule, reaction.occurrence))
+                found.results[n] = weakref.ref(after)
+                found.footprints[n] = reaction_footprint(b, after, reaction)
+            except RuleError as e:
+                after = found.results[n] = e
+        out.append(Instance(reaction, after, found.footprints[n]))
+    return out
+
+
+def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> Footprint:
+    """A reaction reads the redex's image, the places it sits in and their links, and
+    writes the places it changes (§2.3's ``changed``) and their links before and after."""
+    occurrence = reaction.occurrence
+    changed = reaction.changed
+    read = occurrence.image | frozenset(occurrence.places) | changed
+    links = frozenset(occurrence.links.values()) | frozenset(occurrence.edges.values())
+    written = frozenset(
+        link for b in (before, after) for n in changed if isinstance(n, str) and n in b for link in b.ports(n)
+    )
+    return Footprint(Parts(places=read, links=links | written), Parts(places=changed, links=written))
+
+
+def _interned(b: Bigraph) -> Bigraph:
+    """The one live bigraph equal to ``b`` with no support (else ``b`` itself)."""
+    if b.edges or b.anonymous:
+        return b
+    key = exact_key(b)
+    assert key is not None, "without closed edges a bigraph has an exact key"
+    return _INTERNED.setdefault(key, b)
