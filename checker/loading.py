@@ -136,15 +136,20 @@ class Output:
         self._f, self._path, self._what = f, path, what
 
     def write(self, text: str) -> None:
-        with self.failing():
+        try:  # not self.failing(): a context manager per write costs more than the write (a derivation's million lines)
             self._f.write(text)
+        except OSError as e:
+            raise self._error(e) from None
+
+    def _error(self, e: OSError) -> UserError:
+        return UserError(f"{self._path}: cannot write {self._what} ({e.strerror})")
 
     @contextlib.contextmanager
     def failing(self) -> Iterator[None]:
         try:
             yield
         except OSError as e:
-            raise UserError(f"{self._path}: cannot write {self._what} ({e.strerror})") from None
+            raise self._error(e) from None
 
 
 @contextlib.contextmanager

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import traceback
+
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -20,6 +22,7 @@ from semantics.bigraphs.queries import (
     bigraph_changes,
     interpret,
     locate,
+    observation,
     observed_regions,
     parse_query,
     read_parts,
@@ -205,3 +208,27 @@ def test_the_frame_reads_the_place_whose_children_a_query_observes():
     assert {v for _, nodes in observed_regions(query, B, "s") for v in nodes} == set()
     assert ("content", "s") in read_parts(query, B, "s") & bigraph_changes(B, B1)
     assert interpret(query, B, "s") != interpret(query, B1, "s")
+
+
+@settings(max_examples=200, deadline=None)
+@given(bigraphs(ground=True, max_nodes=7), queries(), st.data())
+def test_an_observation_kept_with_the_bigraph_is_the_one_the_query_gives(B, query, data):
+    """``[[q]]^B_h`` is found once per bigraph and host (queries.observed): asked again,
+    the same bigraph, identical to one built afresh from the regions the query observes;
+    an undefined query is undefined again, and its error does not pile up tracebacks."""
+    assume(len(B))
+    host = data.draw(st.sampled_from(sorted(B.nodes)))
+    try:
+        first = interpret(query, B, host)
+    except QueryUndefined as e:
+        with pytest.raises(QueryUndefined) as again:
+            interpret(query, B, host)
+        assert str(again.value) == str(e)
+        depth = len(list(traceback.walk_tb(again.value.__traceback__)))
+        with pytest.raises(QueryUndefined) as third:
+            interpret(query, B, host)
+        assert len(list(traceback.walk_tb(third.value.__traceback__))) == depth
+        return
+    assert interpret(query, B, host) is first
+    fresh = observation(B, [nodes for _, nodes in observed_regions(query, B, host)])[0]
+    assert identical(first, fresh)

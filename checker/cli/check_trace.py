@@ -63,8 +63,10 @@ def check_trace_command(args: Namespace) -> int:
         if args.derivation:
             file = stack.enter_context(open_output(args.derivation, "the derivation"))
 
+            encode = json.JSONEncoder(ensure_ascii=False).encode  # json.dumps with an option makes one per call
+
             def sink(step: DerivationStep) -> None:
-                file.write(json.dumps(step.to_json(), ensure_ascii=False) + "\n")
+                file.write(encode(step.to_json()) + "\n")
                 written[0] += 1
 
         elif args.follow:

@@ -49,6 +49,7 @@ from typing import Any
 
 from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
 from checker.engine.choices import PARALLEL_FROM
+from checker.engine.collector import kept_out_of_sight
 from checker.engine.monitors import Monitor
 from checker.engine.partial_order import AmpleSets
 from checker.engine.workers import Expansions, Processes, Step, Transport, cores
@@ -56,6 +57,8 @@ from semantics import budget
 from semantics.transitions import Model, Path, StateProperty
 
 PROGRESS_EVERY = 500
+FREEZE_EVERY = 250
+"""New states between two freezes of what the space keeps (checker.engine.collector)."""
 """``progress`` is called each time the states reached pass a multiple of this (a state's
 expansion may add many at once, so not at the multiple itself)."""
 
@@ -199,6 +202,8 @@ def explore(
             space.stop = space.stop or Stop("max-states", bounds.max_states)
             return None
         index[key] = len(space.configurations)
+        if index[key] % FREEZE_EVERY == 0:
+            freeze()  # what the space keeps, out of the collector's sight
         if symmetry:  # its orbit: every image is this state (the images may coincide)
             images = {key[0]} | {config_key(g(config)) for g in symmetry}
             for image in images:
@@ -217,7 +222,7 @@ def explore(
 
     frontier: deque[int] = deque()
     reported = 0  # the multiple of PROGRESS_EVERY last reported
-    with limits(bounds.timeout, bounds.max_memory_mb), ExitStack() as pool:
+    with limits(bounds.timeout, bounds.max_memory_mb), kept_out_of_sight() as freeze, ExitStack() as pool:
         try:
             for c0 in ts.initial_states():  # within the bounds: a monitor's start may be costly (areas)
                 s0 = add((config_key(c0), tuple(m.start(ts.system, c0) for m in monitors)), c0, None, 0)

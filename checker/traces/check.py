@@ -31,18 +31,18 @@ what each candidate offered instead and why the event's rule could not fire.
 
 from __future__ import annotations
 
-import gc
 from collections.abc import Callable, Iterator, Sized
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
 from checker.engine.budget import STOPPING, limits, stop_of
+from checker.engine.collector import kept_out_of_sight
 from checker.loading import UserError
 from checker.traces.reading import Event, Trace, read_trace
 from semantics import budget
 from semantics.bigactors.configuration import Configuration
-from semantics.bigactors.executions import explain, rule_named, successors
+from semantics.bigactors.executions import explain, successors
 from semantics.bigactors.system import System
 from semantics.bigactors.values import Value, canonical, from_json, show, to_json
 from semantics.bigraphs.bigraph import Bigraph
@@ -337,22 +337,16 @@ def check_trace(
     with the trace; without ``derivation`` the steps are kept in the verdict."""
     # The trace and the system live as long as the replay: moved out of the collector's
     # sight, they are not walked at every collection (a third of the time otherwise).
-    freezing = gc.get_freeze_count() == 0
-    if freezing:
-        gc.freeze()
     verdict = TraceVerdict("accepted", 0, 0)
     sink = derivation if derivation is not None else verdict.derivation.append
-    try:
-        with limits(timeout, max_memory_mb):
-            _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted, verdict, sink)
-    finally:
-        if freezing:
-            gc.unfreeze()
+    with kept_out_of_sight(), limits(timeout, max_memory_mb):
+        _replay(system, trace, (not trace.complete) if partial is None else partial, max_inserted, verdict, sink)
     return verdict
 
 
 def _replay(system: System, trace: Trace, partial: bool, max_inserted: int, verdict: TraceVerdict, sink: Sink) -> None:
     matcher = _EventMatcher(system)
+    rules = {r.__name__: r for r in system.rules}  # the semantics' rules by their labels (ctr, …)
     frontier = _Candidates()
     frontier.add(system.initial(), (None, []))
     events = iter(trace.events)
@@ -366,7 +360,7 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int, verd
                 else:
                     verdict.unknown_more += 1
             budget.check()  # the bounds hold along a trace, however long (a rule of one bigActor checks none)
-            rule = rule_named(system, event.rule)
+            rule = rules.get(event.rule)
             if rule is None:
                 raise ValueError(f"line {event.line}: the {system.semantics} semantics has no rule {event.rule}")
             matcher.forget()  # what it read of the event before

@@ -155,25 +155,31 @@ def _lines(path: str, follow: bool) -> Iterator[tuple[int, dict]]:
 def _raw_lines(path: str, follow: bool) -> Iterator[tuple[int, str]]:
     limit = input_limit()
     with open_input(path) as f:
+        if not follow:  # a line is whole when read: nothing is ever pending
+            for number, line in enumerate(iter(lambda: f.readline(limit + 1), b""), start=1):
+                yield number, _text(path, number, line, limit)
+            return
         number, pending = 0, b""
         while True:
             chunk = f.readline(limit + 1 - len(pending))
             pending += chunk
-            if follow and not pending.endswith(b"\n") and len(pending) <= limit:
+            if not pending.endswith(b"\n") and len(pending) <= limit:
                 if not chunk:  # the end for now (or a line being written): the rest comes later
                     time.sleep(FOLLOW_POLL)
                     budget.check()  # the bounds (and Ctrl-C) hold while the trace is awaited
                 continue
-            if not pending:
-                return
             line, pending = pending, b""
             number += 1
-            if len(line) > limit:
-                raise UserError(f"{path}:{number}: a line longer than {limit} bytes (--max-input MB raises the bound)")
-            try:
-                yield number, line.decode("utf-8")
-            except UnicodeDecodeError as e:
-                raise UserError(f"{path}:{number}: not UTF-8 text (byte {e.start})") from None
+            yield number, _text(path, number, line, limit)
+
+
+def _text(path: str, number: int, line: bytes, limit: int) -> str:
+    if len(line) > limit:
+        raise UserError(f"{path}:{number}: a line longer than {limit} bytes (--max-input MB raises the bound)")
+    try:
+        return line.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise UserError(f"{path}:{number}: not UTF-8 text (byte {e.start})") from None
 
 
 def _check_state(path: str, number: int, state: Any) -> None:

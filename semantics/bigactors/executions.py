@@ -18,7 +18,7 @@ from semantics import budget
 from semantics.bigactors.areas import statements
 from semantics.bigactors.behaviour import Ready, Send
 from semantics.bigactors.configuration import ActorConfiguration, Configuration, ObserveRequest, Request, SendRequest
-from semantics.bigactors.system import Rule, System
+from semantics.bigactors.system import System
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.transitions import Label, Path, Refusal, RuleName, StateProperty, Transition
 
@@ -27,11 +27,6 @@ def outcomes(system: System, c: Configuration) -> Iterator[Transition | Refusal]
     for rule in system.rules:
         budget.check()
         yield from rule(system, c)
-
-
-def rule_named(system: System, name: str) -> Rule | None:
-    """The rule of the system's semantics whose label is ``name`` (``ctr``…), or None."""
-    return next((r for r in system.rules if r.__name__ == name), None)
 
 
 def successors(system: System, c: Configuration) -> list[Transition]:

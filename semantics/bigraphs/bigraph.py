@@ -17,8 +17,8 @@ sibling order never matters (see :mod:`semantics.bigraphs.canonical`).
     >>> b.parent("sp"), b.outer_face
     ('street2', ⟨1, {e, road}⟩)
 
-Bigraphs are immutable.  Children and link points are indexed on construction, so that
-the queries of §2.2 cost O(1) per step (Thm 2.1).
+Bigraphs are immutable.  Children and link points are indexed when first needed, so
+that the queries of §2.2 cost O(1) per step (Thm 2.1).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from semantics.errors import BigraphError
 
 if TYPE_CHECKING:  # for annotations only: canonical imports this module
     from semantics.bigraphs.canonical import Canonical
+    from semantics.bigraphs.queries import Query, QueryUndefined
     from semantics.bigraphs.reactions import RuleReactions
 
 _T = TypeVar("_T")
@@ -97,7 +98,9 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
-_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions")
+_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed")
+_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "__weakref__")
+"""What a pickled bigraph leaves behind: what holds this process's objects or hash seed."""
 HASH_SEED = hash("hash seed")
 """Stands for this process's hash seed: a hash from a process whose seed is another (a
 Ray worker; a forked one shares it) is not this process's hash, and is not kept."""
@@ -133,6 +136,7 @@ class Bigraph:
         "_hash",
         "_text",
         "_reactions",
+        "_observed",
         "__weakref__",
     )
 
@@ -157,6 +161,8 @@ class Bigraph:
     _text: str | None
     _reactions: dict[int, RuleReactions] | None
     """Each rule's reactions in this bigraph, found once (semantics.bigraphs.reactions)."""
+    _observed: dict[tuple[Query, str], Bigraph | QueryUndefined] | None
+    """Each query's observation at each host, found once (semantics.bigraphs.queries)."""
 
     def __init__(
         self,
@@ -240,7 +246,8 @@ class Bigraph:
         _set(self, "outer", outer)
         _set(self, "edges", frozenset(e for e in edges if e in linked))
         _set(self, "regions", regions)
-        self._index()
+        # the indexes are built when first read (__getattr__): a bigraph that is only
+        # compared with others — most of an exploration's, found again — never needs them
         for cache in _CACHES:
             _set(self, cache, None)
 
@@ -293,11 +300,11 @@ class Bigraph:
         for name, value in zip(_PICKLED, kept, strict=True):
             _set(self, name, value)
         _set(self, "_hash", hashed if seed == HASH_SEED else None)
-        _set(self, "_text", None)
-        _set(self, "_reactions", None)
+        for cache in ("_text", "_reactions", "_observed"):
+            _set(self, cache, None)
 
     def __getattr__(self, name: str) -> object:
-        # only for a slot never set: the indexes of an unpickled bigraph
+        # only for a slot never set: the indexes, built when first read (and unpickled without them)
         if name not in _INDEXES:
             raise AttributeError(name)
         self._index()
@@ -305,7 +312,7 @@ class Bigraph:
 
     def _cache(self, name: str, value: _T) -> _T:
         """Remember a value computed from the bigraph (its canonical form, key, hash,
-        text, reactions)."""
+        text, reactions, observations)."""
         _set(self, name, value)
         return value
 
@@ -371,6 +378,17 @@ class Bigraph:
 
     def node_children(self, parent: Parent) -> tuple[str, ...]:
         return self._node_children.get(parent, ())
+
+    def node_children_table(self) -> Mapping[Parent, Sequence[str]]:
+        """Each place's node children, in no particular order: the index's if it is
+        built, else grouped from the parent map, without building the indexes."""
+        try:
+            return _NODE_CHILDREN.__get__(self, Bigraph)  # the slot itself: unset is not built
+        except AttributeError:
+            grouped: dict[Parent, list[str]] = {}
+            for v, p in self._parent.items():
+                grouped.setdefault(p, []).append(v)
+            return grouped
 
     def points(self, link: str) -> tuple[Point, ...]:
         """The ports and inner names linked to ``link`` (an edge or an outer name)."""
@@ -473,9 +491,8 @@ class Bigraph:
         return f"Bigraph({str(self)!r})"
 
 
-_PICKLED = tuple(
-    name for name in Bigraph.__slots__ if name not in (*_INDEXES, "_hash", "_text", "_reactions", "__weakref__")
-)
+_NODE_CHILDREN = Bigraph.__dict__["_node_children"]
+_PICKLED = tuple(name for name in Bigraph.__slots__ if name not in (*_INDEXES, *_TRANSIENT))
 """What a pickled bigraph keeps: its components, its key and canonical form (their
 digests are the same in every process), and its hash with the seed it was made under."""
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import networkx as nx
 from networkx.algorithms.isomorphism import DiGraphMatcher
 
-from semantics.bigraphs.bigraph import Bigraph, InnerName, Parent, Place, Region, Site, is_anonymous
+from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, InnerName, Parent, Place, Region, Site, is_anonymous
 
 
 def _h(*parts: object) -> bytes:
@@ -90,24 +90,30 @@ def _exact_key(b: Bigraph) -> tuple | None:
         if len(points) != 1 or isinstance(points[0], InnerName):
             return None
     idle = b.edges
+    # on every new state's path: the bigraph's own tables, read directly
+    ports = b._ports if not idle else {v: tuple(_IDLE if l in idle else l for l in ls) for v, ls in b._ports.items()}
+    control, node_children = b._control, b.node_children_table()
+    sites: dict[Parent, list[tuple[str, int]]] = {}
+    for j, p in enumerate(b._site_parent):
+        sites.setdefault(p, []).append(("$", j))
+    roots = [Region(i) for i in range(b.regions)]
+    order: list[str] = []  # parents before children
+    stack = [v for r in roots for v in node_children.get(r, ())]
+    while stack:
+        v = stack.pop()
+        order.append(v)
+        stack.extend(node_children.get(v, ()))
+    subtree: dict[Parent, tuple] = {}
 
-    def link(l: str):
-        return _IDLE if l in idle else l
+    def children(p: Parent) -> tuple:
+        found = [subtree[c] for c in node_children.get(p, ())]
+        found.extend(sites.get(p, ()))
+        found.sort()
+        return tuple(found)
 
-    subtree: dict[str, tuple] = {}
-    order = [v for i in range(b.regions) for v in b.descendants(Region(i)) if isinstance(v, str)]
     for v in reversed(order):
-        children = b.children(v)
-        subtree[v] = (
-            "" if is_anonymous(v) else v,
-            b.control_name(v),
-            tuple(link(l) for l in b.ports(v)),
-            tuple(sorted(subtree[c] if isinstance(c, str) else ("$", c.index) for c in children)),
-        )
-    regions = tuple(
-        tuple(sorted(subtree[c] if isinstance(c, str) else ("$", c.index) for c in b.children(Region(i))))
-        for i in range(b.regions)
-    )
+        subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], children(v))
+    regions = tuple(children(r) for r in roots)
     return ("bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), tuple(sorted(b.inner.items())))
 
 

@@ -87,6 +87,11 @@ class _Matcher:
         self.R = redex
         self.literal = literal
         self.order = [v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)]
+        # the sites below each node and region of R, found once for every embedding tried
+        self.node_sites = {u: [c.index for c in redex.children(u) if isinstance(c, Site)] for u in self.order}
+        self.region_sites = [
+            [c.index for c in redex.children(Region(i)) if isinstance(c, Site)] for i in range(redex.regions)
+        ]
         self.f: dict[str, str] = {}
         self.used: set[str] = set()
         self.places: list[Parent | None] = [None] * redex.regions
@@ -154,7 +159,7 @@ class _Matcher:
             fixed_place = root >= 0 and self.places[root] is None
             if fixed_place:
                 self.places[root] = self.B.parent(w)
-            if all(self._bind(lr, lb, trail) for lr, lb in zip(self.R.ports(v), self.B.ports(w), strict=False)):
+            if self._bind_ports(self.R.ports(v), self.B.ports(w), trail):
                 self.f[v] = w
                 self.used.add(w)
                 yield from self._assign(k + 1)
@@ -167,6 +172,13 @@ class _Matcher:
                     del self.links[name]
             if fixed_place:
                 self.places[root] = None
+
+    def _bind_ports(self, r_links: tuple[str, ...], b_links: tuple[str, ...], trail: list[tuple[str, str]]) -> bool:
+        """Bind each port's link of R to the same port's of B (4), until one cannot be."""
+        for lr, lb in zip(r_links, b_links, strict=False):  # equal lengths: the nodes have one control
+            if not self._bind(lr, lb, trail):
+                return False
+        return True
 
     def _bind(self, lr: str, lb: str, trail: list[tuple[str, str]]) -> bool:
         if lr in self.R.edges:
@@ -201,7 +213,7 @@ class _Matcher:
         # Inside a redex node, the children R does not name all go into its sites.
         inner_choices = []
         for u in self.order:
-            sites = [c.index for c in R.children(u) if isinstance(c, Site)]
+            sites = self.node_sites[u]
             named = {self.f[c] for c in R.node_children(u)}
             extra = [c for c in B.node_children(self.f[u]) if c not in named]  # B is ground: no sites
             if not sites:
@@ -240,7 +252,7 @@ class _Matcher:
                 dict(self.edges),
             )
             return
-        sites = [c.index for c in R.children(Region(i)) if isinstance(c, Site)]
+        sites = self.region_sites[i]
         taken = {p for ps in parameters.values() for p in ps}
         fixed = places[i]
         if fixed is None:

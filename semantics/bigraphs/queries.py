@@ -232,11 +232,31 @@ def interpret(
 ) -> Observation:
     """``[[query]]^B_host``.  ``hosted`` maps nodes to the bigActors they host (needed by
     ``HOSTED_AT`` only).  Raises :class:`QueryUndefined` (D3)."""
-    regions = observed_regions(query, B, host)
     if isinstance(query, HostedAt):
         hosted = hosted or {}
+        regions = observed_regions(query, B, host)
         return tuple(sorted(a for _, nodes in regions for v in nodes for a in hosted.get(v, ())))
-    return observation(B, [nodes for _, nodes in regions])[0]
+    return observed(query, B, host)
+
+
+def observed(query: Query, B: Bigraph, host: str) -> Bigraph:
+    """``[[query]]^B_host`` for a query that observes places (not ``HOSTED_AT``): it
+    depends on B and the host alone, so it is found once per bigraph (B is immutable)
+    and the same observed bigraph is given again, with what is kept with it (its text).
+    Raises :class:`QueryUndefined` (D3)."""
+    memo = B._observed
+    if memo is None:
+        memo = B._cache("_observed", {})
+    found = memo.get((query, host))
+    if found is None:
+        try:
+            found = observation(B, [nodes for _, nodes in observed_regions(query, B, host)])[0]
+        except QueryUndefined as e:
+            found = e
+        memo[query, host] = found
+    if isinstance(found, QueryUndefined):
+        raise found.with_traceback(None)  # raised again without the last raise's frames
+    return found
 
 
 def observation(B: Bigraph, regions: list[list[str]]) -> tuple[Bigraph, dict[str, str]]:

@@ -1,0 +1,29 @@
+"""The garbage collector during a long search: what the search keeps is set aside.
+
+An exploration (or a trace's replay) keeps what it has found for the rest of the run,
+and Python's collector walks every object it keeps each time it collects the oldest
+generation: on a large space, a quarter of the time goes to walking states that will
+never be garbage.  ``gc.freeze()`` moves every object alive now out of the collector's
+sight; the search freezes again as it grows, so that the collector sees only what was
+made since — the steps being computed, which are the garbage.  At the end everything is
+given back to the collector."""
+
+from __future__ import annotations
+
+import gc
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+
+
+@contextmanager
+def kept_out_of_sight() -> Iterator[Callable[[], None]]:
+    """Freeze what is alive now; give the caller ``gc.freeze`` to freeze what it has
+    kept since.  Unfrozen at the end, unless an enclosing search froze first (it
+    unfreezes, at its own end)."""
+    owner = gc.get_freeze_count() == 0
+    gc.freeze()
+    try:
+        yield gc.freeze
+    finally:
+        if owner:
+            gc.unfreeze()
