@@ -202,7 +202,7 @@ def explore(
             space.stop = space.stop or Stop("max-states", bounds.max_states)
             return None
         index[key] = len(space.configurations)
-        if index[key] % FREEZE_EVERY == 0:
+        if index[key] and index[key] % FREEZE_EVERY == 0:
             freeze()  # what the space keeps, out of the collector's sight
         if symmetry:  # its orbit: every image is this state (the images may coincide)
             images = {key[0]} | {config_key(g(config)) for g in symmetry}
