@@ -83,7 +83,7 @@ else:
     space = explore(ts, partial_order=reduced)
 seconds = time.perf_counter() - start
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-states, traced = space.states, None
+states, traced, in_orbits = space.states, None, space.symmetric
 if states <= {traced_up_to} and (kind == "bas" or kind == "bgm" and not reduced):  # the plain space
     # the memory the explored space keeps, exactly: a second, untimed exploration traced
     del space
@@ -93,7 +93,7 @@ if states <= {traced_up_to} and (kind == "bas" or kind == "bgm" and not reduced)
     tracemalloc.stop()
     assert again.states == states
 print(json.dumps({{"states": states, "seconds": seconds, "kb": after - before, "traced": traced,
-    "in_orbits": space.symmetric}}))
+    "in_orbits": in_orbits}}))
 """
 
 DEADLOCK = "%property deadlock_free !terminal();\n"

@@ -61,16 +61,19 @@ class RuleReactions:
         self.footprints = [NO_STEP] * len(self.reactions)
 
 
-def reactions(b: Bigraph, rule: Rule) -> list[Instance]:
+def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
     """Each reaction of ``rule`` in ``b``, in the order of its occurrences, with the
     bigraph it gives (``B' = C ∘ R' ∘ d``) or the RuleError that says why there is none
-    (a created identity that already exists)."""
+    (a created identity that already exists).  ``keep``: keep them with ``b``, for the
+    next time (not for a state met once, as a reactive system's states are)."""
     memo = b._reactions
-    if memo is None:
-        memo = b._cache("_reactions", {})
-    found = memo.get(id(rule))
+    found = memo.get(id(rule)) if memo is not None else None
     if found is None or found.rule is not rule:
-        found = memo[id(rule)] = RuleReactions(rule, b)
+        found = RuleReactions(rule, b)
+        if keep:
+            if memo is None:
+                memo = b._cache("_reactions", {})
+            memo[id(rule)] = found
     out = []
     for n, reaction in enumerate(found.reactions):
         kept = found.results[n]

@@ -42,7 +42,8 @@ class ReactiveSystem:
         found = []
         seen = set()
         for rule in self.rules(b):
-            for k, (reaction, after, footprint) in enumerate(reactions(b, rule)):
+            # explored once each: a BRS's states are its bigraphs, so nothing is met again
+            for k, (reaction, after, footprint) in enumerate(reactions(b, rule, keep=False)):
                 if isinstance(after, RuleError):
                     continue
                 # every decomposition is a reaction; the state graph keeps one edge per result
