@@ -14,6 +14,9 @@ import gc
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
+FREEZE_EVERY = 250
+"""New states (configurations a worker holds) between two freezes of what is kept."""
+
 
 @contextmanager
 def kept_out_of_sight() -> Iterator[Callable[[], None]]:

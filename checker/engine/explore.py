@@ -49,7 +49,7 @@ from typing import Any
 
 from checker.engine.budget import STOPPING, UNBOUNDED, Bounds, Stop, limits, stop_of
 from checker.engine.choices import PARALLEL_FROM
-from checker.engine.collector import kept_out_of_sight
+from checker.engine.collector import FREEZE_EVERY, kept_out_of_sight
 from checker.engine.monitors import Monitor
 from checker.engine.partial_order import AmpleSets
 from checker.engine.workers import Expansions, Processes, Step, Transport, cores
@@ -57,8 +57,6 @@ from semantics import budget
 from semantics.transitions import Model, Path, StateProperty
 
 PROGRESS_EVERY = 500
-FREEZE_EVERY = 250
-"""New states between two freezes of what the space keeps (checker.engine.collector)."""
 """``progress`` is called each time the states reached pass a multiple of this (a state's
 expansion may add many at once, so not at the multiple itself)."""
 

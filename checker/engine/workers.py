@@ -30,6 +30,7 @@ transition.
 from __future__ import annotations
 
 import dataclasses
+import gc
 import multiprocessing
 import os
 import queue
@@ -40,6 +41,7 @@ from collections.abc import Callable, Hashable, Sequence
 from multiprocessing.connection import Connection
 from typing import Any, Protocol
 
+from checker.engine.collector import FREEZE_EVERY
 from semantics import budget
 from semantics.transitions import Label, Model, Transition
 
@@ -135,8 +137,12 @@ def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable]) -
     # one blocked sending its results would outlive the explorer's terminate()
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     worker = Worker(ts, config_key)
+    frozen = 0  # configurations held when last frozen
     while (batch := conn.recv()) is not None:
         conn.send(worker.expand(batch))
+        if len(worker.held) - frozen >= FREEZE_EVERY:  # what it holds, out of the collector's sight
+            gc.freeze()
+            frozen = len(worker.held)
 
 
 def _forward(outbox: queue.SimpleQueue, conn: Connection) -> None:

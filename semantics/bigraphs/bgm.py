@@ -69,10 +69,12 @@ class Model:
     check: bool
     """Whether the file asks for ``%check``."""
     _uses: dict = field(init=False, repr=False, compare=False)
+    _last_in_use: tuple[Bigraph, frozenset[str]] | None = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         # Instantiated rules by everything an instantiation depends on (see use()).
         object.__setattr__(self, "_uses", {})
+        object.__setattr__(self, "_last_in_use", None)
 
     def with_agent(self, agent: Bigraph) -> Model:
         """The same model with another initial bigraph (its node ids become known)."""
@@ -98,7 +100,7 @@ class Model:
         def control(node: str | None) -> str | None:
             return agent.control_name(node) if node is not None and node in agent else None
 
-        in_use = frozenset(y for y in agent.outer if agent.points(y))
+        in_use = self._in_use(agent)
         key = (name, arguments, host, control(host), tuple(control(a) for a in arguments), in_use)
         found = self._uses.get(key)
         if found is None:
@@ -114,6 +116,15 @@ class Model:
         if isinstance(found, RuleError):
             raise found
         return found
+
+    def _in_use(self, agent: Bigraph) -> frozenset[str]:
+        """The agent's outer names that some point is linked to (D2), for the last agent
+        asked about: every rule is instantiated against the same state in turn."""
+        last = self._last_in_use
+        if last is None or last[0] is not agent:
+            last = (agent, frozenset(y for y in agent.outer if agent.points(y)))
+            object.__setattr__(self, "_last_in_use", last)
+        return last[1]
 
     def rule(self, name: str) -> RuleTemplate:
         for template in self.templates:
