@@ -80,3 +80,13 @@ def test_equal_results_without_support_are_one_object_and_are_not_kept_alive():
     gc.collect()
     assert freed() is None
     assert str(reactions(start, ab)[0].after) == "a:B"  # built again
+
+
+def test_equal_terms_of_two_models_stay_apart_where_their_signatures_differ():
+    """The same term in two models whose controls differ in activity: a reaction in one
+    never gives the other's bigraph (a passive node there forbids reacting inside it)."""
+    active = read_model("%active A : 0; %active B : 0; %rule ab a:A -> a:B; a:A;")
+    passive = read_model("%passive A : 0; %passive B : 0; %rule ab a:A -> a:B; a:A;")
+    [(_, one, _)] = reactions(active.agent, active.use("ab", (), active.agent, None))
+    [(_, other, _)] = reactions(passive.agent, passive.use("ab", (), passive.agent, None))
+    assert one is not other and not other.control("a").active and one.control("a").active

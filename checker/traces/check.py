@@ -370,7 +370,8 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int, verd
                     if t.target in following:
                         continue
                     # labels are printed only for the steps given to the sink
-                    steps = [*((None, s.label, s.event) for s in path), (event, t.label, t.event)]
+                    steps = [(None, s.label, s.event) for s in path] if path else []
+                    steps.append((event, t.label, t.event))
                     following.add(t.target, (node, steps))
             if not following:
                 verdict.verdict = "rejected"
@@ -384,7 +385,7 @@ def _replay(system: System, trace: Trace, partial: bool, max_inserted: int, verd
                     verdict.events += sum(1 for _ in events)  # the rest is read (and checked against the format)
                 return
             if len(following) == 1:  # every step up to here is certain
-                (c, node), *_ = following.items()
+                [(c, node)] = following.items()
                 _give(node, verdict, sink)
                 following = _Candidates()
                 following.add(c, (None, []))

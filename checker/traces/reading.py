@@ -43,6 +43,10 @@ RULE_FIELDS = {
 }
 RULE_FIELDS["actor"] = {r: RULE_FIELDS["bigactor"][r] for r in ("nil", "fun", "new", "rcv", "snd")}
 COMMON = {"rule", "state", "seq", "time"}
+_KNOWN = {
+    semantics: {rule: fields | COMMON for rule, fields in table.items()} for semantics, table in RULE_FIELDS.items()
+}
+"""Every field an event of each rule may have, for each semantics (made once, read for every event)."""
 
 
 @dataclass
@@ -217,5 +221,5 @@ def _event(path: str, number: int, data: dict, semantics: str) -> Event:
         or (isinstance(data["match"], list) and all(isinstance(n, str) for n in data["match"]))
     ):
         raise UserError(f"{path}:{number}: match must be an index or a list of node names")
-    known = table[rule] | COMMON
+    known = _KNOWN[semantics][rule]
     return Event(number, data, {k: v for k, v in data.items() if k not in known})

@@ -28,6 +28,7 @@ explanations of what waits, are in :mod:`semantics.bigactors.executions`.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from functools import lru_cache
 from typing import TypeVar
 
 from semantics.bigactors.behaviour import (
@@ -537,12 +538,16 @@ def snd(system: System, c: Configuration, only: str | None = None) -> Iterator[O
         )
 
 
+# A footprint that depends on the bigActor alone is made once for it: one is on every
+# ⟨fun⟩ and ⟨req⟩ step's path (a bounded cache: ⟨new⟩ makes names without end).
+@lru_cache(maxsize=4096)
 def _own(a: str) -> Footprint:
     """A step of a alone: it reads and writes α(a) and nothing else (⟨fun⟩)."""
     mine = Parts(actors=frozenset({a}))
     return Footprint(mine, mine)
 
 
+@lru_cache(maxsize=4096)
 def requesting(a: str) -> Footprint:
     """⟨req⟩ (and ⟨req_obs⟩, ⟨req_ctr⟩): a moves past its command, and η gains a's request."""
     return Footprint(Parts(actors=frozenset({a})), Parts(actors=frozenset({a}), requests=frozenset({a})))

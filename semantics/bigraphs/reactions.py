@@ -103,9 +103,12 @@ def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> F
 
 
 def _interned(b: Bigraph) -> Bigraph:
-    """The one live bigraph equal to ``b`` with no support (else ``b`` itself)."""
+    """The one live bigraph equal to ``b`` over the same signature, with no support
+    (else ``b`` itself).  The signature is part of the key — two models may write the
+    same term with controls of other activity — by identity: while the entry lives,
+    its bigraph holds the signature, so the id names no other."""
     if b.edges or b.anonymous:
         return b
     key = exact_key(b)
     assert key is not None, "without closed edges a bigraph has an exact key"
-    return _INTERNED.setdefault(key, b)
+    return _INTERNED.setdefault((id(b.signature), key), b)
