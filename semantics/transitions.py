@@ -85,7 +85,8 @@ class Label:
     def __str__(self) -> str:
         if self.rule is RuleName.REACT:
             return self.parts[0]
-        return "⟨" + f"{self.rule} : " + (self.shown or ", ".join((self.actor, *self.parts))) + "⟩"
+        # the rule's value, not f"{self.rule}": formatting an enum member costs more than the rest (every step is printed)
+        return "⟨" + self.rule.value + " : " + (self.shown or ", ".join((self.actor, *self.parts))) + "⟩"
 
     def ascii(self) -> str:
         return str(self).replace("⟨", "<").replace("⟩", ">").replace("⇐", "<=").replace("→", "->")

@@ -31,6 +31,7 @@ from checker.loading import UserError, load_model, load_system, open_output, rea
 from checker.reports.exploration import readings_text
 from checker.reports.trace_verdicts import step_line, verdict_lines
 from checker.traces.check import DerivationStep, TraceVerdict, check_trace
+from checker.traces.json_lines import dumps_line
 from checker.traces.reading import Event, first_line, looks_like_state_log, open_trace
 from checker.traces.state_logs import CorruptedLine, check_state_log, choose_model
 from semantics.words import plural
@@ -63,10 +64,8 @@ def check_trace_command(args: Namespace) -> int:
         if args.derivation:
             file = stack.enter_context(open_output(args.derivation, "the derivation"))
 
-            encode = json.JSONEncoder(ensure_ascii=False).encode  # json.dumps with an option makes one per call
-
             def sink(step: DerivationStep) -> None:
-                file.write(encode(step.to_json()) + "\n")
+                file.write(dumps_line(step.to_json()) + "\n")
                 written[0] += 1
 
         elif args.follow:

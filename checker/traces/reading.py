@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from checker.loading import UserError, input_limit, open_input
+from checker.traces.json_lines import loads_line
 from semantics import budget
 
 RULE_FIELDS = {
@@ -43,6 +44,7 @@ RULE_FIELDS = {
 }
 RULE_FIELDS["actor"] = {r: RULE_FIELDS["bigactor"][r] for r in ("nil", "fun", "new", "rcv", "snd")}
 COMMON = {"rule", "state", "seq", "time"}
+_STRING_FIELDS = frozenset({"actor", "child", "to", "cmd", "query", "reaction", "event"})
 _KNOWN = {
     semantics: {rule: fields | COMMON for rule, fields in table.items()} for semantics, table in RULE_FIELDS.items()
 }
@@ -148,7 +150,7 @@ def _lines(path: str, follow: bool) -> Iterator[tuple[int, dict]]:
         if not line.strip():
             continue
         try:
-            data = json.loads(line)
+            data = loads_line(line)
         except json.JSONDecodeError as e:
             raise UserError(f"{path}:{number}: not JSON ({e.msg}, column {e.colno})") from None
         if not isinstance(data, dict):
@@ -213,8 +215,8 @@ def _event(path: str, number: int, data: dict, semantics: str) -> Event:
         )
     if "state" in data:
         _check_state(path, number, data["state"])
-    for name in ("actor", "child", "to", "cmd", "query", "reaction", "event"):
-        if name in data and not isinstance(data[name], str):
+    for name, value in data.items():  # an event has a few fields: these are fewer than the names
+        if name in _STRING_FIELDS and not isinstance(value, str):
             raise UserError(f"{path}:{number}: {name} must be a string")
     if "match" in data and not (
         isinstance(data["match"], int)

@@ -452,9 +452,12 @@ class Bigraph:
 
     def fingerprint(self) -> str:
         """A hex digest, the same in every process, equal for equal bigraphs."""
-        from semantics.bigraphs.canonical import canonical
+        found = self._canonical
+        if found is None:
+            from semantics.bigraphs.canonical import canonical
 
-        return canonical(self).fingerprint
+            found = canonical(self)
+        return found.fingerprint
 
     def __hash__(self) -> int:
         found = self._hash
