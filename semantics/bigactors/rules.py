@@ -358,10 +358,18 @@ def observing(c: Configuration, a: str, h: str, observation) -> Footprint:
     """⟨obs⟩ reads a's host, the observed places and their links (HOSTED_AT: every
     host), and moves a request of a from η to a message for a in μ."""
     if isinstance(observation, tuple):  # HOSTED_AT(q) reads the hosts of everyone
-        places, hosts = frozenset({h}), frozenset(a for a, _ in c.actors) | {a}
-    else:
-        places, hosts = frozenset(observation.nodes) | {h}, frozenset({a})
-    links = frozenset(link for n in places if n in c.bigraph for link in c.bigraph.ports(n))
+        return _observing(a, frozenset({h}), frozenset(a for a, _ in c.actors) | {a}, c.bigraph)
+    return _observing_places(a, h, observation, c.bigraph)
+
+
+@lru_cache(maxsize=256)  # few: it holds bigraphs, and a trace's stream should keep none of them
+def _observing_places(a: str, h: str, observation: Bigraph, B: Bigraph) -> Footprint:
+    # made once for each observation (one object per bigraph, query and host: queries.observed)
+    return _observing(a, frozenset(observation.nodes) | {h}, frozenset({a}), B)
+
+
+def _observing(a: str, places: frozenset[str], hosts: frozenset[str], B: Bigraph) -> Footprint:
+    links = frozenset(link for n in places if n in B for link in B.ports(n))
     reads = Parts(hosts=hosts, places=places, links=links, requests=frozenset({a}))
     return Footprint(reads, Parts(requests=frozenset({a}), messages=frozenset({a})))
 

@@ -39,6 +39,19 @@ from semantics.bigraphs.signature import is_name
 from semantics.bigraphs.syntax import run_parser
 
 
+class _Written:
+    """A query printed once: every ⟨obs⟩ step prints its query, in its label and its event."""
+
+    def __str__(self) -> str:
+        found = self.__dict__.get("_text")
+        if found is None:  # (a frozen dataclass: set past its __setattr__)
+            found = self.__dict__["_text"] = self._write()
+        return found
+
+    def _write(self) -> str:
+        raise NotImplementedError
+
+
 @dataclass(frozen=True)
 class Host:
     def __str__(self) -> str:
@@ -46,34 +59,34 @@ class Host:
 
 
 @dataclass(frozen=True)
-class ParentOf:
+class ParentOf(_Written):
     node: NodeQuery
 
-    def __str__(self) -> str:
+    def _write(self) -> str:
         return f"PARENT({self.node})"
 
 
 @dataclass(frozen=True)
-class ChildrenOf:
+class ChildrenOf(_Written):
     node: NodeQuery
 
-    def __str__(self) -> str:
+    def _write(self) -> str:
         return f"CHILDREN({self.node})"
 
 
 @dataclass(frozen=True)
-class LinkedTo:
+class LinkedTo(_Written):
     node: NodeQuery
 
-    def __str__(self) -> str:
+    def _write(self) -> str:
         return f"LINKED_TO({self.node})"
 
 
 @dataclass(frozen=True)
-class HostedAt:
+class HostedAt(_Written):
     query: Query
 
-    def __str__(self) -> str:
+    def _write(self) -> str:
         return f"HOSTED_AT({self.query})"
 
 
