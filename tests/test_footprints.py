@@ -14,7 +14,7 @@ from checker.engine.explore import Bounds, explore
 from semantics.bigactors.configuration import Configuration
 from semantics.bigactors.executions import BigActorSystem
 from semantics.bigraphs.bgm import read_model
-from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.bigraph import Bigraph, Region
 from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.logical_space.configuration import SpatialConfiguration
 from semantics.transitions import Footprint, Parts, Transition
@@ -130,3 +130,30 @@ def test_the_check_sees_a_change_left_out():
         footprint=Footprint(t.footprint.reads, Parts(requests=t.footprint.writes.requests)),
     )
     assert any("places" in p for p in unwritten(c, forgetful))
+
+
+def test_an_observation_s_footprint_names_the_nodes_of_its_own_bigraph():
+    """Two bigraphs equal up to support (the same term, other anonymous ids) observed
+    the same way: each ⟨obs⟩ footprint reads the places of its own bigraph, not those
+    of the equal one observed before (equality would merge them)."""
+    from types import SimpleNamespace
+
+    from semantics.bigactors.rules import observing
+    from semantics.bigraphs.queries import ChildrenOf, Host, interpret
+    from semantics.bigraphs.signature import Signature
+
+    K = Signature.of(Room=0, A=0)
+
+    def room(ids: tuple[str, str]) -> Bigraph:
+        return Bigraph(
+            K,
+            controls={"room": "Room", **dict.fromkeys(ids, "A")},
+            parent={"room": Region(0), **dict.fromkeys(ids, "room")},
+        )
+
+    one, other = room(("#1", "#2")), room(("#7", "#8"))
+    assert one == other
+    for B in (one, other):
+        observation = interpret(ChildrenOf(Host()), B, "room")
+        footprint = observing(SimpleNamespace(bigraph=B, actors=()), "a", "room", observation)
+        assert footprint.reads.places == {"room", *observation.nodes} and set(observation.nodes) <= set(B.nodes)

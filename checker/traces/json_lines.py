@@ -3,11 +3,11 @@ where orjson refuses what JSON allows.
 
 Trace checking reads an event and writes a derivation step per line, and the standard
 library's ``json`` took a quarter of a long trace's time doing it.  orjson reads a line
-in a quarter of ``json``'s time and writes one in an eighth.  Where it would not give what ``json`` gives — an integer past
-64 bits, which the host language makes and JSON allows (orjson reads one as a float,
-and will not write one), a lone surrogate, a line that is not JSON — ``json`` decides,
-so every line reads and writes as it did, and a line that is not JSON gets ``json``'s
-words for why (the column).  Written lines are compact (no spaces after ``,`` and
+in a quarter of ``json``'s time and writes one in an eighth.  Where it would not give
+what ``json`` gives — an integer past 64 bits, which the host language makes and JSON
+allows (orjson reads one as a float, and will not write one), a lone surrogate, a line
+that is not JSON — ``json`` decides, so every line reads and writes as it did, and a
+line that is not JSON gets ``json``'s words for why (the column).  Written lines are compact (no spaces after ``,`` and
 ``:``); they read back to the same values.
 
     >>> loads_line('{"rule": "fun", "n": -9223372036854775809}')

@@ -362,10 +362,23 @@ def observing(c: Configuration, a: str, h: str, observation) -> Footprint:
     return _observing_places(a, h, observation, c.bigraph)
 
 
-@lru_cache(maxsize=256)  # few: it holds bigraphs, and a trace's stream should keep none of them
+_OBSERVED_FOOTPRINTS: dict[tuple[str, str, int, int], tuple[Bigraph, Bigraph, Footprint]] = {}
+"""⟨obs⟩'s footprint for each observation (one object per bigraph, query and host:
+queries.observed) and bigraph, by identity: bigraphs equal up to support name other
+nodes, so equality would give one the other's places.  Few are kept (the entries hold
+bigraphs, and a trace's stream should keep none of them)."""
+
+
 def _observing_places(a: str, h: str, observation: Bigraph, B: Bigraph) -> Footprint:
-    # made once for each observation (one object per bigraph, query and host: queries.observed)
-    return _observing(a, frozenset(observation.nodes) | {h}, frozenset({a}), B)
+    key = (a, h, id(observation), id(B))
+    found = _OBSERVED_FOOTPRINTS.get(key)
+    if found is not None and found[0] is observation and found[1] is B:
+        return found[2]
+    if len(_OBSERVED_FOOTPRINTS) >= 256:
+        _OBSERVED_FOOTPRINTS.clear()
+    footprint = _observing(a, frozenset(observation.nodes) | {h}, frozenset({a}), B)
+    _OBSERVED_FOOTPRINTS[key] = (observation, B, footprint)
+    return footprint
 
 
 def _observing(a: str, places: frozenset[str], hosts: frozenset[str], B: Bigraph) -> Footprint:
