@@ -17,7 +17,7 @@ from checker.engine.explore import Bounds, explore
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.decomposition import react, react_by_composition
 from semantics.bigraphs.matching import occurrences
-from semantics.bigraphs.reactions import reactions
+from semantics.bigraphs.reactions import reaction_footprint, reactions
 from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.errors import RuleError
 
@@ -90,3 +90,23 @@ def test_equal_terms_of_two_models_stay_apart_where_their_signatures_differ():
     [(_, one, _)] = reactions(active.agent, active.use("ab", (), active.agent, None))
     [(_, other, _)] = reactions(passive.agent, passive.use("ab", (), passive.agent, None))
     assert one is not other and not other.control("a").active and one.control("a").active
+
+
+@pytest.mark.parametrize("path", MODELS[:4], ids=lambda p: p.name)
+def test_a_reactive_systems_footprints_are_made_when_read_and_are_the_reactions_own(path: Path):
+    """A reactive system keeps nothing with its states (``keep=False``) and makes a
+    reaction's footprint only when something reads it: then it is the footprint the
+    reaction has (reads, writes, equality and hash alike)."""
+    model = read_model(path.read_text(encoding="utf-8"), str(path), bigmc="bigmc" in path.parts)
+    brs = ReactiveSystem(model)
+    checked = 0
+    for b in explore(brs, bounds=Bounds(max_states=25)).configurations:
+        for t in brs.transitions(b):
+            assert t.reaction is not None
+            assert t.footprint._made is None  # type: ignore[attr-defined]  # not made yet
+            made = reaction_footprint(b, t.target, t.reaction)
+            assert (t.footprint.reads, t.footprint.writes) == (made.reads, made.writes)
+            assert t.footprint == made and made == t.footprint and hash(t.footprint) == hash(made)
+            assert t.reaction.occurrence.image <= made.writes.places | made.reads.places
+            checked += 1
+    assert checked > 0 or not brs.rules(model.agent)

@@ -15,7 +15,6 @@ clash, since it carries no meaning; node identities the user gave never are.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Iterator
 
 from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, Parent, Region, is_anonymous
@@ -158,12 +157,11 @@ def rename(b: Bigraph, nodes: dict[str, str], edges: dict[str, str]) -> Bigraph:
     )
 
 
-_NUMBERED = re.compile(r"#(\d+)\Z")
-
-
 def fresh_ids(taken: Iterable[str]) -> Iterator[str]:
     """Anonymous ids ``#k`` not in ``taken``, in increasing order."""
-    start = 1 + max((int(m.group(1)) for v in taken if (m := _NUMBERED.match(v))), default=-1)
+    # str methods, not a regular expression: a reaction that creates a node scans every id
+    numbered = (int(v[1:]) for v in taken if v[:1] == ANONYMOUS and v[1:].isdecimal())  # ≡ #(\d+)\Z
+    start = 1 + max(numbered, default=-1)
     k = start
     while True:
         yield f"{ANONYMOUS}{k}"

@@ -19,6 +19,7 @@ performs a reaction by composing the reactum instead (thesis §2.1, Def 2.6).
 
 from __future__ import annotations
 
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -111,15 +112,16 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     image = occurrence.image
     inside = _parameter_nodes(B, occurrence.parameters)
     kept = _parameter_nodes(B, tuple(occurrence.parameters[j] for j in rule.eta))
-    context = [v for v in B.nodes if v not in image and v not in inside]
-    identities = _identities(agent, rule, occurrence, set(context) | kept)
+    # the context's nodes and the kept parameters' are B's but the redex's and the dropped
+    # parameters': B's tables copied whole, those taken out (cheaper than picking the rest)
+    controls, parent, ports = dict(B._control), dict(B._parent), dict(B._ports)
+    for v in image | (inside - kept):
+        del controls[v], parent[v], ports[v]
+    identities = _identities(agent, rule, occurrence, controls.keys())
 
     def place(p: Parent) -> Parent:
         return occurrence.places[p.index] if isinstance(p, Region) else identities[p]
 
-    controls = {v: B.control_name(v) for v in (*context, *kept)}
-    parent: dict[str, Parent] = {v: B.parent(v) for v in (*context, *kept)}
-    ports = {v: B.ports(v) for v in (*context, *kept)}
     for k, j in enumerate(rule.eta):
         for root in occurrence.parameters[j]:
             parent[root] = place(R1.site_parent(k))
@@ -153,7 +155,7 @@ def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> 
     return parts.compose_with(rename(rule.reactum, identities, {}), parameter)
 
 
-def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: set[str]) -> dict[str, str]:
+def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: AbstractSet[str]) -> dict[str, str]:
     """The node of B' each node of R' is: the agent's node it corresponds to, the id the
     rule writes, or a fresh anonymous id."""
     created = [v for v in rule.reactum.nodes if v not in rule.correspondence and not is_anonymous(v)]
@@ -163,15 +165,17 @@ def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: s
             f"{rule.label} creates the node{'s' if len(clash) > 1 else ''} {', '.join(clash)}, "
             "which the bigraph already has"
         )
-    fresh = fresh_ids(agent.nodes)
-    return {
-        v: occurrence.nodes[rule.correspondence[v]]
-        if v in rule.correspondence
-        else next(fresh)
-        if is_anonymous(v)
-        else v
-        for v in rule.reactum.nodes
-    }
+    identities = {}
+    fresh = None  # looked for only if R' creates an anonymous node
+    for v in rule.reactum.nodes:
+        if v in rule.correspondence:
+            identities[v] = occurrence.nodes[rule.correspondence[v]]
+        elif is_anonymous(v):
+            fresh = fresh or fresh_ids(agent.nodes)
+            identities[v] = next(fresh)
+        else:
+            identities[v] = v
+    return identities
 
 
 def _parameter_nodes(B: Bigraph, parameters: tuple[frozenset[Place], ...]) -> set[str]:

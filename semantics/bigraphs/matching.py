@@ -89,6 +89,9 @@ class _Matcher:
         self.order = [v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)]
         # the sites below each node and region of R, found once for every embedding tried
         self.node_sites = {u: [c.index for c in redex.children(u) if isinstance(c, Site)] for u in self.order}
+        # 3 ahead of time: a node of R with no site below it has exactly R's children, so
+        # a node of B with another number of children is no candidate for it
+        self.exact_children = {u: len(redex.node_children(u)) for u in self.order if not self.node_sites[u]}
         self.region_sites = [
             [c.index for c in redex.children(Region(i)) if isinstance(c, Site)] for i in range(redex.regions)
         ]
@@ -126,8 +129,11 @@ class _Matcher:
             pool = linked
         else:
             pool = B.nodes_of_control(control)
+        exact = self.exact_children.get(v)
         for w in pool:
             if w in self.used or B.control_name(w) != control:
+                continue
+            if exact is not None and len(B.node_children(w)) != exact:
                 continue
             if isinstance(parent, str):
                 if B.parent(w) != self.f[parent]:

@@ -82,7 +82,8 @@ def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
             try:
                 after = _interned(react(b, rule, reaction.occurrence))
                 found.results[n] = weakref.ref(after)
-                found.footprints[n] = reaction_footprint(b, after, reaction)
+                # kept with b, it is made now: a footprint to make later would keep B' alive
+                found.footprints[n] = reaction_footprint(b, after, reaction) if keep else _Later(b, after, reaction)
             except RuleError as e:
                 after = found.results[n] = e
         out.append(Instance(reaction, after, found.footprints[n]))
@@ -100,6 +101,41 @@ def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> F
         link for b in (before, after) for n in changed if isinstance(n, str) and n in b for link in b.ports(n)
     )
     return Footprint(Parts(places=read, links=links | written), Parts(places=changed, links=written))
+
+
+class _Later(Footprint):
+    """A reaction's footprint, made when first read: a reactive system's exploration,
+    which never reads it, does not pay for it.  Equal to the footprint it stands for."""
+
+    _made: Footprint | None
+    _of: tuple[Bigraph, Bigraph, Reaction] | None
+
+    def __init__(self, before: Bigraph, after: Bigraph, reaction: Reaction) -> None:  # noqa: D107
+        object.__setattr__(self, "_made", None)
+        object.__setattr__(self, "_of", (before, after, reaction))
+
+    def _footprint(self) -> Footprint:
+        made = self._made
+        if made is None:
+            assert self._of is not None
+            made = reaction_footprint(*self._of)
+            object.__setattr__(self, "_made", made)
+            object.__setattr__(self, "_of", None)
+        return made
+
+    @property
+    def reads(self) -> Parts:
+        return self._footprint().reads
+
+    @property
+    def writes(self) -> Parts:
+        return self._footprint().writes
+
+    def __eq__(self, other: object) -> bool:
+        return self._footprint() == other
+
+    def __hash__(self) -> int:
+        return hash(self._footprint())
 
 
 def _interned(b: Bigraph) -> Bigraph:
