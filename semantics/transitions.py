@@ -29,6 +29,8 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import TYPE_CHECKING, Any, Generic, Protocol, TypeVar, overload
 
+from semantics.frozen import fast_init
+
 if TYPE_CHECKING:  # for annotations only: the bigraph layer imports this module
     from semantics.bigraphs.decomposition import Reaction
 
@@ -65,6 +67,7 @@ COMMAND_OF = {RuleName.OBS: "observe", RuleName.CTR: "control", RuleName.MGRT: "
 """The rules of Fig 3.13 that serve a request of η, and the command each serves."""
 
 
+@fast_init
 @dataclass(frozen=True)
 class Label:
     """``⟨rule : actor, parts…⟩``; ``parts`` are already printed.  A reaction of a plain
@@ -92,6 +95,7 @@ class Label:
         return str(self).replace("⟨", "<").replace("⟩", ">").replace("⇐", "<=").replace("→", "->")
 
 
+@fast_init
 @dataclass(frozen=True)
 class Parts:
     """Parts of a configuration ``⟨α | host | μ | η | B⟩`` (and of S = (L, P, β))."""
@@ -115,6 +119,7 @@ class Parts:
 NOTHING = Parts()
 
 
+@fast_init
 @dataclass(frozen=True)
 class Footprint:
     """What a step reads and what it writes: the basis of independence (two steps whose
@@ -128,6 +133,7 @@ class Footprint:
 S = TypeVar("S")
 
 
+@fast_init
 @dataclass(frozen=True)
 class Transition(Generic[S]):
     """``c —λ→ c'``, with what a trace records of it and what the step touched."""

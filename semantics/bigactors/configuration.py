@@ -31,6 +31,7 @@ from semantics.bigactors.values import Value, canonical, show
 from semantics.bigraphs.bigraph import HASH_SEED, Bigraph
 from semantics.bigraphs.queries import Query
 from semantics.bigraphs.signature import Signature
+from semantics.frozen import fast_init
 
 
 def _cached(method):
@@ -49,6 +50,7 @@ def _cached(method):
     return cached
 
 
+@fast_init
 @dataclass(frozen=True)
 class Actor:
     """``[E ⊢ b]_a`` without its name: environment, continuation, and how many
@@ -80,6 +82,7 @@ class Actor:
         )
 
 
+@fast_init
 @dataclass(frozen=True)
 class Message:
     """``⟨to ⇐ value⟩``."""
@@ -101,6 +104,7 @@ class SendRequest:
     value: Value
 
 
+@fast_init
 @dataclass(frozen=True)
 class ObserveRequest:
     query: Query
@@ -135,6 +139,7 @@ class ReadyRequest:
 RequestCommand = SendRequest | ObserveRequest | ControlRequest | MigrateRequest | ReadyRequest
 
 
+@fast_init
 @dataclass(frozen=True)
 class Request:
     """``(a, cmd)`` in η: the command's arguments evaluated when it was requested, which
@@ -188,6 +193,7 @@ class Request:
         return f"({self.actor}, {self.evaluated})"
 
 
+@fast_init
 @dataclass(frozen=True, eq=False)
 class Configuration:
     """``⟨α | host | μ | η | B⟩``."""

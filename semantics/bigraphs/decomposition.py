@@ -29,8 +29,10 @@ from semantics.bigraphs.locality import changed_places
 from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
+from semantics.frozen import fast_init
 
 
+@fast_init
 @dataclass(frozen=True)
 class Reaction:
     """One instance of a reaction rule: the concrete rule ``R → R'`` and an occurrence of

@@ -35,8 +35,10 @@ from dataclasses import dataclass
 
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region, Site, is_anonymous
+from semantics.frozen import fast_init
 
 
+@fast_init
 @dataclass(frozen=True)
 class Occurrence:
     """Where R sits in B: ``B = C ∘ (R ⊗ id_Z) ∘ d``."""
@@ -214,6 +216,9 @@ class _Matcher:
         for place in self.places:
             if place is not None and not self._context_place(place, image, set()):
                 return
+        if not R.sites and None not in self.places:  # no parameter to deal out, no place to choose
+            yield self._occurrence(self.places, {})  # (3 holds: candidates have R's children)
+            return
         # What holds the redex stays out of every parameter.
         pinned = {a for v in image for a in B.ancestors(v)}
         # Inside a redex node, the children R does not name all go into its sites.
@@ -250,13 +255,7 @@ class _Matcher:
         what is taken already, or holds the redex or another region (``pinned``)."""
         R, B = self.R, self.B
         if i == R.regions:
-            yield Occurrence(
-                dict(self.f),
-                tuple(places),  # type: ignore[arg-type]
-                tuple(frozenset(parameters[j]) for j in range(R.sites)),
-                dict(self.links),
-                dict(self.edges),
-            )
+            yield self._occurrence(places, parameters)
             return
         sites = self.region_sites[i]
         taken = {p for ps in parameters.values() for p in ps}
@@ -282,6 +281,15 @@ class _Matcher:
                 places[i] = chosen
                 for j, ps in dealt.items():
                     del parameters[j][len(parameters[j]) - len(ps) :]
+
+    def _occurrence(self, places: list[Parent | None], parameters: dict[int, list[str]]) -> Occurrence:
+        return Occurrence(
+            dict(self.f),
+            tuple(places),  # type: ignore[arg-type]
+            tuple(frozenset(parameters[j]) for j in range(self.R.sites)),
+            dict(self.links),
+            dict(self.edges),
+        )
 
     def _context_place(self, place: Parent, image: set[str], inside: set[str]) -> bool:
         """A place of C (not in the redex, not in a parameter) where reaction may happen."""
