@@ -148,3 +148,25 @@ def test_a_bigraph_value_is_read_not_compared_as_text():
     assert rejected_at(system, trace, k, {**trace[k].data, "observation": {"bigraph": other}}) is None
     wrong = other.replace("Token", "Bag", 1)
     assert rejected_at(system, trace, k, {**trace[k].data, "observation": {"bigraph": wrong}}) == trace[k].line
+
+
+@pytest.mark.parametrize("key", sorted(TRACES))
+def test_a_steps_value_fields_are_its_messages_value_as_the_writer_writes_it(key):
+    """The checker compares a logged ``value`` or ``observation`` with the field of the
+    step's own event (checker.traces.check ``same``): sound only if that field is the
+    JSON of the value the step's message carries, for every rule that carries one."""
+    from semantics.bigactors.values import to_json
+
+    system, _ = TRACES[key]
+    ts = BigActorSystem(system)
+    run = simulate(ts, SeededScheduler(system, 3, "fcfs").choose, max_steps=80)
+    compared = set()
+    for c in [run.path.start, *(t.target for t in run.path.steps)]:
+        for t in ts.transitions(c):
+            for field in ("value", "observation"):
+                if field in t.event:
+                    assert t.message is not None, f"{t.label} has a {field} and no message"
+                    assert t.event[field] == to_json(t.message.value), f"{t.label}: {field}"
+                    compared.add(t.event["rule"])
+    assert compared >= {"bigactor": {"rcv", "obs", "snd"}, "logical-space": {"sense", "rcv_obs"}}.get(key, set()), compared
+    assert compared, "no step of the run carries a value"

@@ -151,10 +151,12 @@ class _EventMatcher:
         except (ValueError, SourceError) as e:
             raise _BadEvent(f"line {event.line}: {name} is not a value: {e}") from None
 
-    def same(self, event: Event, name: str, value: Value) -> bool:
-        """Whether the event's field denotes ``value``.  A field written as our writer
-        writes the value denotes it (printing round-trips); otherwise it is read."""
-        if event.data[name] == to_json(value):
+    def same(self, event: Event, name: str, t: Transition) -> bool:
+        """Whether the event's field denotes the value of t's message.  A field written
+        as our writer writes the value — as t's own event has it — denotes it (printing
+        round-trips); otherwise it is read."""
+        value = t.message.value
+        if event.data[name] == (t.event[name] if name in t.event else to_json(value)):
             return True
         read = self.value(event, name)
         return canonical(read) == canonical(value) and (not isinstance(read, Bigraph) or read == value)
@@ -176,16 +178,16 @@ class _EventMatcher:
             return f"the event observes {d['query']}; this step observes {e['query']}"
         if rule in (RuleName.SENSE, RuleName.RCV_OBS) and ("observation" in d or "value" in d):
             field = "observation" if "observation" in d else "value"
-            if not self.same(event, field, t.message.value):
+            if not self.same(event, field, t):
                 return f"the event's {field} is {show(self.value(event, field))}, the semantics gives {show(t.message.value)}"
         if rule == RuleName.ENV and "event" in d and d["event"] != e["event"]:
             return f"the event is {d['event']}; this step is {e['event']}"
         if rule == RuleName.OBS:
             if "query" in d and _query_text(d["query"], event) != str(t.served.command.query):
                 return f"the event observes {d['query']}; the request is observe({t.served.command.query})"
-            if "observation" in d and not self.same(event, "observation", t.message.value):
+            if "observation" in d and not self.same(event, "observation", t):
                 return f"the event's observation is {show(self.value(event, 'observation'))}, the semantics gives {show(t.message.value)}"
-        if rule in (RuleName.RCV, RuleName.SND) and "value" in d and not self.same(event, "value", t.message.value):
+        if rule in (RuleName.RCV, RuleName.SND) and "value" in d and not self.same(event, "value", t):
             return f"the event's value is {show(self.value(event, 'value'))}, this step's {show(t.message.value)}"
         if rule in (RuleName.SND, RuleName.MGRT) and "to" in d and d["to"] != e["to"]:
             return f"the event goes to {d['to']}, this step to {e['to']}"
