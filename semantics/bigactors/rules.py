@@ -206,13 +206,12 @@ def rcv(system: System, c: Configuration, only: str | None = None) -> Iterator[O
             alpha[a] = Actor.make(env, actor.continuation[1:], actor.created)
             target = c.replace(actors=alpha, messages=c.messages[:i] + c.messages[i + 1 :])
             label = Label(RuleName.RCV, a, (str(m),))
-            mailbox = Parts(actors=frozenset({a}), messages=frozenset({a}))
             yield Transition(
                 label,
                 target,
                 {"rule": "rcv", "actor": a, "value": to_json(m.value)},
                 message=m,
-                footprint=Footprint(mailbox, mailbox),
+                footprint=_receiving(a),
             )
 
 
@@ -566,6 +565,13 @@ def _own(a: str) -> Footprint:
     """A step of a alone: it reads and writes α(a) and nothing else (⟨fun⟩)."""
     mine = Parts(actors=frozenset({a}))
     return Footprint(mine, mine)
+
+
+@lru_cache(maxsize=4096)
+def _receiving(a: str) -> Footprint:
+    """⟨rcv⟩: a moves past ready(x) and takes a message of its own from μ."""
+    mailbox = Parts(actors=frozenset({a}), messages=frozenset({a}))
+    return Footprint(mailbox, mailbox)
 
 
 @lru_cache(maxsize=4096)

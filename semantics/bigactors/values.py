@@ -85,6 +85,9 @@ Value = bool | int | str | Atom | NodeName | ActorName | ControlName | ListV | T
 
 def canonical(value: Value) -> str:
     """A text that identifies the value, stable across processes."""
+    # a bigraph first: every observation is one, and ⟨obs⟩ is on most steps of a run
+    if isinstance(value, Bigraph):
+        return f"bigraph:{value.fingerprint()}"
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -105,13 +108,13 @@ def canonical(value: Value) -> str:
         return "(" + ",".join(canonical(v) for v in value.items) + ")"
     if isinstance(value, MapV):
         return "{" + ",".join(f"{canonical(k)}:{canonical(v)}" for k, v in value.entries) + "}"
-    if isinstance(value, Bigraph):
-        return f"bigraph:{value.fingerprint()}"
     raise TypeError(f"not a value: {value!r}")
 
 
 def show(value: Value) -> str:
     """The value as a user reads it (bigraphs as terms, names bare)."""
+    if isinstance(value, Bigraph):  # first, as in canonical
+        return str(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -128,8 +131,6 @@ def show(value: Value) -> str:
         return "(" + ", ".join(show(v) for v in value.items) + ")"
     if isinstance(value, MapV):
         return "{" + ", ".join(f"{show(k)}: {show(v)}" for k, v in value.entries) + "}"
-    if isinstance(value, Bigraph):
-        return str(value)
     raise TypeError(f"not a value: {value!r}")
 
 
@@ -156,6 +157,8 @@ def type_name(value: Value) -> str:
 
 def to_json(value: Value):
     """The JSON form of a value, as traces carry it."""
+    if isinstance(value, Bigraph):  # first, as in canonical
+        return {"bigraph": str(value)}
     if isinstance(value, (bool, int, str)):
         return value
     if isinstance(value, Atom):
@@ -172,8 +175,6 @@ def to_json(value: Value):
         return {"tuple": [to_json(v) for v in value.items]}
     if isinstance(value, MapV):
         return {"map": [[to_json(k), to_json(v)] for k, v in value.entries]}
-    if isinstance(value, Bigraph):
-        return {"bigraph": str(value)}
     raise TypeError(f"not a value: {value!r}")
 
 
