@@ -168,5 +168,7 @@ def test_a_steps_value_fields_are_its_messages_value_as_the_writer_writes_it(key
                     assert t.message is not None, f"{t.label} has a {field} and no message"
                     assert t.event[field] == to_json(t.message.value), f"{t.label}: {field}"
                     compared.add(t.event["rule"])
-    assert compared >= {"bigactor": {"rcv", "obs", "snd"}, "logical-space": {"sense", "rcv_obs"}}.get(key, set()), compared
+    assert compared >= {"bigactor": {"rcv", "obs", "snd"}, "logical-space": {"sense", "rcv_obs"}}.get(key, set()), (
+        compared
+    )
     assert compared, "no step of the run carries a value"
