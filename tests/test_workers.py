@@ -18,11 +18,12 @@ from strategies import bigactor_specs
 
 from checker.cli.main import main
 from checker.engine import explore as explore_module
+from checker.engine import workers as workers_module
 from checker.engine.bigmc_properties import check_model
 from checker.engine.budget import stoppable
 from checker.engine.explore import Bounds, Stop, explore
 from checker.engine.monitors import FCFS
-from checker.engine.workers import cores
+from checker.engine.workers import Processes, cores
 from conftest import PAPER
 from semantics.bigactors.executions import BigActorSystem
 from semantics.bigraphs.bgm import read_model
@@ -117,6 +118,33 @@ class Counter:
 
     def properties(self):
         return ()
+
+
+def test_the_explorer_and_a_worker_process_share_the_states(monkeypatch):
+    """The explorer's process expands what the worker process is not sent: with a small
+    DEPTH both have a share, interleaved, and the space is still one process's."""
+    monkeypatch.setattr(workers_module, "DEPTH", 4)
+    monkeypatch.setattr(workers_module, "HERE", 2)
+    here = []
+    expand = Processes.expand
+    monkeypatch.setattr(Processes, "expand", lambda self, c: here.append(c) or expand(self, c))
+    one, _ = same_space(ReactiveSystem(read_model(DINING_5, "dining5.bgm")))
+    assert one.states == 3**5 - 1
+    assert 0 < len(here) < one.states, (len(here), one.states)
+
+
+DINING_5 = "".join(f"%name P{i}; %name F{i};\n" for i in range(1, 6)) + (
+    """%passive F : 1; %passive P : 3; %passive Q : 1;
+%rule left P[lf,p,rf] || F[lf] -> P[lf,p,rf].F[lf] || Q[lf];
+%rule right P[lf,p,rf].F[lf] || F[rf] -> P[lf,p,rf].(F[lf] | F[rf]) || Q[rf];
+%rule dropl P[lf,p,rf].(F[lf] | F[rf]) || Q[lf] -> P[lf,p,rf].F[rf] || F[lf];
+%rule dropr P[lf,p,rf].F[rf] || Q[rf] -> P[lf,p,rf] || F[rf];
+"""
+    + " | ".join(f"F[F{i}] | P[F{i},P{i},F{i % 5 + 1}]" for i in range(1, 6))
+    + ";\n"
+)
+"""BigMC's dining philosophers for five (``dining.bgm`` has eight): a space wide enough
+for both the explorer and a worker process to have a share."""
 
 
 def test_an_error_in_a_worker_is_raised_by_the_explorer():

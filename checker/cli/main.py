@@ -273,7 +273,7 @@ def _parser() -> argparse.ArgumentParser:
         type=_workers,
         default=None,
         metavar="N",
-        help="processes that expand states, breadth-first, where no monitor or reduction reads the "
+        help="processes that expand states, breadth-first (this one and N − 1 forked), where no monitor or reduction reads the "
         "transitions (the space and its counterexamples are those of one process); default auto: the "
         f"machine's cores once {PARALLEL_FROM} states are reached",
     )

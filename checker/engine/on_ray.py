@@ -66,6 +66,8 @@ class RayActors:
     """A transport (checker.engine.workers.Transport): a Ray actor per worker, the model
     put once in the object store and shared by all."""
 
+    here = None  # every worker is an actor: none is the explorer's process
+
     def __init__(self, ts: Model, workers: int | None, config_key: Callable[[Any], Hashable], address: str) -> None:
         self.ray = ray = _ray()
         cpus = connect(address)
@@ -77,6 +79,9 @@ class RayActors:
 
     def send(self, w: int, batch: list) -> None:
         self.pending[w].append(self.actors[w].expand.remote(batch))
+
+    def ready(self, w: int) -> bool:
+        return bool(self.ray.wait([self.pending[w][0]], timeout=0)[0])
 
     def receive(self, w: int) -> tuple[str, Any]:
         ref = self.pending[w].popleft()

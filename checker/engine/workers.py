@@ -1,21 +1,27 @@
 """Both cores (``--workers N``): the expansion of states — a model's transitions and
-the keys of their targets, where exploration spends nine tenths of its time — done
-ahead by worker processes, while the explorer's process keeps the visited table, the
-monitors and the order.
+the keys of their targets, where exploration spends nine tenths of its time — shared
+between the explorer's own process and N − 1 worker processes, while the explorer keeps
+the visited table, the monitors and the order.
 
 Breadth-first, the states still to expand are exactly those numbered from the one
 being expanded to the last one reached (each state is numbered when it is reached, and
 expanded in that order).  So the states ahead of the one being expanded are known and
-are sent out; their expansions come back in the order sent, and the explorer takes
+are given out; their expansions come back in the order given, and the explorer takes
 each as it would have computed it: the space, its numbering, its counts and its
 counterexamples are those of one process.
 
-What makes it pay is what is *not* sent.  Each state has an owner, the worker its
-configuration's hash names, which expands it.  A worker keeps every configuration it
+Who expands what (``Processes``): each worker process is kept supplied — sent the next
+states whenever it is down to half of ``DEPTH`` of them, so that it never waits — and
+the explorer's process expands the rest, the next ``HERE`` at a time, whenever the state
+it needs next is its own or is not back yet.  So the shares follow the speeds: the
+explorer's process also keeps the table, and takes less.  On two cores two processes
+expand, not three sharing them.
+
+What makes it pay is what is *not* sent.  A worker process keeps every configuration it
 has produced, under a number of its own; a configuration it produced before comes back
-as that number alone, and a state is sent to its owner as a number when the owner
-holds it.  Configurations cross between processes about once each, not once per
-transition.
+as that number alone, and a state is sent to it as a number when it holds it.  The
+explorer's own share is sent nowhere.  On Ray (``on_ray``) every worker is an actor and
+each state has an owner, the worker its configuration's hash names.
 
     >>> from specs.language import load_spec
     >>> from semantics.bigactors.executions import BigActorSystem
@@ -46,7 +52,15 @@ from semantics import budget
 from semantics.transitions import Label, Model, Transition
 
 AHEAD = 256
-"""States sent out ahead of the one being expanded, per worker."""
+"""States given out ahead of the one being expanded, per worker."""
+
+DEPTH = 128
+"""States a worker process has to expand at most, when the explorer's process is a
+worker too (Processes): it is sent more when it is down to half of them."""
+
+HERE = 16
+"""States the explorer's own process expands at a time, when it is a worker: between two
+such batches it sends the worker processes more."""
 
 WAIT = 0.05
 """How often (seconds) the explorer looks at its bounds while it waits for a result."""
@@ -80,8 +94,8 @@ class Expansion:
 
     steps: list[Step]
     keys: list[Hashable]
-    held: list[tuple[int, int]]
-    """(worker, its number for the target)."""
+    held: list[tuple[int, int] | None]
+    """(worker, its number for the target); None where the explorer's process expanded it."""
 
 
 class Worker:
@@ -157,12 +171,30 @@ def _forward(outbox: queue.SimpleQueue, conn: Connection) -> None:
             return
 
 
+def _collect(conn: Connection, inbox: queue.SimpleQueue) -> None:
+    """Put what a worker sends in ``inbox``, as it comes; None once the worker is gone."""
+    while True:
+        try:
+            inbox.put(conn.recv())
+        except (EOFError, OSError):  # the worker was stopped, or the pipe closed
+            inbox.put(None)
+            return
+
+
 class Transport(Protocol):
     """How batches reach the workers and their expansions come back, in the order sent."""
 
     workers: int
+    here: Callable[[Any], list[tuple[Label, Any, Hashable]]] | None
+    """Where worker 0 is the explorer's own process: its expansion of a configuration
+    (the steps' labels, targets and their keys), done when the explorer needs it or has
+    nothing else to do; the other workers are sent theirs.  None: every worker is sent."""
 
     def send(self, w: int, batch: list) -> None: ...
+
+    def ready(self, w: int) -> bool:
+        """Whether worker w's oldest expansion not yet received has come."""
+        ...
 
     def receive(self, w: int) -> tuple[str, Any]:
         """The oldest expansion of worker w not yet received (waiting, within the bounds)."""
@@ -172,18 +204,23 @@ class Transport(Protocol):
 
 
 class Processes:
-    """Worker processes forked from the explorer, a pipe each."""
+    """The explorer's own process as worker 0, and worker processes forked from it, a
+    pipe each, as the others: on two cores two processes expand, not three sharing them."""
 
     def __init__(self, ts: Model, workers: int, config_key: Callable[[Any], Hashable]) -> None:
         # forked, the workers start with the model as the explorer has it (nothing is sent)
         # and with its hash seed
         context = multiprocessing.get_context("fork")
         self.workers = workers
+        self.ts, self.config_key = ts, config_key
+        self.here = self.expand
         self.conns: list[Connection] = []
         self.processes = []
         self.outboxes: list[queue.SimpleQueue] = []
         self.senders: list[threading.Thread] = []
-        for _ in range(workers):
+        self.inboxes: list[queue.SimpleQueue] = []
+        self.receivers: list[threading.Thread] = []
+        for _ in range(workers - 1):
             mine, theirs = context.Pipe()
             process = context.Process(target=_serve, args=(theirs, ts, config_key), daemon=True)
             process.start()
@@ -197,15 +234,34 @@ class Processes:
             sender.start()
             self.outboxes.append(outbox)
             self.senders.append(sender)
+            # and what comes back is read by one: a worker writing a large result blocks
+            # on a full pipe until it is read, and the explorer may be expanding its own
+            inbox: queue.SimpleQueue = queue.SimpleQueue()
+            receiver = threading.Thread(target=_collect, args=(mine, inbox), daemon=True)
+            receiver.start()
+            self.inboxes.append(inbox)
+            self.receivers.append(receiver)
+
+    def expand(self, c: Any) -> list[tuple[Label, Any, Hashable]]:
+        """Worker 0's work, done in the explorer's process: c's steps and their targets' keys."""
+        return [(t.label, t.target, self.config_key(t.target)) for t in self.ts.transitions(c)]
 
     def send(self, w: int, batch: list) -> None:
-        self.outboxes[w].put(batch)
+        self.outboxes[w - 1].put(batch)
+
+    def ready(self, w: int) -> bool:
+        return not self.inboxes[w - 1].empty()
 
     def receive(self, w: int) -> tuple[str, Any]:
-        conn = self.conns[w]
-        while not conn.poll(WAIT):
-            budget.check()  # the bounds hold while the explorer waits
-        return conn.recv()
+        while True:
+            try:
+                found = self.inboxes[w - 1].get(timeout=WAIT)
+            except queue.Empty:
+                budget.check()  # the bounds hold while the explorer waits
+                continue
+            if found is None:
+                raise RuntimeError(f"worker {w} stopped (its process ended)")
+            return found
 
     def close(self) -> None:
         # the workers hold nothing of value: stopped at once, whether idle, busy or
@@ -218,6 +274,8 @@ class Processes:
             process.join()
         for sender in self.senders:
             sender.join()
+        for receiver in self.receivers:
+            receiver.join()  # each has met the end of its pipe: every worker has ended
         for conn in self.conns:
             conn.close()
 
@@ -239,6 +297,7 @@ class Expansions:
         self.known: list[list[tuple[Any, Hashable]]] = [[] for _ in range(workers)]  # worker, number → c, key
         self.labels: list[list[Label]] = [[] for _ in range(workers)]  # worker, number → label
         self.numbers: dict[int, dict[int, int]] = {}  # state → worker → its number there
+        self.backlog = [0] * workers  # states sent to each worker, not yet received back
 
     def __enter__(self) -> Expansions:
         return self
@@ -249,15 +308,62 @@ class Expansions:
     def of(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> Expansion:
         """``keys``: the explorer's, each a configuration's key and the monitors' states."""
         self.sent = max(self.sent, s)  # states skipped (past --max-depth) are not sent
-        if self.sent - s < self.ahead // 2:  # top up, in batches worth sending
-            self._send(s, configurations, keys)
-        while s not in self.ready:
-            self._receive(self.owner[s])
+        if self.transport.here is not None:
+            self._top_up(s, configurations, keys)
+            while s not in self.ready:
+                w = self.owner.get(s)
+                if w is None or (not self.transport.ready(w) and self._more(s, configurations, self.ahead // 2)):
+                    self._here(configurations)  # s is not given out, or its worker is busy
+                else:
+                    self._receive(w)
+        else:
+            if self.sent - s < self.ahead // 2:  # top up, in batches worth sending
+                self._send(s, configurations, keys)
+            while s not in self.ready:
+                self._receive(self.owner[s])
         del self.owner[s]
         for skipped in [i for i in self.ready if i < s]:  # past --max-depth: never asked for
             del self.ready[skipped]
             self.owner.pop(skipped, None)
         return self.ready.pop(s)
+
+    def _more(self, s: int, configurations: Sequence[Any], ahead: int) -> bool:
+        """Whether states are left to give out within ``ahead`` of s.  The explorer's
+        own process works ahead only half as far as the others are sent: it leaves them
+        states to be sent."""
+        return self.sent < min(len(configurations), s + ahead)
+
+    def _top_up(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
+        """Each worker process down to half its DEPTH is sent the next states, up to it, in
+        halves: it never waits, and what it is sent comes back in batches worth sending."""
+        for w in range(1, self.transport.workers):
+            while self.batches[w] and self.transport.ready(w):
+                self._receive(w)  # what has come, taken now: the backlog is what is left
+            while self.backlog[w] <= DEPTH - DEPTH // 2 and self._more(s, configurations, self.ahead):
+                # in halves: the one it expands, and the next, there when it is done
+                stop = min(len(configurations), s + self.ahead)
+                self._give(w, self.sent, min(DEPTH // 2, stop - self.sent), configurations, keys)
+
+    def _here(self, configurations: Sequence[Any]) -> None:
+        """The next HERE states, expanded by the explorer's process now: nothing is sent,
+        numbered or held for them."""
+        stop = min(len(configurations), self.sent + HERE)
+        for i in range(self.sent, stop):
+            budget.check()  # as the explorer does before each state it expands
+            found = self.transport.here(configurations[i])  # type: ignore[misc]  # only called where it is one
+            steps = [Step(label, target, k) for k, (label, target, _) in enumerate(found)]
+            self.ready[i] = Expansion(steps, [key for *_, key in found], [None] * len(found))
+            self.owner[i] = 0
+            self.numbers.pop(i, None)
+        self.sent = stop
+
+    def _give(self, w: int, first: int, count: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
+        """States ``first`` … ``first + count - 1`` (the next ones not given out) to worker w."""
+        states = list(range(first, min(first + count, len(configurations))))
+        for i in states:
+            self.owner[i] = w
+        self._batch(w, states, configurations, keys)
+        self.sent = max(self.sent, first + len(states))
 
     def _send(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
         stop = min(len(configurations), s + self.ahead)
@@ -268,24 +374,28 @@ class Expansions:
             batches[w].append(i)
         for w, states in enumerate(batches):
             if states:
-                numbers = [self.numbers.get(i, {}).get(w) for i in states]
-                self.transport.send(
-                    w, [(configurations[i],) if n is None else n for i, n in zip(states, numbers, strict=True)]
-                )
-                self.batches[w].append([(i, configurations[i], keys[i][0]) for i in states])
-        for i in range(self.sent, stop):
-            self.numbers.pop(i, None)  # sent: the explorer does not need it again
+                self._batch(w, states, configurations, keys)
         self.sent = stop
+
+    def _batch(self, w: int, states: list[int], configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
+        """The states to worker w: each as its number there if w holds it, else whole."""
+        numbers = [self.numbers.pop(i, {}).get(w) for i in states]  # sent: not needed again
+        self.transport.send(w, [(configurations[i],) if n is None else n for i, n in zip(states, numbers, strict=True)])
+        self.batches[w].append([(i, configurations[i], keys[i][0]) for i in states])
+        self.backlog[w] += len(states)
 
     def _receive(self, w: int) -> None:
         kind, done = self.transport.receive(w)
         if kind == "error":
             raise done
         known, labels = self.known[w], self.labels[w]
-        for (state, c0, key0), (entered, expansion) in zip(self.batches[w].popleft(), done, strict=True):
+        batch = self.batches[w].popleft()
+        self.backlog[w] -= len(batch)
+        for (state, c0, key0), (entered, expansion) in zip(batch, done, strict=True):
             if entered:
                 known.append((c0, key0))
-            steps, keys, held = [], [], []
+            steps, keys = [], []
+            held: list[tuple[int, int] | None] = []
             for k, (label, first, n, c, key) in enumerate(expansion):
                 if first is not None:
                     labels.append(first)
@@ -297,11 +407,13 @@ class Expansions:
                 held.append((w, n))
             self.ready[state] = Expansion(steps, keys, held)
 
-    def holds(self, s: int, c: Any, where: tuple[int, int]) -> None:
+    def holds(self, s: int, c: Any, where: tuple[int, int] | None) -> None:
         """State s (not sent yet), whose configuration is c, may be the one a worker holds
         as (worker, number).  It is, if the worker's is c itself: an equal configuration
         may name its nodes apart, and be expanded in another order (the worker would
         then explore another space, the same up to isomorphism, numbered otherwise)."""
+        if where is None:  # the explorer's process expanded it: it holds nothing for others
+            return
         w, n = where
         if s >= self.sent and self.known[w][n][0] is c:
             self.numbers.setdefault(s, {})[w] = n

@@ -26,6 +26,8 @@ class ReactiveSystem:
             raise ValueError(f"{model.source} has no model term to start from")
         self.system = model
         self.agent: Bigraph = model.agent
+        # the rules without parameters: read from the templates' terms once, not at every state
+        self.templates = [t for t in model.templates if not t.parameters and not t.uses_host]
 
     def initial(self) -> Bigraph:
         return self.agent
@@ -34,9 +36,7 @@ class ReactiveSystem:
         return [self.agent]
 
     def rules(self, b: Bigraph) -> list[Rule]:
-        return [
-            self.system.use(t.name, (), b, None) for t in self.system.templates if not t.parameters and not t.uses_host
-        ]
+        return [self.system.use(t.name, (), b, None) for t in self.templates]
 
     def transitions(self, b: Bigraph) -> list[Transition[Bigraph]]:
         found = []
