@@ -12,7 +12,14 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 LAYERS = (
-    ("semantics.errors", "semantics.transitions", "semantics.readings", "semantics.budget", "semantics.words"),
+    (
+        "semantics.errors",
+        "semantics.frozen",
+        "semantics.transitions",
+        "semantics.readings",
+        "semantics.budget",
+        "semantics.words",
+    ),
     ("semantics.bigraphs",),
     ("semantics.bigactors",),
     ("semantics.logical_space",),

@@ -342,7 +342,7 @@ class Expansions:
             while self.backlog[w] <= DEPTH - DEPTH // 2 and self._more(s, configurations, self.ahead):
                 # in halves: the one it expands, and the next, there when it is done
                 stop = min(len(configurations), s + self.ahead)
-                self._give(w, self.sent, min(DEPTH // 2, stop - self.sent), configurations, keys)
+                self._give(w, min(DEPTH // 2, stop - self.sent), configurations, keys)
 
     def _here(self, configurations: Sequence[Any]) -> None:
         """The next HERE states, expanded by the explorer's process now: nothing is sent,
@@ -357,13 +357,13 @@ class Expansions:
             self.numbers.pop(i, None)
         self.sent = stop
 
-    def _give(self, w: int, first: int, count: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
-        """States ``first`` … ``first + count - 1`` (the next ones not given out) to worker w."""
-        states = list(range(first, min(first + count, len(configurations))))
+    def _give(self, w: int, count: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
+        """The next ``count`` states not given out, to worker w."""
+        states = list(range(self.sent, min(self.sent + count, len(configurations))))
         for i in states:
             self.owner[i] = w
         self._batch(w, states, configurations, keys)
-        self.sent = max(self.sent, first + len(states))
+        self.sent += len(states)
 
     def _send(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
         stop = min(len(configurations), s + self.ahead)
