@@ -112,7 +112,9 @@ def _exact_key(b: Bigraph) -> tuple | None:
         return tuple(found)
 
     for v in reversed(order):
-        subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], children(v))
+        # a leaf (most nodes of a model's flat places) has no children to sort
+        inside = children(v) if v in node_children or v in sites else ()
+        subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
     regions = tuple(children(r) for r in roots)
     return ("bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), tuple(sorted(b.inner.items())))
 
