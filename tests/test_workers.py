@@ -7,6 +7,9 @@ from __future__ import annotations
 
 import io
 import multiprocessing
+import os
+import pickle
+import queue
 import signal
 import time
 from pathlib import Path
@@ -151,6 +154,32 @@ def test_an_error_in_a_worker_is_raised_by_the_explorer():
     with pytest.raises(ValueError, match="no way on from 7"):
         explore(Counter(20, fail_at=7), workers=2)
     assert not multiprocessing.active_children()
+
+
+def test_a_worker_killed_is_an_error_the_explorer_raises_not_a_wait():
+    """A worker the kernel kills (its out-of-memory killer sends SIGKILL) is a resource
+    failure: the explorer raises MemoryError, which the command reports as one (exit 3)."""
+    ts = BigActorSystem(load_spec(str(PAPER / "ex3_10_grabber.bas")))
+    transport = Processes(ts, 2, lambda c: c)
+    try:
+        os.kill(transport.processes[0].pid, signal.SIGKILL)
+        transport.send(1, [(ts.initial_states()[0],)])
+        with pytest.raises(MemoryError, match="worker 1 was killed"):
+            transport.receive(1)
+    finally:
+        transport.close()
+    assert not multiprocessing.active_children()
+
+
+def test_a_result_that_cannot_be_read_is_raised_not_waited_for():
+    class Broken:
+        def recv(self):
+            raise pickle.UnpicklingError("truncated")
+
+    inbox: queue.SimpleQueue = queue.SimpleQueue()
+    workers_module._collect(Broken(), inbox)  # type: ignore[arg-type]
+    kind, error = inbox.get_nowait()
+    assert kind == "error" and isinstance(error, pickle.UnpicklingError)
 
 
 def test_the_time_bound_holds_while_the_explorer_waits_for_the_workers():

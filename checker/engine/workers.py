@@ -172,12 +172,16 @@ def _forward(outbox: queue.SimpleQueue, conn: Connection) -> None:
 
 
 def _collect(conn: Connection, inbox: queue.SimpleQueue) -> None:
-    """Put what a worker sends in ``inbox``, as it comes; None once the worker is gone."""
+    """Put what a worker sends in ``inbox``, as it comes; None once the worker is gone,
+    and what could not be read as the error the explorer raises."""
     while True:
         try:
             inbox.put(conn.recv())
         except (EOFError, OSError):  # the worker was stopped, or the pipe closed
             inbox.put(None)
+            return
+        except Exception as e:  # a result that cannot be unpickled: the explorer must not wait for it
+            inbox.put(("error", e))
             return
 
 
@@ -259,8 +263,12 @@ class Processes:
             except queue.Empty:
                 budget.check()  # the bounds hold while the explorer waits
                 continue
-            if found is None:
-                raise RuntimeError(f"worker {w} stopped (its process ended)")
+            if found is None:  # its pipe ended: the process is gone
+                process = self.processes[w - 1]
+                process.join(1)
+                if process.exitcode == -signal.SIGKILL:  # what the kernel's out-of-memory killer sends
+                    raise MemoryError(f"worker {w} was killed (SIGKILL), most likely out of memory")
+                raise RuntimeError(f"worker {w} ended (exit code {process.exitcode}) before its work was done")
             return found
 
     def close(self) -> None:
