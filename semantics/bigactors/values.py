@@ -85,7 +85,7 @@ Value = bool | int | str | Atom | NodeName | ActorName | ControlName | ListV | T
 
 def canonical(value: Value) -> str:
     """A text that identifies the value, stable across processes."""
-    # a bigraph first: every observation is one, and ⟨obs⟩ is on most steps of a run
+    # a bigraph first: every observation is one, and a trace checks one at each ⟨obs⟩
     if isinstance(value, Bigraph):
         return f"bigraph:{value.fingerprint()}"
     if isinstance(value, bool):

@@ -110,7 +110,7 @@ class _Later(Footprint):
     _made: Footprint | None
     _of: tuple[Bigraph, Bigraph, Reaction] | None
 
-    def __init__(self, before: Bigraph, after: Bigraph, reaction: Reaction) -> None:  # noqa: D107
+    def __init__(self, before: Bigraph, after: Bigraph, reaction: Reaction) -> None:
         object.__setattr__(self, "_made", None)
         object.__setattr__(self, "_of", (before, after, reaction))
 
