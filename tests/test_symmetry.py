@@ -12,16 +12,19 @@ import sys
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
 from paths import corpus_root
-from strategies import bigraphs
+from strategies import NAMES, SIGNATURE, bigraphs
 
 from checker.cli.main import main
 from checker.engine.bigmc_properties import _Evaluation, _symmetries, check_model
 from checker.engine.explore import Bounds
 from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.canonical import _exact_key, exact_key
 from semantics.bigraphs.reactive_system import ReactiveSystem
-from semantics.bigraphs.symmetry import name_symmetries, orbit, rename_names
+from semantics.bigraphs.symmetry import NameRenaming, name_symmetries, orbit, rename_names
+from semantics.bigraphs.terms import parse_term
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from bench_explore import dining_model  # noqa: E402
@@ -110,6 +113,24 @@ def test_the_renamings_found_are_a_group_of_automorphisms(b):
         assert rename_names(b, g) == b
         for h in group:
             assert tuple(sorted({y: h[g[y]] for y in g}.items())) in keys
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(bigraphs(), min_size=1, max_size=4), st.permutations(sorted(NAMES)))
+# siblings told apart only by their links: renamed, they change places in the key
+@example([parse_term("B[x].(B[y] | B[z]) | B[w] | C[x,y]", SIGNATURE)], ["y", "x", "w", "z"])
+def test_a_renaming_that_remembers_gives_what_rename_names_gives(bs, order):
+    """NameRenaming (the orbits' renaming in an exploration) renames as rename_names
+    does, and the key it makes from b's is the one the image's own tables give — the
+    first time and from what it remembers, for bigraphs of several interfaces."""
+    g = dict(zip(sorted(NAMES), order, strict=True))
+    pi = NameRenaming(g)
+    for b in [*bs, *bs]:
+        image, expected = pi(b), rename_names(b, {y: g[y] for y in b.outer})
+        for table in ("_control", "_parent", "_ports", "_site_parent", "_inner", "outer", "edges", "regions"):
+            assert getattr(image, table) == getattr(expected, table)
+        assert exact_key(image) == (_exact_key(expected) or None)
+        assert image == expected and hash(image) == hash(expected)
 
 
 def test_the_command_gives_the_states_both_ways():

@@ -23,7 +23,6 @@ property still undecided, with a shortest execution to it (as BigMC's checker do
 from __future__ import annotations
 
 from collections.abc import Callable
-from functools import partial
 from typing import Any
 
 from checker.engine.explore import ExpansionCheck, StateSpace, explore
@@ -33,7 +32,7 @@ from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.reactive_system import ReactiveSystem
-from semantics.bigraphs.symmetry import name_symmetries, rename_names
+from semantics.bigraphs.symmetry import NameRenaming, name_symmetries
 from semantics.bigraphs.syntax import (
     PBinary,
     PCall,
@@ -184,7 +183,7 @@ def check_model(
     ts = ReactiveSystem(model)
     evaluation = _Evaluation(model)
     if symmetry:
-        options["symmetry"] = [partial(rename_names, renaming=g) for g in _symmetries(model, ts, evaluation)[1:]]
+        options["symmetry"] = [NameRenaming(g) for g in _symmetries(model, ts, evaluation)[1:]]
     at_reactions = [_AtReactions(p, evaluation, ts) for p in model.properties if _reads_pred(p.expr)]
     at_expansion = [_at_expansion(p, evaluation) for p in model.properties if not _reads_pred(p.expr)]
     names = [p.name for p in model.properties]

@@ -15,9 +15,10 @@ clash, since it carries no meaning; node identities the user gave never are.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable, Iterator
 
-from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, Parent, Region, is_anonymous
+from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, Parent, Region, first_fresh, is_anonymous
 from semantics.bigraphs.signature import Signature
 from semantics.errors import BigraphError, InterfaceError
 
@@ -159,13 +160,7 @@ def rename(b: Bigraph, nodes: dict[str, str], edges: dict[str, str]) -> Bigraph:
 
 def fresh_ids(taken: Iterable[str]) -> Iterator[str]:
     """Anonymous ids ``#k`` not in ``taken``, in increasing order."""
-    # str methods, not a regular expression: a reaction that creates a node scans every id
-    numbered = (int(v[1:]) for v in taken if v[:1] == ANONYMOUS and v[1:].isdecimal())  # ≡ #(\d+)\Z
-    start = 1 + max(numbered, default=-1)
-    k = start
-    while True:
-        yield f"{ANONYMOUS}{k}"
-        k += 1
+    return (f"{ANONYMOUS}{k}" for k in itertools.count(first_fresh(taken)))
 
 
 def fresh_names(stem: str, taken: Iterable[object]) -> Iterator[str]:

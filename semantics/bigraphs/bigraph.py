@@ -23,7 +23,8 @@ that the queries of §2.2 cost O(1) per step (Thm 2.1).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+import itertools
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from typing import TYPE_CHECKING, NamedTuple, TypeVar
 
 from semantics.bigraphs.signature import Control, Signature, is_name
@@ -98,8 +99,8 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
-_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed")
-_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "__weakref__")
+_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed", "_fresh")
+_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_fresh", "__weakref__")
 """What a pickled bigraph leaves behind: what holds this process's objects or hash seed."""
 HASH_SEED = hash("hash seed")
 """Stands for this process's hash seed: a hash from a process whose seed is another (a
@@ -109,6 +110,14 @@ Ray worker; a forked one shares it) is not this process's hash, and is not kept.
 def is_anonymous(node: str) -> bool:
     """Whether a node id is internal support rather than an identity the user gave."""
     return node.startswith(ANONYMOUS)
+
+
+def first_fresh(taken: Iterable[str]) -> int:
+    """The least k with no anonymous id ``#j``, j ≥ k, in ``taken``: ``#k``, ``#k+1``, …
+    are fresh."""
+    # str methods, not a regular expression: a reaction that creates a node scans every id
+    numbered = (int(v[1:]) for v in taken if v[:1] == ANONYMOUS and v[1:].isdecimal())  # ≡ #(\d+)\Z
+    return 1 + max(numbered, default=-1)
 
 
 _set = object.__setattr__
@@ -137,6 +146,7 @@ class Bigraph:
         "_text",
         "_reactions",
         "_observed",
+        "_fresh",
         "__weakref__",
     )
 
@@ -163,6 +173,8 @@ class Bigraph:
     """Each rule's reactions in this bigraph, found once (semantics.bigraphs.reactions)."""
     _observed: dict[tuple[Query, str], Bigraph | QueryUndefined] | None
     """Each query's observation at each host, found once (semantics.bigraphs.queries)."""
+    _fresh: int | None
+    """The first number of the anonymous ids that are no node's (fresh_ids)."""
 
     def __init__(
         self,
@@ -235,7 +247,9 @@ class Bigraph:
         inner: dict[str, str],
     ) -> None:
         # Lean support: an edge with no point is invisible, so it is not kept.
-        linked = {link for links in ports.values() for link in links} | set(inner.values())
+        if edges:  # (most models' bigraphs have none: nothing to look for)
+            linked = {link for links in ports.values() for link in links} | set(inner.values())
+            edges = frozenset(e for e in edges if e in linked)
         # (set past __setattr__, which refuses every change once the bigraph exists)
         _set(self, "signature", signature)
         _set(self, "_control", controls)
@@ -244,7 +258,7 @@ class Bigraph:
         _set(self, "_ports", ports)
         _set(self, "_inner", inner)
         _set(self, "outer", outer)
-        _set(self, "edges", frozenset(e for e in edges if e in linked))
+        _set(self, "edges", edges)
         _set(self, "regions", regions)
         # the indexes are built when first read (__getattr__): a bigraph that is only
         # compared with others — most of an exploration's, found again — never needs them
@@ -300,7 +314,7 @@ class Bigraph:
         for name, value in zip(_PICKLED, kept, strict=True):
             _set(self, name, value)
         _set(self, "_hash", hashed if seed == HASH_SEED else None)
-        for cache in ("_text", "_reactions", "_observed"):
+        for cache in ("_text", "_reactions", "_observed", "_fresh"):
             _set(self, cache, None)
 
     def __getattr__(self, name: str) -> object:
@@ -325,6 +339,14 @@ class Bigraph:
 
     def __contains__(self, node: object) -> bool:
         return node in self._control
+
+    def fresh_ids(self) -> Iterator[str]:
+        """Anonymous ids that are no node's, in increasing order (every reaction that
+        creates a node asks; the first is looked for once)."""
+        start = self._fresh
+        if start is None:
+            start = self._cache("_fresh", first_fresh(self._control))
+        return (f"{ANONYMOUS}{k}" for k in itertools.count(start))
 
     def __len__(self) -> int:
         return len(self._control)

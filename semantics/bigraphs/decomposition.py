@@ -23,7 +23,7 @@ from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from functools import cached_property
 
-from semantics.bigraphs.algebra import compose, fresh_ids, fresh_names, identity, rename, tensor, with_outer_names
+from semantics.bigraphs.algebra import compose, fresh_names, identity, rename, tensor, with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, is_anonymous
 from semantics.bigraphs.locality import changed_places
 from semantics.bigraphs.matching import Occurrence
@@ -173,7 +173,7 @@ def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: A
         if v in rule.correspondence:
             identities[v] = occurrence.nodes[rule.correspondence[v]]
         elif is_anonymous(v):
-            fresh = fresh or fresh_ids(agent.nodes)
+            fresh = fresh or agent.fresh_ids()
             identities[v] = next(fresh)
         else:
             identities[v] = v

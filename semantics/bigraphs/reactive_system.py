@@ -28,6 +28,7 @@ class ReactiveSystem:
         self.agent: Bigraph = model.agent
         # the rules without parameters: read from the templates' terms once, not at every state
         self.templates = [t for t in model.templates if not t.parameters and not t.uses_host]
+        self.labels = {t.name: Label(RuleName.REACT, "", (t.name,)) for t in self.templates}
 
     def initial(self) -> Bigraph:
         return self.agent
@@ -53,7 +54,7 @@ class ReactiveSystem:
                 seen.add(key)
                 found.append(
                     Transition(
-                        Label(RuleName.REACT, "", (rule.name,)),
+                        self.labels[rule.name],
                         after,
                         {"rule": rule.name, "match": k},
                         reaction=reaction,

@@ -25,6 +25,7 @@ from collections.abc import Iterator, Mapping
 
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph, is_anonymous
+from semantics.bigraphs.canonical import exact_key
 
 MAX_AUTOMORPHISMS = 5000
 """Automorphisms of B0 looked at, at most: an agent with many interchangeable nodes has
@@ -105,6 +106,79 @@ def rename_names(b: Bigraph, renaming: Mapping[str, str]) -> Bigraph:
         b.edges,
         {x: link(y) for x, y in b.inner.items()},
     )
+
+
+class NameRenaming:
+    """π as a function on bigraphs, ``rename_names(b, π)``, for the orbits of an
+    exploration: it renames the same few port tuples and subtrees state after state, so
+    it remembers their images.  The image's exact key is made from b's
+    (:func:`~semantics.bigraphs.canonical.exact_key`: π renames the ports in it, and
+    each place's children are sorted again) rather than by walking the image."""
+
+    LIMIT = 1 << 16
+    """Port tuples and subtrees remembered, at most (then forgotten, all at once)."""
+
+    def __init__(self, renaming: Mapping[str, str]) -> None:
+        self.renaming = dict(renaming)
+        self._outer: frozenset[str] = frozenset()
+        self._on_outer: dict[str, str] = {}  # π on the outer names remembered for
+        self._ports: dict[tuple[str, ...], tuple[str, ...]] = {}
+        self._subtrees: dict[tuple, tuple] = {}
+
+    def __call__(self, b: Bigraph) -> Bigraph:
+        # what is remembered holds for one set of outer names (every state of an
+        # exploration has the agent's): a link of a port is renamed if it is one of them
+        if b.outer != self._outer or len(self._ports) > self.LIMIT or len(self._subtrees) > self.LIMIT:
+            self._outer = b.outer
+            self._on_outer = {y: self.renaming.get(y, y) for y in b.outer}
+            self._ports.clear()
+            self._subtrees.clear()
+        renaming, ports = self._on_outer, self._ports
+        moved = {}
+        for v, links in b._ports.items():
+            found = ports.get(links)
+            if found is None:
+                found = ports[links] = tuple(renaming.get(y, y) for y in links)
+            moved[v] = found
+        image = Bigraph.trusted(
+            b.signature,
+            b._control,  # shared, not copied: a bigraph never changes its tables
+            b._parent,
+            moved,
+            b._site_parent,
+            b.regions,
+            frozenset(renaming.get(y, y) for y in b.outer),
+            b.edges,
+            {x: renaming.get(y, y) for x, y in b.inner.items()},
+        )
+        key = exact_key(b)
+        if key is not None:
+            kind, regions, sites, places, _, inner = key
+            image._cache(
+                "_key",
+                (
+                    kind,
+                    regions,
+                    sites,
+                    tuple(self._children(children) for children in places),
+                    tuple(sorted(image.outer)),
+                    tuple(sorted((x, renaming.get(y, y)) for x, y in inner)),
+                ),
+            )
+        return image
+
+    def _children(self, children: tuple) -> tuple:
+        """A place's children in the key, renamed and in order again (a site stays)."""
+        return tuple(sorted(self._subtree(c) if len(c) == 4 else c for c in children))
+
+    def _subtree(self, subtree: tuple) -> tuple:
+        found = self._subtrees.get(subtree)
+        if found is None:
+            name, control, links, inside = subtree
+            renaming = self._on_outer
+            found = (name, control, tuple(renaming.get(y, y) for y in links), self._children(inside))
+            self._subtrees[subtree] = found
+        return found
 
 
 def orbit(b: Bigraph, group: list[dict[str, str]]) -> Iterator[Bigraph]:
