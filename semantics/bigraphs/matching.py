@@ -32,6 +32,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region, Site, is_anonymous
@@ -83,20 +84,72 @@ def occurrences(agent: Bigraph, redex: Bigraph, literal: Iterable[str] = ()) -> 
     return _Matcher(agent, redex, frozenset(literal)).run()
 
 
+class _Step(NamedTuple):
+    """One node of R, as the embedding meets it: what 1–4 ask of its image."""
+
+    node: str
+    control: str
+    parent: Parent
+    root: int
+    """The region it is a root of, or -1 (its parent is a node)."""
+    ports: tuple[str, ...]
+    named: bool
+    """It has an identity (D1): only B's node of that identity can be it."""
+    exact: int | None
+    """3: with no site below it, the number of children it has, and B's node must have."""
+
+
+class _Plan:
+    """What matching asks of R alone, found once per redex: its nodes in the order they
+    are embedded (each after its parent), and the sites below each node and region."""
+
+    __slots__ = ("redex", "order", "steps", "node_sites", "region_sites")
+
+    def __init__(self, redex: Bigraph) -> None:
+        self.redex = redex  # held: the id keying the plan is not reused while it lives
+        self.order = order = [
+            v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)
+        ]
+        self.node_sites = {u: [c.index for c in redex.children(u) if isinstance(c, Site)] for u in order}
+        self.region_sites = [
+            [c.index for c in redex.children(Region(i)) if isinstance(c, Site)] for i in range(redex.regions)
+        ]
+        self.steps = [
+            _Step(
+                v,
+                redex.control_name(v),
+                parent := redex.parent(v),
+                parent.index if isinstance(parent, Region) else -1,
+                redex.ports(v),
+                not is_anonymous(v),
+                None if self.node_sites[v] else len(redex.node_children(v)),
+            )
+            for v in order
+        ]
+
+
+_PLANS: dict[int, _Plan] = {}
+
+
+def _plan(redex: Bigraph) -> _Plan:
+    found = _PLANS.get(id(redex))
+    if found is None or found.redex is not redex:
+        if len(_PLANS) > 10_000:
+            _PLANS.clear()
+        found = _PLANS[id(redex)] = _Plan(redex)
+    return found
+
+
 class _Matcher:
     def __init__(self, agent: Bigraph, redex: Bigraph, literal: frozenset[str]) -> None:
         self.B = agent
         self.R = redex
         self.literal = literal
-        self.order = [v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)]
-        # the sites below each node and region of R, found once for every embedding tried
-        self.node_sites = {u: [c.index for c in redex.children(u) if isinstance(c, Site)] for u in self.order}
-        # 3 ahead of time: a node of R with no site below it has exactly R's children, so
-        # a node of B with another number of children is no candidate for it
-        self.exact_children = {u: len(redex.node_children(u)) for u in self.order if not self.node_sites[u]}
-        self.region_sites = [
-            [c.index for c in redex.children(Region(i)) if isinstance(c, Site)] for i in range(redex.regions)
-        ]
+        plan = _plan(redex)
+        self.steps = plan.steps
+        self.order = plan.order
+        self.node_sites = plan.node_sites
+        self.region_sites = plan.region_sites
         self.f: dict[str, str] = {}
         self.used: set[str] = set()
         self.places: list[Parent | None] = [None] * redex.regions
@@ -117,30 +170,31 @@ class _Matcher:
 
     # -- 1, 2, 4: nodes, their places, their links ------------------------------------
 
-    def _candidates(self, v: str) -> Iterable[str]:
-        R, B = self.R, self.B
-        control = R.control_name(v)
-        parent = R.parent(v)
-        if not is_anonymous(v):
-            pool: Iterable[str] = (v,) if v in B else ()
-        elif isinstance(parent, str):
-            pool = B.node_children(self.f[parent])
-        elif (place := self.places[parent.index]) is not None:
-            pool = B.node_children(place)
+    def _candidates(self, step: _Step) -> Iterable[str]:
+        B = self.B
+        # B's tables read directly: this is the inner loop of every exploration
+        b_control, b_parent, b_children = B._control, B._parent, B._node_children
+        v, control, parent = step.node, step.control, step.parent
+        if step.named:
+            pool: Iterable[str] = (v,) if v in b_control else ()
+        elif step.root < 0:
+            pool = b_children.get(self.f[parent], ())  # type: ignore[index]
+        elif (place := self.places[step.root]) is not None:
+            pool = b_children.get(place, ())
         elif (linked := self._linked(v)) is not None:  # a region's first node, linked to one placed
             pool = linked
         else:
             pool = B.nodes_of_control(control)
-        exact = self.exact_children.get(v)
+        exact = step.exact
+        # 2: a node's place is its R-parent's image, or its region's place once fixed
+        where = self.f[parent] if step.root < 0 else self.places[step.root]  # type: ignore[index]
+        used = self.used
         for w in pool:
-            if w in self.used or B.control_name(w) != control:
+            if w in used or b_control[w] != control:
                 continue
-            if exact is not None and len(B.node_children(w)) != exact:
+            if exact is not None and len(b_children.get(w, ())) != exact:
                 continue
-            if isinstance(parent, str):
-                if B.parent(w) != self.f[parent]:
-                    continue
-            elif self.places[parent.index] is not None and B.parent(w) != self.places[parent.index]:
+            if where is not None and b_parent[w] != where:
                 continue
             yield w
 
@@ -155,19 +209,18 @@ class _Matcher:
         return None
 
     def _assign(self, k: int) -> Iterator[Occurrence]:
-        if k == len(self.order):
+        if k == len(self.steps):
             yield from self._complete()
             return
-        v = self.order[k]
-        parent = self.R.parent(v)
-        root = parent.index if isinstance(parent, Region) else -1  # the region v is a root of, if any
-        for w in self._candidates(v):
+        step = self.steps[k]
+        v, root = step.node, step.root
+        for w in self._candidates(step):
             budget.check()  # a search can be exponential in the redex: bounds hold inside it
             trail: list[tuple[str, str]] = []
             fixed_place = root >= 0 and self.places[root] is None
             if fixed_place:
-                self.places[root] = self.B.parent(w)
-            if self._bind_ports(self.R.ports(v), self.B.ports(w), trail):
+                self.places[root] = self.B._parent[w]
+            if self._bind_ports(step.ports, self.B._ports[w], trail):
                 self.f[v] = w
                 self.used.add(w)
                 yield from self._assign(k + 1)
