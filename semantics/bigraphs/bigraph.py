@@ -292,7 +292,9 @@ class Bigraph:
             {
                 p: node_table.get(p, ()) + tuple(site_children.get(p, ()))
                 for p in node_children.keys() | site_children.keys()
-            },
+            }
+            if site_children
+            else node_table,  # without sites, a place's children are its nodes (a table never changes)
         )
         _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
         _set(self, "_by_control", {c: tuple(sorted(vs)) for c, vs in by_control.items()})

@@ -127,7 +127,11 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     for k, j in enumerate(rule.eta):
         for root in occurrence.parameters[j]:
             parent[root] = place(R1.site_parent(k))
-    edges = {e: name for e, name in zip(sorted(R1.edges), fresh_names("r", B.edges | B.outer), strict=False)}
+    edges = (
+        {e: name for e, name in zip(sorted(R1.edges), fresh_names("r", B.edges | B.outer), strict=False)}
+        if R1.edges
+        else {}
+    )
     for v1 in R1.nodes:
         w = identities[v1]
         controls[w] = R1.control_name(v1)
