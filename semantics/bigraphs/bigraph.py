@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from typing import TYPE_CHECKING, NamedTuple, TypeVar
 
 from semantics.bigraphs.signature import Control, Signature, is_name
@@ -99,8 +100,8 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
-_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed", "_fresh")
-_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_fresh", "__weakref__")
+_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed", "_fresh", "_made_from", "_subtrees")
+_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_fresh", "_made_from", "_subtrees", "__weakref__")
 """What a pickled bigraph leaves behind: what holds this process's objects or hash seed."""
 HASH_SEED = hash("hash seed")
 """Stands for this process's hash seed: a hash from a process whose seed is another (a
@@ -147,6 +148,8 @@ class Bigraph:
         "_reactions",
         "_observed",
         "_fresh",
+        "_made_from",
+        "_subtrees",
         "__weakref__",
     )
 
@@ -175,6 +178,11 @@ class Bigraph:
     """Each query's observation at each host, found once (semantics.bigraphs.queries)."""
     _fresh: int | None
     """The first number of the anonymous ids that are no node's (fresh_ids)."""
+    _made_from: tuple[Bigraph, AbstractSet[str], AbstractSet[str]] | None
+    """The bigraph this one was made from, with the nodes changed and taken out (a
+    reaction's result: semantics.bigraphs.canonical makes its key from that one's)."""
+    _subtrees: dict[str, tuple[object, ...]] | None
+    """Each node's subtree in the exact key, while the bigraph's reactions are made."""
 
     def __init__(
         self,
@@ -316,7 +324,7 @@ class Bigraph:
         for name, value in zip(_PICKLED, kept, strict=True):
             _set(self, name, value)
         _set(self, "_hash", hashed if seed == HASH_SEED else None)
-        for cache in ("_text", "_reactions", "_observed", "_fresh"):
+        for cache in _TRANSIENT[1:-1]:  # not the hash, set above, nor the weak reference
             _set(self, cache, None)
 
     def __getattr__(self, name: str) -> object:

@@ -23,13 +23,15 @@ states silently.
 
 from __future__ import annotations
 
+import bisect
 import hashlib
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 import networkx as nx
 from networkx.algorithms.isomorphism import DiGraphMatcher
 
-from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, InnerName, Parent, Place, Region, Site, is_anonymous
+from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, InnerName, Parent, Place, Region, Site, _set, is_anonymous
 
 
 def _h(*parts: object) -> bytes:
@@ -80,11 +82,22 @@ def exact_key(b: Bigraph) -> tuple | None:
     as in BigMC's and the original runtime's models; with other edges, None."""
     found = b._key
     if found is None:
-        found = b._cache("_key", _exact_key(b) or ())
+        made = b._made_from
+        derived = None
+        if made is not None:
+            _set(b, "_made_from", None)  # it holds the bigraph b was made from
+            derived = _derived(b, *made)
+        found = b._cache("_key", derived or _exact_key(b) or ())
     return found or None
 
 
 def _exact_key(b: Bigraph) -> tuple | None:
+    keyed = _keyed(b)
+    return keyed[0] if keyed is not None else None
+
+
+def _keyed(b: Bigraph) -> tuple[tuple, dict[str, tuple]] | None:
+    """b's exact key and each node's subtree in it (None: b has none)."""
     for e in b.edges:
         points = b.points(e)
         if len(points) != 1 or isinstance(points[0], InnerName):
@@ -103,7 +116,7 @@ def _exact_key(b: Bigraph) -> tuple | None:
         v = stack.pop()
         order.append(v)
         stack.extend(node_children.get(v, ()))
-    subtree: dict[Parent, tuple] = {}
+    subtree: dict[str, tuple] = {}
 
     def children(p: Parent) -> tuple:
         found = [subtree[c] for c in node_children.get(p, ())]
@@ -116,7 +129,79 @@ def _exact_key(b: Bigraph) -> tuple | None:
         inside = children(v) if v in node_children or v in sites else ()
         subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
     regions = tuple(children(r) for r in roots)
-    return ("bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), tuple(sorted(b.inner.items())))
+    key = ("bigraph", b.regions, b.sites, regions, tuple(sorted(b.outer)), tuple(sorted(b.inner.items())))
+    return key, subtree
+
+
+def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed: AbstractSet[str]) -> tuple | None:
+    """The exact key of ``after``, made from ``before`` by changing the entries (control,
+    place, links) of the nodes ``changed`` at most, and taking the nodes ``removed`` out
+    (a reaction: semantics.bigraphs.decomposition.react says so): a node with nothing
+    changed at or below it has before's subtree, so only the changed nodes, the places
+    above them and the regions holding those are walked again.  The key after's own
+    tables give (tests/test_reaction.py); None where this does not apply (sites, closed
+    edges, another interface)."""
+    if after.edges or after._site_parent or before._site_parent:
+        return None
+    if after.regions != before.regions or after.outer != before.outer or after._inner != before._inner:
+        return None
+    subtrees = before._subtrees
+    if subtrees is None:
+        keyed = _keyed(before)
+        if keyed is None:
+            return None
+        subtrees = keyed[1]
+        _set(before, "_subtrees", subtrees)
+    key = exact_key(before)
+    assert key is not None
+    control, parent, ports = after._control, after._parent, after._ports
+    old_control, old_parent, old_ports = before._control, before._parent, before._ports
+    touched: set[Parent] = set()  # the nodes whose entry changed, and the places they left or joined
+    for v in changed:
+        p, old = parent[v], old_parent.get(v)
+        if old is None:
+            touched.update((v, p))
+        elif old != p or old_ports[v] != ports[v] or old_control[v] != control[v]:
+            touched.update((v, p, old))
+    touched.update(old_parent[v] for v in removed)
+    walked: set[str] = set()  # the nodes whose subtree is not before's: those, and every node above
+    regions: set[int] = set()
+    for place in touched:
+        while isinstance(place, str) and place not in walked and place in parent:
+            walked.add(place)
+            place = parent[place]
+        if isinstance(place, Region):
+            regions.add(place.index)
+    # a walked node's children: before's that are still below it, and those that came
+    below = {w: [c for c in before.node_children(w) if parent.get(c) == w] if w in old_parent else [] for w in walked}
+    for v in changed:
+        p = parent[v]
+        if p in below and old_parent.get(v) != p:
+            below[p].append(v)
+    order: list[str] = []  # each walked node after those above it
+    stack = [v for v in walked if isinstance(parent[v], Region)]
+    while stack:
+        v = stack.pop()
+        order.append(v)
+        stack.extend(c for c in below[v] if c in walked)
+    subtree = dict(subtrees)
+    for v in removed:
+        del subtree[v]
+    for v in reversed(order):
+        inside = tuple(sorted([subtree[c] for c in below[v]])) if below[v] else ()
+        subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
+    places = list(key[3])
+    for i in regions:
+        entries = list(places[i])
+        for v in walked | removed:
+            if old_parent.get(v) == Region(i):
+                entries.remove(subtrees[v])
+        for v in walked:
+            if parent[v] == Region(i):
+                bisect.insort(entries, subtree[v])
+        places[i] = tuple(entries)
+    _set(after, "_subtrees", subtree)
+    return (*key[:3], tuple(places), *key[4:])
 
 
 def _compute(b: Bigraph) -> Canonical:

@@ -138,7 +138,7 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         parent[w] = place(R1.parent(v1))
         ports[w] = tuple(edges[l] if l in edges else occurrence.links[l] for l in R1.ports(v1))
     reactum_edges = frozenset(edges.values())
-    return Bigraph.trusted(
+    result = Bigraph.trusted(
         B.signature,
         controls,
         parent,
@@ -149,6 +149,11 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         (B.edges - set(occurrence.edges.values())) | reactum_edges,
         {},
     )
+    # the rest is B's: what changed, for the result's key to be made from B's
+    made = set(identities.values())
+    made.update(root for j in rule.eta for root in occurrence.parameters[j])
+    result._cache("_made_from", (B, made, (image | (inside - kept)) - made))
+    return result
 
 
 def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:

@@ -1,0 +1,91 @@
+"""The exact key of a reaction's result (semantics.bigraphs.canonical) is made from the
+key of the bigraph it was made from, walking again only what changed: it must be the
+key the result's own tables give, whatever changed — nodes taken out with everything
+below them, moved, relinked, created, deep or flat — and on every reaction of the
+paper's and BigMC's models."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from paths import corpus_root
+from strategies import NAMES, SIGNATURE, bigraphs
+
+from checker.engine.explore import Bounds, explore
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.bigraph import Bigraph, Region
+from semantics.bigraphs.canonical import _derived, _exact_key, exact_key
+from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.reactions import reactions
+from semantics.bigraphs.reactive_system import ReactiveSystem
+from semantics.errors import RuleError
+
+MODELS = sorted(Path("paper_examples").glob("*.bgm")) + sorted((corpus_root() / "bigmc").glob("*.bgm"))
+
+
+@st.composite
+def changes(draw) -> tuple[Bigraph, Bigraph, set[str], set[str]]:
+    """A ground bigraph without closed edges, another made from it, the nodes whose
+    entry may have changed (a superset, as a reaction's may be) and those taken out."""
+    before = draw(bigraphs(ground=True, edges=False, outer=frozenset(NAMES), max_nodes=8))
+    nodes = list(before.nodes)
+    removed: set[str] = set()
+    for v in draw(st.lists(st.sampled_from(nodes), max_size=3)) if nodes else []:
+        removed |= {v, *(p for p in before.descendants(v) if isinstance(p, str))}
+    controls = {v: before.control_name(v) for v in nodes if v not in removed}
+    parent = {v: before.parent(v) for v in controls}
+    ports = {v: before.ports(v) for v in controls}
+    changed: set[str] = set()
+    for v in draw(st.lists(st.sampled_from(sorted(controls)), max_size=3)) if controls else []:
+        below = {w for w in controls if v in _above(w, parent)}  # as things stand now
+        places = [Region(i) for i in range(before.regions)] + sorted(set(controls) - below - {v})
+        parent[v] = draw(st.sampled_from(places))  # moved, never below itself
+        ports[v] = tuple(draw(st.sampled_from(NAMES)) for _ in ports[v])  # relinked
+        changed.add(v)
+    for k in range(draw(st.integers(0, 3))):  # created, anonymous or named
+        v = f"#n{k}" if draw(st.booleans()) else f"n{k}"
+        control = draw(st.sampled_from(list(SIGNATURE.values())))
+        parent[v] = draw(st.sampled_from([Region(i) for i in range(before.regions)] + sorted(controls)))
+        controls[v] = control.name
+        ports[v] = tuple(draw(st.sampled_from(NAMES)) for _ in range(control.arity))
+        changed.add(v)
+    changed |= set(draw(st.lists(st.sampled_from(sorted(controls)), max_size=2))) if controls else set()
+    after = Bigraph(
+        SIGNATURE, controls=controls, parent=parent, ports=ports, regions=before.regions, outer=before.outer
+    )
+    return before, after, changed, removed
+
+
+def _above(v: str, parent: dict) -> set[str]:
+    found, p = set(), parent[v]
+    while isinstance(p, str):
+        found.add(p)
+        p = parent[p]
+    return found
+
+
+@settings(max_examples=400, deadline=None)
+@given(changes())
+def test_a_key_made_from_the_bigraph_before_is_the_bigraphs_own(change):
+    before, after, changed, removed = change
+    assert _derived(after, before, changed, removed) == _exact_key(after)
+
+
+@pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)
+def test_every_reactions_result_has_the_key_its_own_tables_give(path: Path):
+    model = read_model(path.read_text(encoding="utf-8"), str(path), bigmc="bigmc" in path.parts)
+    brs = ReactiveSystem(model)
+    results = 0
+    for b in explore(brs, bounds=Bounds(max_states=40)).configurations:
+        for rule in brs.rules(b):
+            for found in reactions(b, rule, keep=False):
+                if isinstance(found.after, RuleError):
+                    continue
+                assert exact_key(found.after) == _exact_key(found.after), f"{rule.label} at {found.reaction}"
+                results += 1
+    assert results > 0 or not any(
+        next(iter(occurrences(model.agent, r.redex, r.literal)), None) for r in brs.rules(model.agent)
+    )
