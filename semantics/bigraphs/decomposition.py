@@ -114,12 +114,16 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     image = occurrence.image
     inside = _parameter_nodes(B, occurrence.parameters)
     kept = _parameter_nodes(B, tuple(occurrence.parameters[j] for j in rule.eta))
-    # the context's nodes and the kept parameters' are B's but the redex's and the dropped
-    # parameters': B's tables copied whole, those taken out (cheaper than picking the rest)
+    dropped = image | (inside - kept)  # the redex's nodes and the dropped parameters'
+    identities = _identities(agent, rule, occurrence, dropped)
+    made = set(identities.values())
+    gone = dropped - made
+    # the context's nodes and the kept parameters' are B's: B's tables copied whole, and
+    # only what is gone taken out (a node of R' that is R's is written over in place, so
+    # that the tables stay without holes, and the next copy is one block copied)
     controls, parent, ports = dict(B._control), dict(B._parent), dict(B._ports)
-    for v in image | (inside - kept):
+    for v in gone:
         del controls[v], parent[v], ports[v]
-    identities = _identities(agent, rule, occurrence, controls.keys())
 
     def place(p: Parent) -> Parent:
         return occurrence.places[p.index] if isinstance(p, Region) else identities[p]
@@ -150,9 +154,8 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         {},
     )
     # the rest is B's: what changed, for the result's key to be made from B's
-    made = set(identities.values())
     made.update(root for j in rule.eta for root in occurrence.parameters[j])
-    result._cache("_made_from", (B, made, (image | (inside - kept)) - made))
+    result._cache("_made_from", (B, made, gone))
     return result
 
 
@@ -160,17 +163,16 @@ def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> 
     """The same reaction, literally as a composition: ``C ∘ (R' ⊗ id_Z) ∘ d'``.  The
     tests' oracle for :func:`react`, which builds B' directly (tests/test_reaction.py)."""
     parts = decompose(agent, rule.redex, occurrence)
-    remaining = set(parts.context.nodes) | set(parts.parameter.nodes)
-    identities = _identities(agent, rule, occurrence, remaining)
+    identities = _identities(agent, rule, occurrence, set(occurrence.image))  # the context and d stay
     parameter = _parameter(agent, [occurrence.parameters[j] for j in rule.eta], parts.through)
     return parts.compose_with(rename(rule.reactum, identities, {}), parameter)
 
 
-def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, remaining: AbstractSet[str]) -> dict[str, str]:
+def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, taken_out: AbstractSet[str]) -> dict[str, str]:
     """The node of B' each node of R' is: the agent's node it corresponds to, the id the
-    rule writes, or a fresh anonymous id."""
+    rule writes (none of the agent's nodes but those ``taken_out``), or a fresh anonymous id."""
     created = [v for v in rule.reactum.nodes if v not in rule.correspondence and not is_anonymous(v)]
-    clash = sorted(v for v in created if v in remaining)
+    clash = sorted(v for v in created if v in agent and v not in taken_out)
     if clash:
         raise RuleError(
             f"{rule.label} creates the node{'s' if len(clash) > 1 else ''} {', '.join(clash)}, "
