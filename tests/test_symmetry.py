@@ -21,7 +21,6 @@ from checker.cli.main import main
 from checker.engine.bigmc_properties import _Evaluation, _symmetries, check_model
 from checker.engine.explore import Bounds
 from semantics.bigraphs.bgm import read_model
-from semantics.bigraphs.canonical import _exact_key, exact_key
 from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigraphs.symmetry import NameRenaming, name_symmetries, orbit, rename_names
 from semantics.bigraphs.terms import parse_term
@@ -119,18 +118,21 @@ def test_the_renamings_found_are_a_group_of_automorphisms(b):
 @given(st.lists(bigraphs(), min_size=1, max_size=4), st.permutations(sorted(NAMES)))
 # siblings told apart only by their links: renamed, they change places in the key
 @example([parse_term("B[x].(B[y] | B[z]) | B[w] | C[x,y]", SIGNATURE)], ["y", "x", "w", "z"])
-def test_a_renaming_that_remembers_gives_what_rename_names_gives(bs, order):
-    """NameRenaming (the orbits' renaming in an exploration) renames as rename_names
-    does, and the key it makes from b's is the one the image's own tables give — the
-    first time and from what it remembers, for bigraphs of several interfaces."""
+def test_the_key_of_an_image_stands_for_the_image(bs, order):
+    """NameRenaming.image_key (what an exploration's visited set holds for π(b)) is equal
+    to π(b) as rename_names builds it and to every bigraph equal to that, hashes as it
+    does, and tells it from the others — the first time and from what it remembers,
+    for bigraphs of several interfaces."""
     g = dict(zip(sorted(NAMES), order, strict=True))
     pi = NameRenaming(g)
-    for b in [*bs, *bs]:
-        image, expected = pi(b), rename_names(b, {y: g[y] for y in b.outer})
-        for table in ("_control", "_parent", "_ports", "_site_parent", "_inner", "outer", "edges", "regions"):
-            assert getattr(image, table) == getattr(expected, table)
-        assert exact_key(image) == (_exact_key(expected) or None)
-        assert image == expected and hash(image) == hash(expected)
+    images = [rename_names(b, {y: g[y] for y in b.outer}) for b in bs]
+    for b, image in zip([*bs, *bs], [*images, *images], strict=True):
+        found = pi.image_key(b)
+        assert found == image and image == found and hash(found) == hash(image)
+        assert {found: 1}.get(image) == 1 and {image: 1}.get(found) == 1
+        for other in [*bs, *images]:
+            assert (found == other) == (image == other)
+        assert (found == pi.image_key(image)) == (image == rename_names(image, {y: g[y] for y in image.outer}))
 
 
 def test_the_command_gives_the_states_both_ways():

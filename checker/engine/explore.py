@@ -167,10 +167,11 @@ def explore(
     machine's cores once the space passes ``PARALLEL_FROM`` states.  ``ray``: the
     workers are Ray actors on the cluster at that address (checker.engine.on_ray;
     ``"local"``: a Ray instance on this machine), as many as ``workers`` or as the
-    cluster has CPUs.  ``symmetry``: the other elements of a group of symmetries of the
-    model (each a function on configurations that commutes with every step and keeps
-    every property and monitor state), one state explored per orbit; the monitors must
-    keep no state that a symmetry would move.  Ctrl-C stops cleanly: the space says
+    cluster has CPUs.  ``symmetry``: the other elements π of a group of symmetries of the
+    model (each commutes with every step and keeps every property and monitor state),
+    each given as the function from a configuration c to the key of π(c) (what the
+    visited set holds: π(c) itself where configurations are their own keys), one
+    state explored per orbit; the monitors must keep no state that a symmetry would move.  Ctrl-C stops cleanly: the space says
     ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
@@ -203,7 +204,7 @@ def explore(
         if index[key] and index[key] % FREEZE_EVERY == 0:
             freeze()  # what the space keeps, out of the collector's sight
         if symmetry:  # its orbit: every image is this state (the images may coincide)
-            images = {key[0]} | {config_key(g(config)) for g in symmetry}
+            images = {key[0]} | {image(config) for image in symmetry}
             for image in images:
                 index.setdefault((image, key[1]), index[key])
             space.symmetric += len(images)

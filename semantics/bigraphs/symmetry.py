@@ -109,63 +109,48 @@ def rename_names(b: Bigraph, renaming: Mapping[str, str]) -> Bigraph:
 
 
 class NameRenaming:
-    """π as a function on bigraphs, ``rename_names(b, π)``, for the orbits of an
-    exploration: it renames the same few port tuples and subtrees state after state, so
-    it remembers their images.  The image's exact key is made from b's
-    (:func:`~semantics.bigraphs.canonical.exact_key`: π renames the ports in it, and
-    each place's children are sorted again) rather than by walking the image."""
+    """π as the visited set of an exploration needs it: the key of ``rename_names(b, π)``
+    (:meth:`image_key`).  Where b has an exact key
+    (:func:`~semantics.bigraphs.canonical.exact_key`), π's image of it is made from b's —
+    π renames the ports in it, and each place's children are sorted again — without
+    building the image; π renames the same few subtrees state after state, so it
+    remembers their images."""
 
     LIMIT = 1 << 16
-    """Port tuples and subtrees remembered, at most (then forgotten, all at once)."""
+    """Subtrees remembered, at most (then forgotten, all at once)."""
 
     def __init__(self, renaming: Mapping[str, str]) -> None:
         self.renaming = dict(renaming)
-        self._outer: frozenset[str] = frozenset()
+        self._outer: frozenset[str] | None = None
         self._on_outer: dict[str, str] = {}  # π on the outer names remembered for
-        self._ports: dict[tuple[str, ...], tuple[str, ...]] = {}
+        self._image_outer: tuple[str, ...] = ()  # their images, sorted
         self._subtrees: dict[tuple, tuple] = {}
 
-    def __call__(self, b: Bigraph) -> Bigraph:
+    def image_key(self, b: Bigraph) -> Bigraph | ImageKey:
+        """What stands for π(b) in a visited set: equal to the bigraphs π(b) is equal
+        to, with their hash; π(b) itself where b has no exact key."""
+        key = exact_key(b)
+        if key is None:
+            return rename_names(b, self.renaming)
         # what is remembered holds for one set of outer names (every state of an
-        # exploration has the agent's): a link of a port is renamed if it is one of them
-        if b.outer != self._outer or len(self._ports) > self.LIMIT or len(self._subtrees) > self.LIMIT:
+        # exploration has the agent's): a link in the key is renamed if it is one of them
+        if b.outer != self._outer or len(self._subtrees) > self.LIMIT:
             self._outer = b.outer
             self._on_outer = {y: self.renaming.get(y, y) for y in b.outer}
-            self._ports.clear()
+            self._image_outer = tuple(sorted(self._on_outer.values()))
             self._subtrees.clear()
-        renaming, ports = self._on_outer, self._ports
-        moved = {}
-        for v, links in b._ports.items():
-            found = ports.get(links)
-            if found is None:
-                found = ports[links] = tuple(renaming.get(y, y) for y in links)
-            moved[v] = found
-        image = Bigraph.trusted(
-            b.signature,
-            b._control,  # shared, not copied: a bigraph never changes its tables
-            b._parent,
-            moved,
-            b._site_parent,
-            b.regions,
-            frozenset(renaming.get(y, y) for y in b.outer),
-            b.edges,
-            {x: renaming.get(y, y) for x, y in b.inner.items()},
-        )
-        key = exact_key(b)
-        if key is not None:
-            kind, regions, sites, places, _, inner = key
-            image._cache(
-                "_key",
-                (
-                    kind,
-                    regions,
-                    sites,
-                    tuple(self._children(children) for children in places),
-                    tuple(sorted(image.outer)),
-                    tuple(sorted((x, renaming.get(y, y)) for x, y in inner)),
-                ),
+        kind, regions, sites, places, _, inner = key
+        renaming = self._on_outer
+        return ImageKey(
+            (
+                kind,
+                regions,
+                sites,
+                tuple(self._children(children) for children in places),
+                self._image_outer,
+                tuple(sorted((x, renaming.get(y, y)) for x, y in inner)),
             )
-        return image
+        )
 
     def _children(self, children: tuple) -> tuple:
         """A place's children in the key, renamed and in order again (a site stays)."""
@@ -179,6 +164,28 @@ class NameRenaming:
             found = (name, control, tuple(renaming.get(y, y) for y in links), self._children(inside))
             self._subtrees[subtree] = found
         return found
+
+
+class ImageKey:
+    """The exact key of a bigraph not built, standing for it in a visited set: equal to
+    a bigraph exactly when their exact keys are (canonical.equal decides so for every
+    bigraph with one), with the bigraph's hash (Bigraph.__hash__)."""
+
+    __slots__ = ("key", "hash")
+
+    def __init__(self, key: tuple) -> None:
+        self.key = key
+        self.hash = hash(key)
+
+    def __hash__(self) -> int:
+        return self.hash
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, ImageKey):
+            return self.key == other.key
+        if isinstance(other, Bigraph):
+            return exact_key(other) == self.key
+        return NotImplemented
 
 
 def orbit(b: Bigraph, group: list[dict[str, str]]) -> Iterator[Bigraph]:
