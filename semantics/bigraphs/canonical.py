@@ -173,7 +173,8 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
         if isinstance(place, Region):
             regions.add(place.index)
     # a walked node's children: before's that are still below it, and those that came
-    below = {w: [c for c in before.node_children(w) if parent.get(c) == w] if w in old_parent else [] for w in walked}
+    old_children = before._node_children
+    below = {w: [c for c in old_children.get(w, ()) if parent.get(c) == w] for w in walked}
     for v in changed:
         p = parent[v]
         if p in below and old_parent.get(v) != p:
@@ -183,7 +184,8 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
     while stack:
         v = stack.pop()
         order.append(v)
-        stack.extend(c for c in below[v] if c in walked)
+        if below[v]:
+            stack.extend([c for c in below[v] if c in walked])
     subtree = dict(subtrees)
     for v in removed:
         del subtree[v]
@@ -192,12 +194,13 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
         subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
     places = list(key[3])
     for i in regions:
+        region = Region(i)
         entries = list(places[i])
         for v in walked | removed:
-            if old_parent.get(v) == Region(i):
+            if old_parent.get(v) == region:
                 entries.remove(subtrees[v])
         for v in walked:
-            if parent[v] == Region(i):
+            if parent[v] == region:
                 bisect.insort(entries, subtree[v])
         places[i] = tuple(entries)
     _set(after, "_subtrees", subtree)

@@ -136,11 +136,12 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         if R1.edges
         else {}
     )
+    links = occurrence.links
     for v1 in R1.nodes:
         w = identities[v1]
         controls[w] = R1.control_name(v1)
         parent[w] = place(R1.parent(v1))
-        ports[w] = tuple(edges[l] if l in edges else occurrence.links[l] for l in R1.ports(v1))
+        ports[w] = tuple([edges[l] if l in edges else links[l] for l in R1.ports(v1)])
     reactum_edges = frozenset(edges.values())
     result = Bigraph.trusted(
         B.signature,
@@ -171,8 +172,7 @@ def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> 
 def _identities(agent: Bigraph, rule: Rule, occurrence: Occurrence, taken_out: AbstractSet[str]) -> dict[str, str]:
     """The node of B' each node of R' is: the agent's node it corresponds to, the id the
     rule writes (none of the agent's nodes but those ``taken_out``), or a fresh anonymous id."""
-    created = [v for v in rule.reactum.nodes if v not in rule.correspondence and not is_anonymous(v)]
-    clash = sorted(v for v in created if v in agent and v not in taken_out)
+    clash = sorted(v for v in rule.created if v in agent and v not in taken_out)
     if clash:
         raise RuleError(
             f"{rule.label} creates the node{'s' if len(clash) > 1 else ''} {', '.join(clash)}, "

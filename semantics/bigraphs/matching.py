@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 from semantics import budget
-from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region, Site, is_anonymous
+from semantics.bigraphs.bigraph import Bigraph, Parent, Region, Site, is_anonymous
 from semantics.frozen import fast_init
 
 
@@ -205,7 +205,8 @@ class _Matcher:
         for i, lr in enumerate(self.R.ports(v)):
             lb = self.edges.get(lr) if lr in self.R.edges else self.links.get(lr)
             if lb is not None:
-                return tuple(sorted(p.node for p in self.B.points(lb) if isinstance(p, Port) and p.index == i))
+                # B is ground: its points are ports
+                return tuple(sorted([p.node for p in self.B.points(lb) if p.index == i]))
         return None
 
     def _assign(self, k: int) -> Iterator[Occurrence]:
@@ -236,25 +237,28 @@ class _Matcher:
 
     def _bind_ports(self, r_links: tuple[str, ...], b_links: tuple[str, ...], trail: list[tuple[str, str]]) -> bool:
         """Bind each port's link of R to the same port's of B (4), until one cannot be."""
+        r_edges, links = self.R.edges, self.links
         for lr, lb in zip(r_links, b_links, strict=False):  # equal lengths: the nodes have one control
-            if not self._bind(lr, lb, trail):
-                return False
+            if lr in r_edges:
+                if not self._bind_edge(lr, lb, trail):
+                    return False
+            elif lr in links:  # a name: the one link of B all its ports have
+                if links[lr] != lb:
+                    return False
+            else:
+                links[lr] = lb
+                trail.append(("name", lr))
         return True
 
-    def _bind(self, lr: str, lb: str, trail: list[tuple[str, str]]) -> bool:
-        if lr in self.R.edges:
-            if lr in self.edges:
-                return self.edges[lr] == lb
-            if lb not in self.B.edges or lb in self.edge_images:
-                return False
-            self.edges[lr] = lb
-            self.edge_images.add(lb)
-            trail.append(("edge", lr))
-            return True
-        if lr in self.links:
-            return self.links[lr] == lb
-        self.links[lr] = lb
-        trail.append(("name", lr))
+    def _bind_edge(self, lr: str, lb: str, trail: list[tuple[str, str]]) -> bool:
+        """A closed edge of R: one closed edge of B, no other edge of R's."""
+        if lr in self.edges:
+            return self.edges[lr] == lb
+        if lb not in self.B.edges or lb in self.edge_images:
+            return False
+        self.edges[lr] = lb
+        self.edge_images.add(lb)
+        trail.append(("edge", lr))
         return True
 
     # -- 3, 5: parameters and the context ---------------------------------------------
@@ -267,8 +271,8 @@ class _Matcher:
             if len(B.points(b)) != len(R.points(e)):
                 return
         for place in self.places:
-            if place is not None and not self._context_place(place, image, set()):
-                return
+            if isinstance(place, str) and not self._context_place(place, image, set()):
+                return  # (a region of B is a place of C, always)
         if not R.sites and None not in self.places:  # no parameter to deal out, no place to choose
             yield self._occurrence(self.places, {})  # (3 holds: candidates have R's children)
             return
@@ -339,7 +343,7 @@ class _Matcher:
         return Occurrence(
             dict(self.f),
             tuple(places),  # type: ignore[arg-type]
-            tuple(frozenset(parameters[j]) for j in range(self.R.sites)),
+            tuple([frozenset(parameters[j]) for j in range(self.R.sites)]) if parameters else (),
             dict(self.links),
             dict(self.edges),
         )

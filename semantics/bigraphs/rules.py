@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 from semantics.bigraphs.algebra import with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, is_anonymous
@@ -55,6 +56,11 @@ class Rule:
     """Node of the reactum → the node of the redex it is (created nodes are absent)."""
     literal: frozenset[str]
     """The outer names that match literally (D2); the others are variables."""
+
+    @cached_property
+    def created(self) -> tuple[str, ...]:
+        """The reactum's nodes that are no node of the redex, with an identity written."""
+        return tuple(v for v in self.reactum.nodes if v not in self.correspondence and not is_anonymous(v))
 
     @property
     def label(self) -> str:
