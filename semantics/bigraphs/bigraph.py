@@ -486,26 +486,20 @@ class Bigraph:
         """A hex digest, the same in every process, equal for equal bigraphs."""
         found = self._canonical
         if found is None:
-            from semantics.bigraphs.canonical import canonical
-
-            found = canonical(self)
+            found = _canonical.canonical(self)
         return found.fingerprint
 
     def __hash__(self) -> int:
         found = self._hash
         if found is None:
-            from semantics.bigraphs.canonical import canonical, exact_key
-
-            key = exact_key(self)
-            found = self._cache("_hash", hash(key) if key is not None else canonical(self).hash)
+            key = _canonical.exact_key(self)
+            found = self._cache("_hash", hash(key) if key is not None else _canonical.canonical(self).hash)
         return found
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Bigraph):
             return NotImplemented
-        from semantics.bigraphs.canonical import equal
-
-        return equal(self, other)
+        return _canonical.equal(self, other)
 
     def _repr_svg_(self) -> str | None:
         """Jupyter's picture of the bigraph (semantics.bigraphs.display: None until a renderer is registered)."""
@@ -603,3 +597,8 @@ def _validate(
             on_chain.add(p)
             p = parent[p]
         settled.update(chain)
+
+
+# Equality and hashing are canonical's, which needs this module first: imported last (it
+# is light: networkx, for the rare tie its hashes leave, is imported where it is used).
+from semantics.bigraphs import canonical as _canonical  # noqa: E402

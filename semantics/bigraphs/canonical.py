@@ -27,11 +27,12 @@ import bisect
 import hashlib
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
-
-import networkx as nx
-from networkx.algorithms.isomorphism import DiGraphMatcher
+from typing import TYPE_CHECKING
 
 from semantics.bigraphs.bigraph import ANONYMOUS, Bigraph, InnerName, Parent, Place, Region, Site, _set, is_anonymous
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 
 def _h(*parts: object) -> bytes:
@@ -356,6 +357,8 @@ def _verify(a: Bigraph, b: Bigraph, node_map: dict[str, str], edge_map: dict[str
 
 
 def _vf2(a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical) -> bool:
+    from networkx.algorithms.isomorphism import DiGraphMatcher  # only where hashes tie: rare
+
     matcher = DiGraphMatcher(_graph(a, ca), _graph(b, cb), node_match=lambda x, y: x["label"] == y["label"])
     return matcher.is_isomorphic()
 
@@ -363,6 +366,8 @@ def _vf2(a: Bigraph, b: Bigraph, ca: Canonical, cb: Canonical) -> bool:
 def _graph(b: Bigraph, c: Canonical) -> nx.DiGraph[tuple[object, ...]]:
     """The bigraph as a labelled digraph whose isomorphisms are exactly the renamings
     of support that preserve everything else."""
+    import networkx as nx
+
     g: nx.DiGraph[tuple[object, ...]] = nx.DiGraph()
     for i in range(b.regions):
         g.add_node(("region", i), label=("region", i))
