@@ -122,7 +122,7 @@ class Model:
         asked about: every rule is instantiated against the same state in turn."""
         last = self._last_in_use
         if last is None or last[0] is not agent:
-            last = (agent, frozenset(y for y in agent.outer if agent.points(y)))
+            last = (agent, agent.outer.intersection(agent.linked()))
             object.__setattr__(self, "_last_in_use", last)
         return last[1]
 

@@ -422,6 +422,10 @@ class Bigraph:
                 grouped.setdefault(p, []).append(v)
             return grouped
 
+    def linked(self) -> AbstractSet[str]:
+        """The links some point is linked to."""
+        return self._points.keys()
+
     def points(self, link: str) -> tuple[Point, ...]:
         """The ports and inner names linked to ``link`` (an edge or an outer name)."""
         return self._points.get(link, ())
