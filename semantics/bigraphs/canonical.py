@@ -278,6 +278,8 @@ def equal(a: Bigraph, b: Bigraph) -> bool:
     """Exact equality up to support (anonymous node ids and closed-edge names)."""
     if a is b:
         return True
+    if a._key and b._key:  # both keyed already (every state of an exploration): the keys say it all
+        return a._key == b._key
     if (
         a.regions != b.regions
         or a.sites != b.sites
