@@ -45,7 +45,7 @@ import threading
 from collections import deque
 from collections.abc import Callable, Hashable, Sequence
 from multiprocessing.connection import Connection
-from typing import Any, Protocol
+from typing import Any, NamedTuple, Protocol
 
 from checker.engine.collector import FREEZE_EVERY
 from semantics import budget
@@ -74,18 +74,17 @@ def cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
-@dataclasses.dataclass(frozen=True, slots=True)
-class Step:
+class Step(NamedTuple):  # made for every step a worker reports: a tuple, made in one call
     """A transition as a worker reports it: its label, its target, and its place among
     the state's transitions — enough to explore by, and to compute the transition
     itself again where a counterexample goes through it (``resolve``)."""
 
     label: Label
     target: Any
-    index: int
+    place: int
 
     def resolve(self, ts: Model, source: Any) -> Transition:
-        return ts.transitions(source)[self.index]
+        return ts.transitions(source)[self.place]
 
 
 @dataclasses.dataclass(frozen=True)

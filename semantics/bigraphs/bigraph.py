@@ -101,8 +101,10 @@ ANONYMOUS = "#"
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
 _CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed", "_fresh", "_made_from", "_subtrees")
-_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_fresh", "_made_from", "_subtrees", "__weakref__")
-"""What a pickled bigraph leaves behind: what holds this process's objects or hash seed."""
+_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_made_from", "__weakref__")
+"""What a pickled bigraph leaves behind: what holds this process's objects or hash seed.
+(Its key's subtrees go with it — mostly the key's own tuples, pickled once — so that
+a worker process makes the keys of its reactions' results from them.)"""
 HASH_SEED = hash("hash seed")
 """Stands for this process's hash seed: a hash from a process whose seed is another (a
 Ray worker; a forked one shares it) is not this process's hash, and is not kept."""
