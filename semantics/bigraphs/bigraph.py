@@ -125,6 +125,11 @@ def first_fresh(taken: Iterable[str]) -> int:
 
 _set = object.__setattr__
 
+_PORTS: dict[str, tuple[Port, ...]] = {}
+"""Each node id's ports, made once: every state of an exploration has the same nodes'
+ports, and indexes them (a port is a value: the same one serves every bigraph)."""
+_PORTS_KEPT = 1 << 16
+
 
 class Bigraph:
     """An immutable concrete bigraph with its interface ``⟨m, X⟩ → ⟨n, Y⟩``."""
@@ -279,8 +284,15 @@ class Bigraph:
         """The indexes, from the five components: points, children, nodes by control."""
         points: dict[str, list[Point]] = {}
         for v, links in self._ports.items():
-            for i, link in enumerate(links):
-                points.setdefault(link, []).append(Port(v, i))
+            if not links:
+                continue
+            made = _PORTS.get(v)
+            if made is None or len(made) < len(links):
+                if len(_PORTS) > _PORTS_KEPT:
+                    _PORTS.clear()
+                made = _PORTS[v] = tuple(Port(v, i) for i in range(len(links)))
+            for port, link in zip(made, links, strict=False):
+                points.setdefault(link, []).append(port)
         for x, link in self._inner.items():
             points.setdefault(link, []).append(InnerName(x))
         node_children: dict[Parent, list[str]] = {}

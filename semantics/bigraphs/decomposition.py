@@ -112,9 +112,12 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     both agree)."""
     B, R1 = agent, rule.reactum
     image = occurrence.image
-    inside = _parameter_nodes(B, occurrence.parameters)
-    kept = _parameter_nodes(B, tuple(occurrence.parameters[j] for j in rule.eta))
-    dropped = image | (inside - kept)  # the redex's nodes and the dropped parameters'
+    if occurrence.parameters:
+        inside = _parameter_nodes(B, occurrence.parameters)
+        kept = _parameter_nodes(B, tuple(occurrence.parameters[j] for j in rule.eta))
+        dropped = image | (inside - kept)  # the redex's nodes and the dropped parameters'
+    else:  # R has no site: nothing but the redex is taken
+        dropped = image
     identities = _identities(agent, rule, occurrence, dropped)
     made = set(identities.values())
     gone = dropped - made
@@ -142,7 +145,10 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         controls[w] = R1.control_name(v1)
         parent[w] = place(R1.parent(v1))
         ports[w] = tuple([edges[l] if l in edges else links[l] for l in R1.ports(v1)])
-    reactum_edges = frozenset(edges.values())
+    if edges or occurrence.edges:
+        closed = (B.edges - set(occurrence.edges.values())) | frozenset(edges.values())
+    else:
+        closed = B.edges
     result = Bigraph.trusted(
         B.signature,
         controls,
@@ -151,7 +157,7 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
         (),
         B.regions,
         B.outer,
-        (B.edges - set(occurrence.edges.values())) | reactum_edges,
+        closed,
         {},
     )
     # the rest is B's: what changed, for the result's key to be made from B's
