@@ -140,11 +140,15 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
     (a reaction: semantics.bigraphs.decomposition.react says so): a node with nothing
     changed at or below it has before's subtree, so only the changed nodes, the places
     above them and the regions holding those are walked again.  The key after's own
-    tables give (tests/test_reaction.py); None where this does not apply (sites, closed
+    tables give (tests/test_exact_key.py); None where this does not apply (sites, closed
     edges, another interface)."""
     if after.edges or after._site_parent or before._site_parent:
         return None
-    if after.regions != before.regions or after.outer != before.outer or after._inner != before._inner:
+    if (
+        after.regions != before.regions
+        or (after.outer is not before.outer and after.outer != before.outer)  # (a reaction's is B's)
+        or after._inner != before._inner
+    ):
         return None
     subtrees = before._subtrees
     if subtrees is None:
@@ -153,7 +157,7 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
             return None
         subtrees = keyed[1]
         _set(before, "_subtrees", subtrees)
-    key = exact_key(before)
+    key: tuple | None = before._key or exact_key(before)
     assert key is not None
     control, parent, ports = after._control, after._parent, after._ports
     old_control, old_parent, old_ports = before._control, before._parent, before._ports
@@ -164,7 +168,8 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
             touched.update((v, p))
         elif old != p or old_ports[v] != ports[v] or old_control[v] != control[v]:
             touched.update((v, p, old))
-    touched.update(old_parent[v] for v in removed)
+    if removed:
+        touched.update([old_parent[v] for v in removed])
     walked: set[str] = set()  # the nodes whose subtree is not before's: those, and every node above
     regions: set[int] = set()
     for place in touched:
@@ -197,9 +202,10 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
     for i in regions:
         region = Region(i)
         entries = list(places[i])
-        for v in walked | removed:
-            if old_parent.get(v) == region:
-                entries.remove(subtrees[v])
+        for gone in (walked, removed):
+            for v in gone:
+                if old_parent.get(v) == region:
+                    entries.remove(subtrees[v])
         for v in walked:
             if parent[v] == region:
                 bisect.insort(entries, subtree[v])
