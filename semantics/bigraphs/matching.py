@@ -217,7 +217,7 @@ class _Matcher:
         v, root = step.node, step.root
         for w in self._candidates(step):
             budget.check()  # a search can be exponential in the redex: bounds hold inside it
-            trail: list[tuple[str, str]] = []
+            trail: list[str] = []  # the names and edges of R bound here, to unbind
             fixed_place = root >= 0 and self.places[root] is None
             if fixed_place:
                 self.places[root] = self.B._parent[w]
@@ -227,15 +227,15 @@ class _Matcher:
                 yield from self._assign(k + 1)
                 del self.f[v]
                 self.used.discard(w)
-            for kind, name in reversed(trail):
-                if kind == "edge":
+            for name in trail:  # (R's names and closed edges are apart)
+                if name in self.edges:
                     self.edge_images.discard(self.edges.pop(name))
                 else:
                     del self.links[name]
             if fixed_place:
                 self.places[root] = None
 
-    def _bind_ports(self, r_links: tuple[str, ...], b_links: tuple[str, ...], trail: list[tuple[str, str]]) -> bool:
+    def _bind_ports(self, r_links: tuple[str, ...], b_links: tuple[str, ...], trail: list[str]) -> bool:
         """Bind each port's link of R to the same port's of B (4), until one cannot be."""
         r_edges, links = self.R.edges, self.links
         for lr, lb in zip(r_links, b_links, strict=False):  # equal lengths: the nodes have one control
@@ -247,10 +247,10 @@ class _Matcher:
                     return False
             else:
                 links[lr] = lb
-                trail.append(("name", lr))
+                trail.append(lr)
         return True
 
-    def _bind_edge(self, lr: str, lb: str, trail: list[tuple[str, str]]) -> bool:
+    def _bind_edge(self, lr: str, lb: str, trail: list[str]) -> bool:
         """A closed edge of R: one closed edge of B, no other edge of R's."""
         if lr in self.edges:
             return self.edges[lr] == lb
@@ -258,7 +258,7 @@ class _Matcher:
             return False
         self.edges[lr] = lb
         self.edge_images.add(lb)
-        trail.append(("edge", lr))
+        trail.append(lr)
         return True
 
     # -- 3, 5: parameters and the context ---------------------------------------------
