@@ -100,7 +100,7 @@ class Model:
         def control(node: str | None) -> str | None:
             return agent.control_name(node) if node is not None and node in agent else None
 
-        in_use = self._in_use(agent)
+        in_use = self.names_in_use(agent)
         key = (name, arguments, host, control(host), tuple(control(a) for a in arguments), in_use)
         found = self._uses.get(key)
         if found is None:
@@ -117,7 +117,7 @@ class Model:
             raise found
         return found
 
-    def _in_use(self, agent: Bigraph) -> frozenset[str]:
+    def names_in_use(self, agent: Bigraph) -> frozenset[str]:
         """The agent's outer names that some point is linked to (D2), for the last agent
         asked about: every rule is instantiated against the same state in turn."""
         last = self._last_in_use

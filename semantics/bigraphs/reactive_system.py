@@ -29,6 +29,10 @@ class ReactiveSystem:
         # the rules without parameters: read from the templates' terms once, not at every state
         self.templates = [t for t in model.templates if not t.parameters and not t.uses_host]
         self.labels = {t.name: Label(RuleName.REACT, "", (t.name,)) for t in self.templates}
+        # the rules, for the names in use they were made for: without parameters, that is
+        # all they depend on (D2; Model.use), and most states have the same names in use
+        self._rules: tuple[frozenset[str], list[Rule]] | None = None
+        self._events: dict[tuple[str, int], dict[str, object]] = {}  # read, never written
 
     def initial(self) -> Bigraph:
         return self.agent
@@ -37,7 +41,10 @@ class ReactiveSystem:
         return [self.agent]
 
     def rules(self, b: Bigraph) -> list[Rule]:
-        return [self.system.use(t.name, (), b, None) for t in self.templates]
+        in_use = self.system.names_in_use(b)
+        if self._rules is None or self._rules[0] != in_use:
+            self._rules = (in_use, [self.system.use(t.name, (), b, None) for t in self.templates])
+        return self._rules[1]
 
     def transitions(self, b: Bigraph) -> list[Transition[Bigraph]]:
         found = []
@@ -56,11 +63,17 @@ class ReactiveSystem:
                     Transition(
                         self.labels[rule.name],
                         after,
-                        {"rule": rule.name, "match": k},
+                        self._event(rule.name, k),
                         reaction=reaction,
                         footprint=footprint,
                     )
                 )
+        return found
+
+    def _event(self, rule: str, match: int) -> dict[str, object]:
+        found = self._events.get((rule, match))
+        if found is None:
+            found = self._events[(rule, match)] = {"rule": rule, "match": match}
         return found
 
     def explain(self, b: Bigraph) -> list[Refusal]:
