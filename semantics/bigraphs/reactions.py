@@ -68,26 +68,37 @@ def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
     next time (not for a state met once, as a reactive system's states are)."""
     memo = b._reactions
     found = memo.get(id(rule)) if memo is not None else None
-    if found is None or found.rule is not rule:
+    if found is not None and found.rule is not rule:
+        found = None
+    if found is None and not keep:  # met once: nothing to remember, or to look up again
+        return [
+            Instance(reaction, *_result(b, rule, reaction, keep))
+            for reaction in (Reaction(rule, o) for o in occurrences(b, rule.redex, rule.literal))
+        ]
+    if found is None:
         found = RuleReactions(rule, b)
-        if keep:
-            if memo is None:
-                memo = b._cache("_reactions", {})
-            memo[id(rule)] = found
+        if memo is None:
+            memo = b._cache("_reactions", {})
+        memo[id(rule)] = found
     out = []
     for n, reaction in enumerate(found.reactions):
         kept = found.results[n]
         after = kept() if isinstance(kept, weakref.ref) else kept
         if after is None:
-            try:
-                after = _interned(react(b, rule, reaction.occurrence))
-                found.results[n] = weakref.ref(after)
-                # kept with b, it is made now: a footprint to make later would keep B' alive
-                found.footprints[n] = reaction_footprint(b, after, reaction) if keep else _Later(b, after, reaction)
-            except RuleError as e:
-                after = found.results[n] = e
+            after, found.footprints[n] = _result(b, rule, reaction, keep)
+            found.results[n] = after if isinstance(after, RuleError) else weakref.ref(after)
         out.append(Instance(reaction, after, found.footprints[n]))
     return out
+
+
+def _result(b: Bigraph, rule: Rule, reaction: Reaction, keep: bool) -> tuple[Bigraph | RuleError, Footprint]:
+    """The bigraph a reaction gives, or the RuleError that refuses it, and its footprint."""
+    try:
+        after = _interned(react(b, rule, reaction.occurrence))
+    except RuleError as e:
+        return e, NO_STEP
+    # kept with b, it is made now: a footprint to make later would keep B' alive
+    return after, (reaction_footprint(b, after, reaction) if keep else _Later(b, after, reaction))
 
 
 def reaction_footprint(before: Bigraph, after: Bigraph, reaction: Reaction) -> Footprint:
