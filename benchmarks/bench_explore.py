@@ -5,12 +5,13 @@
 * BigMC's dining philosophers (``dining.bgm``) scaled to N philosophers;
 
 each also written for Maude (the PyPI ``maude`` package) and explored with Maude's
-``search`` in the same run, as the peer.  Both count the same states: the Maude
+``search`` in the same run, as the peer, each run in a fresh process as ours.  Both count the same states: the Maude
 modules encode exactly these systems (for the grabbers: program counters, hosts, η as a
 list, token places), so the counts check each other.  Then the grabbers once more with
 the reductions ``explore`` applies by default (η as a multiset, partial order): their
 states and time beside the whole space's and Maude's full ``search`` — the same stuck
-configurations, so the same verdict.
+configurations, so the same verdict.  Each time is the median of three runs where the
+space has fewer than 25 000 states (one run above: minutes each).
 
     pip install maude       # the peer (optional: without it only ours is timed)
     python benchmarks/bench_explore.py [grabbers,dining]
@@ -21,7 +22,6 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,6 +61,7 @@ P[lf,p,rf].F[rf] || Q[rf] -> P[lf,p,rf] || F[rf];
 OURS = r"""
 import json, resource, sys, time, tracemalloc
 sys.path.insert(0, {root!r})
+from checker.engine.bigmc_properties import check_model  # imported before the clock starts, as Maude's module is
 from checker.engine.explore import explore
 from semantics.bigactors.executions import BigActorSystem
 from semantics.bigraphs.reactive_system import ReactiveSystem
@@ -74,10 +75,8 @@ else:
     ts = ReactiveSystem(read_model(text, "bench.bgm"))
 start = time.perf_counter()
 if kind == "bgm-property":  # to the first violation of its %property lines, as `explore` runs it
-    from checker.engine.bigmc_properties import check_model
     space, _ = check_model(ts.system, symmetry=reduced)
 elif kind == "bgm" and reduced:  # the whole space, one state per orbit of the ring's rotations
-    from checker.engine.bigmc_properties import check_model
     space, _ = check_model(ts.system, symmetry=True)
 else:
     space = explore(ts, partial_order=reduced)
@@ -103,12 +102,26 @@ TRACED_UP_TO = 25_000
 measure what they keep; larger ones are measured by the growth of the peak resident set."""
 
 
+REPEATS = 3
+"""Runs of each measurement under ``REPEAT_UP_TO`` states, ours and Maude's, the median
+kept: the clock here varies by ±10 % between runs, Maude's by up to 2×."""
+REPEAT_UP_TO = 25_000
+
+
+def median_run(runs: list[dict]) -> dict:
+    return sorted(runs, key=lambda r: r["seconds"])[len(runs) // 2]
+
+
 def ours(kind: str, text: str, reduced: bool = False) -> dict:
-    """Our exploration in a fresh process: the whole space, or (``reduced``) with η as a
-    multiset and the partial-order reduction, as ``explore`` runs by default."""
+    """Our exploration in a fresh process (each run): the whole space, or (``reduced``)
+    with η as a multiset and the partial-order reduction, as ``explore`` runs by
+    default; the median of REPEATS runs where the space is small enough."""
     code = OURS.format(root=str(ROOT), kind=kind, text=text, traced_up_to=TRACED_UP_TO, reduced=reduced)
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    return json.loads(done.stdout)
+    runs = []
+    while not runs or (len(runs) < REPEATS and runs[0]["states"] < REPEAT_UP_TO):
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        runs.append(json.loads(done.stdout))
+    return median_run(runs)
 
 
 MAUDE_DINING = """
@@ -158,21 +171,34 @@ endm
 """
 
 
+MAUDE = r"""
+import json, sys, time
+import maude
+maude.init(advise=False)
+module, name, initial = {module!r}, {name!r}, {initial!r}
+maude.input(module)
+mod = maude.getModule(name)
+term = mod.parseTerm(initial)
+pattern = mod.parseTerm("X:" + ("Soup" if name.startswith("DINING") else "Conf"))
+start = time.perf_counter()
+states = sum(1 for _ in term.search(maude.ANY_STEPS, pattern))
+print(json.dumps({{"states": states, "seconds": time.perf_counter() - start}}))
+"""
+
+
 def maude_count(module: str, name: str, initial: str, extra: str = "") -> dict | None:
+    """Maude's ``search`` of the whole space, each run in a fresh process as ours are:
+    a search run again in the same process is up to 2× faster than the first."""
     try:
-        import maude
+        import maude  # noqa: F401
     except ImportError:
         return None
-    if not getattr(maude_count, "ready", False):
-        maude.init(advise=False)
-        maude_count.ready = True
-    maude.input(module.replace("endm", extra + "\nendm"))
-    mod = maude.getModule(name)
-    term = mod.parseTerm(initial)
-    pattern = mod.parseTerm("X:" + ("Soup" if name.startswith("DINING") else "Conf"))
-    start = time.perf_counter()
-    states = sum(1 for _ in term.search(maude.ANY_STEPS, pattern))
-    return {"states": states, "seconds": time.perf_counter() - start}
+    code = MAUDE.format(module=module.replace("endm", extra + "\nendm"), name=name, initial=initial)
+    runs: list[dict] = []
+    while not runs or (len(runs) < REPEATS and runs[0]["states"] < REPEAT_UP_TO):
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        runs.append(json.loads(done.stdout))
+    return median_run(runs)
 
 
 def row(name, our, peer) -> str:
