@@ -6,6 +6,8 @@ paper's and BigMC's models."""
 
 from __future__ import annotations
 
+import gc
+import weakref
 from pathlib import Path
 
 import pytest
@@ -18,6 +20,7 @@ from checker.engine.explore import Bounds, explore
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.bigraph import Bigraph, Region
 from semantics.bigraphs.canonical import _derived, _exact_key, exact_key
+from semantics.bigraphs.decomposition import react
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.reactions import reactions
 from semantics.bigraphs.reactive_system import ReactiveSystem
@@ -89,3 +92,19 @@ def test_every_reactions_result_has_the_key_its_own_tables_give(path: Path):
     assert results > 0 or not any(
         next(iter(occurrences(model.agent, r.redex, r.literal)), None) for r in brs.rules(model.agent)
     )
+
+
+def test_a_chain_of_results_never_keyed_keeps_none_of_its_predecessors_alive():
+    """A result remembers what it was made from only weakly: a stream of reactions
+    whose results are never compared (a REPL, a trace) does not pile up, and a result
+    whose predecessor is gone is keyed from its own tables."""
+    model = read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A | A;")
+    rule = model.use("r", (), model.agent, None)
+    chain = [weakref.ref(model.agent)]
+    b = model.agent
+    for _ in range(3):
+        b = react(b, rule, next(iter(occurrences(b, rule.redex, rule.literal))))
+        chain.append(weakref.ref(b))
+    gc.collect()
+    assert [r() is not None for r in chain] == [True, False, False, True]  # the agent is the model's
+    assert exact_key(b) == _exact_key(b) and str(b) == "B | B | B"

@@ -24,6 +24,7 @@ that the queries of §2.2 cost O(1) per step (Thm 2.1).
 from __future__ import annotations
 
 import itertools
+import weakref
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from typing import TYPE_CHECKING, NamedTuple, TypeVar
@@ -185,11 +186,13 @@ class Bigraph:
     """Each query's observation at each host, found once (semantics.bigraphs.queries)."""
     _fresh: int | None
     """The first number of the anonymous ids that are no node's (fresh_ids)."""
-    _made_from: tuple[Bigraph, AbstractSet[str], AbstractSet[str]] | None
-    """The bigraph this one was made from, with the nodes changed and taken out (a
-    reaction's result: semantics.bigraphs.canonical makes its key from that one's)."""
+    _made_from: tuple[weakref.ref[Bigraph], AbstractSet[str], AbstractSet[str]] | None
+    """The bigraph this one was made from (weakly: a chain of results never keyed keeps
+    none of its predecessors alive), with the nodes changed and taken out — a
+    reaction's result, whose key semantics.bigraphs.canonical makes from that one's."""
     _subtrees: dict[str, tuple[object, ...]] | None
-    """Each node's subtree in the exact key, while the bigraph's reactions are made."""
+    """Each node's subtree in the exact key (the key's own tuples): the keys of the
+    bigraphs made from this one are made from them."""
 
     def __init__(
         self,

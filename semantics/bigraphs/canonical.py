@@ -86,8 +86,10 @@ def exact_key(b: Bigraph) -> tuple | None:
         made = b._made_from
         derived = None
         if made is not None:
-            _set(b, "_made_from", None)  # it holds the bigraph b was made from
-            derived = _derived(b, *made)
+            _set(b, "_made_from", None)  # needed once
+            before, changed, removed = made
+            parent = before()
+            derived = _derived(b, parent, changed, removed) if parent is not None else None
         found = b._cache("_key", derived or _exact_key(b) or ())
     return found or None
 

@@ -19,6 +19,7 @@ performs a reaction by composing the reactum instead (thesis §2.1, Def 2.6).
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from functools import cached_property
@@ -162,7 +163,7 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     )
     # the rest is B's: what changed, for the result's key to be made from B's
     made.update(root for j in rule.eta for root in occurrence.parameters[j])
-    result._cache("_made_from", (B, made, gone))
+    result._cache("_made_from", (weakref.ref(B), made, gone))
     return result
 
 
