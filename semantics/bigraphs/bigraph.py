@@ -265,9 +265,11 @@ class Bigraph:
         inner: dict[str, str],
     ) -> None:
         # Lean support: an edge with no point is invisible, so it is not kept.
-        if edges:  # (most models' bigraphs have none: nothing to look for)
+        if edges:
             linked = {link for links in ports.values() for link in links} | set(inner.values())
             edges = frozenset(e for e in edges if e in linked)
+        else:  # (most models' bigraphs have none: nothing to look for)
+            edges = frozenset()
         # (set past __setattr__, which refuses every change once the bigraph exists)
         _set(self, "signature", signature)
         _set(self, "_control", controls)

@@ -159,6 +159,8 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
             return None
         subtrees = keyed[1]
         _set(before, "_subtrees", subtrees)
+        if before._key is None:  # the same tuples as the subtrees: an entry is found by identity
+            _set(before, "_key", keyed[0])
     key: tuple | None = before._key or exact_key(before)
     assert key is not None
     control, parent, ports = after._control, after._parent, after._ports
