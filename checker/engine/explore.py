@@ -171,8 +171,8 @@ def explore(
     model (each commutes with every step and keeps every property and monitor state),
     each given as the function from a configuration c to the key of π(c) (what the
     visited set holds: π(c) itself where configurations are their own keys), one
-    state explored per orbit; the monitors must keep no state that a symmetry would move.  Ctrl-C stops cleanly: the space says
-    ``stop = "interrupted"``."""
+    state explored per orbit; the monitors must keep no state that a symmetry would
+    move.  Ctrl-C stops cleanly: the space says ``stop = "interrupted"``."""
     monitors = [*restrict, *hypotheses, *check]
     pruning = [*restrict, *hypotheses]
     space = StateSpace(ts)
