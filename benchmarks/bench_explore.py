@@ -5,7 +5,11 @@
 * BigMC's dining philosophers (``dining.bgm``) scaled to N philosophers;
 
 each also written for Maude (the PyPI ``maude`` package) and explored with Maude's
-``search`` in the same run, as the peer, each run in a fresh process as ours.  Both count the same states: the Maude
+``search`` in the same run, as the peer, each run in a fresh process as ours.  The
+dining philosophers are BigMC's own model: where a BigMC binary is found (``$BIGMC``,
+or ``bigmc`` on the PATH; built from github.com/bigmc/bigmc, see RESULTS.md), BigMC
+explores the very same file in the same run, its whole space and to the
+``deadlock_free`` violation, its CPU time and peak resident set measured.  Both count the same states: the Maude
 modules encode exactly these systems (for the grabbers: program counters, hosts, η as a
 list, token places), so the counts check each other.  Then the grabbers once more with
 the reductions ``explore`` applies by default (η as a multiset, partial order): their
@@ -14,14 +18,18 @@ configurations, so the same verdict.  Each time is the median of three runs wher
 space has fewer than 25 000 states (one run above: minutes each).
 
     pip install maude       # the peer (optional: without it only ours is timed)
-    python benchmarks/bench_explore.py [grabbers,dining]
+    BIGMC=/path/to/bigmc python benchmarks/bench_explore.py [grabbers,dining]
 """
 
 from __future__ import annotations
 
 import json
+import os
+import shutil
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -201,6 +209,43 @@ def maude_count(module: str, name: str, initial: str, extra: str = "") -> dict |
     return median_run(runs)
 
 
+def bigmc_run(model: str) -> dict | None:
+    """BigMC on ``model`` (with ``%check;``: without it BigMC checks nothing), the whole
+    space (no step bound, no progress reports), in its own process: the median by CPU
+    time (user + system) of REPEATS runs, its peak resident set, the states it reports,
+    and whether it stopped at a violation.  None without a BigMC binary."""
+    binary = os.environ.get("BIGMC") or shutil.which("bigmc")
+    if binary is None:
+        return None
+    runs = []
+    with tempfile.TemporaryDirectory() as scratch:
+        path = Path(scratch) / "model.bgm"
+        path.write_text(model + "%check;\n", encoding="utf-8")
+        for _ in range(REPEATS):
+            start = time.perf_counter()
+            child = subprocess.Popen(
+                [binary, "-m", str(10**12), "-r", "0", str(path)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT
+            )
+            assert child.stdout is not None
+            out = child.stdout.read().decode(errors="replace")
+            child.stdout.close()
+            _, status, usage = os.wait4(child.pid, 0)  # this child's own usage
+            child.returncode = os.waitstatus_to_exitcode(status)
+            wall = time.perf_counter() - start
+            # the last report of a whole space: "[mc::report] [q: 0 / g: 6561] @ 6562"
+            reports = [line for line in out.splitlines() if "[mc::report]" in line]
+            runs.append(
+                {
+                    "states": int(reports[-1].split("g: ")[1].split("]")[0]) if reports else None,
+                    "seconds": usage.ru_utime + usage.ru_stime,
+                    "wall": wall,
+                    "kb": usage.ru_maxrss,
+                    "violated": "Found violation" in out,
+                }
+            )
+    return median_run(runs)
+
+
 def row(name, our, peer) -> str:
     rate = our["states"] / our["seconds"]
     if our["traced"] is not None:
@@ -244,9 +289,9 @@ def main() -> None:
         )
         grabbers[(n, m)] = (our, ours("bas", grabbers_spec(n, m), reduced=True), peer)
         print(row(f"grabbers N={n} M={m}", our, peer))
-    dining = {}
+    dining, dining_ours, dining_reduced = {}, {}, {}
     for n in [3, 4, 5, 6, 7, 8, 9] if "dining" in systems else []:
-        our = ours("bgm", dining_model(n))
+        our = dining_ours[n] = ours("bgm", dining_model(n))
         soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
         dining[n] = peer = maude_count(MAUDE_DINING, "DINING", soup)
         print(row(f"dining N={n}", our, peer))
@@ -267,11 +312,34 @@ def main() -> None:
             ("`deadlock_free`, on the fly, `--symmetry`", ours("bgm-property", dining_model(n) + DEADLOCK, True)),
         ]
         peer = dining[n]
+        dining_reduced[n] = [our for _, our in rows]
         for what, our in rows:
             ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"
             whole = f"{peer['seconds']:.3f} s" if peer else "–"
             orbits = f" ({our['in_orbits']} in all)" if our["in_orbits"] else ""
             print(f"| dining N={n}, {what} | {our['states']}{orbits} | {our['seconds']:.2f} s | {whole} | {ratio} |")
+    print()
+    print(
+        "| dining | BigMC: states, CPU, peak RSS | ours: time (BigMC ÷ ours) | ours `--symmetry` (BigMC ÷ ours) "
+        "| BigMC to the `deadlock_free` violation | ours (BigMC ÷ ours) | ours `--symmetry` (BigMC ÷ ours) |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for n in dining_reduced:
+        whole, stop = bigmc_run(dining_model(n)), bigmc_run(dining_model(n) + DEADLOCK)
+        if whole is None or stop is None:
+            print(f"| N={n} | – (no BigMC binary: set $BIGMC) | | | | | |")
+            continue
+        full, (symmetric, violation, violation_symmetric) = dining_ours[n], dining_reduced[n]
+
+        def versus(ours_: dict, theirs: dict) -> str:
+            return f"{ours_['seconds']:.2f} s ({theirs['seconds'] / ours_['seconds']:.1f}×)"
+
+        print(
+            f"| N={n} | {whole['states']}, {whole['seconds']:.2f} s, {whole['kb'] / 1024:,.0f} MiB "
+            f"| {versus(full, whole)} | {versus(symmetric, whole)} "
+            f"| {stop['seconds']:.2f} s{'' if stop['violated'] else ' (no violation!)'} "
+            f"| {versus(violation, stop)} | {versus(violation_symmetric, stop)} |"
+        )
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ from semantics.errors import BigraphError
 if TYPE_CHECKING:  # for annotations only: canonical imports this module
     from semantics.bigraphs.canonical import Canonical
     from semantics.bigraphs.queries import Query, QueryUndefined
-    from semantics.bigraphs.reactions import RuleReactions
+    from semantics.bigraphs.reactions import Carried, RuleReactions
 
 _T = TypeVar("_T")
 
@@ -101,8 +101,19 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
-_CACHES = ("_canonical", "_key", "_hash", "_text", "_reactions", "_observed", "_fresh", "_made_from", "_subtrees")
-_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_made_from", "__weakref__")
+_CACHES = (
+    "_canonical",
+    "_key",
+    "_hash",
+    "_text",
+    "_reactions",
+    "_observed",
+    "_fresh",
+    "_made_from",
+    "_subtrees",
+    "_matched_from",
+)
+_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_made_from", "_matched_from", "__weakref__")
 """What a pickled bigraph leaves behind: what holds this process's objects or hash seed.
 (Its key's subtrees go with it — mostly the key's own tuples, pickled once — so that
 a worker process makes the keys of its reactions' results from them.)"""
@@ -158,6 +169,7 @@ class Bigraph:
         "_fresh",
         "_made_from",
         "_subtrees",
+        "_matched_from",
         "__weakref__",
     )
 
@@ -193,6 +205,9 @@ class Bigraph:
     _subtrees: dict[str, tuple[object, ...]] | None
     """Each node's subtree in the exact key (the key's own tuples): the keys of the
     bigraphs made from this one are made from them."""
+    _matched_from: Carried | None
+    """The occurrences found in the bigraph this one was made from, and what the
+    reaction changed: semantics.bigraphs.reactions matches only where it did."""
 
     def __init__(
         self,

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -77,11 +78,15 @@ def occurrences(agent: Bigraph, redex: Bigraph, literal: Iterable[str] = ()) -> 
     ``literal``: the outer names of the redex that match only the outer name of the
     agent with the same name (D2); the others are variables.  The agent must be ground
     and the redex must have no inner names (a rule's redex never has)."""
+    _check(agent, redex)
+    return _Matcher(agent, redex, frozenset(literal)).run()
+
+
+def _check(agent: Bigraph, redex: Bigraph) -> None:
     if not agent.is_ground():
         raise ValueError("matching needs a ground agent (no sites, no inner names)")
     if redex.inner:
         raise ValueError("a redex has no inner names")
-    return _Matcher(agent, redex, frozenset(literal)).run()
 
 
 class _Step(NamedTuple):
@@ -101,11 +106,16 @@ class _Step(NamedTuple):
 
 class _Plan:
     """What matching asks of R alone, found once per redex: its nodes in the order they
-    are embedded (each after its parent), and the sites below each node and region."""
+    are embedded (each after its parent), and the sites below each node and region.
 
-    __slots__ = ("redex", "order", "steps", "node_sites", "region_sites")
+    ``first``: one of R's top nodes (a node whose parent is a region) embedded first,
+    then what is below it, then the rest — matching anchored at that node
+    (:func:`occurrences_after`).  ``order`` stays R's own order, in which occurrences
+    come (by their images, lexicographically: every pool of candidates is sorted)."""
 
-    def __init__(self, redex: Bigraph) -> None:
+    __slots__ = ("redex", "order", "tops", "top_steps", "anchored", "steps", "node_sites", "region_sites")
+
+    def __init__(self, redex: Bigraph, first: str | None = None) -> None:
         self.redex = redex  # held: the id keying the plan is not reused while it lives
         self.order = order = [
             v for i in range(redex.regions) for v in redex.descendants(Region(i)) if isinstance(v, str)
@@ -114,6 +124,9 @@ class _Plan:
         self.region_sites = [
             [c.index for c in redex.children(Region(i)) if isinstance(c, Site)] for i in range(redex.regions)
         ]
+        if first is not None:  # (parents still come before their children)
+            below = [first, *(v for v in redex.descendants(first) if isinstance(v, str))]
+            order = below + [v for v in order if v not in below]
         self.steps = [
             _Step(
                 v,
@@ -126,27 +139,119 @@ class _Plan:
             )
             for v in order
         ]
+        self.top_steps = [s for s in self.steps if s.root >= 0]
+        self.tops = [s.node for s in self.top_steps]
+        # occurrences_after applies: every region has a node, and no site (a node's place
+        # would not decide its region's, nor what the region's sites hold)
+        self.anchored = not any(self.region_sites) and len({s.root for s in self.top_steps}) == redex.regions
 
 
-_PLANS: dict[int, _Plan] = {}
+_PLANS: dict[tuple[int, str | None], _Plan] = {}
 
 
-def _plan(redex: Bigraph) -> _Plan:
-    found = _PLANS.get(id(redex))
+def _plan(redex: Bigraph, first: str | None = None) -> _Plan:
+    found = _PLANS.get((id(redex), first))
     if found is None or found.redex is not redex:
         if len(_PLANS) > 10_000:
             _PLANS.clear()
-        found = _PLANS[id(redex)] = _Plan(redex)
+        found = _PLANS[(id(redex), first)] = _Plan(redex, first)
     return found
 
 
+class Changes:
+    """What a reaction changed in making ``after`` from B, as matching in ``after``
+    needs it: an occurrence whose top nodes' images are none of them ``touched`` is an
+    occurrence in both bigraphs, or in neither.
+
+    Touched: the nodes the reaction made or moved (a reactum's node, a kept parameter's
+    root) and the places the redex sat in — what a node made sits in is one or the
+    other, and so is what a node taken out sat in — every node above those places (what
+    holds a touched node changed below) and every node inside a touched one (its
+    context changed); and the nodes taken out (B's: the redex's image, what is made of
+    it is made).  Without closed edges only (the result has none): an edge's points
+    elsewhere would decide whether a redex's edge may be it."""
+
+    __slots__ = ("touched",)
+
+    def __init__(self, after: Bigraph, occurrence: Occurrence, made: AbstractSet[str], gone: AbstractSet[str]) -> None:
+        parent, children = after._parent, after._node_children
+        held = [p for p in occurrence.places if isinstance(p, str)]
+        near = {*made, *held}
+        touched = set(near)
+        # (above the places nothing moved: their ancestors are the same in B and after)
+        for place in held:
+            above = parent[place]
+            while isinstance(above, str) and above not in touched:
+                touched.add(above)
+                above = parent[above]
+        stack = [c for v in near for c in children.get(v, ())]
+        while stack:  # (a node below a touched one has, up to it, the same ancestors in both)
+            v = stack.pop()
+            if v not in touched:
+                touched.add(v)
+                stack.extend(children.get(v, ()))
+        touched.update(gone)  # B's only: a node taken out is every occurrence's it was in
+        self.touched = touched
+
+    @staticmethod
+    def of(after: Bigraph, occurrence: Occurrence, made: AbstractSet[str], gone: AbstractSet[str]) -> Changes | None:
+        return None if after.edges else Changes(after, occurrence, made, gone)
+
+
+def occurrences_after(
+    agent: Bigraph, redex: Bigraph, literal: Iterable[str], before: list[Occurrence], changes: Changes
+) -> list[Occurrence]:
+    """``list(occurrences(agent, redex, literal))``, where ``agent`` is the result of a
+    reaction in a bigraph B whose occurrences are ``before`` and ``changes`` says what
+    it changed: B's occurrences that touch nothing changed, and those of ``agent`` found
+    anchored at what changed — a top node's image touched, for each of R's top nodes
+    in turn (the ones before it untouched: each occurrence is found once) — in
+    occurrence order.  tests/test_matching.py checks the two agree."""
+    plan = _plan(redex)
+    if not plan.anchored:  # a region's place, not a node, decides what its sites hold (or where it sits)
+        return list(occurrences(agent, redex, literal))
+    _check(agent, redex)
+    touched, tops = changes.touched, plan.tops
+    kept = [o for o in before if not any(o.nodes[t] in touched for t in tops)]
+    fresh: list[Occurrence] = []
+    control, children = agent._control, agent._node_children
+    for j, step in enumerate(plan.top_steps):
+        c, exact = step.control, step.exact
+        first = sorted(
+            w
+            for w in ((step.node,) if step.named else touched)
+            if w in touched and control.get(w) == c and (exact is None or len(children.get(w, ())) == exact)
+        )
+        if first:
+            fresh.extend(_Matcher(agent, redex, frozenset(literal), (first, tops[:j], touched)).run())
+    if not fresh:
+        return kept
+    order = plan.order
+    return sorted(kept + fresh, key=lambda o: [o.nodes[v] for v in order])
+
+
 class _Matcher:
-    def __init__(self, agent: Bigraph, redex: Bigraph, literal: frozenset[str]) -> None:
+    def __init__(
+        self,
+        agent: Bigraph,
+        redex: Bigraph,
+        literal: frozenset[str],
+        anchor: tuple[list[str], list[str], AbstractSet[str]] | None = None,
+    ) -> None:
+        """``anchor``: the candidates for the first step (a top node of R, embedded
+        first), the top nodes whose images must not be ``touched``, and those nodes
+        (occurrences_after)."""
         self.B = agent
         self.R = redex
         self.literal = literal
         plan = _plan(redex)
-        self.steps = plan.steps
+        self.first: list[str] | None = None
+        self.untouched: list[str] = []
+        self.touched: AbstractSet[str] = frozenset()
+        if anchor is not None:
+            self.first, self.untouched, self.touched = anchor
+            plan_first = _plan(redex, plan.tops[len(self.untouched)])
+        self.steps = plan_first.steps if anchor is not None else plan.steps
         self.order = plan.order
         self.node_sites = plan.node_sites
         self.region_sites = plan.region_sites
@@ -175,8 +280,10 @@ class _Matcher:
         # B's tables read directly: this is the inner loop of every exploration
         b_control, b_parent, b_children = B._control, B._parent, B._node_children
         v, control, parent = step.node, step.control, step.parent
-        if step.named:
-            pool: Iterable[str] = (v,) if v in b_control else ()
+        if self.first is not None and step is self.steps[0]:
+            pool: Iterable[str] = self.first  # anchored: the touched nodes it may be
+        elif step.named:
+            pool = (v,) if v in b_control else ()
         elif step.root < 0:
             pool = b_children.get(self.f[parent], ())  # type: ignore[index]
         elif (place := self.places[step.root]) is not None:
@@ -189,8 +296,11 @@ class _Matcher:
         # 2: a node's place is its R-parent's image, or its region's place once fixed
         where = self.f[parent] if step.root < 0 else self.places[step.root]  # type: ignore[index]
         used = self.used
+        untouched = self.touched if self.untouched and v in self.untouched else None
         for w in pool:
             if w in used or b_control[w] != control:
+                continue
+            if untouched is not None and w in untouched:
                 continue
             if exact is not None and len(b_children.get(w, ())) != exact:
                 continue

@@ -24,12 +24,13 @@ what a caller keeps (an explored state space) stays found; a stream of configura
 from __future__ import annotations
 
 import weakref
+from collections.abc import Set as AbstractSet
 from typing import NamedTuple
 
-from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.bigraph import Bigraph, _set
 from semantics.bigraphs.canonical import exact_key
 from semantics.bigraphs.decomposition import Reaction, react
-from semantics.bigraphs.matching import occurrences
+from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
 from semantics.transitions import Footprint, Parts
@@ -71,9 +72,10 @@ def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
     if found is not None and found.rule is not rule:
         found = None
     if found is None and not keep:  # met once: nothing to remember, or to look up again
+        expansion = _expansion(b)
         return [
-            Instance(reaction, *_result(b, rule, reaction, keep))
-            for reaction in (Reaction(rule, o) for o in occurrences(b, rule.redex, rule.literal))
+            Instance(reaction, *_result(b, rule, reaction, keep, expansion))
+            for reaction in (Reaction(rule, o) for o in expansion.occurrences(b, rule))
         ]
     if found is None:
         found = RuleReactions(rule, b)
@@ -91,12 +93,19 @@ def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
     return out
 
 
-def _result(b: Bigraph, rule: Rule, reaction: Reaction, keep: bool) -> tuple[Bigraph | RuleError, Footprint]:
-    """The bigraph a reaction gives, or the RuleError that refuses it, and its footprint."""
+def _result(
+    b: Bigraph, rule: Rule, reaction: Reaction, keep: bool, expansion: _Expansion | None = None
+) -> tuple[Bigraph | RuleError, Footprint]:
+    """The bigraph a reaction gives, or the RuleError that refuses it, and its footprint.
+    ``expansion``: b's occurrences, for the result's to be found from them."""
     try:
-        after = _interned(react(b, rule, reaction.occurrence))
+        made = react(b, rule, reaction.occurrence)
     except RuleError as e:
         return e, NO_STEP
+    changed = made._made_from
+    after = _interned(made)
+    if expansion is not None and after is made and changed is not None:
+        after._cache("_matched_from", (expansion.found, reaction.occurrence, changed[1], changed[2]))
     # kept with b, it is made now: a footprint to make later would keep B' alive
     return after, (reaction_footprint(b, after, reaction) if keep else _Later(b, after, reaction))
 
@@ -147,6 +156,53 @@ class _Later(Footprint):
 
     def __hash__(self) -> int:
         return hash(self._footprint())
+
+
+Carried = tuple[dict[int, tuple[Rule, list[Occurrence]]], Occurrence, AbstractSet[str], AbstractSet[str]]
+"""What a reaction's result carries from the bigraph it was made from: that one's
+occurrences of each rule matched there, the reaction's occurrence, the nodes it made
+and those it took out."""
+
+
+class _Expansion:
+    """The occurrences of each rule found in one bigraph, as it is expanded: the
+    results of its reactions (held by them) find theirs from these where the reaction
+    changed nothing (semantics.bigraphs.matching.occurrences_after)."""
+
+    __slots__ = ("of", "found", "carried", "changes")
+
+    def __init__(self, b: Bigraph) -> None:
+        self.of = weakref.ref(b)
+        self.found: dict[int, tuple[Rule, list[Occurrence]]] = {}
+        # what b was made from, read once: held by b, it would keep every state's occurrences alive
+        self.carried = b._matched_from
+        self.changes: Changes | None = None
+        if self.carried is not None:
+            _set(b, "_matched_from", None)
+            _, occurrence, made, gone = self.carried
+            self.changes = Changes.of(b, occurrence, made, gone)
+
+    def occurrences(self, b: Bigraph, rule: Rule) -> list[Occurrence]:
+        before = self.carried[0].get(id(rule)) if self.changes is not None else None  # type: ignore[index]
+        if before is not None and before[0] is rule:
+            assert self.changes is not None
+            found = occurrences_after(b, rule.redex, rule.literal, before[1], self.changes)
+        else:
+            found = list(occurrences(b, rule.redex, rule.literal))
+        self.found[id(rule)] = (rule, found)
+        return found
+
+
+_LAST: list[_Expansion] = []
+"""The bigraph being expanded (its rules are matched in turn), at most one."""
+
+
+def _expansion(b: Bigraph) -> _Expansion:
+    if _LAST and _LAST[0].of() is b:
+        return _LAST[0]
+    expansion = _Expansion(b)
+    _LAST[:] = [expansion]
+    return expansion
 
 
 def _interned(b: Bigraph) -> Bigraph:

@@ -1,0 +1,193 @@
+"""Matching in a reaction's result from the occurrences in the bigraph it was made
+from (semantics.bigraphs.matching.occurrences_after): the occurrences that touch
+nothing the reaction changed are carried over, the others are found anchored at what
+it changed.  Whatever the rules, the result must be the matcher's own, in its order —
+on generated bigraphs and rules, and on every reaction of the paper's and BigMC's
+models."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+from paths import corpus_root
+from strategies import NAMES, bigraphs
+
+from checker.engine.explore import Bounds, explore
+from semantics.bigraphs.bgm import read_model
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.decomposition import react
+from semantics.bigraphs.matching import Changes, occurrences, occurrences_after
+from semantics.bigraphs.reactions import reactions
+from semantics.bigraphs.reactive_system import ReactiveSystem
+from semantics.bigraphs.rules import Rule
+from semantics.errors import RuleError
+
+MODELS = sorted(Path("paper_examples").glob("*.bgm")) + sorted((corpus_root() / "bigmc").glob("*.bgm"))
+
+
+@st.composite
+def rules(draw, outer: frozenset[str], name: str) -> Rule:
+    """A rule without closed edges over ``outer``: its reactum's nodes that share a
+    redex node's id and control are that node (the others are created), each of its
+    sites takes the parameter of one of the redex's."""
+    regions = draw(st.integers(1, 2))
+    redex = draw(
+        bigraphs(max_nodes=3, inner=frozenset(), regions=regions, outer=outer, prefix="r", anonymous=True, edges=False)
+    )
+    sites = draw(st.integers(0, 2)) if redex.sites else 0
+    reactum = draw(
+        bigraphs(
+            max_nodes=3,
+            sites=sites,
+            inner=frozenset(),
+            regions=regions,
+            outer=outer,
+            prefix="r",
+            anonymous=True,
+            edges=False,
+        )
+    )
+    eta = tuple(draw(st.integers(0, redex.sites - 1)) for _ in range(reactum.sites))
+    same = [v for v in reactum.nodes if v in redex and reactum.control_name(v) == redex.control_name(v)]
+    kept = draw(st.lists(st.sampled_from(same), unique=True)) if same else []
+    literal = draw(st.frozensets(st.sampled_from(sorted(outer)))) if outer else frozenset()
+    return Rule(name, (), redex, reactum, eta, {v: v for v in kept}, literal)
+
+
+@st.composite
+def reactions_and_rules(draw) -> tuple[Bigraph, Bigraph, Changes | None, Rule]:
+    """A bigraph, a reaction's result in it and what the reaction changed, and another
+    rule to match in both."""
+    outer = frozenset(draw(st.lists(st.sampled_from(NAMES), min_size=1, max_size=3, unique=True)))
+    before = draw(bigraphs(ground=True, edges=False, outer=outer, max_nodes=7, regions=draw(st.integers(1, 2))))
+    rule = draw(rules(outer, "r"))
+    found = list(occurrences(before, rule.redex, rule.literal))
+    assume(found)
+    occurrence = draw(st.sampled_from(found))
+    try:
+        after = react(before, rule, occurrence)
+    except RuleError:
+        assume(False)
+    _, made, gone = after._made_from
+    return before, after, Changes.of(after, occurrence, made, gone), draw(rules(outer, "s"))
+
+
+@settings(max_examples=600, deadline=None, suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+@given(reactions_and_rules())
+def test_the_occurrences_found_from_the_bigraph_before_are_the_matchers_own(case):
+    before, after, changes, rule = case
+    assert changes is not None  # no closed edge anywhere
+    carried = list(occurrences(before, rule.redex, rule.literal))
+    assert occurrences_after(after, rule.redex, rule.literal, carried, changes) == list(
+        occurrences(after, rule.redex, rule.literal)
+    )
+
+
+@pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)
+def test_every_reactions_result_has_the_occurrences_the_matcher_finds(path: Path):
+    model = read_model(path.read_text(encoding="utf-8"), str(path), bigmc="bigmc" in path.parts)
+    brs = ReactiveSystem(model)
+    compared = reacted = closed = 0
+    for b in explore(brs, bounds=Bounds(max_states=25)).configurations:
+        rules_in_b = brs.rules(b)
+        for rule in rules_in_b:
+            # (a few of each rule's occurrences: BigMC's par4 has 10 368 in one state)
+            for occurrence in itertools.islice(occurrences(b, rule.redex, rule.literal), 6):
+                try:
+                    after = react(b, rule, occurrence)
+                except RuleError:
+                    continue
+                _, made, gone = after._made_from
+                changes = Changes.of(after, occurrence, made, gone)
+                reacted += 1
+                if changes is None:  # closed edges: matched whole
+                    closed += 1
+                    continue
+                for other in brs.rules(after):
+                    carried = list(occurrences(b, other.redex, other.literal))
+                    assert occurrences_after(after, other.redex, other.literal, carried, changes) == list(
+                        occurrences(after, other.redex, other.literal)
+                    ), f"{other.label} after {rule.label} at {occurrence}"
+                    compared += 1
+    assert compared > 0 or reacted == closed
+
+
+def test_an_exploration_matches_each_state_from_its_parents_occurrences(monkeypatch):
+    """The reactions of a reactive system's state are found from those of the state it
+    was reached from, and are the same reactions (the same transitions and counts)."""
+    import semantics.bigraphs.reactions as module
+
+    calls = []
+    real = module.occurrences_after
+
+    def counted(*args):
+        calls.append(args[1])
+        return real(*args)
+
+    text = Path("paper_examples").joinpath("dining.bgm") if Path("paper_examples/dining.bgm").exists() else None
+    model = read_model(
+        text.read_text(encoding="utf-8")
+        if text
+        else (corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"),
+        "dining.bgm",
+        bigmc=True,
+    )
+    whole = explore(ReactiveSystem(model))
+    monkeypatch.setattr(module, "occurrences_after", counted)
+    again = explore(ReactiveSystem(model))
+    assert calls and (again.states, again.transitions) == (whole.states, whole.transitions)
+    assert [str(c) for c in again.configurations] == [str(c) for c in whole.configurations]
+    assert reactions  # (the module under test)
+
+
+@pytest.mark.parametrize(
+    "model",
+    [
+        # a place whose child is taken out and nothing made in it: A may be s's now
+        "%active A : 0; %active C : 0; %rule r C -> nil; %rule s A -> A; A.C;",
+        # a place that gets a child and nothing else (nothing made in it): A is no more s's
+        "%active A : 0; %active C : 0; %rule r A.$0 || C -> A.($0 | C) || nil; %rule s A -> A; A | C;",
+        # a context made passive above a parameter: C, three levels down, is no more s's
+        "%active A : 0; %passive P : 0; %active B : 0; %active X : 0; %active C : 0;"
+        " %rule r A.$0 -> P.$0; %rule s C -> C; A.B.X.C;",
+        # a node made above what sits in the place it was made in
+        "%active A : 0; %active B : 0; %active C : 0; %rule r A.$0 -> A.B.$0; %rule s A.C -> A.C; A.C;",
+    ],
+)
+def test_what_a_reaction_changes_around_an_occurrence_is_touched(model: str):
+    """Changes the generated rules meet rarely, each necessary (drop it from
+    matching.Changes and this fails): the places the redex sat in, every level inside
+    a touched node."""
+    m = read_model(model)
+    r, s = (m.use(name, (), m.agent, None) for name in ("r", "s"))
+    (occurrence,) = occurrences(m.agent, r.redex, r.literal)
+    after = react(m.agent, r, occurrence)
+    changes = Changes.of(after, occurrence, *after._made_from[1:])
+    assert changes is not None
+    carried = list(occurrences(m.agent, s.redex, s.literal))
+    expected = list(occurrences(after, s.redex, s.literal))
+    assert occurrences_after(after, s.redex, s.literal, carried, changes) == expected
+    assert carried != expected  # (carrying B's over unchanged would be wrong)
+
+
+def test_a_result_with_a_closed_edge_is_matched_whole():
+    """Whether a redex's closed edge may be an edge of B depends on that edge's points
+    elsewhere, which a reaction may take away without touching the node matched: such
+    a result is matched whole (Changes.of gives nothing), and the reactions found for
+    it through its parent's are the matcher's."""
+    m = read_model("%active A : 1; %active C : 1; %rule r C[x] -> nil; %rule s /e A[e] -> nil; /e (A[e] | C[e]);")
+    r, s = (m.use(name, (), m.agent, None) for name in ("r", "s"))
+    assert reactions(m.agent, s, keep=False) == []  # the edge has C's point too
+    (taken,) = reactions(m.agent, r, keep=False)  # (in the same expansion of the agent: s's carried)
+    after = taken.after
+    assert isinstance(after, Bigraph) and after.edges
+    assert Changes.of(after, taken.reaction.occurrence, after.nodes, set()) is None
+    assert (
+        [f.reaction.occurrence for f in reactions(after, s, keep=False)]
+        == list(occurrences(after, s.redex, s.literal))
+        != []
+    )
