@@ -191,3 +191,19 @@ def test_a_result_with_a_closed_edge_is_matched_whole():
         == list(occurrences(after, s.redex, s.literal))
         != []
     )
+
+
+def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
+    """What a result carries for its own matching (its parent's occurrences) is held
+    until it is expanded here; pickled — sent to a worker, which expands it — it is
+    dropped on both sides: a process that holds states it never expands (the explorer
+    beside its workers, a worker's table) would otherwise hold every parent's."""
+    import pickle
+
+    model = read_model((corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"), "dining.bgm", bigmc=True)
+    brs = ReactiveSystem(model)
+    child = brs.transitions(model.agent)[0].target
+    assert child._matched_from is not None
+    copy = pickle.loads(pickle.dumps(child))
+    assert child._matched_from is None and copy._matched_from is None
+    assert [t.target for t in brs.transitions(copy)] == [t.target for t in brs.transitions(child)]

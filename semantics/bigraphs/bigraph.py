@@ -350,7 +350,10 @@ class Bigraph:
     def __getstate__(self) -> tuple[object, ...]:
         # the components and the key, not the indexes: a worker process's states
         # (checker's --workers) arrive ready to compare, and are indexed only where
-        # something reads them
+        # something reads them.  A bigraph sent away is expanded there: what it carries
+        # from its parent for its own matching (reactions) is dropped here too, or a
+        # process that holds it without expanding it would hold every parent's occurrences
+        _set(self, "_matched_from", None)
         return (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
 
     def __setstate__(self, state: tuple[object, ...]) -> None:
