@@ -118,30 +118,27 @@ def test_every_reactions_result_has_the_occurrences_the_matcher_finds(path: Path
 
 def test_an_exploration_matches_each_state_from_its_parents_occurrences(monkeypatch):
     """The reactions of a reactive system's state are found from those of the state it
-    was reached from, and are the same reactions (the same transitions and counts)."""
+    was reached from, and they are the matcher's: the same space, numbered alike, as
+    when every state is matched whole."""
     import semantics.bigraphs.reactions as module
 
-    calls = []
-    real = module.occurrences_after
+    model = read_model((corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"), "dining.bgm", bigmc=True)
+    real, calls = module.occurrences_after, []
+
+    def whole(agent, redex, literal, before, changes):
+        return list(occurrences(agent, redex, literal))
 
     def counted(*args):
         calls.append(args[1])
         return real(*args)
 
-    text = Path("paper_examples").joinpath("dining.bgm") if Path("paper_examples/dining.bgm").exists() else None
-    model = read_model(
-        text.read_text(encoding="utf-8")
-        if text
-        else (corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"),
-        "dining.bgm",
-        bigmc=True,
-    )
-    whole = explore(ReactiveSystem(model))
+    monkeypatch.setattr(module, "occurrences_after", whole)
+    matched_whole = explore(ReactiveSystem(model))
     monkeypatch.setattr(module, "occurrences_after", counted)
-    again = explore(ReactiveSystem(model))
-    assert calls and (again.states, again.transitions) == (whole.states, whole.transitions)
-    assert [str(c) for c in again.configurations] == [str(c) for c in whole.configurations]
-    assert reactions  # (the module under test)
+    carried = explore(ReactiveSystem(model))
+    assert len(calls) > carried.states  # (every state but the first, for each rule)
+    assert (carried.states, carried.transitions) == (matched_whole.states, matched_whole.transitions)
+    assert [str(c) for c in carried.configurations] == [str(c) for c in matched_whole.configurations]
 
 
 @pytest.mark.parametrize(
