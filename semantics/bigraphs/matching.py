@@ -206,7 +206,7 @@ def occurrences_after(
     it changed: B's occurrences that touch nothing changed, and those of ``agent`` found
     anchored at what changed — a top node's image touched, for each of R's top nodes
     in turn (the ones before it untouched: each occurrence is found once) — in
-    occurrence order.  tests/test_matching.py checks the two agree."""
+    occurrence order.  tests/test_matching_after.py checks the two agree."""
     plan = _plan(redex)
     if not plan.anchored:  # a region's place, not a node, decides what its sites hold (or where it sits)
         return list(occurrences(agent, redex, literal))
@@ -245,13 +245,13 @@ class _Matcher:
         self.R = redex
         self.literal = literal
         plan = _plan(redex)
+        self.steps = plan.steps
         self.first: list[str] | None = None
         self.untouched: list[str] = []
         self.touched: AbstractSet[str] = frozenset()
-        if anchor is not None:
+        if anchor is not None:  # the plan that embeds the anchored top node first
             self.first, self.untouched, self.touched = anchor
-            plan_first = _plan(redex, plan.tops[len(self.untouched)])
-        self.steps = plan_first.steps if anchor is not None else plan.steps
+            self.steps = _plan(redex, plan.tops[len(self.untouched)]).steps
         self.order = plan.order
         self.node_sites = plan.node_sites
         self.region_sites = plan.region_sites

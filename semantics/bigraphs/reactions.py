@@ -12,6 +12,11 @@ object, so that what is kept with one is there for the other.  Results are held 
 what a caller keeps (an explored state space) stays found; a stream of configurations
 (trace checking) keeps nothing alive.
 
+A reactive system's states are met once each, and keep nothing (``keep=False``).  A
+result there carries its parent's occurrences instead, until it is expanded: its own
+are found from them, matching only near what the reaction changed
+(semantics.bigraphs.matching.occurrences_after).
+
     >>> from semantics.bigraphs.bgm import read_model
     >>> m = read_model("%active A : 0; %active B : 0; %rule r A -> B; A | A;")
     >>> rule = m.use("r", (), m.agent, None)
