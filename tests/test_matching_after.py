@@ -19,6 +19,7 @@ from strategies import NAMES, bigraphs
 from checker.engine.explore import Bounds, explore
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.canonical import _exact_key
 from semantics.bigraphs.decomposition import react
 from semantics.bigraphs.matching import Changes, occurrences, occurrences_after
 from semantics.bigraphs.reactions import reactions
@@ -204,3 +205,54 @@ def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
     copy = pickle.loads(pickle.dumps(child))
     assert child._matched_from is None and copy._matched_from is None
     assert [t.target for t in brs.transitions(copy)] == [t.target for t in brs.transitions(child)]
+
+
+@pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)
+def test_a_result_known_by_its_key_is_the_one_the_reaction_builds(path: Path):
+    """A reaction at an occurrence carried over from the parent, sitting in regions,
+    changes the key as it did there: its result is known by that key, and built only
+    when read (reactions._Expansion).  Built, it is what the reaction builds, and its
+    key is the one its own tables give — states, and results of results, deep."""
+    model = read_model(path.read_text(encoding="utf-8"), str(path), bigmc="bigmc" in path.parts)
+    brs = ReactiveSystem(model)
+    frontier, seen, keyed, reacted = [model.agent], {model.agent}, 0, 0
+    while frontier and len(seen) < 60:
+        b = frontier.pop(0)
+        for t in brs.transitions(b):
+            after = t.target
+            reacted += 1
+            if after._pending is not None:  # known by its key alone
+                keyed += 1
+                key = after._key
+                built = react(b, t.reaction.rule, t.reaction.occurrence)
+                assert (after._control, after._parent, after._ports) == (built._control, built._parent, built._ports)
+                assert key == _exact_key(after) == _exact_key(built)
+            if after not in seen:
+                seen.add(after)
+                frontier.append(after)
+    if path.name == "dining.bgm":  # (with dining_mutex's lock, every reaction touches the lock)
+        assert keyed > reacted / 3  # most of a ring's reactions are carried over
+
+
+@pytest.mark.parametrize(
+    ("model", "expected"),
+    [
+        # the sibling reaction created t0 already: here the same reaction is refused
+        ("%active A : 0; %active T : 0; %rule gen A -> t0:T; A | A;", []),
+        # carried over, but sitting in a node that the other reaction changed inside:
+        # the change to the key it made there is not the change it makes here
+        (
+            "%active R : 0; %active S : 0; %active A : 0; %active B : 0; %active C : 0; %active D : 0;"
+            " %rule ra A -> C; %rule rb B -> D; R.(S.A | B);",
+            ["R.(D | S.C)"],
+        ),
+    ],
+)
+def test_a_result_is_known_by_its_key_only_where_the_parents_change_holds(model: str, expected: list[str]):
+    """Only where the reaction creates no identity (the parent's sibling may have
+    created it) and sits in regions (a node holding it may have changed elsewhere
+    inside) is the change it made to the parent's key the change it makes here."""
+    m = read_model(model)
+    brs = ReactiveSystem(m)
+    first = brs.transitions(m.agent)[0].target
+    assert sorted(str(t.target) for t in brs.transitions(first)) == expected

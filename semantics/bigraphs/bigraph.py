@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import itertools
 import weakref
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from typing import TYPE_CHECKING, NamedTuple, TypeVar
 
@@ -101,6 +101,8 @@ ANONYMOUS = "#"
 
 
 _INDEXES = ("_children", "_node_children", "_points", "_by_control")
+_BUILT = ("_control", "_parent", "_ports")
+"""The components a bigraph known by its key alone builds when first read (Bigraph.keyed)."""
 _CACHES = (
     "_canonical",
     "_key",
@@ -112,8 +114,20 @@ _CACHES = (
     "_made_from",
     "_subtrees",
     "_matched_from",
+    "_delta",
+    "_pending",
 )
-_TRANSIENT = ("_hash", "_text", "_reactions", "_observed", "_made_from", "_matched_from", "__weakref__")
+_TRANSIENT = (
+    "_hash",
+    "_text",
+    "_reactions",
+    "_observed",
+    "_made_from",
+    "_matched_from",
+    "_delta",
+    "_pending",
+    "__weakref__",
+)
 """What a pickled bigraph leaves behind: what holds this process's objects or hash seed.
 (Its key's subtrees go with it — mostly the key's own tuples, pickled once — so that
 a worker process makes the keys of its reactions' results from them.)"""
@@ -196,6 +210,12 @@ class Bigraph:
     _matched_from: Carried | None
     """The occurrences found in the bigraph this one was made from, and what the
     reaction changed: semantics.bigraphs.reactions matches only where it did."""
+    _delta: tuple[tuple[int, list[tuple], list[tuple]], ...] | None
+    """A reaction's result: what its key took out of each region's entries of the key
+    it was made from, and what it put in (semantics.bigraphs.canonical._derived)."""
+    _pending: Callable[[Bigraph], None] | None
+    """A result whose key is known before it is built (semantics.bigraphs.reactions):
+    what builds its tables (via _fill) when they are first read."""
 
     def __init__(
         self,
@@ -352,8 +372,39 @@ class Bigraph:
         for cache in _TRANSIENT[1:-1]:  # not the hash, set above, nor the weak reference
             _set(self, cache, None)
 
+    @classmethod
+    def keyed(
+        cls, signature: Signature, regions: int, outer: frozenset[str], key: tuple, build: Callable[[Bigraph], None]
+    ) -> Bigraph:
+        """A ground bigraph without closed edges known by its exact key alone, whose
+        components ``build`` gives it (through :meth:`_fill`) when first read: most of
+        an exploration's results are found again, and are only compared."""
+        b = cls.__new__(cls)
+        for name, value in (("signature", signature), ("_site_parent", ()), ("_inner", {}), ("outer", outer)):
+            _set(b, name, value)
+        _set(b, "edges", frozenset())
+        _set(b, "regions", regions)
+        for cache in _CACHES:
+            _set(b, cache, None)
+        _set(b, "_key", key)
+        _set(b, "_pending", build)
+        return b
+
+    def _fill(self, built: Bigraph) -> None:
+        """The components of a bigraph known by its key (:meth:`keyed`), from ``built``."""
+        for name in ("_control", "_parent", "_ports"):
+            _set(self, name, getattr(built, name))
+
     def __getattr__(self, name: str) -> object:
-        # only for a slot never set: the indexes, built when first read (and unpickled without them)
+        # only for a slot never set: the components of a bigraph known by its key alone,
+        # and the indexes, built when first read (and unpickled without them)
+        if name in _BUILT:
+            build = self._pending
+            if build is None:
+                raise AttributeError(name)
+            _set(self, "_pending", None)
+            build(self)
+            return getattr(self, name)
         if name not in _INDEXES:
             raise AttributeError(name)
         self._index()

@@ -203,18 +203,20 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
         inside = tuple(sorted([subtree[c] for c in below[v]])) if below[v] else ()
         subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
     places = list(key[3])
+    delta = []  # what each region's entries lose and gain: the reaction's change, as the key sees it
     for i in regions:
         region = Region(i)
         entries = list(places[i])
-        for gone in (walked, removed):
-            for v in gone:
-                if old_parent.get(v) == region:
-                    entries.remove(subtrees[v])
-        for v in walked:
-            if parent[v] == region:
-                bisect.insort(entries, subtree[v])
+        out = [subtrees[v] for gone in (walked, removed) for v in gone if old_parent.get(v) == region]
+        into = [subtree[v] for v in walked if parent[v] == region]
+        for entry in out:
+            entries.remove(entry)
+        for entry in into:
+            bisect.insort(entries, entry)
         places[i] = tuple(entries)
+        delta.append((i, out, into))
     _set(after, "_subtrees", subtree)
+    _set(after, "_delta", tuple(delta))
     return (*key[:3], tuple(places), *key[4:])
 
 

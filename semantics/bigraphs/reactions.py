@@ -28,11 +28,12 @@ are found from them, matching only near what the reaction changed
 
 from __future__ import annotations
 
+import bisect
 import weakref
 from collections.abc import Set as AbstractSet
 from typing import NamedTuple
 
-from semantics.bigraphs.bigraph import Bigraph, _set
+from semantics.bigraphs.bigraph import Bigraph, Region, _set
 from semantics.bigraphs.canonical import exact_key
 from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
@@ -79,7 +80,7 @@ def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
     if found is None and not keep:  # met once: nothing to remember, or to look up again
         expansion = _expansion(b)
         return [
-            Instance(reaction, *_result(b, rule, reaction, keep, expansion))
+            Instance(reaction, *expansion.result(b, rule, reaction))
             for reaction in (Reaction(rule, o) for o in expansion.occurrences(b, rule))
         ]
     if found is None:
@@ -98,19 +99,12 @@ def reactions(b: Bigraph, rule: Rule, *, keep: bool = True) -> list[Instance]:
     return out
 
 
-def _result(
-    b: Bigraph, rule: Rule, reaction: Reaction, keep: bool, expansion: _Expansion | None = None
-) -> tuple[Bigraph | RuleError, Footprint]:
-    """The bigraph a reaction gives, or the RuleError that refuses it, and its footprint.
-    ``expansion``: b's occurrences, for the result's to be found from them."""
+def _result(b: Bigraph, rule: Rule, reaction: Reaction, keep: bool) -> tuple[Bigraph | RuleError, Footprint]:
+    """The bigraph a reaction gives, or the RuleError that refuses it, and its footprint."""
     try:
-        made = react(b, rule, reaction.occurrence)
+        after = _interned(react(b, rule, reaction.occurrence))
     except RuleError as e:
         return e, NO_STEP
-    changed = made._made_from
-    after = _interned(made)
-    if expansion is not None and after is made and changed is not None:
-        after._cache("_matched_from", (expansion.found, reaction.occurrence, changed[1], changed[2]))
     # kept with b, it is made now: a footprint to make later would keep B' alive
     return after, (reaction_footprint(b, after, reaction) if keep else _Later(b, after, reaction))
 
@@ -163,39 +157,111 @@ class _Later(Footprint):
         return hash(self._footprint())
 
 
-Carried = tuple[dict[int, tuple[Rule, list[Occurrence]]], Occurrence, AbstractSet[str], AbstractSet[str]]
-"""What a reaction's result carries from the bigraph it was made from: that one's
-occurrences of each rule matched there, the reaction's occurrence, the nodes it made
-and those it took out."""
+class Found:
+    """What one bigraph's expansion found, which its results carry: each rule's
+    occurrences, and for each occurrence whose reaction changed only what sits in
+    regions, the change its result's key made (canonical._derived's ``_delta``)."""
+
+    __slots__ = ("occurrences", "deltas")
+
+    def __init__(self) -> None:
+        self.occurrences: dict[int, tuple[Rule, list[Occurrence]]] = {}
+        self.deltas: dict[int, tuple[tuple[int, list[tuple], list[tuple]], ...]] = {}  # by the occurrence's id
+
+
+Carried = tuple[Found, Occurrence, AbstractSet[str], AbstractSet[str]]
+"""What a reaction's result carries from the bigraph it was made from: what that one's
+expansion found, the reaction's occurrence, the nodes it made and those it took out."""
 
 
 class _Expansion:
-    """The occurrences of each rule found in one bigraph, as it is expanded: the
-    results of its reactions (held by them) find theirs from these where the reaction
-    changed nothing (semantics.bigraphs.matching.occurrences_after)."""
+    """One bigraph's expansion: the occurrences of each rule found in it, and each
+    reaction's result.  Where the bigraph carries its parent's (``Found``), an
+    occurrence that the parent's reaction did not touch is the parent's own
+    (matching.occurrences_after), and so is its reaction's change to the key: its
+    result is known by its key at once, and built only if something reads it (most are
+    found again, and only compared)."""
 
-    __slots__ = ("of", "found", "carried", "changes")
+    __slots__ = ("of", "found", "before", "changes")
 
     def __init__(self, b: Bigraph) -> None:
         self.of = weakref.ref(b)
-        self.found: dict[int, tuple[Rule, list[Occurrence]]] = {}
+        self.found = Found()
         # what b was made from, read once: held by b, it would keep every state's occurrences alive
-        self.carried = b._matched_from
+        carried = b._matched_from
+        self.before: Found | None = None
         self.changes: Changes | None = None
-        if self.carried is not None:
+        if carried is not None:
             _set(b, "_matched_from", None)
-            _, occurrence, made, gone = self.carried
+            found, occurrence, made, gone = carried
             self.changes = Changes.of(b, occurrence, made, gone)
+            self.before = found if self.changes is not None else None
 
     def occurrences(self, b: Bigraph, rule: Rule) -> list[Occurrence]:
-        before = self.carried[0].get(id(rule)) if self.changes is not None else None  # type: ignore[index]
+        before = self.before.occurrences.get(id(rule)) if self.before is not None else None
         if before is not None and before[0] is rule:
             assert self.changes is not None
             found = occurrences_after(b, rule.redex, rule.literal, before[1], self.changes)
         else:
             found = list(occurrences(b, rule.redex, rule.literal))
-        self.found[id(rule)] = (rule, found)
+        self.found.occurrences[id(rule)] = (rule, found)
         return found
+
+    def result(self, b: Bigraph, rule: Rule, reaction: Reaction) -> tuple[Bigraph | RuleError, Footprint]:
+        """The bigraph a reaction gives, or the RuleError that refuses it, and its
+        footprint (made when read: a reactive system's exploration never reads it)."""
+        occurrence = reaction.occurrence
+        delta = self.before.deltas.get(id(occurrence)) if self.before is not None else None
+        if delta is not None and not rule.created:  # (an identity it creates may be b's already)
+            later = self._keyed(b, rule, occurrence, delta)
+            if later is not None:
+                self.found.deltas[id(occurrence)] = delta
+                return later, _Later(b, later, reaction)
+        try:
+            made = react(b, rule, occurrence)
+        except RuleError as e:
+            return e, NO_STEP
+        changed = made._made_from
+        after = _interned(made)
+        if after is made and changed is not None:
+            after._cache("_matched_from", (self.found, occurrence, changed[1], changed[2]))
+            # its key now (the caller's first question), and with it the change it made
+            if exact_key(after) is not None and after._delta is not None:
+                if all(isinstance(p, Region) for p in occurrence.places):
+                    self.found.deltas[id(occurrence)] = after._delta
+        return after, _Later(b, after, reaction)
+
+    def _keyed(
+        self, b: Bigraph, rule: Rule, occurrence: Occurrence, delta: tuple[tuple[int, list[tuple], list[tuple]], ...]
+    ) -> Bigraph | None:
+        """The result of reacting at ``occurrence`` in b, known by its key: b's with the
+        change the same reaction made to b's parent's regions (the occurrence touches
+        nothing that reaction changed, and sits in regions: its image's entries are the
+        parent's, and so are those it makes), built when first read."""
+        key = exact_key(b)
+        if key is None:
+            return None
+        places = list(key[3])
+        for i, out, into in delta:
+            entries = list(places[i])
+            for entry in out:
+                entries.remove(entry)
+            for entry in into:
+                bisect.insort(entries, entry)
+            places[i] = tuple(entries)
+        found = self.found
+
+        def build(later: Bigraph) -> None:
+            made = react(b, rule, occurrence)
+            changed = made._made_from
+            exact_key(made)  # made from b's, as every result's: its subtrees, for its own results'
+            later._fill(made)
+            _set(later, "_subtrees", made._subtrees)
+            _set(later, "_fresh", made._fresh)
+            if changed is not None:
+                _set(later, "_matched_from", (found, occurrence, changed[1], changed[2]))
+
+        return Bigraph.keyed(b.signature, b.regions, b.outer, (*key[:3], tuple(places), *key[4:]), build)
 
 
 _LAST: list[_Expansion] = []
