@@ -74,7 +74,8 @@ def _above(v: str, parent: dict) -> set[str]:
 @given(changes())
 def test_a_key_made_from_the_bigraph_before_is_the_bigraphs_own(change):
     before, after, changed, removed = change
-    assert _derived(after, before, changed, removed) == _exact_key(after)
+    derived = _derived(after, before, changed, removed)
+    assert derived is not None and derived[0] == _exact_key(after)
 
 
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)

@@ -114,7 +114,6 @@ _CACHES = (
     "_made_from",
     "_subtrees",
     "_matched_from",
-    "_delta",
     "_pending",
 )
 _TRANSIENT = (
@@ -124,7 +123,6 @@ _TRANSIENT = (
     "_observed",
     "_made_from",
     "_matched_from",
-    "_delta",
     "_pending",
     "__weakref__",
 )
@@ -210,9 +208,6 @@ class Bigraph:
     _matched_from: Carried | None
     """The occurrences found in the bigraph this one was made from, and what the
     reaction changed: semantics.bigraphs.reactions matches only where it did."""
-    _delta: tuple[tuple[int, list[tuple], list[tuple]], ...] | None
-    """A reaction's result: what its key took out of each region's entries of the key
-    it was made from, and what it put in (semantics.bigraphs.canonical._derived)."""
     _pending: Callable[[Bigraph], None] | None
     """A result whose key is known before it is built (semantics.bigraphs.reactions):
     what builds its tables (via _fill) when they are first read."""

@@ -83,15 +83,29 @@ def exact_key(b: Bigraph) -> tuple | None:
     as in BigMC's and the original runtime's models; with other edges, None."""
     found = b._key
     if found is None:
-        made = b._made_from
-        derived = None
-        if made is not None:
-            _set(b, "_made_from", None)  # needed once
-            before, changed, removed = made
-            parent = before()
-            derived = _derived(b, parent, changed, removed) if parent is not None else None
-        found = b._cache("_key", derived or _exact_key(b) or ())
+        return key_and_change(b)[0]
     return found or None
+
+
+Change = tuple[tuple[int, list[tuple], list[tuple]], ...]
+"""What a reaction did to its bigraph's exact key: for each region it changed, the
+entries taken out and those put in."""
+
+
+def key_and_change(b: Bigraph) -> tuple[tuple | None, Change | None]:
+    """``exact_key(b)``, and, if it is made now from the key of the bigraph b was made
+    from (a reaction's result), the change the reaction made to it."""
+    if b._key is not None:
+        return b._key or None, None
+    made = b._made_from
+    derived = None
+    if made is not None:
+        _set(b, "_made_from", None)  # needed once
+        before, changed, removed = made
+        parent = before()
+        derived = _derived(b, parent, changed, removed) if parent is not None else None
+    key = b._cache("_key", derived[0] if derived is not None else _exact_key(b) or ())
+    return key or None, derived[1] if derived is not None else None
 
 
 def _exact_key(b: Bigraph) -> tuple | None:
@@ -136,14 +150,16 @@ def _keyed(b: Bigraph) -> tuple[tuple, dict[str, tuple]] | None:
     return key, subtree
 
 
-def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed: AbstractSet[str]) -> tuple | None:
+def _derived(
+    after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed: AbstractSet[str]
+) -> tuple[tuple, Change] | None:
     """The exact key of ``after``, made from ``before`` by changing the entries (control,
     place, links) of the nodes ``changed`` at most, and taking the nodes ``removed`` out
     (a reaction: semantics.bigraphs.decomposition.react says so): a node with nothing
     changed at or below it has before's subtree, so only the changed nodes, the places
     above them and the regions holding those are walked again.  The key after's own
-    tables give (tests/test_exact_key.py); None where this does not apply (sites, closed
-    edges, another interface)."""
+    tables give (tests/test_exact_key.py), with the change made to each region's entries;
+    None where this does not apply (sites, closed edges, another interface)."""
     if after.edges or after._site_parent or before._site_parent:
         return None
     if (
@@ -216,8 +232,7 @@ def _derived(after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed
         places[i] = tuple(entries)
         delta.append((i, out, into))
     _set(after, "_subtrees", subtree)
-    _set(after, "_delta", tuple(delta))
-    return (*key[:3], tuple(places), *key[4:])
+    return (*key[:3], tuple(places), *key[4:]), tuple(delta)
 
 
 def _compute(b: Bigraph) -> Canonical:

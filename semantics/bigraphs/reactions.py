@@ -34,7 +34,7 @@ from collections.abc import Set as AbstractSet
 from typing import NamedTuple
 
 from semantics.bigraphs.bigraph import Bigraph, Region, _set
-from semantics.bigraphs.canonical import exact_key
+from semantics.bigraphs.canonical import Change, exact_key, key_and_change
 from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
 from semantics.bigraphs.rules import Rule
@@ -160,13 +160,13 @@ class _Later(Footprint):
 class Found:
     """What one bigraph's expansion found, which its results carry: each rule's
     occurrences, and for each occurrence whose reaction changed only what sits in
-    regions, the change its result's key made (canonical._derived's ``_delta``)."""
+    regions, the change its result's key made (canonical.key_and_change)."""
 
     __slots__ = ("occurrences", "deltas")
 
     def __init__(self) -> None:
         self.occurrences: dict[int, tuple[Rule, list[Occurrence]]] = {}
-        self.deltas: dict[int, tuple[tuple[int, list[tuple], list[tuple]], ...]] = {}  # by the occurrence's id
+        self.deltas: dict[int, Change] = {}  # by the occurrence's id
 
 
 Carried = tuple[Found, Occurrence, AbstractSet[str], AbstractSet[str]]
@@ -226,14 +226,12 @@ class _Expansion:
         if after is made and changed is not None:
             after._cache("_matched_from", (self.found, occurrence, changed[1], changed[2]))
             # its key now (the caller's first question), and with it the change it made
-            if exact_key(after) is not None and after._delta is not None:
-                if all(isinstance(p, Region) for p in occurrence.places):
-                    self.found.deltas[id(occurrence)] = after._delta
+            change = key_and_change(after)[1]
+            if change is not None and all(isinstance(p, Region) for p in occurrence.places):
+                self.found.deltas[id(occurrence)] = change
         return after, _Later(b, after, reaction)
 
-    def _keyed(
-        self, b: Bigraph, rule: Rule, occurrence: Occurrence, delta: tuple[tuple[int, list[tuple], list[tuple]], ...]
-    ) -> Bigraph | None:
+    def _keyed(self, b: Bigraph, rule: Rule, occurrence: Occurrence, delta: Change) -> Bigraph | None:
         """The result of reacting at ``occurrence`` in b, known by its key: b's with the
         change the same reaction made to b's parent's regions (the occurrence touches
         nothing that reaction changed, and sits in regions: its image's entries are the
