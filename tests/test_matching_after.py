@@ -205,6 +205,12 @@ def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
     copy = pickle.loads(pickle.dumps(child))
     assert child._matched_from is None and copy._matched_from is None
     assert [t.target for t in brs.transitions(copy)] == [t.target for t in brs.transitions(child)]
+    # a result known by its key alone is built as it is pickled, and drops what that gave it
+    child = brs.transitions(model.agent)[0].target
+    keyed = next(t.target for t in brs.transitions(child) if t.target._pending is not None)
+    copy = pickle.loads(pickle.dumps(keyed))
+    assert keyed._pending is None and keyed._matched_from is None and copy._matched_from is None
+    assert copy == keyed and str(copy) == str(keyed)
 
 
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)

@@ -356,8 +356,9 @@ class Bigraph:
         # something reads them.  A bigraph sent away is expanded there: what it carries
         # from its parent for its own matching (reactions) is dropped here too, or a
         # process that holds it without expanding it would hold every parent's occurrences
-        _set(self, "_matched_from", None)
-        return (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
+        state = (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
+        _set(self, "_matched_from", None)  # (after: a result known by its key is built just now, and carries)
+        return state
 
     def __setstate__(self, state: tuple[object, ...]) -> None:
         *kept, hashed, seed = state
