@@ -354,10 +354,11 @@ class Bigraph:
         # the components and the key, not the indexes: a worker process's states
         # (checker's --workers) arrive ready to compare, and are indexed only where
         # something reads them.  A bigraph sent away is expanded there: what it carries
-        # from its parent for its own matching (reactions) is dropped here too, or a
-        # process that holds it without expanding it would hold every parent's occurrences
+        # from its parent for its own matching (reactions) is dropped here too — after
+        # reading the components, which build a result known by its key and give it
+        # that — or a process that holds it unexpanded would hold every parent's occurrences
         state = (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
-        _set(self, "_matched_from", None)  # (after: a result known by its key is built just now, and carries)
+        _set(self, "_matched_from", None)
         return state
 
     def __setstate__(self, state: tuple[object, ...]) -> None:
@@ -388,7 +389,7 @@ class Bigraph:
 
     def _fill(self, built: Bigraph) -> None:
         """The components of a bigraph known by its key (:meth:`keyed`), from ``built``."""
-        for name in ("_control", "_parent", "_ports"):
+        for name in _BUILT:
             _set(self, name, getattr(built, name))
 
     def __getattr__(self, name: str) -> object:

@@ -218,21 +218,29 @@ def _derived(
     for v in reversed(order):
         inside = tuple(sorted([subtree[c] for c in below[v]])) if below[v] else ()
         subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
-    places = list(key[3])
-    delta = []  # what each region's entries lose and gain: the reaction's change, as the key sees it
+    # what each region's entries lose and gain: the reaction's change, as the key sees it
+    change = []
     for i in regions:
         region = Region(i)
-        entries = list(places[i])
         out = [subtrees[v] for gone in (walked, removed) for v in gone if old_parent.get(v) == region]
-        into = [subtree[v] for v in walked if parent[v] == region]
+        change.append((i, out, [subtree[v] for v in walked if parent[v] == region]))
+    _set(after, "_subtrees", subtree)
+    made = tuple(change)
+    return with_change(key, made), made
+
+
+def with_change(key: tuple, change: Change) -> tuple:
+    """An exact key with a reaction's change to its regions' entries made (each
+    region's entries stay sorted): the key of the reaction's result."""
+    places = list(key[3])
+    for i, out, into in change:
+        entries = list(places[i])
         for entry in out:
             entries.remove(entry)
         for entry in into:
             bisect.insort(entries, entry)
         places[i] = tuple(entries)
-        delta.append((i, out, into))
-    _set(after, "_subtrees", subtree)
-    return (*key[:3], tuple(places), *key[4:]), tuple(delta)
+    return (*key[:3], tuple(places), *key[4:])
 
 
 def _compute(b: Bigraph) -> Canonical:

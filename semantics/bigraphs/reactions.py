@@ -28,13 +28,12 @@ are found from them, matching only near what the reaction changed
 
 from __future__ import annotations
 
-import bisect
 import weakref
 from collections.abc import Set as AbstractSet
 from typing import NamedTuple
 
 from semantics.bigraphs.bigraph import Bigraph, Region, _set
-from semantics.bigraphs.canonical import Change, exact_key, key_and_change
+from semantics.bigraphs.canonical import Change, exact_key, key_and_change, with_change
 from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
 from semantics.bigraphs.rules import Rule
@@ -239,14 +238,6 @@ class _Expansion:
         key = exact_key(b)
         if key is None:
             return None
-        places = list(key[3])
-        for i, out, into in delta:
-            entries = list(places[i])
-            for entry in out:
-                entries.remove(entry)
-            for entry in into:
-                bisect.insort(entries, entry)
-            places[i] = tuple(entries)
         found = self.found
 
         def build(later: Bigraph) -> None:
@@ -259,7 +250,7 @@ class _Expansion:
             if changed is not None:
                 _set(later, "_matched_from", (found, occurrence, changed[1], changed[2]))
 
-        return Bigraph.keyed(b.signature, b.regions, b.outer, (*key[:3], tuple(places), *key[4:]), build)
+        return Bigraph.keyed(b.signature, b.regions, b.outer, with_change(key, delta), build)
 
 
 _LAST: list[_Expansion] = []
