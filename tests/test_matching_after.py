@@ -22,7 +22,7 @@ from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.canonical import _exact_key
 from semantics.bigraphs.decomposition import react
 from semantics.bigraphs.matching import Changes, occurrences, occurrences_after
-from semantics.bigraphs.reactions import reactions
+from semantics.bigraphs.reactions import forget_parent, reactions
 from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
@@ -193,9 +193,11 @@ def test_a_result_with_a_closed_edge_is_matched_whole():
 
 def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
     """What a result carries for its own matching (its parent's occurrences) is held
-    until it is expanded here; pickled — sent to a worker, which expands it — it is
-    dropped on both sides: a process that holds states it never expands (the explorer
-    beside its workers, a worker's table) would otherwise hold every parent's."""
+    until it is expanded here.  Pickled — sent to another process — the copy carries
+    nothing, and the original keeps it: the process that made it may expand it
+    (checker's workers expand what they made).  ``forget_parent`` drops it where it
+    will not be — a result known by its key alone is built first, or building it later
+    would give it back."""
     import pickle
 
     model = read_model((corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"), "dining.bgm", bigmc=True)
@@ -203,14 +205,16 @@ def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
     child = brs.transitions(model.agent)[0].target
     assert child._matched_from is not None
     copy = pickle.loads(pickle.dumps(child))
-    assert child._matched_from is None and copy._matched_from is None
+    assert child._matched_from is not None and copy._matched_from is None
     assert [t.target for t in brs.transitions(copy)] == [t.target for t in brs.transitions(child)]
-    # a result known by its key alone is built as it is pickled, and drops what that gave it
-    child = brs.transitions(model.agent)[0].target
+    forgotten, child = (t.target for t in brs.transitions(model.agent)[:2])
+    forget_parent(forgotten)
+    assert forgotten._matched_from is None and child._matched_from is not None
     keyed = next(t.target for t in brs.transitions(child) if t.target._pending is not None)
+    forget_parent(keyed)
+    assert keyed._pending is None and keyed._matched_from is None
     copy = pickle.loads(pickle.dumps(keyed))
-    assert keyed._pending is None and keyed._matched_from is None and copy._matched_from is None
-    assert copy == keyed and str(copy) == str(keyed)
+    assert copy._matched_from is None and copy == keyed and str(copy) == str(keyed)
 
 
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)

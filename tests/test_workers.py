@@ -136,18 +136,82 @@ def test_the_explorer_and_a_worker_process_share_the_states(monkeypatch):
     assert 0 < len(here) < one.states, (len(here), one.states)
 
 
-DINING_5 = "".join(f"%name P{i}; %name F{i};\n" for i in range(1, 6)) + (
-    """%passive F : 1; %passive P : 3; %passive Q : 1;
+def test_each_process_expands_the_states_it_made_with_what_they_carry(monkeypatch):
+    """A state expanded where it was made carries its parent's occurrences, and its own
+    are found from them (semantics.bigraphs.reactions); one sent to the other process
+    arrives without them.  So each process expands what it made where it can: of the
+    explorer's share, all but the few states it takes from the worker carry them — and
+    what a process gives away whole it forgets (it keeps nothing of its parent), so that
+    at the end no state of the space carries anything."""
+    monkeypatch.setattr(workers_module, "DEPTH", 16)
+    monkeypatch.setattr(workers_module, "HERE", 4)
+    carrying = []  # of each state the explorer expands, whether it carries its parent's occurrences
+    expand = Processes.expand
+    monkeypatch.setattr(
+        Processes, "expand", lambda self, c: expand(self, c) if carries(c, carrying) else expand(self, c)
+    )
+    sent = []
+    batch = workers_module.Expansions._batch
+    monkeypatch.setattr(
+        workers_module.Expansions,
+        "_batch",
+        lambda self, w, states, cs, keys: (
+            sent.extend(i for i in states if self.number.get(i, (0,))[0] != w) or batch(self, w, states, cs, keys)
+        ),
+    )
+    # alone: a result equal to a live bigraph (another exploration's) is that one, which carries nothing
+    two = explore(ReactiveSystem(read_model(dining(7), "dining7.bgm")), workers=2)
+    assert two.states == 3**7 - 1
+    # (given out in order, whoever made them, a half of the explorer's share arrives pickled)
+    assert sum(carrying) >= 0.8 * len(carrying) > 200, (sum(carrying), len(carrying))
+    assert sent  # the worker was given states the explorer made …
+    assert all(c._matched_from is None for c in two.configurations)  # … forgotten there, as the rest
+
+
+def carries(c, carrying: list) -> bool:
+    """Whether c carries its parent's occurrences — or will, once built (a result known
+    by its key is given them then) — noted in ``carrying``."""
+    carrying.append(c._pending is not None or c._matched_from is not None)
+    return carrying[-1]
+
+
+def test_a_worker_keeps_what_the_last_states_it_made_carry():
+    """A worker holds every configuration it made, but only the last CARRIED keep their
+    parent's occurrences: the rest may never be expanded there."""
+    model = read_model(DINING_5, "dining5.bgm")
+    ts = ReactiveSystem(model)
+    worker = workers_module.Worker(ts, lambda c: c)
+    kind, done = worker.expand([(model.agent,)])
+    assert kind == "done" and len(worker.held) == 1 + len(done[0][1]) > 3
+    carried: list[bool] = []
+    assert all(carries(c, carried) for c in worker.held[1:])
+    old = workers_module.CARRIED
+    workers_module.CARRIED = 2
+    try:
+        worker.expand([1])
+    finally:
+        workers_module.CARRIED = old
+    made = len(worker.held) - 1 - len(done[0][1])
+    assert made >= 2 and all(carries(c, carried) for c in worker.held[-2:])
+    assert not any(carries(c, carried) for c in worker.held[:-2])
+
+
+def dining(n: int) -> str:
+    """BigMC's dining philosophers (``dining.bgm`` has eight) for n: 3^n − 1 states."""
+    return "".join(f"%name P{i}; %name F{i};\n" for i in range(1, n + 1)) + (
+        """%passive F : 1; %passive P : 3; %passive Q : 1;
 %rule left P[lf,p,rf] || F[lf] -> P[lf,p,rf].F[lf] || Q[lf];
 %rule right P[lf,p,rf].F[lf] || F[rf] -> P[lf,p,rf].(F[lf] | F[rf]) || Q[rf];
 %rule dropl P[lf,p,rf].(F[lf] | F[rf]) || Q[lf] -> P[lf,p,rf].F[rf] || F[lf];
 %rule dropr P[lf,p,rf].F[rf] || Q[rf] -> P[lf,p,rf] || F[rf];
 """
-    + " | ".join(f"F[F{i}] | P[F{i},P{i},F{i % 5 + 1}]" for i in range(1, 6))
-    + ";\n"
-)
-"""BigMC's dining philosophers for five (``dining.bgm`` has eight): a space wide enough
-for both the explorer and a worker process to have a share."""
+        + " | ".join(f"F[F{i}] | P[F{i},P{i},F{i % n + 1}]" for i in range(1, n + 1))
+        + ";\n"
+    )
+
+
+DINING_5 = dining(5)
+"""A space wide enough for both the explorer and a worker process to have a share."""
 
 
 def test_an_error_in_a_worker_is_raised_by_the_explorer():

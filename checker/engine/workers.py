@@ -20,8 +20,12 @@ expand, not three sharing them.
 What makes it pay is what is *not* sent.  A worker process keeps every configuration it
 has produced, under a number of its own; a configuration it produced before comes back
 as that number alone, and a state is sent to it as a number when it holds it.  The
-explorer's own share is sent nowhere.  On Ray (``on_ray``) every worker is an actor and
-each state has an owner, the worker its configuration's hash names.
+explorer's own share is sent nowhere.  And each process expands the states it produced
+first, where it can (``Expansions._take``): such a state carries its parent's
+occurrences, and its own are found from them (semantics.bigraphs.reactions); one that
+arrives pickled is matched whole.  A process takes the other's states only when it has
+none of its own within reach.  On Ray (``on_ray``) every worker is an actor and each
+state has an owner, the worker its configuration's hash names.
 
     >>> from specs.language import load_spec
     >>> from semantics.bigactors.executions import BigActorSystem
@@ -45,16 +49,20 @@ import threading
 from collections import deque
 from collections.abc import Callable, Hashable, Sequence
 from multiprocessing.connection import Connection
+from multiprocessing.reduction import ForkingPickler
 from typing import Any, NamedTuple, Protocol
 
 from checker.engine.collector import FREEZE_EVERY
 from semantics import budget
+from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.reactions import forget_parent
 from semantics.transitions import Label, Model, Transition
 
-AHEAD = 256
-"""States given out ahead of the one being expanded, per worker."""
+AHEAD = 1024
+"""States given out ahead of the one being expanded, per worker: as far as a process
+may find states it holds."""
 
-DEPTH = 128
+DEPTH = 256
 """States a worker process has to expand at most, when the explorer's process is a
 worker too (Processes): it is sent more when it is down to half of them."""
 
@@ -64,6 +72,19 @@ such batches it sends the worker processes more."""
 
 WAIT = 0.05
 """How often (seconds) the explorer looks at its bounds while it waits for a result."""
+
+CARRIED = 50_000
+"""The configurations a worker produced last that keep what they carry from their
+parents' expansion, for their own: a state is expanded a breadth-first level or so after
+it is produced, if it is expanded there at all (forget)."""
+
+
+def forget(c: Any) -> None:
+    """Drop what a configuration's bigraph carries from its parent's expansion, where
+    this process will not expand it: held, it would keep the parent's occurrences."""
+    b = c if isinstance(c, Bigraph) else getattr(c, "bigraph", None)
+    if isinstance(b, Bigraph):
+        forget_parent(b)
 
 
 def cores() -> int:
@@ -107,6 +128,7 @@ class Worker:
     def __init__(self, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
         self.ts, self.config_key = ts, config_key
         self.held: list[Any] = []
+        self.carrying: deque[Any] = deque()  # the last CARRIED held, in the order produced
         self.number: dict[Hashable, int] = {}
         self.labels: dict[tuple[Label, str | None], int] = {}  # with what it shows: equal labels may show apart
 
@@ -116,6 +138,9 @@ class Worker:
             return n, False
         self.number[key] = n = len(self.held)
         self.held.append(c)
+        self.carrying.append(c)
+        while len(self.carrying) > CARRIED:
+            forget(self.carrying.popleft())
         return n, True
 
     def expand(self, batch: list) -> tuple[str, Any]:
@@ -159,14 +184,16 @@ def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable]) -
 
 
 def _forward(outbox: queue.SimpleQueue, conn: Connection) -> None:
-    """Send what the explorer puts in ``outbox`` to a worker, up to None (then stop it)."""
+    """Send what the explorer puts in ``outbox`` (batches, pickled) to a worker, up to
+    None (then stop it)."""
     while True:
         batch = outbox.get()
         try:
-            conn.send(batch)
+            if batch is None:
+                conn.send(None)
+                return
+            conn.send_bytes(batch)
         except OSError:  # the worker was stopped
-            return
-        if batch is None:
             return
 
 
@@ -250,7 +277,9 @@ class Processes:
         return [(t.label, t.target, self.config_key(t.target)) for t in self.ts.transitions(c)]
 
     def send(self, w: int, batch: list) -> None:
-        self.outboxes[w - 1].put(batch)
+        # pickled now, in the explorer's thread: what is sent is read as it is now, and
+        # a configuration sent whole is then forgotten (Expansions._batch)
+        self.outboxes[w - 1].put(ForkingPickler.dumps(batch))
 
     def ready(self, w: int) -> bool:
         return not self.inboxes[w - 1].empty()
@@ -296,14 +325,18 @@ class Expansions:
         self.transport = transport
         workers = transport.workers
         self.ahead = workers * AHEAD
-        self.sent = 0  # the states sent out so far are 0 … sent - 1
+        self.sent = 0  # on a transport without the explorer's process: the states sent out are 0 … sent - 1
+        self.decided = 0  # the states whose holder is known: 0 … decided - 1
+        # per worker, the states it holds (produced first), not given out yet, in order;
+        # the explorer's own (worker 0) are those it produced, or reached before the workers started
+        self.queues: list[deque[int]] = [deque() for _ in range(workers)]
+        self.number: dict[int, tuple[int, int]] = {}  # state → (worker, its number there), not sent yet
         # in flight, per worker: each state, its configuration and key
         self.batches: list[deque[list[tuple[int, Any, Hashable]]]] = [deque() for _ in range(workers)]
         self.owner: dict[int, int] = {}  # state → the worker expanding it
         self.ready: dict[int, Expansion] = {}
         self.known: list[list[tuple[Any, Hashable]]] = [[] for _ in range(workers)]  # worker, number → c, key
         self.labels: list[list[Label]] = [[] for _ in range(workers)]  # worker, number → label
-        self.numbers: dict[int, dict[int, int]] = {}  # state → worker → its number there
         self.backlog = [0] * workers  # states sent to each worker, not yet received back
 
     def __enter__(self) -> Expansions:
@@ -314,16 +347,26 @@ class Expansions:
 
     def of(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> Expansion:
         """``keys``: the explorer's, each a configuration's key and the monitors' states."""
-        self.sent = max(self.sent, s)  # states skipped (past --max-depth) are not sent
+        if self.decided < len(configurations):  # reached before the workers started: the explorer's
+            if self.transport.here is not None:
+                self.queues[0].extend(range(max(self.decided, s), len(configurations)))
+            self.decided = len(configurations)
+        for q in self.queues:  # states skipped (past --max-depth) are not given out
+            while q and q[0] < s:
+                self.number.pop(q.popleft(), None)
         if self.transport.here is not None:
-            self._top_up(s, configurations, keys)
             while s not in self.ready:
+                self._top_up(s, configurations, keys)
                 w = self.owner.get(s)
-                if w is None or (not self.transport.ready(w) and self._more(s, configurations, self.ahead // 2)):
-                    self._here(configurations)  # s is not given out, or its worker is busy
-                else:
-                    self._receive(w)
+                if s in self.ready:
+                    break
+                if w is None or not self.transport.ready(w):
+                    if self._here(s, configurations):  # s is not given out, or its worker is busy
+                        continue
+                assert w is not None  # (_here takes s where it is not given out)
+                self._receive(w)
         else:
+            self.sent = max(self.sent, s)
             if self.sent - s < self.ahead // 2:  # top up, in batches worth sending
                 self._send(s, configurations, keys)
             while s not in self.ready:
@@ -334,11 +377,16 @@ class Expansions:
             self.owner.pop(skipped, None)
         return self.ready.pop(s)
 
-    def _more(self, s: int, configurations: Sequence[Any], ahead: int) -> bool:
-        """Whether states are left to give out within ``ahead`` of s.  The explorer's
-        own process works ahead only half as far as the others are sent: it leaves them
-        states to be sent."""
-        return self.sent < min(len(configurations), s + ahead)
+    def _take(self, w: int, count: int, stop: int) -> list[int]:
+        """Up to ``count`` states below ``stop`` not given out, for worker w: first those
+        it holds — it expands them as they are, with what they carry from their parents —
+        then the others' (sent to it whole)."""
+        taken: list[int] = []
+        for v in (w, *(v for v in range(self.transport.workers) if v != w)):
+            q = self.queues[v]
+            while q and q[0] < stop and len(taken) < count:
+                taken.append(q.popleft())
+        return sorted(taken)
 
     def _top_up(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
         """Each worker process down to half its DEPTH is sent the next states, up to it, in
@@ -346,31 +394,26 @@ class Expansions:
         for w in range(1, self.transport.workers):
             while self.batches[w] and self.transport.ready(w):
                 self._receive(w)  # what has come, taken now: the backlog is what is left
-            while self.backlog[w] <= DEPTH - DEPTH // 2 and self._more(s, configurations, self.ahead):
-                # in halves: the one it expands, and the next, there when it is done
-                stop = min(len(configurations), s + self.ahead)
-                self._give(w, min(DEPTH // 2, stop - self.sent), configurations, keys)
+            # in halves: the one it expands, and the next, there when it is done
+            while self.backlog[w] <= DEPTH - DEPTH // 2 and (states := self._take(w, DEPTH // 2, s + self.ahead)):
+                for i in states:
+                    self.owner[i] = w
+                self._batch(w, states, configurations, keys)
 
-    def _here(self, configurations: Sequence[Any]) -> None:
-        """The next HERE states, expanded by the explorer's process now: nothing is sent,
-        numbered or held for them."""
-        stop = min(len(configurations), self.sent + HERE)
-        for i in range(self.sent, stop):
+    def _here(self, s: int, configurations: Sequence[Any]) -> bool:
+        """Up to HERE states expanded by the explorer's process now — s first if it is
+        not given out — and whether there were any: nothing is sent, numbered or held
+        for them."""
+        states = [q.popleft() for q in self.queues if q and q[0] == s]
+        states += self._take(0, HERE - len(states), s + self.ahead)
+        for i in states:
             budget.check()  # as the explorer does before each state it expands
             found = self.transport.here(configurations[i])  # type: ignore[misc]  # only called where it is one
             steps = [Step(label, target, k) for k, (label, target, _) in enumerate(found)]
             self.ready[i] = Expansion(steps, [key for *_, key in found], [None] * len(found))
             self.owner[i] = 0
-            self.numbers.pop(i, None)
-        self.sent = stop
-
-    def _give(self, w: int, count: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
-        """The next ``count`` states not given out, to worker w."""
-        states = list(range(self.sent, min(self.sent + count, len(configurations))))
-        for i in states:
-            self.owner[i] = w
-        self._batch(w, states, configurations, keys)
-        self.sent += len(states)
+            self.number.pop(i, None)
+        return bool(states)
 
     def _send(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
         stop = min(len(configurations), s + self.ahead)
@@ -385,9 +428,14 @@ class Expansions:
         self.sent = stop
 
     def _batch(self, w: int, states: list[int], configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
-        """The states to worker w: each as its number there if w holds it, else whole."""
-        numbers = [self.numbers.pop(i, {}).get(w) for i in states]  # sent: not needed again
-        self.transport.send(w, [(configurations[i],) if n is None else n for i, n in zip(states, numbers, strict=True)])
+        """The states to worker w: each as its number there if w holds it, else whole —
+        and then forgotten here (what it carries from its parent is for w to find again)."""
+        numbers = [self.number.pop(i, None) for i in states]  # sent: not needed again
+        sent = [(configurations[i],) if n is None or n[0] != w else n[1] for i, n in zip(states, numbers, strict=True)]
+        self.transport.send(w, sent)
+        for item in sent:
+            if isinstance(item, tuple):
+                forget(item[0])
         self.batches[w].append([(i, configurations[i], keys[i][0]) for i in states])
         self.backlog[w] += len(states)
 
@@ -415,12 +463,18 @@ class Expansions:
             self.ready[state] = Expansion(steps, keys, held)
 
     def holds(self, s: int, c: Any, where: tuple[int, int] | None) -> None:
-        """State s (not sent yet), whose configuration is c, may be the one a worker holds
-        as (worker, number).  It is, if the worker's is c itself: an equal configuration
-        may name its nodes apart, and be expanded in another order (the worker would
-        then explore another space, the same up to isomorphism, numbered otherwise)."""
-        if where is None:  # the explorer's process expanded it: it holds nothing for others
+        """State s, whose configuration is c, was reached by a step whose target is held
+        as ``where`` (worker, number), or was made by the explorer's process (None).  The
+        step that reaches it first decides: it is held where c was made — by worker w,
+        if w's configuration is c itself (an equal configuration may name its nodes
+        apart, and be expanded in another order: the worker would then explore another
+        space, the same up to isomorphism, numbered otherwise)."""
+        if s < self.decided:  # reached before
             return
-        w, n = where
-        if s >= self.sent and self.known[w][n][0] is c:
-            self.numbers.setdefault(s, {})[w] = n
+        self.decided = s + 1
+        holder = 0
+        if where is not None and self.known[where[0]][where[1]][0] is c:
+            holder = where[0]
+            self.number[s] = where
+        if self.transport.here is not None:
+            self.queues[holder].append(s)

@@ -353,13 +353,10 @@ class Bigraph:
     def __getstate__(self) -> tuple[object, ...]:
         # the components and the key, not the indexes: a worker process's states
         # (checker's --workers) arrive ready to compare, and are indexed only where
-        # something reads them.  A bigraph sent away is expanded there: what it carries
-        # from its parent for its own matching (reactions) is dropped here too — after
-        # reading the components, which build a result known by its key and give it
-        # that — or a process that holds it unexpanded would hold every parent's occurrences
-        state = (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
-        _set(self, "_matched_from", None)
-        return state
+        # something reads them.  What it carries from its parent for its own matching
+        # (reactions) stays here: the process that made it may expand it
+        # (reactions.forget_parent drops it where that process will not)
+        return (*(getattr(self, name) for name in _PICKLED), self.__hash__(), HASH_SEED)
 
     def __setstate__(self, state: tuple[object, ...]) -> None:
         *kept, hashed, seed = state

@@ -253,6 +253,15 @@ class _Expansion:
         return Bigraph.keyed(b.signature, b.regions, b.outer, with_change(key, delta), build)
 
 
+def forget_parent(b: Bigraph) -> None:
+    """Drop what b carries from the expansion of the bigraph it was made from, where b
+    will not be expanded in this process (sent to another): held, it would keep that
+    bigraph's occurrences alive.  A result known by its key is built first — building
+    gives it what it carries."""
+    b._control  # noqa: B018  # built, if it is known by its key alone
+    _set(b, "_matched_from", None)
+
+
 _LAST: list[_Expansion] = []
 """The bigraph being expanded (its rules are matched in turn), at most one."""
 
