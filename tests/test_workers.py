@@ -196,6 +196,45 @@ def test_a_worker_keeps_what_the_last_states_it_made_carry():
     assert not any(carries(c, carried) for c in worker.held[:-2])
 
 
+def test_a_worker_sends_a_result_known_by_its_key_as_that_key():
+    """``by_key``: a result a worker knows by its key alone is neither built to be sent
+    nor sent whole, but as its key; the explorer's own, remade from its copy of the
+    state expanded, is the same bigraph, spelled the same, with the same hash — built
+    only when read."""
+    model = read_model(DINING_5, "dining5.bgm")
+    ts = ReactiveSystem(model)
+    worker = workers_module.Worker(ts, lambda c: c, by_key=True)
+    worker.expand([(model.agent,)])
+    kind, done = worker.expand([1])  # a state that carries its parent's occurrences: results known by key
+    parent = worker.held[1]
+    known = [(k, step) for k, step in enumerate(done[0][1]) if isinstance(step[3], workers_module.Known)]
+    assert kind == "done" and known
+    for k, (_, _, n, sent, key) in known:
+        assert key is None and worker.held[n].unbuilt  # not built to be sent
+        mine = workers_module.remade(ts, parent, k, sent)
+        target = ts.transitions(parent)[k].target
+        assert mine.unbuilt and hash(mine) == hash(target) and mine == target
+        assert spelled(mine) == spelled(target) and not mine.unbuilt
+    # without by_key, each is sent whole (and built to be)
+    worker = workers_module.Worker(ts, lambda c: c)
+    worker.expand([(model.agent,)])
+    _, done = worker.expand([1])
+    assert not any(isinstance(step[3], workers_module.Known) for step in done[0][1])
+
+
+def test_where_each_state_is_read_as_it_is_reached_the_workers_send_it_built(monkeypatch):
+    """A property checked on each state reads it as it is reached: the explorer would
+    build every state remade from a key, taking its step again.  The workers send them
+    built there, and by their keys where nothing reads them."""
+    remade = []
+    made = workers_module.remade
+    monkeypatch.setattr(workers_module, "remade", lambda *a: remade.append(a) or made(*a))
+    model = read_model((corpus_root() / "bigmc" / "dining.bgm").read_text())
+    (space, _) = check_model(model, workers=2)
+    assert space.workers == 2 and not remade
+    assert explore(ReactiveSystem(model), workers=2).states == 3**5 - 1 and remade
+
+
 def dining(n: int) -> str:
     """BigMC's dining philosophers (``dining.bgm`` has eight) for n: 3^n − 1 states."""
     return "".join(f"%name P{i}; %name F{i};\n" for i in range(1, n + 1)) + (

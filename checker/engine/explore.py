@@ -240,7 +240,11 @@ def explore(
                 states_before = space.states
                 allowed = False  # whether the relation (the schedule) allows some step
                 if expansions is None and parallel and (wanted > 1 or ray) and space.states >= parallel_from:
-                    expansions = pool.enter_context(Expansions(_transport(ts, workers, wanted, config_key, ray)))
+                    # a state read as it is reached is built there: then the workers send it built
+                    by_key = not (state_checks or expansion_checks or symmetry)
+                    expansions = pool.enter_context(
+                        Expansions(_transport(ts, workers, wanted, config_key, ray, by_key))
+                    )
                     space.workers = expansions.transport.workers
                 ahead = None  # the transitions with their targets' keys, if computed ahead
                 if expansions is not None:
@@ -314,9 +318,9 @@ def explore(
     return space
 
 
-def _transport(ts: Model, workers: int | None, wanted: int, config_key, ray: str | None) -> Transport:
+def _transport(ts: Model, workers: int | None, wanted: int, config_key, ray: str | None, by_key: bool) -> Transport:
     if ray is None:
-        return Processes(ts, wanted, config_key)
+        return Processes(ts, wanted, config_key, by_key)
     from checker.engine.on_ray import RayActors
 
     return RayActors(ts, workers, config_key, ray)

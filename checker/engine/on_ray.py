@@ -72,6 +72,7 @@ class RayActors:
         self.ray = ray = _ray()
         cpus = connect(address)
         self.workers = workers or cpus
+        self.ts = ts
         model = ray.put(ts)
         actor = ray.remote(num_cpus=0)(Worker)  # an actor waits more than it computes: do not reserve a CPU
         self.actors = [actor.remote(model, config_key) for _ in range(self.workers)]

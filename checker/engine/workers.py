@@ -55,6 +55,7 @@ from typing import Any, NamedTuple, Protocol
 from checker.engine.collector import FREEZE_EVERY
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph
+from semantics.bigraphs.canonical import exact_key
 from semantics.bigraphs.reactions import forget_parent
 from semantics.transitions import Label, Model, Transition
 
@@ -118,15 +119,36 @@ class Expansion:
     """(worker, its number for the target); None where the explorer's process expanded it."""
 
 
+class Known(NamedTuple):
+    """A target a worker knows by its key alone (a bigraph: Bigraph.keyed), sent as
+    that key: the explorer makes its own from it (``remade``), built — from its own copy
+    of the state expanded — only if read there.  Most are found again, or expanded by
+    the worker that made them: none is built to be sent."""
+
+    key: tuple
+    hash: int
+
+
+def remade(ts: Model, parent: Bigraph, place: int, known: Known) -> Bigraph:
+    """The target of ``parent``'s step at ``place``, known by its key: built when read,
+    by taking the step again (a reaction keeps the interface: the parent's)."""
+
+    def build(later: Bigraph) -> None:
+        later._fill(ts.transitions(parent)[place].target)
+
+    return Bigraph.keyed(parent.signature, parent.regions, parent.outer, known.key, build, known.hash)
+
+
 class Worker:
     """What a worker holds and does: it expands the states asked for — each a number of
     its own, or a configuration sent whole, as ``(c,)`` — and keeps every configuration
     it meets under a number.  Configurations and labels are numbered, each sent once:
     each step is (label number, the label the first time, target number, the target
-    and its key the first time)."""
+    and its key the first time — or, ``by_key``, a bigraph known by its key alone as
+    that key: Known)."""
 
-    def __init__(self, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
-        self.ts, self.config_key = ts, config_key
+    def __init__(self, ts: Model, config_key: Callable[[Any], Hashable], by_key: bool = False) -> None:
+        self.ts, self.config_key, self.by_key = ts, config_key, by_key
         self.held: list[Any] = []
         self.carrying: deque[Any] = deque()  # the last CARRIED held, in the order produced
         self.number: dict[Hashable, int] = {}
@@ -161,20 +183,25 @@ class Worker:
                     if label is None:
                         label = self.labels[(t.label, t.label.shown)] = len(self.labels)
                         first = t.label
-                    expansion.append((label, first, n, t.target if new else None, key if new else None))
+                    sent: tuple[Any, Any] = (None, None)  # the explorer has it
+                    if new and self.by_key and key is t.target and isinstance(key, Bigraph) and key.unbuilt:
+                        sent = (Known(exact_key(key) or (), hash(key)), None)
+                    elif new:
+                        sent = (t.target, key)
+                    expansion.append((label, first, n, *sent))
                 done.append((entered, expansion))
             return ("done", done)
         except Exception as e:  # the explorer raises it, as it would have raised it itself
             return ("error", e)
 
 
-def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable]) -> None:
+def _serve(conn: Connection, ts: Model, config_key: Callable[[Any], Hashable], by_key: bool) -> None:
     """A worker process: batches from the explorer, until asked for nothing."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the explorer's: it stops the workers
     # forked, a worker has the command's handler, which only asks a computation to stop:
     # one blocked sending its results would outlive the explorer's terminate()
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    worker = Worker(ts, config_key)
+    worker = Worker(ts, config_key, by_key)
     frozen = 0  # configurations held when last frozen
     while (batch := conn.recv()) is not None:
         conn.send(worker.expand(batch))
@@ -215,6 +242,7 @@ class Transport(Protocol):
     """How batches reach the workers and their expansions come back, in the order sent."""
 
     workers: int
+    ts: Model
     here: Callable[[Any], list[tuple[Label, Any, Hashable]]] | None
     """Where worker 0 is the explorer's own process: its expansion of a configuration
     (the steps' labels, targets and their keys), done when the explorer needs it or has
@@ -237,9 +265,12 @@ class Processes:
     """The explorer's own process as worker 0, and worker processes forked from it, a
     pipe each, as the others: on two cores two processes expand, not three sharing them."""
 
-    def __init__(self, ts: Model, workers: int, config_key: Callable[[Any], Hashable]) -> None:
+    def __init__(self, ts: Model, workers: int, config_key: Callable[[Any], Hashable], by_key: bool = False) -> None:
+        """``by_key``: the workers send a bigraph known by its key alone as its key
+        (Known) — where nothing reads each state as it is reached (a property, a
+        symmetry), which would build it here."""
         # forked, the workers start with the model as the explorer has it (nothing is sent)
-        # and with its hash seed
+        # and with its hash seed (the hash a Known carries is this process's)
         context = multiprocessing.get_context("fork")
         self.workers = workers
         self.ts, self.config_key = ts, config_key
@@ -252,7 +283,7 @@ class Processes:
         self.receivers: list[threading.Thread] = []
         for _ in range(workers - 1):
             mine, theirs = context.Pipe()
-            process = context.Process(target=_serve, args=(theirs, ts, config_key), daemon=True)
+            process = context.Process(target=_serve, args=(theirs, ts, config_key, by_key), daemon=True)
             process.start()
             theirs.close()
             self.conns.append(mine)
@@ -454,6 +485,8 @@ class Expansions:
             for k, (label, first, n, c, key) in enumerate(expansion):
                 if first is not None:
                     labels.append(first)
+                if isinstance(c, Known):  # (a bigraph, as its key is)
+                    c = key = remade(self.transport.ts, c0, k, c)
                 if c is not None:
                     known.append((c, key))
                 c, key = known[n]

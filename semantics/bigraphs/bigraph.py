@@ -368,11 +368,18 @@ class Bigraph:
 
     @classmethod
     def keyed(
-        cls, signature: Signature, regions: int, outer: frozenset[str], key: tuple, build: Callable[[Bigraph], None]
+        cls,
+        signature: Signature,
+        regions: int,
+        outer: frozenset[str],
+        key: tuple,
+        build: Callable[[Bigraph], None],
+        hashed: int | None = None,
     ) -> Bigraph:
         """A ground bigraph without closed edges known by its exact key alone, whose
         components ``build`` gives it (through :meth:`_fill`) when first read: most of
-        an exploration's results are found again, and are only compared."""
+        an exploration's results are found again, and are only compared.  ``hashed``:
+        its hash, if known (this process's)."""
         b = cls.__new__(cls)
         for name, value in (("signature", signature), ("_site_parent", ()), ("_inner", {}), ("outer", outer)):
             _set(b, name, value)
@@ -381,13 +388,24 @@ class Bigraph:
         for cache in _CACHES:
             _set(b, cache, None)
         _set(b, "_key", key)
+        _set(b, "_hash", hashed)
         _set(b, "_pending", build)
         return b
 
+    @property
+    def unbuilt(self) -> bool:
+        """Whether the bigraph is known by its key alone (:meth:`keyed`), its components
+        not built yet."""
+        return self._pending is not None
+
     def _fill(self, built: Bigraph) -> None:
-        """The components of a bigraph known by its key (:meth:`keyed`), from ``built``."""
+        """The components of a bigraph known by its key (:meth:`keyed`), from ``built``
+        — the same bigraph, spelled the same — with what its key was made from (the
+        subtrees, for its own results' keys) and its first fresh id."""
         for name in _BUILT:
             _set(self, name, getattr(built, name))
+        _set(self, "_subtrees", built._subtrees)
+        _set(self, "_fresh", built._fresh)
 
     def __getattr__(self, name: str) -> object:
         # only for a slot never set: the components of a bigraph known by its key alone,

@@ -245,8 +245,6 @@ class _Expansion:
             changed = made._made_from
             exact_key(made)  # made from b's, as every result's: its subtrees, for its own results'
             later._fill(made)
-            _set(later, "_subtrees", made._subtrees)
-            _set(later, "_fresh", made._fresh)
             if changed is not None:
                 _set(later, "_matched_from", (found, occurrence, changed[1], changed[2]))
 
