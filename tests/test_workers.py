@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from paths import corpus_root
 from strategies import bigactor_specs
 
@@ -166,6 +167,60 @@ def test_each_process_expands_the_states_it_made_with_what_they_carry(monkeypatc
     assert sum(carrying) >= 0.8 * len(carrying) > 200, (sum(carrying), len(carrying))
     assert sent  # the worker was given states the explorer made …
     assert all(c._matched_from is None for c in two.configurations)  # … forgotten there, as the rest
+
+
+class Idle:
+    """A transport that is never used: the order in which states are given out (_take)."""
+
+    workers = 2
+    ts = None
+
+    def here(self, c):
+        raise AssertionError("not expanded")
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.lists(st.tuples(st.sampled_from(["reach", "take"]), st.integers(0, 1), st.integers(1, 6), st.integers(0, 12)))
+)
+def test_a_worker_process_is_given_states_in_increasing_order_its_own_first(operations):
+    """A worker stands for a configuration it made before by that one: right only if it
+    expands states in the explorer's order, as one process would (else, found on CI, an
+    equal state spelled otherwise).  So each worker process is given states in
+    increasing order, each once; its own first, the others' only where it has none
+    left below the bound."""
+    expansions = workers_module.Expansions(Idle())  # type: ignore[arg-type]
+    reached, given = 0, {0: [], 1: []}
+    for op, w, count, ahead in operations:
+        if op == "reach":  # a new state, numbered above every other, held by w
+            expansions.queues[w].append(reached)
+            reached += 1
+            continue
+        own = [i for i in expansions.queues[w] if i < reached - ahead]
+        taken = expansions._take(w, count, reached - ahead)
+        assert taken == sorted(taken) and len(taken) <= count and all(i < reached - ahead for i in taken)
+        assert taken == own[:count] if len(own) >= count else set(own) <= set(taken)  # its own first
+        given[w].extend(taken)
+    assert given[1] == sorted(set(given[1]))  # increasing, each once
+    assert not set(given[0]) & set(given[1])
+
+
+def test_the_explorer_and_a_slow_worker_explore_one_process_s_space(monkeypatch):
+    """Whatever the speeds — the explorer taking the worker's states, the worker the
+    explorer's — the space is one process's, spelled the same (the test above's order
+    kept: without it, most of these runs differed)."""
+    import random
+
+    monkeypatch.setattr(workers_module, "DEPTH", 4)
+    monkeypatch.setattr(workers_module, "HERE", 2)
+    expand, here = workers_module.Worker.expand, Processes.expand
+    monkeypatch.setattr(
+        workers_module.Worker, "expand", lambda self, b: time.sleep(random.random() / 100) or expand(self, b)
+    )
+    monkeypatch.setattr(Processes, "expand", lambda self, c: time.sleep(random.random() / 500) or here(self, c))
+    for seed in range(4):
+        random.seed(seed)
+        same_space(ReactiveSystem(read_model(dining(6), "dining6.bgm")))
 
 
 def carries(c, carrying: list) -> bool:

@@ -362,6 +362,7 @@ class Expansions:
         # the explorer's own (worker 0) are those it produced, or reached before the workers started
         self.queues: list[deque[int]] = [deque() for _ in range(workers)]
         self.number: dict[int, tuple[int, int]] = {}  # state → (worker, its number there), not sent yet
+        self.given = [-1] * workers  # the last state given to each worker process (_take)
         # in flight, per worker: each state, its configuration and key
         self.batches: list[deque[list[tuple[int, Any, Hashable]]]] = [deque() for _ in range(workers)]
         self.owner: dict[int, int] = {}  # state → the worker expanding it
@@ -411,13 +412,24 @@ class Expansions:
     def _take(self, w: int, count: int, stop: int) -> list[int]:
         """Up to ``count`` states below ``stop`` not given out, for worker w: first those
         it holds — it expands them as they are, with what they carry from their parents —
-        then the others' (sent to it whole)."""
+        then the others' (sent to it whole).
+
+        A worker process is given states in increasing order only.  It stands for a
+        configuration it made before by that one (Worker._hold), which is the one the
+        explorer keeps only if the worker made it from the state the explorer reaches it
+        from first — the lowest — as one process would.  Its own are above all it was
+        given: it is given the others' only once it has none below ``stop``, and every
+        state reached later is numbered above them."""
+        floor = self.given[w] if w else -1  # (the explorer's own process holds nothing for others)
         taken: list[int] = []
         for v in (w, *(v for v in range(self.transport.workers) if v != w)):
             q = self.queues[v]
-            while q and q[0] < stop and len(taken) < count:
+            while q and floor < q[0] < stop and len(taken) < count:
                 taken.append(q.popleft())
-        return sorted(taken)
+        taken.sort()
+        if taken and w:
+            self.given[w] = taken[-1]
+        return taken
 
     def _top_up(self, s: int, configurations: Sequence[Any], keys: Sequence[tuple]) -> None:
         """Each worker process down to half its DEPTH is sent the next states, up to it, in
