@@ -303,8 +303,8 @@ class Bigraph:
         for cache in _CACHES:
             _set(self, cache, None)
 
-    def _index(self) -> None:
-        """The indexes, from the five components: points, children, nodes by control."""
+    def _index_points(self) -> None:
+        """Each link's points (ports and inner names), from the ports and inner names."""
         points: dict[str, list[Point]] = {}
         for v, links in self._ports.items():
             if not links:
@@ -318,15 +318,16 @@ class Bigraph:
                 points.setdefault(link, []).append(port)
         for x, link in self._inner.items():
             points.setdefault(link, []).append(InnerName(x))
+        _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
+
+    def _index_children(self) -> None:
+        """Each place's children, from the parent map."""
         node_children: dict[Parent, list[str]] = {}
         for v, p in self._parent.items():
             node_children.setdefault(p, []).append(v)
         site_children: dict[Parent, list[Site]] = {}
         for j, p in enumerate(self._site_parent):
             site_children.setdefault(p, []).append(Site(j))
-        by_control: dict[str, list[str]] = {}
-        for v, c in self._control.items():
-            by_control.setdefault(c, []).append(v)
         # Children in a fixed order (node ids sorted, then sites), so that everything that
         # walks a bigraph — matching, printing — does so the same way every time.
         node_table = {p: tuple(sorted(vs)) for p, vs in node_children.items()}
@@ -341,7 +342,12 @@ class Bigraph:
             if site_children
             else node_table,  # without sites, a place's children are its nodes (a table never changes)
         )
-        _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
+
+    def _index_controls(self) -> None:
+        """The nodes of each control, from the control map."""
+        by_control: dict[str, list[str]] = {}
+        for v, c in self._control.items():
+            by_control.setdefault(c, []).append(v)
         _set(self, "_by_control", {c: tuple(sorted(vs)) for c, vs in by_control.items()})
 
     def __setattr__(self, name: str, value: object) -> None:
@@ -417,9 +423,10 @@ class Bigraph:
             _set(self, "_pending", None)
             build(self)
             return getattr(self, name)
-        if name not in _INDEXES:
+        build = _INDEXED.get(name)
+        if build is None:
             raise AttributeError(name)
-        self._index()
+        build(self)
         return getattr(self, name)
 
     def _cache(self, name: str, value: _T) -> _T:
@@ -614,6 +621,13 @@ class Bigraph:
 
 _NODE_CHILDREN = Bigraph.__dict__["_node_children"]
 _PICKLED = tuple(name for name in Bigraph.__slots__ if name not in (*_INDEXES, *_TRANSIENT))
+_INDEXED = {
+    "_points": Bigraph._index_points,
+    "_children": Bigraph._index_children,
+    "_node_children": Bigraph._index_children,
+    "_by_control": Bigraph._index_controls,
+}
+"""Which builds each index, when first read."""
 """What a pickled bigraph keeps: its components, its key and canonical form (their
 digests are the same in every process), and its hash with the seed it was made under."""
 
