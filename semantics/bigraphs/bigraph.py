@@ -621,15 +621,17 @@ class Bigraph:
 
 _NODE_CHILDREN = Bigraph.__dict__["_node_children"]
 _PICKLED = tuple(name for name in Bigraph.__slots__ if name not in (*_INDEXES, *_TRANSIENT))
+"""What a pickled bigraph keeps: its components, its key and canonical form (their
+digests are the same in every process), and its hash with the seed it was made under."""
 _INDEXED = {
     "_points": Bigraph._index_points,
     "_children": Bigraph._index_children,
     "_node_children": Bigraph._index_children,
     "_by_control": Bigraph._index_controls,
 }
-"""Which builds each index, when first read."""
-"""What a pickled bigraph keeps: its components, its key and canonical form (their
-digests are the same in every process), and its hash with the seed it was made under."""
+"""What builds each of the indexes (_INDEXES), when it is first read: each on its own,
+for a bigraph that reads some only (a reactive system's states never read
+``_by_control``)."""
 
 
 def _validate(
