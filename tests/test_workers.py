@@ -230,7 +230,7 @@ def carries(c, carrying: list) -> bool:
     return carrying[-1]
 
 
-def test_a_worker_keeps_what_the_last_states_it_made_carry():
+def test_a_worker_keeps_what_the_last_states_it_made_carry(monkeypatch):
     """A worker holds every configuration it made, but only the last CARRIED keep their
     parent's occurrences: the rest may never be expanded there."""
     model = read_model(DINING_5, "dining5.bgm")
@@ -240,12 +240,8 @@ def test_a_worker_keeps_what_the_last_states_it_made_carry():
     assert kind == "done" and len(worker.held) == 1 + len(done[0][1]) > 3
     carried: list[bool] = []
     assert all(carries(c, carried) for c in worker.held[1:])
-    old = workers_module.CARRIED
-    workers_module.CARRIED = 2
-    try:
-        worker.expand([1])
-    finally:
-        workers_module.CARRIED = old
+    monkeypatch.setattr(workers_module, "CARRIED", 2)
+    worker.expand([1])
     made = len(worker.held) - 1 - len(done[0][1])
     assert made >= 2 and all(carries(c, carried) for c in worker.held[-2:])
     assert not any(carries(c, carried) for c in worker.held[:-2])
