@@ -224,9 +224,11 @@ def test_the_explorer_and_a_slow_worker_explore_one_process_s_space(monkeypatch)
 
 
 def carries(c, carrying: list) -> bool:
-    """Whether c carries its parent's occurrences — or will, once built (a result known
-    by its key is given them then) — noted in ``carrying``."""
-    carrying.append(c._pending is not None or c._matched_from is not None)
+    """Whether c carries its parent's occurrences, noted in ``carrying``: built first
+    where it is known by its key alone (a result is given them as it is built — the
+    explorer's copy too, made by taking the step again: workers.remade)."""
+    c._control  # noqa: B018
+    carrying.append(c._matched_from is not None)
     return carrying[-1]
 
 
@@ -251,7 +253,9 @@ def test_a_worker_sends_a_result_known_by_its_key_as_that_key():
     """``by_key``: a result a worker knows by its key alone is neither built to be sent
     nor sent whole, but as its key; the explorer's own, remade from its copy of the
     state expanded, is the same bigraph, spelled the same, with the same hash — built
-    only when read."""
+    only when read, and then carrying its parent's occurrences, as where it was made:
+    the explorer that takes it from the worker matches it from them, to the same
+    steps."""
     model = read_model(DINING_5, "dining5.bgm")
     ts = ReactiveSystem(model)
     worker = workers_module.Worker(ts, lambda c: c, by_key=True)
@@ -266,6 +270,14 @@ def test_a_worker_sends_a_result_known_by_its_key_as_that_key():
         target = ts.transitions(parent)[k].target
         assert mine.unbuilt and hash(mine) == hash(target) and mine == target
         assert spelled(mine) == spelled(target) and not mine.unbuilt
+        assert mine._matched_from is not None  # built by taking the step again, it carries its parent's
+        whole = Bigraph.trusted(  # the same, carrying nothing: matched whole
+            mine.signature, *spelled(mine), mine._site_parent, mine.regions, mine.outer, mine.edges, mine._inner
+        )
+        assert [(t.label, spelled(t.target)) for t in ts.transitions(mine)] == [
+            (t.label, spelled(t.target)) for t in ts.transitions(whole)
+        ]
+        assert mine._matched_from is None  # read once, as every state's
     # without by_key, each is sent whole (and built to be)
     worker = workers_module.Worker(ts, lambda c: c)
     worker.expand([(model.agent,)])

@@ -407,11 +407,14 @@ class Bigraph:
     def _fill(self, built: Bigraph) -> None:
         """The components of a bigraph known by its key (:meth:`keyed`), from ``built``
         — the same bigraph, spelled the same — with what its key was made from (the
-        subtrees, for its own results' keys) and its first fresh id."""
+        subtrees, for its own results' keys), its first fresh id, and what it carries
+        from its parent's expansion (a step taken again to build it: its own
+        occurrences are then found from its parent's, as where it was made)."""
         for name in _BUILT:
             _set(self, name, getattr(built, name))
         _set(self, "_subtrees", built._subtrees)
         _set(self, "_fresh", built._fresh)
+        _set(self, "_matched_from", built._matched_from)
 
     def __getattr__(self, name: str) -> object:
         # only for a slot never set: the components of a bigraph known by its key alone,
