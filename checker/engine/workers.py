@@ -383,9 +383,6 @@ class Expansions:
             if self.transport.here is not None:
                 self.queues[0].extend(range(max(self.decided, s), len(configurations)))
             self.decided = len(configurations)
-        for q in self.queues:  # states skipped (past --max-depth) are not given out
-            while q and q[0] < s:
-                self.number.pop(q.popleft(), None)
         if self.transport.here is not None:
             while s not in self.ready:
                 self._top_up(s, configurations, keys)
@@ -403,10 +400,9 @@ class Expansions:
                 self._send(s, configurations, keys)
             while s not in self.ready:
                 self._receive(self.owner[s])
+        # states are asked for in increasing order, none skipped but the last ones (past
+        # --max-depth, breadth-first): nothing below s is left here, given out or not
         del self.owner[s]
-        for skipped in [i for i in self.ready if i < s]:  # past --max-depth: never asked for
-            del self.ready[skipped]
-            self.owner.pop(skipped, None)
         return self.ready.pop(s)
 
     def _take(self, w: int, count: int, stop: int) -> list[int]:
