@@ -7,6 +7,7 @@ models."""
 
 from __future__ import annotations
 
+import copy
 import itertools
 from pathlib import Path
 
@@ -266,3 +267,25 @@ def test_a_result_is_known_by_its_key_only_where_the_parents_change_holds(model:
     brs = ReactiveSystem(m)
     first = brs.transitions(m.agent)[0].target
     assert sorted(str(t.target) for t in brs.transitions(first)) == expected
+
+
+def test_a_result_takes_the_change_made_at_its_own_occurrence_not_at_one_of_the_same_id():
+    """A bigraph's results carry the changes its reactions made to its key, each by its
+    occurrence's id.  Expanded twice in a row — the explorer beside a worker does so to
+    build two of its results again (checker.engine.workers.remade) — its occurrences
+    are found again as new objects, the first ones are let go, and an id of theirs may
+    be a new occurrence's: found under CI's load, a result of a result was then known
+    by another's key.  So each change is kept with its occurrence and taken only for
+    that very one.  Here every id names another occurrence, equal to its own: no change
+    is taken, every result is built — and they are the same results."""
+    path = corpus_root() / "bigmc" / "dining.bgm"
+    brs = ReactiveSystem(read_model(path.read_text(encoding="utf-8"), str(path), bigmc=True))
+    for b in [t.target for t in brs.transitions(brs.initial())]:  # each carrying its parent's occurrences
+        found = b._matched_from[0]
+        # (its own twin: equal, but another object under the same id)
+        found.deltas = {i: (copy.copy(o), change) for i, (o, change) in found.deltas.items()}
+        steps = brs.transitions(b)
+        assert steps and not any(t.target._pending is not None for t in steps)  # none known by its key
+        again = brs.transitions(b)  # carrying nothing now: matched whole
+        assert [(t.label, t.target) for t in steps] == [(t.label, t.target) for t in again]
+        assert all(_exact_key(t.target) == t.target._key for t in steps)

@@ -165,7 +165,10 @@ class Found:
 
     def __init__(self) -> None:
         self.occurrences: dict[int, tuple[Rule, list[Occurrence]]] = {}
-        self.deltas: dict[int, Change] = {}  # by the occurrence's id
+        # by the occurrence's id, with the occurrence: a bigraph expanded twice in a row
+        # (two of its results remade, checker.engine.workers) finds its occurrences
+        # again as new objects, and an id of the first time's may be one of theirs
+        self.deltas: dict[int, tuple[Occurrence, Change]] = {}
 
 
 Carried = tuple[Found, Occurrence, AbstractSet[str], AbstractSet[str]]
@@ -210,11 +213,12 @@ class _Expansion:
         """The bigraph a reaction gives, or the RuleError that refuses it, and its
         footprint (made when read: a reactive system's exploration never reads it)."""
         occurrence = reaction.occurrence
-        delta = self.before.deltas.get(id(occurrence)) if self.before is not None else None
+        known = self.before.deltas.get(id(occurrence)) if self.before is not None else None
+        delta = known[1] if known is not None and known[0] is occurrence else None
         if delta is not None and not rule.created:  # (an identity it creates may be b's already)
             later = self._keyed(b, rule, occurrence, delta)
             if later is not None:
-                self.found.deltas[id(occurrence)] = delta
+                self.found.deltas[id(occurrence)] = (occurrence, delta)
                 return later, _Later(b, later, reaction)
         try:
             made = react(b, rule, occurrence)
@@ -227,7 +231,7 @@ class _Expansion:
             # its key now (the caller's first question), and with it the change it made
             change = key_and_change(after)[1]
             if change is not None and all(isinstance(p, Region) for p in occurrence.places):
-                self.found.deltas[id(occurrence)] = change
+                self.found.deltas[id(occurrence)] = (occurrence, change)
         return after, _Later(b, after, reaction)
 
     def _keyed(self, b: Bigraph, rule: Rule, occurrence: Occurrence, delta: Change) -> Bigraph | None:

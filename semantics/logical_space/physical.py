@@ -167,11 +167,7 @@ class PhysicalModel:
         them (parent_P would not be a tree)."""
         regions, tree = self._regions
         return sorted(
-            {
-                tuple(sorted((a.name, regions[k].name)))
-                for a in regions
-                for k in tree.query(a.geometry, predicate="overlaps")
-            }
+            {_pair(a.name, regions[k].name) for a in regions for k in tree.query(a.geometry, predicate="overlaps")}
         )
 
     def parent_pairs(self) -> frozenset[tuple[str, str]]:
@@ -200,6 +196,11 @@ class PhysicalModel:
     def with_connection(self, connection: Connection) -> PhysicalModel:
         others = [c for c in self.connections if c.name != connection.name]
         return PhysicalModel.make(self.locations, [*others, connection])
+
+
+def _pair(x: str, y: str) -> tuple[str, str]:
+    """Two names as an unordered pair: in order."""
+    return (x, y) if x <= y else (y, x)
 
 
 @dataclass(frozen=True)
