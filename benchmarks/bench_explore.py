@@ -14,8 +14,10 @@ modules encode exactly these systems (for the grabbers: program counters, hosts,
 list, token places), so the counts check each other.  Then the grabbers once more with
 the reductions ``explore`` applies by default (η as a multiset, partial order): their
 states and time beside the whole space's and Maude's full ``search`` — the same stuck
-configurations, so the same verdict.  Each time is the median of three runs where the
-space has fewer than 25 000 states (one run above: minutes each).
+configurations, so the same verdict.  A system's runs — ours and each peer's — are
+made in turn, in rounds, so that they meet the same drift of the machine; each time is
+the median of three rounds where the space has fewer than 25 000 states (one round
+above: minutes each).
 
     pip install maude       # the peer (optional: without it only ours is timed)
     BIGMC=/path/to/bigmc python benchmarks/bench_explore.py [grabbers,dining]
@@ -30,6 +32,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -111,25 +114,45 @@ measure what they keep; larger ones are measured by the growth of the peak resid
 
 
 REPEATS = 3
-"""Runs of each measurement under ``REPEAT_UP_TO`` states, ours and Maude's, the median
-kept: the clock here varies by ±10 % between runs, Maude's by up to 2×."""
+"""Rounds of the measurements of one system where its space has fewer than
+``REPEAT_UP_TO`` states, the median of each kept: the clock here varies by ±10 % between
+runs, Maude's by up to 2×, and this machine (a shared virtual one) drifts by more
+over minutes."""
 REPEAT_UP_TO = 25_000
 
 
-def median_run(runs: list[dict]) -> dict:
-    return sorted(runs, key=lambda r: r["seconds"])[len(runs) // 2]
+def interleaved(measures: dict[str, Callable[[], dict | None]]) -> dict[str, dict | None]:
+    """Each of one system's measurements once per round — ours, each peer's, in turn —
+    and the median (by time) of each over the rounds: a peer and ours meet the same
+    drift of the machine, within the same minute.  REPEATS rounds where the first
+    measurement's space is small enough, one above (minutes each)."""
+    runs: dict[str, list[dict]] = {name: [] for name in measures}
+    rounds = 1
+    while True:
+        for name, measure in measures.items():
+            found = measure()
+            if found is not None:
+                runs[name].append(found)
+        first = next(iter(runs.values()))
+        if rounds == REPEATS or not first or first[0]["states"] >= REPEAT_UP_TO:
+            break
+        rounds += 1
+    return {
+        name: sorted(done, key=lambda r: r["seconds"])[len(done) // 2] if done else None for name, done in runs.items()
+    }
 
 
-def ours(kind: str, text: str, reduced: bool = False) -> dict:
-    """Our exploration in a fresh process (each run): the whole space, or (``reduced``)
-    with η as a multiset and the partial-order reduction, as ``explore`` runs by
-    default; the median of REPEATS runs where the space is small enough."""
+def ours(kind: str, text: str, reduced: bool = False) -> Callable[[], dict]:
+    """One run of our exploration, each in a fresh process: the whole space, or
+    (``reduced``) with η as a multiset and the partial-order reduction, as ``explore``
+    runs by default."""
     code = OURS.format(root=str(ROOT), kind=kind, text=text, traced_up_to=TRACED_UP_TO, reduced=reduced)
-    runs = []
-    while not runs or (len(runs) < REPEATS and runs[0]["states"] < REPEAT_UP_TO):
+
+    def run() -> dict:
         done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-        runs.append(json.loads(done.stdout))
-    return median_run(runs)
+        return json.loads(done.stdout)
+
+    return run
 
 
 MAUDE_DINING = """
@@ -194,34 +217,36 @@ print(json.dumps({{"states": states, "seconds": time.perf_counter() - start}}))
 """
 
 
-def maude_count(module: str, name: str, initial: str, extra: str = "") -> dict | None:
-    """Maude's ``search`` of the whole space, each run in a fresh process as ours are:
-    a search run again in the same process is up to 2× faster than the first."""
-    try:
-        import maude  # noqa: F401
-    except ImportError:
-        return None
+def maude_count(module: str, name: str, initial: str, extra: str = "") -> Callable[[], dict | None]:
+    """One run of Maude's ``search`` of the whole space, each in a fresh process as ours
+    are (a search run again in the same process is up to 2× faster than the first);
+    None without the ``maude`` package."""
     code = MAUDE.format(module=module.replace("endm", extra + "\nendm"), name=name, initial=initial)
-    runs: list[dict] = []
-    while not runs or (len(runs) < REPEATS and runs[0]["states"] < REPEAT_UP_TO):
+
+    def run() -> dict | None:
+        try:
+            import maude  # noqa: F401
+        except ImportError:
+            return None
         done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-        runs.append(json.loads(done.stdout))
-    return median_run(runs)
+        return json.loads(done.stdout)
+
+    return run
 
 
-def bigmc_run(model: str) -> dict | None:
-    """BigMC on ``model`` (with ``%check;``: without it BigMC checks nothing), the whole
-    space (no step bound, no progress reports), in its own process: the median by CPU
-    time (user + system) of REPEATS runs, its peak resident set, the states it reports,
-    and whether it stopped at a violation.  None without a BigMC binary."""
-    binary = os.environ.get("BIGMC") or shutil.which("bigmc")
-    if binary is None:
-        return None
-    runs = []
-    with tempfile.TemporaryDirectory() as scratch:
-        path = Path(scratch) / "model.bgm"
-        path.write_text(model + "%check;\n", encoding="utf-8")
-        for _ in range(REPEATS):
+def bigmc_run(model: str) -> Callable[[], dict | None]:
+    """One run of BigMC on ``model`` (with ``%check;``: without it BigMC checks
+    nothing), the whole space (no step bound, no progress reports), in its own process:
+    its CPU time (user + system), its peak resident set, the states it reports, and
+    whether it stopped at a violation.  None without a BigMC binary."""
+
+    def run() -> dict | None:
+        binary = os.environ.get("BIGMC") or shutil.which("bigmc")
+        if binary is None:
+            return None
+        with tempfile.TemporaryDirectory() as scratch:
+            path = Path(scratch) / "model.bgm"
+            path.write_text(model + "%check;\n", encoding="utf-8")
             start = time.perf_counter()
             child = subprocess.Popen(
                 [binary, "-m", str(10**12), "-r", "0", str(path)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT
@@ -232,18 +257,17 @@ def bigmc_run(model: str) -> dict | None:
             _, status, usage = os.wait4(child.pid, 0)  # this child's own usage
             child.returncode = os.waitstatus_to_exitcode(status)
             wall = time.perf_counter() - start
-            # the last report of a whole space: "[mc::report] [q: 0 / g: 6561] @ 6562"
-            reports = [line for line in out.splitlines() if "[mc::report]" in line]
-            runs.append(
-                {
-                    "states": int(reports[-1].split("g: ")[1].split("]")[0]) if reports else None,
-                    "seconds": usage.ru_utime + usage.ru_stime,
-                    "wall": wall,
-                    "kb": usage.ru_maxrss,
-                    "violated": "Found violation" in out,
-                }
-            )
-    return median_run(runs)
+        # the last report of a whole space: "[mc::report] [q: 0 / g: 6561] @ 6562"
+        reports = [line for line in out.splitlines() if "[mc::report]" in line]
+        return {
+            "states": int(reports[-1].split("g: ")[1].split("]")[0]) if reports else None,
+            "seconds": usage.ru_utime + usage.ru_stime,
+            "wall": wall,
+            "kb": usage.ru_maxrss,
+            "violated": "Found violation" in out,
+        }
+
+    return run
 
 
 def row(name, our, peer) -> str:
@@ -280,40 +304,55 @@ def main() -> None:
     print("|---|---:|---:|---:|---:|---:|---|")
     grabbers = {}
     for n, m in [(2, 2), (2, 3), (3, 3), (3, 4), (4, 4)] if "grabbers" in systems else []:
-        our = ours("bas", grabbers_spec(n, m))
         actors = " ".join(f"a({i}, 0)" for i in range(n))
         hosts = " ".join(f"h({i})" for i in range(n))
         tokens = " ".join(f"room({j})" for j in range(m))
-        peer = maude_count(
-            MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >", extra=f"  eq M = {m} ."
+        spec = grabbers_spec(n, m)
+        found = interleaved(
+            {
+                "whole": ours("bas", spec),
+                "maude": maude_count(
+                    MAUDE_GRABBERS, "GRABBERS", f"< {actors} | {hosts} | noR | {tokens} >", extra=f"  eq M = {m} ."
+                ),
+                "reduced": ours("bas", spec, reduced=True),
+            }
         )
-        grabbers[(n, m)] = (our, ours("bas", grabbers_spec(n, m), reduced=True), peer)
-        print(row(f"grabbers N={n} M={m}", our, peer))
-    dining, dining_ours, dining_reduced = {}, {}, {}
+        grabbers[(n, m)] = found
+        print(row(f"grabbers N={n} M={m}", found["whole"], found["maude"]))
+    dining: dict[int, dict[str, dict | None]] = {}
     for n in [3, 4, 5, 6, 7, 8, 9] if "dining" in systems else []:
-        our = dining_ours[n] = ours("bgm", dining_model(n))
         soup = " ".join(f"F({i}) P({i}, {i}, {i % n + 1}, none)" for i in range(1, n + 1))
-        dining[n] = peer = maude_count(MAUDE_DINING, "DINING", soup)
-        print(row(f"dining N={n}", our, peer))
+        measures = {"whole": ours("bgm", dining_model(n)), "maude": maude_count(MAUDE_DINING, "DINING", soup)}
+        if n >= 6:  # the reductions, and BigMC on the very same files, in the same rounds
+            measures |= {
+                "symmetry": ours("bgm", dining_model(n), reduced=True),
+                "violation": ours("bgm-property", dining_model(n) + DEADLOCK),
+                "violation_symmetry": ours("bgm-property", dining_model(n) + DEADLOCK, True),
+                "bigmc": bigmc_run(dining_model(n)),
+                "bigmc_violation": bigmc_run(dining_model(n) + DEADLOCK),
+            }
+        dining[n] = found = interleaved(measures)
+        print(row(f"dining N={n}", found["whole"], found["maude"]))
     print()
     print(
         "| system | states, whole | states, reduced | ours, reduced | Maude, whole (`search`) | ours reduced ÷ Maude |"
     )
     print("|---|---:|---:|---:|---:|---:|")
-    for (n, m), (full, reduced, peer) in grabbers.items():
-        print(reduced_row(f"grabbers N={n} M={m}", full, reduced, peer))
+    for (n, m), found in grabbers.items():
+        print(reduced_row(f"grabbers N={n} M={m}", found["whole"], found["reduced"], found["maude"]))
     print()
     print("| system | ours: states (orbits) | ours: time | Maude, whole (`search`) | ours ÷ Maude |")
     print("|---|---:|---:|---:|---:|")
-    for n in [6, 7, 8, 9] if "dining" in systems else []:
-        rows = [
-            ("whole space, `--symmetry`", ours("bgm", dining_model(n), reduced=True)),
-            ("`deadlock_free`, on the fly", ours("bgm-property", dining_model(n) + DEADLOCK)),
-            ("`deadlock_free`, on the fly, `--symmetry`", ours("bgm-property", dining_model(n) + DEADLOCK, True)),
-        ]
-        peer = dining[n]
-        dining_reduced[n] = [our for _, our in rows]
-        for what, our in rows:
+    reduced = {n: found for n, found in dining.items() if "symmetry" in found}
+    for n, found in reduced.items():
+        peer = found["maude"]
+        for what, name in [
+            ("whole space, `--symmetry`", "symmetry"),
+            ("`deadlock_free`, on the fly", "violation"),
+            ("`deadlock_free`, on the fly, `--symmetry`", "violation_symmetry"),
+        ]:
+            our = found[name]
+            assert our is not None
             ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"
             whole = f"{peer['seconds']:.3f} s" if peer else "–"
             orbits = f" ({our['in_orbits']} in all)" if our["in_orbits"] else ""
@@ -324,21 +363,21 @@ def main() -> None:
         "| BigMC to the `deadlock_free` violation | ours (BigMC ÷ ours) | ours `--symmetry` (BigMC ÷ ours) |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|")
-    for n in dining_reduced:
-        whole, stop = bigmc_run(dining_model(n)), bigmc_run(dining_model(n) + DEADLOCK)
+    for n, found in reduced.items():
+        whole, stop = found["bigmc"], found["bigmc_violation"]
         if whole is None or stop is None:
             print(f"| N={n} | – (no BigMC binary: set $BIGMC) | | | | | |")
             continue
-        full, (symmetric, violation, violation_symmetric) = dining_ours[n], dining_reduced[n]
 
-        def versus(ours_: dict, theirs: dict) -> str:
-            return f"{ours_['seconds']:.2f} s ({theirs['seconds'] / ours_['seconds']:.1f}×)"
+        def versus(name: str, theirs: dict, found: dict = found) -> str:
+            our = found[name]
+            return f"{our['seconds']:.2f} s ({theirs['seconds'] / our['seconds']:.1f}×)"
 
         print(
             f"| N={n} | {whole['states']}, {whole['seconds']:.2f} s, {whole['kb'] / 1024:,.0f} MiB "
-            f"| {versus(full, whole)} | {versus(symmetric, whole)} "
+            f"| {versus('whole', whole)} | {versus('symmetry', whole)} "
             f"| {stop['seconds']:.2f} s{'' if stop['violated'] else ' (no violation!)'} "
-            f"| {versus(violation, stop)} | {versus(violation_symmetric, stop)} |"
+            f"| {versus('violation', stop)} | {versus('violation_symmetry', stop)} |"
         )
 
 
