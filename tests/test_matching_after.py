@@ -274,8 +274,9 @@ def test_a_result_takes_the_change_made_at_its_own_occurrence_not_at_one_of_the_
     occurrence's id.  Expanded twice in a row — the explorer beside a worker does so to
     build two of its results again (checker.engine.workers.remade) — its occurrences
     are found again as new objects, the first ones are let go, and an id of theirs may
-    be a new occurrence's: found under CI's load, a result of a result was then known
-    by another's key.  So each change is kept with its occurrence and taken only for
+    be a new occurrence's: found under CI's load, a result of a result then took a
+    change that was not its own (its key was not the one its tables give, or the change
+    could not be made).  So each change is kept with its occurrence and taken only for
     that very one.  Here every id names another occurrence, equal to its own: no change
     is taken, every result is built — and they are the same results."""
     path = corpus_root() / "bigmc" / "dining.bgm"

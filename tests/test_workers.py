@@ -141,7 +141,8 @@ def test_each_process_expands_the_states_it_made_with_what_they_carry(monkeypatc
     """A state expanded where it was made carries its parent's occurrences, and its own
     are found from them (semantics.bigraphs.reactions); one sent to the other process
     arrives without them.  So each process expands what it made where it can: of the
-    explorer's share, all but the few states it takes from the worker carry them — and
+    explorer's share, all but the few states the worker sent it whole carry them (those
+    it remakes from their key carry them too: workers.remade) — and
     what a process gives away whole it forgets (it keeps nothing of its parent), so that
     at the end no state of the space carries anything."""
     monkeypatch.setattr(workers_module, "DEPTH", 16)
