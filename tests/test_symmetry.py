@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import sys
 from pathlib import Path
+from unittest.mock import patch
 
 import pytest
 from hypothesis import example, given, settings
@@ -22,7 +23,7 @@ from checker.engine.bigmc_properties import _Evaluation, _symmetries, check_mode
 from checker.engine.explore import Bounds
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.reactive_system import ReactiveSystem
-from semantics.bigraphs.symmetry import NameRenaming, name_symmetries, orbit, rename_names
+from semantics.bigraphs.symmetry import NameRenaming, _Images, name_symmetries, orbit, rename_names
 from semantics.bigraphs.terms import parse_term
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -114,17 +115,24 @@ def test_the_renamings_found_are_a_group_of_automorphisms(b):
             assert tuple(sorted({y: h[g[y]] for y in g}.items())) in keys
 
 
+@pytest.mark.parametrize("gap", [_Images.GAP, 1])
 @settings(max_examples=150, deadline=None)
 @given(st.lists(bigraphs(), min_size=1, max_size=4), st.permutations(sorted(NAMES)))
 # siblings told apart only by their links: renamed, they change places in the key
 @example([parse_term("B[x].(B[y] | B[z]) | B[w] | C[x,y]", SIGNATURE)], ["y", "x", "w", "z"])
-def test_the_key_of_an_image_stands_for_the_image(bs, order):
+def test_the_key_of_an_image_stands_for_the_image(gap, bs, order):
     """NameRenaming.image_key (what an exploration's visited set holds for π(b)) is equal
     to π(b) as rename_names builds it and to every bigraph equal to that, hashes as it
     does, and tells it from the others — the first time and from what it remembers,
-    for bigraphs of several interfaces."""
+    for bigraphs of several interfaces; with ranks spaced by 1, the images are ranked
+    again at almost every new one, and put in order by the new ranks."""
     g = dict(zip(sorted(NAMES), order, strict=True))
-    pi = NameRenaming(g)
+    with patch.object(_Images, "GAP", gap):
+        pi = NameRenaming(g)
+        _the_key_stands_for_the_image(pi, g, bs)
+
+
+def _the_key_stands_for_the_image(pi, g, bs):
     images = [rename_names(b, {y: g[y] for y in b.outer}) for b in bs]
     for b, image in zip([*bs, *bs], [*images, *images], strict=True):
         found = pi.image_key(b)
@@ -142,3 +150,20 @@ def test_the_command_gives_the_states_both_ways():
     err = io.StringIO()
     assert main(["explore", "paper_examples/ex3_10_grabber.bas", "--symmetry"], stderr=err) == 2
     assert "--symmetry reduces BGM models" in err.getvalue()
+
+
+@pytest.mark.parametrize("gap", [_Images.GAP, 2, 1])
+@settings(max_examples=100, deadline=None)
+@given(
+    st.lists(st.tuples(st.sampled_from("ab$"), st.integers(0, 30)), unique=True, min_size=1, max_size=40), st.randoms()
+)
+def test_a_place_s_images_are_put_in_the_order_of_the_tuples_they_are(gap, entries, random):
+    """_Images ranks each image as it is made, wherever it falls among those made
+    before (here an entry is its own image); ranked again when no rank is left between
+    two, a place's images sorted by rank are sorted as tuples."""
+    with patch.object(_Images, "GAP", gap):
+        images = _Images(lambda entry: entry)
+        for entry in entries:  # made in the order drawn: each rank is given among the earlier ones
+            images[entry]  # noqa: B018
+        place = random.sample(entries, len(entries))
+        assert images.children(tuple(place)) == tuple(sorted(place))

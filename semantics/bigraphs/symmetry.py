@@ -21,7 +21,9 @@ example: rotating the ring's names is a symmetry of order N.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+import bisect
+import operator
+from collections.abc import Callable, Iterator, Mapping
 
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph, is_anonymous
@@ -38,9 +40,12 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
     """The renamings of ``agent``'s outer names, none of ``fixed``, that map it onto
     itself: a group (closed under composition), the identity first."""
     import networkx as nx
-    from networkx.algorithms.isomorphism import DiGraphMatcher
+    from networkx.algorithms.isomorphism import GraphMatcher, categorical_edge_match, categorical_node_match
 
-    graph: nx.DiGraph = nx.DiGraph()
+    # undirected, which VF2 searches faster: the place graph's edges ("in") are a forest
+    # whose roots, the regions, each map to themselves, so every automorphism keeps
+    # which end is the parent
+    graph: nx.Graph = nx.Graph()
     for v in agent.nodes:
         graph.add_node(("node", v), label=(agent.control_name(v), "" if is_anonymous(v) else v))
         parent = agent.parent(v)
@@ -53,7 +58,9 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
         graph.add_node(("link", y), label=("name", y if y in fixed else ""))
     for e in sorted(agent.edges):  # a closed edge is no name: its own name is support
         graph.add_node(("link", e), label=("edge", ""))
-    matcher = DiGraphMatcher(graph, graph, node_match=lambda a, b: a["label"] == b["label"], edge_match=_same_rel)
+    matcher = GraphMatcher(
+        graph, graph, node_match=categorical_node_match("label", None), edge_match=categorical_edge_match("rel", None)
+    )
     found: dict[tuple, dict[str, str]] = {}
     for k, mapping in enumerate(matcher.isomorphisms_iter()):
         budget.check()
@@ -64,10 +71,6 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
     group = _closure([g for g in found.values() if rename_names(agent, g) == agent])
     identity = {y: y for y in sorted(agent.outer)}
     return [identity, *(g for g in group if g != identity)]
-
-
-def _same_rel(a: Mapping, b: Mapping) -> bool:
-    return a["rel"] == b["rel"]
 
 
 def _key(renaming: Mapping[str, str]) -> tuple:
@@ -114,7 +117,7 @@ class NameRenaming:
     (:func:`~semantics.bigraphs.canonical.exact_key`), π's image of it is made from b's —
     π renames the ports in it, and each place's children are sorted again — without
     building the image; π renames the same few subtrees state after state, so it
-    remembers their images."""
+    remembers their images (``_Images``)."""
 
     LIMIT = 1 << 16
     """Subtrees remembered, at most (then forgotten, all at once)."""
@@ -124,7 +127,7 @@ class NameRenaming:
         self._outer: frozenset[str] | None = None
         self._on_outer: dict[str, str] = {}  # π on the outer names remembered for
         self._image_outer: tuple[str, ...] = ()  # their images, sorted
-        self._subtrees: dict[tuple, tuple] = {}
+        self._images = _Images(self._subtree)
 
     def image_key(self, b: Bigraph) -> Bigraph | ImageKey:
         """What stands for π(b) in a visited set: equal to the bigraphs π(b) is equal
@@ -134,35 +137,76 @@ class NameRenaming:
             return rename_names(b, self.renaming)
         # what is remembered holds for one set of outer names (every state of an
         # exploration has the agent's): a link in the key is renamed if it is one of them
-        if b.outer != self._outer or len(self._subtrees) > self.LIMIT:
+        if (b.outer is not self._outer and b.outer != self._outer) or len(self._images) > self.LIMIT:
             self._outer = b.outer
             self._on_outer = {y: self.renaming.get(y, y) for y in b.outer}
             self._image_outer = tuple(sorted(self._on_outer.values()))
-            self._subtrees.clear()
+            self._images = _Images(self._subtree)
         kind, regions, sites, places, _, inner = key
         renaming = self._on_outer
+        children = self._images.children
         return ImageKey(
             (
                 kind,
                 regions,
                 sites,
-                tuple(self._children(children) for children in places),
+                tuple(map(children, places)),
                 self._image_outer,
-                tuple(sorted((x, renaming.get(y, y)) for x, y in inner)),
+                tuple(sorted((x, renaming.get(y, y)) for x, y in inner)) if inner else inner,
             )
         )
 
-    def _children(self, children: tuple) -> tuple:
-        """A place's children in the key, renamed and in order again (a site stays)."""
-        return tuple(sorted(self._subtree(c) if len(c) == 4 else c for c in children))
-
     def _subtree(self, subtree: tuple) -> tuple:
-        found = self._subtrees.get(subtree)
-        if found is None:
-            name, control, links, inside = subtree
-            renaming = self._on_outer
-            found = (name, control, tuple(renaming.get(y, y) for y in links), self._children(inside))
-            self._subtrees[subtree] = found
+        """π of an entry of a place in the key: a node's subtree, or a site (itself)."""
+        if len(subtree) != 4:
+            return subtree
+        name, control, links, inside = subtree
+        renaming = self._on_outer
+        return (name, control, tuple(renaming.get(y, y) for y in links), self._images.children(inside))
+
+
+class _Image:
+    """An entry's image, and its rank among the images made: their order as tuples."""
+
+    __slots__ = ("image", "rank")
+
+    def __init__(self, image: tuple, rank: int) -> None:
+        self.image, self.rank = image, rank
+
+
+_RANK = operator.attrgetter("rank")
+_IMAGE = operator.attrgetter("image")
+
+
+class _Images(dict[tuple, _Image]):
+    """π's image of each entry of a place in a key, made when first asked for
+    (``image``), ranked: a place's images are put in order by their ranks, compared
+    as numbers, rather than as the tuples they are (most of the cost, otherwise)."""
+
+    GAP = 1 << 32
+    """The ranks' spacing when they are made again: a new image takes the middle of
+    its neighbours' ranks, until there is none left between them."""
+
+    def __init__(self, image: Callable[[tuple], tuple]) -> None:
+        super().__init__()
+        self.image = image
+        self.order: list[_Image] = []  # every image made, in order
+
+    def children(self, entries: tuple) -> tuple:
+        """A place's entries in the key, renamed and in order again."""
+        return tuple(map(_IMAGE, sorted(map(self.__getitem__, entries), key=_RANK)))
+
+    def __missing__(self, entry: tuple) -> _Image:
+        image = self.image(entry)  # (the images inside it are made, and ranked, first)
+        order = self.order
+        k = bisect.bisect_left(order, image, key=_IMAGE)
+        below = order[k - 1].rank if k else 0
+        above = order[k].rank if k < len(order) else below + 2 * self.GAP
+        found = self[entry] = _Image(image, (below + above) // 2)
+        order.insert(k, found)
+        if found.rank == below:  # no rank is left between them: all are ranked again
+            for n, made in enumerate(order, start=1):
+                made.rank = n * self.GAP
         return found
 
 
