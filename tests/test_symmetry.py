@@ -23,7 +23,7 @@ from checker.engine.bigmc_properties import _Evaluation, _symmetries, check_mode
 from checker.engine.explore import Bounds
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.reactive_system import ReactiveSystem
-from semantics.bigraphs.symmetry import NameRenaming, _Images, name_symmetries, orbit, rename_names
+from semantics.bigraphs.symmetry import NameRenamings, _Images, name_symmetries, orbit, rename_names
 from semantics.bigraphs.terms import parse_term
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -117,30 +117,32 @@ def test_the_renamings_found_are_a_group_of_automorphisms(b):
 
 @pytest.mark.parametrize("gap", [_Images.GAP, 1])
 @settings(max_examples=150, deadline=None)
-@given(st.lists(bigraphs(), min_size=1, max_size=4), st.permutations(sorted(NAMES)))
+@given(st.lists(bigraphs(), min_size=1, max_size=4), st.permutations(sorted(NAMES)), st.permutations(sorted(NAMES)))
 # siblings told apart only by their links: renamed, they change places in the key
-@example([parse_term("B[x].(B[y] | B[z]) | B[w] | C[x,y]", SIGNATURE)], ["y", "x", "w", "z"])
-def test_the_key_of_an_image_stands_for_the_image(gap, bs, order):
-    """NameRenaming.image_key (what an exploration's visited set holds for π(b)) is equal
-    to π(b) as rename_names builds it and to every bigraph equal to that, hashes as it
-    does, and tells it from the others — the first time and from what it remembers,
-    for bigraphs of several interfaces; with ranks spaced by 1, the images are ranked
+@example([parse_term("B[x].(B[y] | B[z]) | B[w] | C[x,y]", SIGNATURE)], ["y", "x", "w", "z"], sorted(NAMES))
+def test_the_key_of_an_image_stands_for_the_image(gap, bs, order, other):
+    """NameRenamings' key of π(b) (what an exploration's visited set holds for it), for
+    each π of two, asked for in turn for each bigraph, is equal to π(b) as
+    rename_names builds it and to every bigraph equal to that, hashes as it does, and
+    tells it from the others — the first time and from what it remembers, for
+    bigraphs of several interfaces; with ranks spaced by 1, the images are ranked
     again at almost every new one, and put in order by the new ranks."""
-    g = dict(zip(sorted(NAMES), order, strict=True))
+    gs = [dict(zip(sorted(NAMES), o, strict=True)) for o in (order, other)]
     with patch.object(_Images, "GAP", gap):
-        pi = NameRenaming(g)
-        _the_key_stands_for_the_image(pi, g, bs)
+        renamings = NameRenamings(gs)
+        for b in [*bs, *bs]:
+            for g, image_key in zip(gs, renamings.images(), strict=True):
+                _the_key_stands_for_the_image(image_key, g, b, bs)
 
 
-def _the_key_stands_for_the_image(pi, g, bs):
-    images = [rename_names(b, {y: g[y] for y in b.outer}) for b in bs]
-    for b, image in zip([*bs, *bs], [*images, *images], strict=True):
-        found = pi.image_key(b)
-        assert found == image and image == found and hash(found) == hash(image)
-        assert {found: 1}.get(image) == 1 and {image: 1}.get(found) == 1
-        for other in [*bs, *images]:
-            assert (found == other) == (image == other)
-        assert (found == pi.image_key(image)) == (image == rename_names(image, {y: g[y] for y in image.outer}))
+def _the_key_stands_for_the_image(image_key, g, b, bs):
+    image = rename_names(b, {y: g[y] for y in b.outer})
+    found = image_key(b)
+    assert found == image and image == found and hash(found) == hash(image)
+    assert {found: 1}.get(image) == 1 and {image: 1}.get(found) == 1
+    for other in [*bs, *(rename_names(c, {y: g[y] for y in c.outer}) for c in bs)]:
+        assert (found == other) == (image == other)
+    assert (found == image_key(image)) == (image == rename_names(image, {y: g[y] for y in image.outer}))
 
 
 def test_the_command_gives_the_states_both_ways():
@@ -162,8 +164,9 @@ def test_a_place_s_images_are_put_in_the_order_of_the_tuples_they_are(gap, entri
     before (here an entry is its own image); ranked again when no rank is left between
     two, a place's images sorted by rank are sorted as tuples."""
     with patch.object(_Images, "GAP", gap):
-        images = _Images(lambda entry: entry)
+        images = _Images(lambda entry: (entry, entry[::-1]), 2)  # two renamings: each entry, and it reversed
         for entry in entries:  # made in the order drawn: each rank is given among the earlier ones
             images[entry]  # noqa: B018
-        place = random.sample(entries, len(entries))
-        assert images.children(tuple(place)) == tuple(sorted(place))
+        place = [images[entry] for entry in random.sample(entries, len(entries))]
+        assert images.children(place, 0) == tuple(sorted(entries))
+        assert images.children(place, 1) == tuple(sorted(entry[::-1] for entry in entries))

@@ -32,7 +32,7 @@ from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.reactive_system import ReactiveSystem
-from semantics.bigraphs.symmetry import NameRenaming, name_symmetries
+from semantics.bigraphs.symmetry import NameRenamings, name_symmetries
 from semantics.bigraphs.syntax import (
     PBinary,
     PCall,
@@ -183,7 +183,7 @@ def check_model(
     ts = ReactiveSystem(model)
     evaluation = _Evaluation(model)
     if symmetry:
-        options["symmetry"] = [NameRenaming(g).image_key for g in _symmetries(model, ts, evaluation)[1:]]
+        options["symmetry"] = NameRenamings(_symmetries(model, ts, evaluation)[1:]).images()
     at_reactions = [_AtReactions(p, evaluation, ts) for p in model.properties if _reads_pred(p.expr)]
     at_expansion = [_at_expansion(p, evaluation) for p in model.properties if not _reads_pred(p.expr)]
     names = [p.name for p in model.properties]

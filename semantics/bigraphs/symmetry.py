@@ -22,8 +22,9 @@ example: rotating the ring's names is a symmetry of order N.
 from __future__ import annotations
 
 import bisect
+import functools
 import operator
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph, is_anonymous
@@ -111,58 +112,83 @@ def rename_names(b: Bigraph, renaming: Mapping[str, str]) -> Bigraph:
     )
 
 
-class NameRenaming:
-    """π as the visited set of an exploration needs it: the key of ``rename_names(b, π)``
-    (:meth:`image_key`).  Where b has an exact key
-    (:func:`~semantics.bigraphs.canonical.exact_key`), π's image of it is made from b's —
-    π renames the ports in it, and each place's children are sorted again — without
-    building the image; π renames the same few subtrees state after state, so it
-    remembers their images (``_Images``)."""
+class NameRenamings:
+    """The renamings π of a group but the identity, as the visited set of an
+    exploration needs them: the key of ``rename_names(b, π)`` for each
+    (:meth:`image_keys`; :meth:`images`, each π's as a function).  Where b has an exact
+    key (:func:`~semantics.bigraphs.canonical.exact_key`), π's image of it is made from
+    b's — π renames the ports in it, and each place's children are sorted again —
+    without building the image.  The renamings rename the same few subtrees state
+    after state: each subtree is looked up once per state, for all of them, and its
+    images are remembered (``_Images``)."""
 
     LIMIT = 1 << 16
     """Subtrees remembered, at most (then forgotten, all at once)."""
 
-    def __init__(self, renaming: Mapping[str, str]) -> None:
-        self.renaming = dict(renaming)
+    def __init__(self, renamings: Sequence[Mapping[str, str]]) -> None:
+        self.renamings = [dict(g) for g in renamings]
         self._outer: frozenset[str] | None = None
-        self._on_outer: dict[str, str] = {}  # π on the outer names remembered for
-        self._image_outer: tuple[str, ...] = ()  # their images, sorted
-        self._images = _Images(self._subtree)
+        # each π on the outer names remembered for, and their images, sorted
+        self._on_outer: list[dict[str, str]] = []
+        self._image_outer: list[tuple[str, ...]] = []
+        self._images = _Images(self._subtree, len(self.renamings))
+        self._last: tuple[Bigraph, list[Bigraph | ImageKey]] | None = None
 
-    def image_key(self, b: Bigraph) -> Bigraph | ImageKey:
-        """What stands for π(b) in a visited set: equal to the bigraphs π(b) is equal
-        to, with their hash; π(b) itself where b has no exact key."""
+    def images(self) -> list[Callable[[Bigraph], Bigraph | ImageKey]]:
+        """For each π, the function from b to the key of π(b) (explore's ``symmetry``):
+        asked for one state in turn, they share its lookups."""
+        return [functools.partial(self._image_key, k) for k in range(len(self.renamings))]
+
+    def _image_key(self, k: int, b: Bigraph) -> Bigraph | ImageKey:
+        return self.image_keys(b)[k]
+
+    def image_keys(self, b: Bigraph) -> list[Bigraph | ImageKey]:
+        """What stands for π(b) in a visited set, for each π: equal to the bigraphs π(b)
+        is equal to, with their hash; π(b) itself where b has no exact key."""
+        if self._last is not None and self._last[0] is b:
+            return self._last[1]
         key = exact_key(b)
         if key is None:
-            return rename_names(b, self.renaming)
-        # what is remembered holds for one set of outer names (every state of an
-        # exploration has the agent's): a link in the key is renamed if it is one of them
-        if (b.outer is not self._outer and b.outer != self._outer) or len(self._images) > self.LIMIT:
-            self._outer = b.outer
-            self._on_outer = {y: self.renaming.get(y, y) for y in b.outer}
-            self._image_outer = tuple(sorted(self._on_outer.values()))
-            self._images = _Images(self._subtree)
-        kind, regions, sites, places, _, inner = key
-        renaming = self._on_outer
-        children = self._images.children
-        return ImageKey(
-            (
-                kind,
-                regions,
-                sites,
-                tuple(map(children, places)),
-                self._image_outer,
-                tuple(sorted((x, renaming.get(y, y)) for x, y in inner)) if inner else inner,
-            )
-        )
+            found: list[Bigraph | ImageKey] = [rename_names(b, g) for g in self.renamings]
+        else:
+            # what is remembered holds for one set of outer names (every state of an
+            # exploration has the agent's): a link in the key is renamed if it is one of them
+            if (b.outer is not self._outer and b.outer != self._outer) or len(self._images) > self.LIMIT:
+                self._outer = b.outer
+                self._on_outer = [{y: g.get(y, y) for y in b.outer} for g in self.renamings]
+                self._image_outer = [tuple(sorted(on.values())) for on in self._on_outer]
+                self._images = _Images(self._subtree, len(self.renamings))
+            kind, regions, sites, places, _, inner = key
+            looked = [list(map(self._images.__getitem__, children)) for children in places]
+            children = self._images.children
+            found = [
+                ImageKey(
+                    (
+                        kind,
+                        regions,
+                        sites,
+                        tuple([children(place, k) for place in looked]),
+                        self._image_outer[k],
+                        tuple(sorted((x, on.get(y, y)) for x, y in inner)) if inner else inner,
+                    )
+                )
+                for k, on in enumerate(self._on_outer)
+            ]
+        self._last = (b, found)
+        return found
 
-    def _subtree(self, subtree: tuple) -> tuple:
-        """π of an entry of a place in the key: a node's subtree, or a site (itself)."""
+    def _subtree(self, subtree: tuple) -> tuple[tuple, ...]:
+        """Each π's image of an entry of a place in the key: a node's subtree, or a
+        site (itself)."""
         if len(subtree) != 4:
-            return subtree
+            return (subtree,) * len(self.renamings)
         name, control, links, inside = subtree
-        renaming = self._on_outer
-        return (name, control, tuple(renaming.get(y, y) for y in links), self._images.children(inside))
+        looked = list(map(self._images.__getitem__, inside))
+        children = self._images.children
+        return tuple(
+            (name, control, tuple([on.get(y, y) for y in links]), children(looked, k))
+            for k, on in enumerate(self._on_outer)
+        )
 
 
 class _Image:
@@ -178,36 +204,43 @@ _RANK = operator.attrgetter("rank")
 _IMAGE = operator.attrgetter("image")
 
 
-class _Images(dict[tuple, _Image]):
-    """π's image of each entry of a place in a key, made when first asked for
-    (``image``), ranked: a place's images are put in order by their ranks, compared
-    as numbers, rather than as the tuples they are (most of the cost, otherwise)."""
+class _Images(dict[tuple, tuple[_Image, ...]]):
+    """Each renaming's image of each entry of a place in a key, made when first asked
+    for (``image``), ranked: a place's images are put in order by their ranks, compared
+    as numbers, rather than as the tuples they are."""
 
     GAP = 1 << 32
     """The ranks' spacing when they are made again: a new image takes the middle of
     its neighbours' ranks, until there is none left between them."""
 
-    def __init__(self, image: Callable[[tuple], tuple]) -> None:
+    def __init__(self, image: Callable[[tuple], tuple[tuple, ...]], renamings: int) -> None:
         super().__init__()
         self.image = image
-        self.order: list[_Image] = []  # every image made, in order
+        self.orders: list[list[_Image]] = [[] for _ in range(renamings)]  # each one's images made, in order
+        self.of = [operator.itemgetter(k) for k in range(renamings)]
 
-    def children(self, entries: tuple) -> tuple:
-        """A place's entries in the key, renamed and in order again."""
-        return tuple(map(_IMAGE, sorted(map(self.__getitem__, entries), key=_RANK)))
+    def children(self, looked: list[tuple[_Image, ...]], k: int) -> tuple:
+        """A place's entries in the key, looked up, as renaming k renames them: in
+        order again."""
+        return tuple(map(_IMAGE, sorted(map(self.of[k], looked), key=_RANK)))
 
-    def __missing__(self, entry: tuple) -> _Image:
-        image = self.image(entry)  # (the images inside it are made, and ranked, first)
-        order = self.order
+    def __missing__(self, entry: tuple) -> tuple[_Image, ...]:
+        # (the images inside it are made, and ranked, first)
+        found = self[entry] = tuple(
+            self._ranked(order, image) for order, image in zip(self.orders, self.image(entry), strict=True)
+        )
+        return found
+
+    def _ranked(self, order: list[_Image], image: tuple) -> _Image:
         k = bisect.bisect_left(order, image, key=_IMAGE)
         below = order[k - 1].rank if k else 0
         above = order[k].rank if k < len(order) else below + 2 * self.GAP
-        found = self[entry] = _Image(image, (below + above) // 2)
-        order.insert(k, found)
-        if found.rank == below:  # no rank is left between them: all are ranked again
-            for n, made in enumerate(order, start=1):
-                made.rank = n * self.GAP
-        return found
+        made = _Image(image, (below + above) // 2)
+        order.insert(k, made)
+        if made.rank == below:  # no rank is left between them: all are ranked again
+            for n, ranked in enumerate(order, start=1):
+                ranked.rank = n * self.GAP
+        return made
 
 
 class ImageKey:
