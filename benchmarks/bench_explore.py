@@ -16,8 +16,8 @@ the reductions ``explore`` applies by default (η as a multiset, partial order):
 states and time beside the whole space's and Maude's full ``search`` — the same stuck
 configurations, so the same verdict.  A system's runs — ours and each peer's — are
 made in turn, in rounds, so that they meet the same drift of the machine; each time is
-the median of three rounds where the space has fewer than 25 000 states (one round
-above: minutes each).
+the median of five rounds where the space has fewer than 25 000 states (one round
+above: minutes each), and each ratio the median of the rounds' ratios.
 
     pip install maude       # the peer (optional: without it only ours is timed)
     BIGMC=/path/to/bigmc python benchmarks/bench_explore.py [grabbers,dining]
@@ -113,11 +113,12 @@ TRACED_UP_TO = 25_000
 measure what they keep; larger ones are measured by the growth of the peak resident set."""
 
 
-REPEATS = 3
+REPEATS = 5
 """Rounds of the measurements of one system where its space has fewer than
-``REPEAT_UP_TO`` states, the median of each kept: the clock here varies by ±10 % between
-runs, Maude's by up to 2×, and this machine (a shared virtual one) drifts by more
-over minutes."""
+``REPEAT_UP_TO`` states, the median of each kept, and the median of each round's ratio
+of ours to a peer's: a shared virtual machine's speed drifts by ±25 % over minutes
+(the same work's CPU time with it), Maude's clock by up to 2×; the runs of one round
+meet the same speed."""
 REPEAT_UP_TO = 25_000
 
 
@@ -138,8 +139,17 @@ def interleaved(measures: dict[str, Callable[[], dict | None]]) -> dict[str, dic
             break
         rounds += 1
     return {
-        name: sorted(done, key=lambda r: r["seconds"])[len(done) // 2] if done else None for name, done in runs.items()
+        name: {**sorted(done, key=lambda r: r["seconds"])[len(done) // 2], "rounds": [r["seconds"] for r in done]}
+        if done
+        else None
+        for name, done in runs.items()
     }
+
+
+def per_round(slower: dict, faster: dict) -> float:
+    """The median over the rounds of ``slower``'s time ÷ ``faster``'s, each in one round."""
+    ratios = sorted(s / f if f else float("inf") for s, f in zip(slower["rounds"], faster["rounds"], strict=True))
+    return ratios[len(ratios) // 2]
 
 
 def ours(kind: str, text: str, reduced: bool = False) -> Callable[[], dict]:
@@ -279,7 +289,7 @@ def row(name, our, peer) -> str:
     if peer is None:
         return f"| {name} | {our['states']} | {rate:,.0f} | {per_state} | – | – | – |"
     same = "" if peer["states"] == our["states"] else f" (Maude: {peer['states']})"
-    ratio = our["seconds"] / peer["seconds"] if peer["seconds"] else float("inf")
+    ratio = per_round(our, peer)
     return (
         f"| {name} | {our['states']}{same} | {rate:,.0f} | {per_state} | "
         f"{peer['states'] / peer['seconds']:,.0f} | {ratio:,.0f}× | {our['seconds']:.2f} s / {peer['seconds']:.3f} s |"
@@ -291,7 +301,7 @@ def reduced_row(name: str, full: dict, reduced: dict, peer: dict | None) -> str:
     whole space's and the peer's full search."""
     if peer is None:
         return f"| {name} | {full['states']} | {reduced['states']} | {reduced['seconds']:.2f} s | – | – |"
-    ratio = reduced["seconds"] / peer["seconds"] if peer["seconds"] else float("inf")
+    ratio = per_round(reduced, peer)
     return (
         f"| {name} | {full['states']} | {reduced['states']} | {reduced['seconds']:.2f} s | "
         f"{peer['seconds']:.3f} s | {ratio:.2f} |"
@@ -353,7 +363,7 @@ def main() -> None:
         ]:
             our = found[name]
             assert our is not None
-            ratio = f"{our['seconds'] / peer['seconds']:.1f}" if peer else "–"
+            ratio = f"{per_round(our, peer):.1f}" if peer else "–"
             whole = f"{peer['seconds']:.3f} s" if peer else "–"
             orbits = f" ({our['in_orbits']} in all)" if our["in_orbits"] else ""
             print(f"| dining N={n}, {what} | {our['states']}{orbits} | {our['seconds']:.2f} s | {whole} | {ratio} |")
@@ -371,7 +381,7 @@ def main() -> None:
 
         def versus(name: str, theirs: dict, found: dict = found) -> str:
             our = found[name]
-            return f"{our['seconds']:.2f} s ({theirs['seconds'] / our['seconds']:.1f}×)"
+            return f"{our['seconds']:.2f} s ({per_round(theirs, our):.1f}×)"
 
         print(
             f"| N={n} | {whole['states']}, {whole['seconds']:.2f} s, {whole['kb'] / 1024:,.0f} MiB "
