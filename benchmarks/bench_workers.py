@@ -1,7 +1,10 @@
 """``--workers``: the same space explored by one process and by two, side by side on
 this machine: BigMC's dining philosophers (``dining.bgm`` scaled to N, 3^N − 1 states)
 from N=9 to N=11 (177 146 states), each run in a fresh process, one worker and two
-interleaved, with the states, transitions and CPU time of every process.
+interleaved, with the states, transitions and CPU time of every process.  A shared
+virtual machine's speed drifts by ±25 % over minutes: the runs are made in rounds (one
+worker, then two), ROUNDS of them up to N=10, and the speed-up is the median of the
+rounds' (each shown), the times the medians.
 
     python benchmarks/bench_workers.py [N …]
 """
@@ -35,6 +38,10 @@ print(json.dumps({{"states": space.states, "transitions": space.transitions, "wo
 """
 
 
+ROUNDS = 3
+"""Rounds of one worker then two, up to N=10 (one above: minutes each)."""
+
+
 def run(n: int, workers: int) -> dict:
     code = RUN.format(root=str(ROOT), text=dining_model(n), workers=workers)
     return json.loads(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
@@ -47,14 +54,24 @@ def main() -> None:
     )
     print("|---|---:|---:|---:|---:|---:|---|---|")
     for n in sizes:
-        one, two = run(n, 1), run(n, 2)
-        assert (one["states"], one["transitions"]) == (two["states"], two["transitions"]) and two["workers"] == 2
+        rounds = [(run(n, 1), run(n, 2)) for _ in range(ROUNDS if n <= 10 else 1)]
+        for one, two in rounds:
+            assert (one["states"], one["transitions"]) == (two["states"], two["transitions"]) and two["workers"] == 2
+        speedups = sorted(one["seconds"] / two["seconds"] for one, two in rounds)
+        one = median([one for one, _ in rounds])
+        two = median([two for _, two in rounds])
+        each = f" ({', '.join(f'{x:.2f}' for x in speedups)})" if len(rounds) > 1 else ""
         print(
             f"| dining N={n} | {one['states']:,} | {one['transitions']:,} | {one['seconds']:.1f} s | "
-            f"{two['seconds']:.1f} s | {one['seconds'] / two['seconds']:.2f}× | "
+            f"{two['seconds']:.1f} s | {speedups[len(speedups) // 2]:.2f}×{each} | "
             f"{two['cpu_explorer']:.1f} s + {two['cpu_workers']:.1f} s | "
             f"{one['peak_mb']:.0f} / {two['peak_mb']:.0f} MiB |"
         )
+
+
+def median(runs: list[dict]) -> dict:
+    """The run of median time."""
+    return sorted(runs, key=lambda r: r["seconds"])[len(runs) // 2]
 
 
 if __name__ == "__main__":
