@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import itertools
 import weakref
+from collections import defaultdict
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from typing import TYPE_CHECKING, NamedTuple, TypeVar
@@ -305,7 +306,8 @@ class Bigraph:
 
     def _index_points(self) -> None:
         """Each link's points (ports and inner names), from the ports and inner names."""
-        points: dict[str, list[Point]] = {}
+        points: defaultdict[str, list[Point]] = defaultdict(list)
+        of_link = points.__getitem__
         for v, links in self._ports.items():
             if not links:
                 continue
@@ -314,10 +316,11 @@ class Bigraph:
                 if len(_PORTS) > _PORTS_KEPT:
                     _PORTS.clear()
                 made = _PORTS[v] = tuple(Port(v, i) for i in range(len(links)))
-            for port, link in zip(made, links, strict=False):
-                points.setdefault(link, []).append(port)
+            # each port to its link's list, in one pass that Python does not interpret
+            # (append gives None: any() goes through them all)
+            any(map(list.append, map(of_link, links), made))
         for x, link in self._inner.items():
-            points.setdefault(link, []).append(InnerName(x))
+            points[link].append(InnerName(x))
         _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
 
     def _index_children(self) -> None:
