@@ -3,8 +3,8 @@ this machine: BigMC's dining philosophers (``dining.bgm`` scaled to N, 3^N − 1
 from N=9 to N=11 (177 146 states), each run in a fresh process, one worker and two
 interleaved, with the states, transitions and CPU time of every process.  A shared
 virtual machine's speed drifts by ±25 % over minutes: the runs are made in rounds (one
-worker, then two), ROUNDS of them up to N=10, and the speed-up is the median of the
-rounds' (each shown), the times the medians.
+worker, then two), ROUNDS of them, and the speed-up is the median of the rounds' (each
+shown), the times the medians.
 
     python benchmarks/bench_workers.py [N …]
 """
@@ -39,7 +39,7 @@ print(json.dumps({{"states": space.states, "transitions": space.transitions, "wo
 
 
 ROUNDS = 3
-"""Rounds of one worker then two, up to N=10 (one above: minutes each)."""
+"""Rounds of one worker then two, for each size (N=11: five minutes each)."""
 
 
 def run(n: int, workers: int) -> dict:
@@ -54,13 +54,13 @@ def main() -> None:
     )
     print("|---|---:|---:|---:|---:|---:|---|---|")
     for n in sizes:
-        rounds = [(run(n, 1), run(n, 2)) for _ in range(ROUNDS if n <= 10 else 1)]
+        rounds = [(run(n, 1), run(n, 2)) for _ in range(ROUNDS)]
         for one, two in rounds:
             assert (one["states"], one["transitions"]) == (two["states"], two["transitions"]) and two["workers"] == 2
         speedups = sorted(one["seconds"] / two["seconds"] for one, two in rounds)
         one = median([one for one, _ in rounds])
         two = median([two for _, two in rounds])
-        each = f" ({', '.join(f'{x:.2f}' for x in speedups)})" if len(rounds) > 1 else ""
+        each = f" ({', '.join(f'{x:.2f}' for x in speedups)})"
         print(
             f"| dining N={n} | {one['states']:,} | {one['transitions']:,} | {one['seconds']:.1f} s | "
             f"{two['seconds']:.1f} s | {speedups[len(speedups) // 2]:.2f}×{each} | "
