@@ -160,9 +160,10 @@ def test_the_command_gives_the_states_both_ways():
     st.lists(st.tuples(st.sampled_from("ab$"), st.integers(0, 30)), unique=True, min_size=1, max_size=40), st.randoms()
 )
 def test_a_place_s_images_are_put_in_the_order_of_the_tuples_they_are(gap, entries, random):
-    """_Images ranks each image as it is made, wherever it falls among those made
-    before (here an entry is its own image); ranked again when no rank is left between
-    two, a place's images sorted by rank are sorted as tuples."""
+    """_Images ranks each renaming's image as it is made, wherever it falls among that
+    renaming's earlier ones (here two renamings: an entry's images are the entry and
+    the entry reversed); ranked again when no rank is left between two, a place's
+    images sorted by rank are sorted as tuples, for each renaming apart."""
     with patch.object(_Images, "GAP", gap):
         images = _Images(lambda entry: (entry, entry[::-1]), 2)  # two renamings: each entry, and it reversed
         for entry in entries:  # made in the order drawn: each rank is given among the earlier ones
