@@ -12,7 +12,28 @@ text carry a source position and print as ``FILE:LINE:COL: message``.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
+from typing import TypeVar
+
+_E = TypeVar("_E", bound=BaseException)
+
+
+def remembered(error: _E) -> _E:
+    """The same error — its class, message and fields — without the frames it was
+    raised through or the error it was raised in: what a cache keeps of a refusal, and
+    raises again.  One error object raised again gathers every raise's frames in its
+    traceback, and keeps them, with every value they hold, alive: a refusal met at
+    every state of an exploration would keep every state.
+
+        >>> try:
+        ...     raise RuleError("no such node")
+        ... except RuleError as e:
+        ...     kept = remembered(e)
+        >>> kept.__traceback__ is None, str(kept)
+        (True, 'no such node')
+    """
+    return copy.copy(error)
 
 
 class BigraphError(Exception):

@@ -3,6 +3,8 @@ is used, with the place and the values."""
 
 from __future__ import annotations
 
+import traceback
+
 import pytest
 
 from semantics.bigraphs.bgm import read_model
@@ -72,6 +74,23 @@ def test_a_rule_use_is_refused_with_the_values(city_model, call, host, message):
     with pytest.raises(RuleError) as refused:
         city_model.instantiate(call, host=host)
     assert message in str(refused.value)
+
+
+def test_a_refused_use_is_refused_again_without_the_frames_of_the_last_refusal():
+    """Model.use remembers a refusal (RuleError) and raises it again, as a copy: the
+    same error raised again would gather every raise's frames in its traceback —
+    areas of influence (Def 3.5) meet the same refusal at every state, and each
+    frame would keep that state alive."""
+    m = read_model("%active S : 0; %active L : 0; %rule GO(l) HOST.$0 || l:L.$1 -> nil || l.(HOST.$0 | $1); s:S | b:S;")
+    depths, errors = [], []
+    for _ in range(3):
+        with pytest.raises(RuleError, match="l is b, a node of control S, not L") as refused:
+            m.use("GO", ("b",), m.agent, "s")
+        depths.append(len(list(traceback.walk_tb(refused.value.__traceback__))))
+        errors.append(refused.value)
+    assert depths[0] == depths[1] == depths[2]
+    kept = [found for found in m._uses.values() if isinstance(found, RuleError)]
+    assert len(kept) == 1 and kept[0].__traceback__ is None and all(e is not kept[0] for e in errors)
 
 
 def test_typed_parameters_check_the_argument_s_control():

@@ -46,7 +46,7 @@ from semantics.bigraphs.syntax import (
     parse,
 )
 from semantics.bigraphs.terms import TermReader, format_term
-from semantics.errors import Position, RuleError, SourceError
+from semantics.errors import Position, RuleError, SourceError, remembered
 
 
 @dataclass(frozen=True)
@@ -109,12 +109,12 @@ class Model:
                     agent, arguments, host=host, reader=self.reader(), declared=self.names
                 )
             except RuleError as e:
-                found = e
+                found = remembered(e)
             if len(self._uses) > 10_000:
                 self._uses.clear()
             self._uses[key] = found
         if isinstance(found, RuleError):
-            raise found
+            raise remembered(found)
         return found
 
     def names_in_use(self, agent: Bigraph) -> frozenset[str]:

@@ -37,6 +37,7 @@ from semantics.bigraphs.bigraph import Bigraph, Parent, Port, Region
 from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.signature import is_name
 from semantics.bigraphs.syntax import run_parser
+from semantics.errors import remembered
 
 
 class _Written:
@@ -265,10 +266,10 @@ def observed(query: Query, B: Bigraph, host: str) -> Bigraph:
         try:
             found = observation(B, [nodes for _, nodes in observed_regions(query, B, host)])[0]
         except QueryUndefined as e:
-            found = e
+            found = remembered(e)
         memo[query, host] = found
     if isinstance(found, QueryUndefined):
-        raise found.with_traceback(None)  # raised again without the last raise's frames
+        raise remembered(found)
     return found
 
 

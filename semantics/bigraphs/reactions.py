@@ -37,7 +37,7 @@ from semantics.bigraphs.canonical import Change, exact_key, key_and_change, with
 from semantics.bigraphs.decomposition import Reaction, react
 from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
 from semantics.bigraphs.rules import Rule
-from semantics.errors import RuleError
+from semantics.errors import RuleError, remembered
 from semantics.transitions import Footprint, Parts
 
 NO_STEP = Footprint()
@@ -103,7 +103,7 @@ def _result(b: Bigraph, rule: Rule, reaction: Reaction, keep: bool) -> tuple[Big
     try:
         after = _interned(react(b, rule, reaction.occurrence))
     except RuleError as e:
-        return e, NO_STEP
+        return remembered(e), NO_STEP
     # kept with b, it is made now: a footprint to make later would keep B' alive
     return after, (reaction_footprint(b, after, reaction) if keep else _Later(b, after, reaction))
 
@@ -223,7 +223,7 @@ class _Expansion:
         try:
             made = react(b, rule, occurrence)
         except RuleError as e:
-            return e, NO_STEP
+            return remembered(e), NO_STEP
         changed = made._made_from
         after = _interned(made)
         if after is made and changed is not None:
