@@ -115,6 +115,26 @@ def test_the_renamings_found_are_a_group_of_automorphisms(b):
             assert tuple(sorted({y: h[g[y]] for y in g}.items())) in keys
 
 
+@settings(max_examples=300, deadline=None)
+@given(bigraphs(ground=True, max_nodes=7), st.sets(st.sampled_from(NAMES), max_size=2))
+# a name linked to two ports of one node, beside one linked to a port of each
+@example(parse_term("C[x,x] | C[y,z]", SIGNATURE), set())
+@example(parse_term("C[x,y] | C[y,x]", SIGNATURE), set())
+def test_the_renamings_found_are_every_renaming_that_maps_the_agent_onto_itself(b, fixed):
+    """Against every permutation of the outer names that fixes ``fixed``: the renamings
+    found are exactly those π with π(b) = b (none missed, none too many)."""
+    import itertools
+
+    names = sorted(b.outer - fixed)
+    every = set()
+    for images in itertools.permutations(names):
+        g = {**{y: y for y in b.outer}, **dict(zip(names, images, strict=True))}
+        if rename_names(b, g) == b:
+            every.add(tuple(sorted(g.items())))
+    found = {tuple(sorted(g.items())) for g in name_symmetries(b, frozenset(fixed))}
+    assert found == every
+
+
 @pytest.mark.parametrize("gap", [_Images.GAP, 1])
 @settings(max_examples=150, deadline=None)
 @given(st.lists(bigraphs(), min_size=1, max_size=4), st.permutations(sorted(NAMES)), st.permutations(sorted(NAMES)))

@@ -23,12 +23,17 @@ from __future__ import annotations
 
 import bisect
 import functools
+import itertools
 import operator
 from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import TYPE_CHECKING
 
 from semantics import budget
-from semantics.bigraphs.bigraph import Bigraph, is_anonymous
+from semantics.bigraphs.bigraph import Bigraph, Port, Region, is_anonymous
 from semantics.bigraphs.canonical import exact_key
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 MAX_AUTOMORPHISMS = 5000
 """Automorphisms of B0 looked at, at most: an agent with many interchangeable nodes has
@@ -37,29 +42,20 @@ are symmetries all the same (each is checked), so the reduction stays sound; it 
 merge fewer states."""
 
 
+SHARED_UP_TO = 4
+"""A link with at most this many points is written, for the automorphism search, as
+what its ports share (an edge between each two of its nodes, labelled by their ports);
+one with more is a vertex of its own, joined to each point (k points would make k²
+edges)."""
+
+
 def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str]]:
     """The renamings of ``agent``'s outer names, none of ``fixed``, that map it onto
     itself: a group (closed under composition), the identity first."""
-    import networkx as nx
-    from networkx.algorithms.isomorphism import GraphMatcher, categorical_edge_match, categorical_node_match
+    from networkx.algorithms.isomorphism import DiGraphMatcher, categorical_edge_match, categorical_node_match
 
-    # undirected, which VF2 searches faster: the place graph's edges ("in") are a forest
-    # whose roots, the regions, each map to themselves, so every automorphism keeps
-    # which end is the parent
-    graph: nx.Graph = nx.Graph()
-    for v in agent.nodes:
-        graph.add_node(("node", v), label=(agent.control_name(v), "" if is_anonymous(v) else v))
-        parent = agent.parent(v)
-        graph.add_edge(("node", parent) if isinstance(parent, str) else ("region", parent.index), ("node", v), rel="in")
-        for i, link in enumerate(agent.ports(v)):
-            graph.add_edge(("node", v), ("link", link), rel=i)
-    for r in range(agent.regions):
-        graph.add_node(("region", r), label=("region", r))
-    for y in sorted(agent.outer):  # a name is any name, unless it is fixed
-        graph.add_node(("link", y), label=("name", y if y in fixed else ""))
-    for e in sorted(agent.edges):  # a closed edge is no name: its own name is support
-        graph.add_node(("link", e), label=("edge", ""))
-    matcher = GraphMatcher(
+    graph = _link_sharing(agent, fixed)
+    matcher = DiGraphMatcher(
         graph, graph, node_match=categorical_node_match("label", None), edge_match=categorical_edge_match("rel", None)
     )
     found: dict[tuple, dict[str, str]] = {}
@@ -67,11 +63,68 @@ def name_symmetries(agent: Bigraph, fixed: frozenset[str]) -> list[dict[str, str
         budget.check()
         if k == MAX_AUTOMORPHISMS:
             break
-        renaming = {y: mapping[("link", y)][1] for y in sorted(agent.outer)}
+        renaming = {y: _image(agent, mapping, y) for y in sorted(agent.outer)}
         found.setdefault(_key(renaming), renaming)
     group = _closure([g for g in found.values() if rename_names(agent, g) == agent])
     identity = {y: y for y in sorted(agent.outer)}
     return [identity, *(g for g in group if g != identity)]
+
+
+def _link_sharing(agent: Bigraph, fixed: frozenset[str]) -> nx.DiGraph:
+    """The graph whose automorphisms are B0's (each moves the names as it moves the
+    ports they link): a vertex per node — its control, identity (D1: a named node is
+    only itself), region if it is a root, and each port's kind of link (a closed
+    edge, a name, or the fixed name itself) and which of its own ports share it — and
+    an edge from u to w where w is u's child or they share a link, labelled with that
+    and with the pairs of ports (u's, w's) linked together.  A link with no point or
+    with many (``SHARED_UP_TO``) is a vertex, with an edge from each of its points
+    labelled by the port.  As small as B0: VF2 pays for every vertex at every step."""
+    import networkx as nx
+
+    def kind(link: str) -> object:
+        return "edge" if link in agent.edges else ("name", link) if link in fixed else "name"
+
+    graph: nx.DiGraph = nx.DiGraph()
+    Pair = tuple[tuple[str, str], tuple[str, str]]  # an edge's ends
+    inside: set[Pair] = set()
+    for v in agent.nodes:
+        parent, links = agent.parent(v), agent.ports(v)
+        graph.add_node(
+            ("node", v),
+            label=(
+                agent.control_name(v),
+                "" if is_anonymous(v) else v,
+                parent.index if isinstance(parent, Region) else -1,
+                tuple(map(kind, links)),
+                tuple(links.index(link) for link in links),
+            ),
+        )
+        if isinstance(parent, str):
+            inside.add((("node", parent), ("node", v)))
+    shared: dict[Pair, list[tuple[int, int]]] = {}
+    for link in sorted(agent.outer | agent.edges):
+        points = [p for p in agent.points(link) if isinstance(p, Port)]  # (B0 is ground)
+        if points and len(points) <= SHARED_UP_TO:
+            for p, q in itertools.permutations(points, 2):
+                if p.node != q.node:
+                    shared.setdefault((("node", p.node), ("node", q.node)), []).append((p.index, q.index))
+            continue
+        graph.add_node(("link", link), label=("link", kind(link)))
+        for point in points:
+            graph.add_edge(("node", point.node), ("link", link), rel=point.index)
+    for u, w in sorted(inside | shared.keys()):  # (the search's order, the same in every process)
+        graph.add_edge(u, w, rel=((u, w) in inside, tuple(sorted(shared.get((u, w), ())))))
+    return graph
+
+
+def _image(agent: Bigraph, mapping: Mapping[tuple[str, str], tuple[str, str]], y: str) -> str:
+    """The name an automorphism of the link-sharing graph moves y to: its vertex's
+    image, or the link of the same port of its first point's node's image."""
+    if ("link", y) in mapping:
+        return mapping[("link", y)][1]
+    point = agent.points(y)[0]
+    assert isinstance(point, Port), "B0 is ground: its points are ports"
+    return agent.ports(mapping[("node", point.node)][1])[point.index]
 
 
 def _key(renaming: Mapping[str, str]) -> tuple:
