@@ -30,7 +30,8 @@ embedding that follows the definition:
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Iterator, Mapping
+import operator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -113,7 +114,18 @@ class _Plan:
     (:func:`occurrences_after`).  ``order`` stays R's own order, in which occurrences
     come (by their images, lexicographically: every pool of candidates is sorted)."""
 
-    __slots__ = ("redex", "order", "tops", "top_steps", "anchored", "steps", "node_sites", "region_sites")
+    __slots__ = (
+        "redex",
+        "order",
+        "tops",
+        "top_steps",
+        "anchored",
+        "steps",
+        "node_sites",
+        "region_sites",
+        "top_images",
+        "in_order",
+    )
 
     def __init__(self, redex: Bigraph, first: str | None = None) -> None:
         self.redex = redex  # held: the id keying the plan is not reused while it lives
@@ -141,6 +153,14 @@ class _Plan:
         ]
         self.top_steps = [s for s in self.steps if s.root >= 0]
         self.tops = [s.node for s in self.top_steps]
+        # an occurrence's nodes → its top nodes' images, and its place in occurrence order
+        # (itemgetter: the loops over occurrences in occurrences_after are not interpreted)
+        self.top_images: Callable[[Mapping[str, str]], tuple[str, ...]] = (
+            operator.itemgetter(*self.tops)
+            if len(self.tops) > 1
+            else lambda nodes: tuple(map(nodes.__getitem__, self.tops))
+        )
+        self.in_order = operator.itemgetter(*self.order) if self.order else lambda nodes: ()
         # occurrences_after applies: every region has a node, and no site (a node's place
         # would not decide its region's, nor what the region's sites hold)
         self.anchored = not any(self.region_sites) and len({s.root for s in self.top_steps}) == redex.regions
@@ -171,7 +191,7 @@ class Changes:
     it is made).  Without closed edges only (the result has none): an edge's points
     elsewhere would decide whether a redex's edge may be it."""
 
-    __slots__ = ("touched",)
+    __slots__ = ("touched", "_of_control")
 
     def __init__(self, after: Bigraph, occurrence: Occurrence, made: AbstractSet[str], gone: AbstractSet[str]) -> None:
         parent, children = after._parent, after._node_children
@@ -192,6 +212,19 @@ class Changes:
                 stack.extend(children.get(v, ()))
         touched.update(gone)  # B's only: a node taken out is every occurrence's it was in
         self.touched = touched
+        self._of_control: dict[str, list[str]] | None = None
+
+    def of_control(self, after: Bigraph, control: str) -> list[str]:
+        """The touched nodes of ``after`` (the bigraph these changes made) of a control,
+        sorted: asked of every rule's redex in turn, grouped once."""
+        grouped = self._of_control
+        if grouped is None:
+            grouped = self._of_control = {}
+            of = after._control
+            for w in sorted(self.touched):
+                if w in of:  # (not one taken out)
+                    grouped.setdefault(of[w], []).append(w)
+        return grouped.get(control, [])
 
     @staticmethod
     def of(after: Bigraph, occurrence: Occurrence, made: AbstractSet[str], gone: AbstractSet[str]) -> Changes | None:
@@ -211,23 +244,23 @@ def occurrences_after(
     if not plan.anchored:  # a region's place, not a node, decides what its sites hold (or where it sits)
         return list(occurrences(agent, redex, literal))
     _check(agent, redex)
-    touched, tops = changes.touched, plan.tops
-    kept = [o for o in before if not any(o.nodes[t] in touched for t in tops)]
+    touched, tops, top_images = changes.touched, plan.tops, plan.top_images
+    kept = [o for o in before if touched.isdisjoint(top_images(o.nodes))]
     fresh: list[Occurrence] = []
-    control, children = agent._control, agent._node_children
+    children = agent._node_children
     for j, step in enumerate(plan.top_steps):
-        c, exact = step.control, step.exact
-        first = sorted(
+        exact = step.exact
+        first = [
             w
-            for w in ((step.node,) if step.named else touched)
-            if w in touched and control.get(w) == c and (exact is None or len(children.get(w, ())) == exact)
-        )
+            for w in changes.of_control(agent, step.control)
+            if (not step.named or w == step.node) and (exact is None or len(children.get(w, ())) == exact)
+        ]
         if first:
             fresh.extend(_Matcher(agent, redex, frozenset(literal), (first, tops[:j], touched)).run())
     if not fresh:
         return kept
-    order = plan.order
-    return sorted(kept + fresh, key=lambda o: [o.nodes[v] for v in order])
+    in_order = plan.in_order
+    return sorted(kept + fresh, key=lambda o: in_order(o.nodes))
 
 
 class _Matcher:
