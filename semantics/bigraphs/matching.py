@@ -125,6 +125,7 @@ class _Plan:
         "region_sites",
         "top_images",
         "in_order",
+        "_anchored",
     )
 
     def __init__(self, redex: Bigraph, first: str | None = None) -> None:
@@ -161,9 +162,17 @@ class _Plan:
             else lambda nodes: tuple(map(nodes.__getitem__, self.tops))
         )
         self.in_order = operator.itemgetter(*self.order) if self.order else lambda nodes: ()
+        self._anchored: dict[int, list[_Step]] = {}
         # occurrences_after applies: every region has a node, and no site (a node's place
         # would not decide its region's, nor what the region's sites hold)
         self.anchored = not any(self.region_sites) and len({s.root for s in self.top_steps}) == redex.regions
+
+    def anchored_at(self, j: int) -> list[_Step]:
+        """The steps of the plan that embeds top node j first (held: found once)."""
+        steps = self._anchored.get(j)
+        if steps is None:
+            steps = self._anchored[j] = _plan(self.redex, self.tops[j]).steps
+        return steps
 
 
 _PLANS: dict[tuple[int, str | None], _Plan] = {}
@@ -250,13 +259,13 @@ def occurrences_after(
     children = agent._node_children
     for j, step in enumerate(plan.top_steps):
         exact = step.exact
-        first = [
-            w
-            for w in changes.of_control(agent, step.control)
-            if (not step.named or w == step.node) and (exact is None or len(children.get(w, ())) == exact)
-        ]
+        first = changes.of_control(agent, step.control)
+        if step.named:
+            first = [w for w in first if w == step.node]
+        if exact is not None:
+            first = [w for w in first if len(children.get(w, ())) == exact]
         if first:
-            fresh.extend(_Matcher(agent, redex, frozenset(literal), (first, tops[:j], touched)).run())
+            fresh.extend(_Matcher(agent, redex, frozenset(literal), (first, tops[:j], touched), plan).run())
     if not fresh:
         return kept
     in_order = plan.in_order
@@ -270,21 +279,22 @@ class _Matcher:
         redex: Bigraph,
         literal: frozenset[str],
         anchor: tuple[list[str], list[str], AbstractSet[str]] | None = None,
+        plan: _Plan | None = None,
     ) -> None:
         """``anchor``: the candidates for the first step (a top node of R, embedded
         first), the top nodes whose images must not be ``touched``, and those nodes
-        (occurrences_after)."""
+        (occurrences_after).  ``plan``: R's, if the caller has it."""
         self.B = agent
         self.R = redex
         self.literal = literal
-        plan = _plan(redex)
+        plan = plan or _plan(redex)
         self.steps = plan.steps
         self.first: list[str] | None = None
         self.untouched: list[str] = []
         self.touched: AbstractSet[str] = frozenset()
         if anchor is not None:  # the plan that embeds the anchored top node first
             self.first, self.untouched, self.touched = anchor
-            self.steps = _plan(redex, plan.tops[len(self.untouched)]).steps
+            self.steps = plan.anchored_at(len(self.untouched))
         self.order = plan.order
         self.node_sites = plan.node_sites
         self.region_sites = plan.region_sites
