@@ -126,6 +126,7 @@ class _Plan:
         "top_images",
         "in_order",
         "_anchored",
+        "idle",
     )
 
     def __init__(self, redex: Bigraph, first: str | None = None) -> None:
@@ -163,6 +164,7 @@ class _Plan:
         )
         self.in_order = operator.itemgetter(*self.order) if self.order else lambda nodes: ()
         self._anchored: dict[int, list[_Step]] = {}
+        self.idle = frozenset(y for y in redex.outer if not redex.points(y))  # R's names with no point
         # occurrences_after applies: every region has a node, and no site (a node's place
         # would not decide its region's, nor what the region's sites hold)
         self.anchored = not any(self.region_sites) and len({s.root for s in self.top_steps}) == redex.regions
@@ -296,6 +298,7 @@ class _Matcher:
             self.first, self.untouched, self.touched = anchor
             self.steps = plan.anchored_at(len(self.untouched))
         self.order = plan.order
+        self.idle = plan.idle
         self.node_sites = plan.node_sites
         self.region_sites = plan.region_sites
         self.f: dict[str, str] = {}
@@ -306,14 +309,13 @@ class _Matcher:
         self.edge_images: set[str] = set()
 
     def run(self) -> Iterator[Occurrence]:
-        for name in self.R.outer:
-            if name in self.literal:
-                # D2: a name of the model is joined to that very outer name of B.
-                if name not in self.B.outer:
-                    return
-                self.links[name] = name
-            elif not self.R.points(name):
-                return  # an idle variable would be joined to any link at all
+        for name in self.R.outer & self.literal:
+            # D2: a name of the model is joined to that very outer name of B.
+            if name not in self.B.outer:
+                return
+            self.links[name] = name
+        if not self.idle <= self.literal:
+            return  # an idle variable would be joined to any link at all
         yield from self._assign(0)
 
     # -- 1, 2, 4: nodes, their places, their links ------------------------------------
