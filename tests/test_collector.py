@@ -10,7 +10,7 @@ import weakref
 import pytest
 
 from checker.engine import explore as exploring
-from checker.engine.collector import kept_out_of_sight
+from checker.engine.collector import YOUNG, kept_out_of_sight
 from checker.engine.explore import explore
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.reactive_system import ReactiveSystem
@@ -37,6 +37,13 @@ def test_a_search_gives_back_what_it_froze_and_leaves_an_enclosing_freeze_alone(
     del kept
     gc.collect()
     assert freed() is None  # given back: the collector frees it
+
+
+def test_a_search_runs_the_collector_less_often_and_gives_its_thresholds_back():
+    before = gc.get_threshold()
+    with kept_out_of_sight():
+        assert gc.get_threshold() == (max(YOUNG, before[0]), *before[1:])
+    assert gc.get_threshold() == before
 
 
 def test_an_explored_space_is_frozen_as_it_grows_and_thawed_at_the_end(monkeypatch: pytest.MonkeyPatch):
