@@ -120,6 +120,8 @@ def test_the_renamings_found_are_a_group_of_automorphisms(b):
 # a name linked to two ports of one node, beside one linked to a port of each
 @example(parse_term("C[x,x] | C[y,z]", SIGNATURE), set())
 @example(parse_term("C[x,y] | C[y,x]", SIGNATURE), set())
+# a link of more points than SHARED_UP_TO: a vertex of its own, beside links written as edges
+@example(parse_term("C[x,x] | C[x,x] | B[x] | C[y,y] | C[y,y] | B[y] | C[z,w] | C[w,z]", SIGNATURE), set())
 def test_the_renamings_found_are_every_renaming_that_maps_the_agent_onto_itself(b, fixed):
     """Against every permutation of the outer names that fixes ``fixed``: the renamings
     found are exactly those π with π(b) = b (none missed, none too many)."""
