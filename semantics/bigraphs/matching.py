@@ -202,7 +202,7 @@ class Changes:
     it is made).  Without closed edges only (the result has none): an edge's points
     elsewhere would decide whether a redex's edge may be it."""
 
-    __slots__ = ("touched", "_of_control")
+    __slots__ = ("touched", "_control", "_of_control")
 
     def __init__(self, after: Bigraph, occurrence: Occurrence, made: AbstractSet[str], gone: AbstractSet[str]) -> None:
         parent, children = after._parent, after._node_children
@@ -223,15 +223,16 @@ class Changes:
                 stack.extend(children.get(v, ()))
         touched.update(gone)  # B's only: a node taken out is every occurrence's it was in
         self.touched = touched
+        self._control = after._control
         self._of_control: dict[str, list[str]] | None = None
 
-    def of_control(self, after: Bigraph, control: str) -> list[str]:
-        """The touched nodes of ``after`` (the bigraph these changes made) of a control,
-        sorted: asked of every rule's redex in turn, grouped once."""
+    def of_control(self, control: str) -> list[str]:
+        """The touched nodes of the bigraph these changes made, of a control, sorted:
+        asked of every rule's redex in turn, grouped once."""
         grouped = self._of_control
         if grouped is None:
             grouped = self._of_control = {}
-            of = after._control
+            of = self._control
             for w in sorted(self.touched):
                 if w in of:  # (not one taken out)
                     grouped.setdefault(of[w], []).append(w)
@@ -261,7 +262,7 @@ def occurrences_after(
     children = agent._node_children
     for j, step in enumerate(plan.top_steps):
         exact = step.exact
-        first = changes.of_control(agent, step.control)
+        first = changes.of_control(step.control)
         if step.named:
             first = [w for w in first if w == step.node]
         if exact is not None:
