@@ -525,7 +525,11 @@ class Bigraph:
 
     def linked(self) -> AbstractSet[str]:
         """The links some point is linked to."""
-        return self._points.keys()
+        # from the ports and inner names, not the points index: every state of an
+        # exploration is asked (D2's names in use), and may need no points otherwise
+        found = set(itertools.chain.from_iterable(self._ports.values()))
+        found.update(self._inner.values())
+        return found
 
     def points(self, link: str) -> tuple[Point, ...]:
         """The ports and inner names linked to ``link`` (an edge or an outer name)."""

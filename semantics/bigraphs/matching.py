@@ -334,7 +334,7 @@ class _Matcher:
             pool = b_children.get(self.f[parent], ())  # type: ignore[index]
         elif (place := self.places[step.root]) is not None:
             pool = b_children.get(place, ())
-        elif (linked := self._linked(step.ports)) is not None:  # a region's first node, linked to one placed
+        elif (linked := self._linked(step.ports, control)) is not None:  # a region's first node, linked to one placed
             pool = linked
         else:
             pool = B.nodes_of_control(control)
@@ -354,17 +354,19 @@ class _Matcher:
                 continue
             yield w
 
-    def _linked(self, ports: tuple[str, ...]) -> tuple[str, ...] | None:
-        """The nodes of B whose port i is the link that port i of R's node (its links
-        ``ports``) is bound to already, for the first such port: only they can pass (4).
-        Sorted, as the other pools, so that occurrences come in the same order whichever
-        pool is used."""
+    def _linked(self, ports: tuple[str, ...], control: str) -> tuple[str, ...] | None:
+        """The nodes of B of R's node's ``control`` whose port i is the link that port i
+        of R's node (its links ``ports``) is bound to already, for the first such port:
+        only they can pass (4).  Sorted, as the other pools, so that occurrences come in
+        the same order whichever pool is used."""
         r_edges, edges, links = self.R.edges, self.edges, self.links
         for i, lr in enumerate(ports):
             lb = edges.get(lr) if lr in r_edges else links.get(lr)
             if lb is not None:
-                # B is ground: its points are ports
-                return tuple(sorted([p.node for p in self.B.points(lb) if p.index == i]))
+                # the nodes of the control looked at, not B's points: a state often needs
+                # no points index but for this, and building it costs more than the look
+                b_ports = self.B._ports
+                return tuple([w for w in self.B.nodes_of_control(control) if b_ports[w][i] == lb])
         return None
 
     def _assign(self, k: int) -> Iterator[Occurrence]:
