@@ -19,8 +19,8 @@ from strategies import NAMES, SIGNATURE, bigraphs
 from checker.engine.explore import Bounds, explore
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.bigraph import Bigraph, Region
-from semantics.bigraphs.canonical import _derived, _exact_key, exact_key
-from semantics.bigraphs.decomposition import react
+from semantics.bigraphs.canonical import _derived, _exact_key, _keyed, exact_key, with_change
+from semantics.bigraphs.decomposition import key_change, react
 from semantics.bigraphs.matching import occurrences
 from semantics.bigraphs.reactions import reactions
 from semantics.bigraphs.reactive_system import ReactiveSystem
@@ -109,3 +109,37 @@ def test_a_chain_of_results_never_keyed_keeps_none_of_its_predecessors_alive():
     gc.collect()
     assert [r() is not None for r in chain] == [True, False, False, True]  # the agent is the model's
     assert exact_key(b) == _exact_key(b) and str(b) == "B | B | B"
+
+
+KEY_CHANGE_CASES = [
+    # a top site: what it holds stays in the region, and is put back where R' says
+    "%active A : 0; %active B : 0; %active C : 0; %rule r A.$0 | $1 -> B.($0 | $1); A.C | C | B.C;",
+    # a parameter dropped, a node created deep, two regions
+    "%active A : 0; %active B : 0; %active C : 0; %rule d A.$0 || B -> B.(C.C) || A; A.(C | C) | B | B.A;",
+    # linked nodes relinked, nested, a named node kept
+    "%active P : 2; %active F : 1; %rule p P[a,b].$0 | F[a] -> P[b,a].(F[a] | $0); P[x,y].F[y] | F[x] | k:F[y];",
+]
+
+
+@pytest.mark.parametrize(
+    "source", [*MODELS, *KEY_CHANGE_CASES], ids=lambda s: s.name if isinstance(s, Path) else s[-24:]
+)
+def test_the_change_a_reaction_makes_to_the_key_is_read_from_the_rule_alone(source: Path | str):
+    """decomposition.key_change makes the change a reaction makes to B's key from B's
+    subtrees, the occurrence and R' alone, without building B': B's key with that
+    change is the key B''s own tables give, at every occurrence of every rule in the
+    first states of every model."""
+    text, name = (source.read_text(encoding="utf-8"), str(source)) if isinstance(source, Path) else (source, "case")
+    model = read_model(text, name, bigmc="bigmc" in Path(name).parts)
+    brs = ReactiveSystem(model)
+    made = 0
+    for b in explore(brs, bounds=Bounds(max_states=40)).configurations:
+        if b._subtrees is None:
+            object.__setattr__(b, "_subtrees", _keyed(b)[1])  # (an expanded state has them)
+        for rule in brs.rules(b):
+            for o in occurrences(b, rule.redex, rule.literal):
+                change = key_change(b, rule, o)
+                if change is not None:
+                    assert with_change(exact_key(b), change) == _exact_key(react(b, rule, o)), f"{rule} at {o}"
+                    made += 1
+    assert made > 0 or isinstance(source, Path)

@@ -18,6 +18,7 @@ from paths import corpus_root
 from strategies import NAMES, bigraphs
 
 from checker.engine.explore import Bounds, explore
+from semantics.bigraphs import reactions as reacting
 from semantics.bigraphs.bgm import read_model
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.canonical import _exact_key
@@ -210,6 +211,7 @@ def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
     assert [t.target for t in brs.transitions(copy)] == [t.target for t in brs.transitions(child)]
     forgotten, child = (t.target for t in brs.transitions(model.agent)[:2])
     forget_parent(forgotten)
+    child._control  # noqa: B018  # built, if it is known by its key alone: then it carries its parent's
     assert forgotten._matched_from is None and child._matched_from is not None
     keyed = next(t.target for t in brs.transitions(child) if t.target._pending is not None)
     forget_parent(keyed)
@@ -269,7 +271,7 @@ def test_a_result_is_known_by_its_key_only_where_the_parents_change_holds(model:
     assert sorted(str(t.target) for t in brs.transitions(first)) == expected
 
 
-def test_a_result_takes_the_change_made_at_its_own_occurrence_not_at_one_of_the_same_id():
+def test_a_result_takes_the_change_made_at_its_own_occurrence_not_at_one_of_the_same_id(monkeypatch):
     """A bigraph's results carry the changes its reactions made to its key, each by its
     occurrence's id.  Expanded twice in a row — the explorer beside a worker does so to
     build two of its results again (checker.engine.workers.remade) — its occurrences
@@ -278,7 +280,9 @@ def test_a_result_takes_the_change_made_at_its_own_occurrence_not_at_one_of_the_
     change that was not its own (its key was not the one its tables give, or the change
     could not be made).  So each change is kept with its occurrence and taken only for
     that very one.  Here every id names another occurrence, equal to its own: no change
-    is taken, every result is built — and they are the same results."""
+    is taken, every result is built — and they are the same results.  (A change is
+    carried here only: none is made from the occurrence alone, decomposition.key_change.)"""
+    monkeypatch.setattr(reacting, "key_change", lambda *_: None)
     path = corpus_root() / "bigmc" / "dining.bgm"
     brs = ReactiveSystem(read_model(path.read_text(encoding="utf-8"), str(path), bigmc=True))
     for b in [t.target for t in brs.transitions(brs.initial())]:  # each carrying its parent's occurrences

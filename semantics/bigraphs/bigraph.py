@@ -101,7 +101,7 @@ ANONYMOUS = "#"
 """Prefix of the internal ids of anonymous nodes; never valid in a term."""
 
 
-_INDEXES = ("_children", "_node_children", "_points", "_by_control")
+_INDEXES = ("_children", "_node_children", "_points", "_by_control", "_linked")
 _BUILT = ("_control", "_parent", "_ports")
 """The components a bigraph known by its key alone builds when first read (Bigraph.keyed)."""
 _CACHES = (
@@ -188,6 +188,7 @@ class Bigraph:
     _node_children: dict[Parent, tuple[str, ...]]
     _points: dict[str, tuple[Point, ...]]
     _by_control: dict[str, tuple[str, ...]]
+    _linked: AbstractSet[str]
     # Caches, None until computed (see _cache).
     _canonical: Canonical | None
     _key: tuple[object, ...] | None
@@ -322,6 +323,14 @@ class Bigraph:
         for x, link in self._inner.items():
             points[link].append(InnerName(x))
         _set(self, "_points", {link: tuple(ps) for link, ps in points.items()})
+
+    def _index_linked(self) -> None:
+        """The links some point is linked to, from the ports and inner names: every state
+        of an exploration is asked (D2's names in use), and a reactive system's need no
+        points index otherwise."""
+        found = set(itertools.chain.from_iterable(self._ports.values()))
+        found.update(self._inner.values())
+        _set(self, "_linked", found)  # (never changed: read as a set only)
 
     def _index_children(self) -> None:
         """Each place's children, from the parent map."""
@@ -525,11 +534,7 @@ class Bigraph:
 
     def linked(self) -> AbstractSet[str]:
         """The links some point is linked to."""
-        # from the ports and inner names, not the points index: every state of an
-        # exploration is asked (D2's names in use), and may need no points otherwise
-        found = set(itertools.chain.from_iterable(self._ports.values()))
-        found.update(self._inner.values())
-        return found
+        return self._linked
 
     def points(self, link: str) -> tuple[Point, ...]:
         """The ports and inner names linked to ``link`` (an edge or an outer name)."""
@@ -638,6 +643,7 @@ _INDEXED = {
     "_children": Bigraph._index_children,
     "_node_children": Bigraph._index_children,
     "_by_control": Bigraph._index_controls,
+    "_linked": Bigraph._index_linked,
 }
 """What builds each of the indexes (_INDEXES), when it is first read: each on its own,
 for a bigraph that reads some only (a reactive system's states never read

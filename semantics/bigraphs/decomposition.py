@@ -26,6 +26,7 @@ from functools import cached_property
 
 from semantics.bigraphs.algebra import compose, fresh_names, identity, rename, tensor, with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, is_anonymous
+from semantics.bigraphs.canonical import Change
 from semantics.bigraphs.locality import changed_places
 from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.rules import Rule
@@ -165,6 +166,86 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
     made.update(root for j in rule.eta for root in occurrence.parameters[j])
     result._cache("_made_from", (weakref.ref(B), made, gone))
     return result
+
+
+def key_change(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Change | None:
+    """What :func:`react` at ``occurrence`` changes in the agent's exact key
+    (canonical.Change), made from the agent's subtrees and the reactum without building
+    B': the entries of the redex's top nodes' images, and of what its top sites hold,
+    taken out of the regions they sit in, and the reactum's regions' put in — each node of R' with the identity react
+    gives it (a created one is anonymous), its ports' links the occurrence's, and under
+    each site k the subtrees of parameter η(k)'s roots.  None where this does not
+    apply: the redex sits in a node, a closed edge, an identity R' writes (the agent
+    may have it already: react refuses), a parameter given to two sites, the agent's
+    subtrees not made (tests/test_exact_key.py checks B''s key is this change's)."""
+    subtrees = agent._subtrees
+    at = [p.index for p in occurrence.places if isinstance(p, Region)]  # region i of R → the region of B
+    plan = _key_plan(rule)
+    if plan is None or subtrees is None or agent.edges or len(at) != len(occurrence.places):
+        return None
+    nodes, links, parameters = occurrence.nodes, occurrence.links, occurrence.parameters
+
+    def entries(items: list[_Item], found: list[tuple]) -> list[tuple]:
+        for node, control, ports, inside in items:
+            if control is None:  # a site: its parameter, as it is
+                found.extend([subtrees[root] for root in parameters[inside]])  # type: ignore[index]
+                continue
+            w = nodes[node] if node is not None else ""  # (created: anonymous)
+            children = entries(inside, []) if inside else []  # type: ignore[arg-type]
+            children.sort()
+            found.append(("" if is_anonymous(w) else w, control, tuple([links[y] for y in ports]), tuple(children)))
+        return found
+
+    change: dict[int, tuple[list[tuple], list[tuple]]] = {}
+    for v, i in plan.tops:
+        change.setdefault(at[i], ([], []))[0].append(subtrees[nodes[v]])
+    for j, i in plan.top_sites:  # what such a site holds is in the region too, until R' places it
+        change.setdefault(at[i], ([], []))[0].extend([subtrees[root] for root in parameters[j]])
+    for i, items in enumerate(plan.regions):
+        entries(items, change.setdefault(at[i], ([], []))[1])
+    return tuple((i, out, into) for i, (out, into) in sorted(change.items()))
+
+
+_Item = tuple[str | None, str | None, tuple[str, ...], "list[_Item] | int"]
+"""A reactum's child, as key_change writes it: (the redex node it is, control, ports'
+links, its children) for a node, (None, None, (), the parameter η(k)) for site k."""
+
+
+class _KeyPlan:
+    """A rule as key_change reads it: the redex's top nodes and sites with their
+    regions, and the reactum's regions' children (``_Item``), made once."""
+
+    def __init__(self, rule: Rule) -> None:
+        redex, reactum = rule.redex, rule.reactum
+        self.tops = [(v, p.index) for v in redex.nodes if isinstance(p := redex.parent(v), Region)]
+        self.top_sites = [(j, p.index) for j in range(redex.sites) if isinstance(p := redex.site_parent(j), Region)]
+
+        def items(place: Parent) -> list[_Item]:
+            found: list[_Item] = []
+            for c in reactum.children(place):
+                if isinstance(c, str):
+                    found.append((rule.correspondence.get(c), reactum.control_name(c), reactum.ports(c), items(c)))
+                else:
+                    found.append((None, None, (), rule.eta[c.index]))
+            return found
+
+        self.regions = [items(Region(i)) for i in range(reactum.regions)]
+
+
+_KEY_PLANS: dict[int, tuple[Rule, _KeyPlan | None]] = {}
+"""Each rule's plan, by its id, with the rule (held, so that the id is not reused)."""
+
+
+def _key_plan(rule: Rule) -> _KeyPlan | None:
+    """The rule's plan, None where key_change does not apply to it (a closed edge of
+    R', an identity it writes, a parameter given to two sites)."""
+    found = _KEY_PLANS.get(id(rule))
+    if found is None or found[0] is not rule:
+        if len(_KEY_PLANS) > 10_000:
+            _KEY_PLANS.clear()
+        applies = not rule.reactum.edges and not rule.created and len(set(rule.eta)) == len(rule.eta)
+        found = _KEY_PLANS[id(rule)] = (rule, _KeyPlan(rule) if applies else None)
+    return found[1]
 
 
 def react_by_composition(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:

@@ -34,7 +34,7 @@ from typing import NamedTuple
 
 from semantics.bigraphs.bigraph import Bigraph, Region, _set
 from semantics.bigraphs.canonical import Change, exact_key, key_and_change, subtrees_of, with_change
-from semantics.bigraphs.decomposition import Reaction, react
+from semantics.bigraphs.decomposition import Reaction, key_change, react
 from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError, remembered
@@ -214,7 +214,7 @@ class _Expansion:
         footprint (made when read: a reactive system's exploration never reads it)."""
         occurrence = reaction.occurrence
         known = self.before.deltas.get(id(occurrence)) if self.before is not None else None
-        delta = known[1] if known is not None and known[0] is occurrence else None
+        delta = known[1] if known is not None and known[0] is occurrence else key_change(b, rule, occurrence)
         if delta is not None and not rule.created:  # (an identity it creates may be b's already)
             later = self._keyed(b, rule, occurrence, delta)
             if later is not None:
