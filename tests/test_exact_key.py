@@ -143,3 +143,24 @@ def test_the_change_a_reaction_makes_to_the_key_is_read_from_the_rule_alone(sour
                     assert with_change(exact_key(b), change) == _exact_key(react(b, rule, o)), f"{rule} at {o}"
                     made += 1
     assert made > 0 or isinstance(source, Path)
+
+
+def test_the_change_read_from_the_rule_leaves_nothing_for_the_collector():
+    """key_change runs at every reaction of an exploration.  A cycle made by each call (a
+    helper that calls itself through its closure) is freed only when the collector runs,
+    and holds the agent's tables until then: the dining ring at N=9 peaked a fifth
+    higher so."""
+    model = read_model((corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"), "dining.bgm", bigmc=True)
+    brs = ReactiveSystem(model)
+    b = model.agent
+    found = [(rule, o) for rule in brs.rules(b) for o in occurrences(b, rule.redex, rule.literal)]
+    gc.collect()
+    gc.disable()
+    try:
+        for subtrees in (None, _keyed(b)[1]):  # read from the tables, then from the subtrees made
+            object.__setattr__(b, "_subtrees", subtrees)
+            changes = [key_change(b, rule, o) for rule, o in found]
+            assert changes and None not in changes
+        assert gc.collect() == 0
+    finally:
+        gc.enable()

@@ -205,6 +205,8 @@ def test_a_result_sent_to_another_process_carries_nothing_from_its_parent():
     model = read_model((corpus_root() / "bigmc" / "dining.bgm").read_text(encoding="utf-8"), "dining.bgm", bigmc=True)
     brs = ReactiveSystem(model)
     child = brs.transitions(model.agent)[0].target
+    assert child._pending is not None and child._matched_from is None  # known by its key alone
+    child._control  # noqa: B018  # built: then it carries its parent's
     assert child._matched_from is not None
     copy = pickle.loads(pickle.dumps(child))
     assert child._matched_from is not None and copy._matched_from is None

@@ -154,6 +154,10 @@ _PORTS: dict[str, tuple[Port, ...]] = {}
 """Each node id's ports, made once: every state of an exploration has the same nodes'
 ports, and indexes them (a port is a value: the same one serves every bigraph)."""
 _PORTS_KEPT = 1 << 16
+_LINKED: dict[frozenset[str], frozenset[str]] = {}
+"""The sets of links in use met, each kept once: most states of an exploration link
+the same names (a set held by each would cost a kilobyte a state)."""
+_LINKED_KEPT = 1 << 12
 
 
 class Bigraph:
@@ -188,7 +192,7 @@ class Bigraph:
     _node_children: dict[Parent, tuple[str, ...]]
     _points: dict[str, tuple[Point, ...]]
     _by_control: dict[str, tuple[str, ...]]
-    _linked: AbstractSet[str]
+    _linked: frozenset[str]
     # Caches, None until computed (see _cache).
     _canonical: Canonical | None
     _key: tuple[object, ...] | None
@@ -328,9 +332,10 @@ class Bigraph:
         """The links some point is linked to, from the ports and inner names: every state
         of an exploration is asked (D2's names in use), and a reactive system's need no
         points index otherwise."""
-        found = set(itertools.chain.from_iterable(self._ports.values()))
-        found.update(self._inner.values())
-        _set(self, "_linked", found)  # (never changed: read as a set only)
+        found = frozenset(itertools.chain(itertools.chain.from_iterable(self._ports.values()), self._inner.values()))
+        if len(_LINKED) > _LINKED_KEPT:
+            _LINKED.clear()
+        _set(self, "_linked", _LINKED.setdefault(found, found))
 
     def _index_children(self) -> None:
         """Each place's children, from the parent map."""

@@ -150,18 +150,28 @@ def _keyed(b: Bigraph) -> tuple[tuple, dict[str, tuple]] | None:
     return key, subtree
 
 
-def subtrees_of(b: Bigraph) -> None:
-    """Give b its subtrees (for its own results' keys) made from those of the bigraph it
-    was made from, as :func:`key_and_change` does, where b's key is known already (a
-    result known by its key, built: semantics.bigraphs.reactions): not its key again."""
-    made = b._made_from
-    if made is None:
-        return
-    _set(b, "_made_from", None)
-    before, changed, removed = made
-    parent = before()
-    if parent is not None:
-        _walked(b, parent, changed, removed)
+def subtree(b: Bigraph, v: str) -> tuple:
+    """v's entry in b's exact key (b ground, without closed edges): from b's subtrees
+    where they are made, else read from b's tables — a result known by its key and
+    built (semantics.bigraphs.reactions) has the key, not the subtrees, and its
+    reactions' changes need only the entries of their redexes' images
+    (decomposition.key_change)."""
+    made = b._subtrees
+    if made is not None:
+        return made[v]
+    return _entry(b._control, b._ports, b._node_children, v)
+
+
+def _entry(control: dict[str, str], ports: dict[str, tuple[str, ...]], children: dict, v: str) -> tuple:
+    # (a function of its own, not a closure calling itself: that would be a cycle, kept
+    # until the collector runs, holding the tables)
+    inside = children.get(v)
+    return (
+        "" if v.startswith(ANONYMOUS) else v,
+        control[v],
+        ports[v],
+        tuple(sorted([_entry(control, ports, children, c) for c in inside])) if inside else (),
+    )
 
 
 def _derived(

@@ -20,13 +20,14 @@ performs a reaction by composing the reactum instead (thesis §2.1, Def 2.6).
 from __future__ import annotations
 
 import weakref
+from collections.abc import Callable
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, partial
 
 from semantics.bigraphs.algebra import compose, fresh_names, identity, rename, tensor, with_outer_names
 from semantics.bigraphs.bigraph import Bigraph, Parent, Place, Region, is_anonymous
-from semantics.bigraphs.canonical import Change
+from semantics.bigraphs.canonical import Change, subtree
 from semantics.bigraphs.locality import changed_places
 from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.rules import Rule
@@ -176,34 +177,40 @@ def key_change(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Change | N
     gives it (a created one is anonymous), its ports' links the occurrence's, and under
     each site k the subtrees of parameter η(k)'s roots.  None where this does not
     apply: the redex sits in a node, a closed edge, an identity R' writes (the agent
-    may have it already: react refuses), a parameter given to two sites, the agent's
-    subtrees not made (tests/test_exact_key.py checks B''s key is this change's)."""
-    subtrees = agent._subtrees
+    may have it already: react refuses), a parameter given to two sites
+    (tests/test_exact_key.py checks B''s key is this change's)."""
     at = [p.index for p in occurrence.places if isinstance(p, Region)]  # region i of R → the region of B
     plan = _key_plan(rule)
-    if plan is None or subtrees is None or agent.edges or len(at) != len(occurrence.places):
+    if plan is None or agent.edges or len(at) != len(occurrence.places):
         return None
-    nodes, links, parameters = occurrence.nodes, occurrence.links, occurrence.parameters
-
-    def entries(items: list[_Item], found: list[tuple]) -> list[tuple]:
-        for node, control, ports, inside in items:
-            if control is None:  # a site: its parameter, as it is
-                found.extend([subtrees[root] for root in parameters[inside]])  # type: ignore[index]
-                continue
-            w = nodes[node] if node is not None else ""  # (created: anonymous)
-            children = entries(inside, []) if inside else []  # type: ignore[arg-type]
-            children.sort()
-            found.append(("" if is_anonymous(w) else w, control, tuple([links[y] for y in ports]), tuple(children)))
-        return found
-
+    subtrees = agent._subtrees
+    entry = subtrees.__getitem__ if subtrees is not None else partial(subtree, agent)
+    nodes, parameters = occurrence.nodes, occurrence.parameters
     change: dict[int, tuple[list[tuple], list[tuple]]] = {}
     for v, i in plan.tops:
-        change.setdefault(at[i], ([], []))[0].append(subtrees[nodes[v]])
+        change.setdefault(at[i], ([], []))[0].append(entry(nodes[v]))
     for j, i in plan.top_sites:  # what such a site holds is in the region too, until R' places it
-        change.setdefault(at[i], ([], []))[0].extend([subtrees[root] for root in parameters[j]])
+        change.setdefault(at[i], ([], []))[0].extend([entry(root) for root in parameters[j]])
     for i, items in enumerate(plan.regions):
-        entries(items, change.setdefault(at[i], ([], []))[1])
+        _entries(items, occurrence, entry, change.setdefault(at[i], ([], []))[1])
     return tuple((i, out, into) for i, (out, into) in sorted(change.items()))
+
+
+def _entries(items: list[_Item], occurrence: Occurrence, entry: Callable[[str], tuple], found: list[tuple]) -> None:
+    """The entries of a place of R' (its children, ``items``) put in ``found``, for
+    key_change.  (A function of its own, not a closure calling itself: that would be a
+    cycle, kept until the collector runs, holding the agent.)"""
+    for node, control, ports, inside in items:
+        if control is None:  # a site: its parameter, as it is
+            found.extend([entry(root) for root in occurrence.parameters[inside]])  # type: ignore[index]
+            continue
+        w = occurrence.nodes[node] if node is not None else ""  # (created: anonymous)
+        children: list[tuple] = []
+        if inside:
+            _entries(inside, occurrence, entry, children)  # type: ignore[arg-type]
+            children.sort()
+        links = occurrence.links
+        found.append(("" if is_anonymous(w) else w, control, tuple([links[y] for y in ports]), tuple(children)))
 
 
 _Item = tuple[str | None, str | None, tuple[str, ...], "list[_Item] | int"]
@@ -216,20 +223,22 @@ class _KeyPlan:
     regions, and the reactum's regions' children (``_Item``), made once."""
 
     def __init__(self, rule: Rule) -> None:
-        redex, reactum = rule.redex, rule.reactum
+        redex = rule.redex
         self.tops = [(v, p.index) for v in redex.nodes if isinstance(p := redex.parent(v), Region)]
         self.top_sites = [(j, p.index) for j in range(redex.sites) if isinstance(p := redex.site_parent(j), Region)]
+        self.regions = [self._items(rule, Region(i)) for i in range(rule.reactum.regions)]
 
-        def items(place: Parent) -> list[_Item]:
-            found: list[_Item] = []
-            for c in reactum.children(place):
-                if isinstance(c, str):
-                    found.append((rule.correspondence.get(c), reactum.control_name(c), reactum.ports(c), items(c)))
-                else:
-                    found.append((None, None, (), rule.eta[c.index]))
-            return found
-
-        self.regions = [items(Region(i)) for i in range(reactum.regions)]
+    def _items(self, rule: Rule, place: Parent) -> list[_Item]:
+        reactum = rule.reactum
+        found: list[_Item] = []
+        for c in reactum.children(place):
+            if isinstance(c, str):
+                found.append(
+                    (rule.correspondence.get(c), reactum.control_name(c), reactum.ports(c), self._items(rule, c))
+                )
+            else:
+                found.append((None, None, (), rule.eta[c.index]))
+        return found
 
 
 _KEY_PLANS: dict[int, tuple[Rule, _KeyPlan | None]] = {}

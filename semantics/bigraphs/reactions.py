@@ -33,7 +33,7 @@ from collections.abc import Set as AbstractSet
 from typing import NamedTuple
 
 from semantics.bigraphs.bigraph import Bigraph, Region, _set
-from semantics.bigraphs.canonical import Change, exact_key, key_and_change, subtrees_of, with_change
+from semantics.bigraphs.canonical import Change, exact_key, key_and_change, with_change
 from semantics.bigraphs.decomposition import Reaction, key_change, react
 from semantics.bigraphs.matching import Changes, Occurrence, occurrences, occurrences_after
 from semantics.bigraphs.rules import Rule
@@ -247,7 +247,6 @@ class _Expansion:
         def build(later: Bigraph) -> None:
             made = react(b, rule, occurrence)
             changed = made._made_from
-            subtrees_of(made)  # made from b's, as every result's, for its own results' keys
             later._fill(made)
             if changed is not None:
                 _set(later, "_matched_from", (found, occurrence, changed[1], changed[2]))
