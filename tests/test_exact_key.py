@@ -126,22 +126,23 @@ KEY_CHANGE_CASES = [
 )
 def test_the_change_a_reaction_makes_to_the_key_is_read_from_the_rule_alone(source: Path | str):
     """decomposition.key_change makes the change a reaction makes to B's key from B's
-    subtrees, the occurrence and R' alone, without building B': B's key with that
-    change is the key B''s own tables give, at every occurrence of every rule in the
-    first states of every model."""
+    entries (read from its tables, or from its subtrees where they are made), the
+    occurrence and R' alone, without building B': B's key with that change is the key
+    B''s own tables give, at every occurrence of every rule in the first states of
+    every model."""
     text, name = (source.read_text(encoding="utf-8"), str(source)) if isinstance(source, Path) else (source, "case")
     model = read_model(text, name, bigmc="bigmc" in Path(name).parts)
     brs = ReactiveSystem(model)
     made = 0
     for b in explore(brs, bounds=Bounds(max_states=40)).configurations:
-        if b._subtrees is None:
-            object.__setattr__(b, "_subtrees", _keyed(b)[1])  # (an expanded state has them)
-        for rule in brs.rules(b):
-            for o in occurrences(b, rule.redex, rule.literal):
-                change = key_change(b, rule, o)
-                if change is not None:
-                    assert with_change(exact_key(b), change) == _exact_key(react(b, rule, o)), f"{rule} at {o}"
-                    made += 1
+        for subtrees in (None, _keyed(b)[1]):  # the entries read from b's tables, then from its subtrees
+            object.__setattr__(b, "_subtrees", subtrees)
+            for rule in brs.rules(b):
+                for o in occurrences(b, rule.redex, rule.literal):
+                    change = key_change(b, rule, o)
+                    if change is not None:
+                        assert with_change(exact_key(b), change) == _exact_key(react(b, rule, o)), f"{rule} at {o}"
+                        made += 1
     assert made > 0 or isinstance(source, Path)
 
 

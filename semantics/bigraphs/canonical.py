@@ -181,32 +181,9 @@ def _derived(
     place, links) of the nodes ``changed`` at most, and taking the nodes ``removed`` out
     (a reaction: semantics.bigraphs.decomposition.react says so): a node with nothing
     changed at or below it has before's subtree, so only the changed nodes, the places
-    above them and the regions holding those are walked again (:func:`_walked`).  The
-    key after's own tables give (tests/test_exact_key.py), with the change made to each
-    region's entries; None where this does not apply (sites, closed edges, another
-    interface)."""
-    found = _walked(after, before, changed, removed)
-    if found is None:
-        return None
-    subtrees, subtree, walked, regions = found
-    key: tuple | None = before._key or exact_key(before)
-    assert key is not None
-    # what each region's entries lose and gain: the reaction's change, as the key sees it
-    parent, old_parent = after._parent, before._parent
-    change = []
-    for i in regions:
-        region = Region(i)
-        out = [subtrees[v] for gone in (walked, removed) for v in gone if old_parent.get(v) == region]
-        change.append((i, out, [subtree[v] for v in walked if parent[v] == region]))
-    made = tuple(change)
-    return with_change(key, made), made
-
-
-def _walked(
-    after: Bigraph, before: Bigraph, changed: AbstractSet[str], removed: AbstractSet[str]
-) -> tuple[dict[str, tuple], dict[str, tuple], set[str], set[int]] | None:
-    """after's subtrees, made from before's (set as its ``_subtrees``), as :func:`_derived`
-    says: before's, after's, the nodes walked again and the regions that hold them."""
+    above them and the regions holding those are walked again.  The key after's own
+    tables give (tests/test_exact_key.py), with the change made to each region's entries;
+    None where this does not apply (sites, closed edges, another interface)."""
     if after.edges or after._site_parent or before._site_parent:
         return None
     if (
@@ -224,6 +201,8 @@ def _walked(
         _set(before, "_subtrees", subtrees)
         if before._key is None:  # the same tuples as the subtrees: an entry is found by identity
             _set(before, "_key", keyed[0])
+    key: tuple | None = before._key or exact_key(before)
+    assert key is not None
     control, parent, ports = after._control, after._parent, after._ports
     old_control, old_parent, old_ports = before._control, before._parent, before._ports
     touched: set[Parent] = set()  # the nodes whose entry changed, and the places they left or joined
@@ -263,8 +242,15 @@ def _walked(
     for v in reversed(order):
         inside = tuple(sorted([subtree[c] for c in below[v]])) if below[v] else ()
         subtree[v] = ("" if v.startswith(ANONYMOUS) else v, control[v], ports[v], inside)
+    # what each region's entries lose and gain: the reaction's change, as the key sees it
+    change = []
+    for i in regions:
+        region = Region(i)
+        out = [subtrees[v] for gone in (walked, removed) for v in gone if old_parent.get(v) == region]
+        change.append((i, out, [subtree[v] for v in walked if parent[v] == region]))
     _set(after, "_subtrees", subtree)
-    return subtrees, subtree, walked, regions
+    made = tuple(change)
+    return with_change(key, made), made
 
 
 def with_change(key: tuple, change: Change) -> tuple:

@@ -171,14 +171,15 @@ def react(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Bigraph:
 
 def key_change(agent: Bigraph, rule: Rule, occurrence: Occurrence) -> Change | None:
     """What :func:`react` at ``occurrence`` changes in the agent's exact key
-    (canonical.Change), made from the agent's subtrees and the reactum without building
-    B': the entries of the redex's top nodes' images, and of what its top sites hold,
-    taken out of the regions they sit in, and the reactum's regions' put in — each node of R' with the identity react
-    gives it (a created one is anonymous), its ports' links the occurrence's, and under
-    each site k the subtrees of parameter η(k)'s roots.  None where this does not
-    apply: the redex sits in a node, a closed edge, an identity R' writes (the agent
-    may have it already: react refuses), a parameter given to two sites
-    (tests/test_exact_key.py checks B''s key is this change's)."""
+    (canonical.Change), made from the agent's entries and the reactum without building
+    B' = C ∘ (R' ⊗ id_Z) ∘ d' (Def 2.5): the entries of the redex's top nodes' images,
+    and of what its top sites hold, taken out of the regions they sit in, and the
+    reactum's regions' put in — each node of R' with the identity react gives it (a
+    created one is anonymous), its ports' links the occurrence's, and under each site k
+    the entries of parameter η(k)'s roots.  None where this does not apply: the redex
+    sits in a node, a closed edge, an identity R' writes (the agent may have it
+    already: react refuses), a parameter given to two sites.  tests/test_exact_key.py
+    checks that B's key with this change is the key B''s own tables give."""
     at = [p.index for p in occurrence.places if isinstance(p, Region)]  # region i of R → the region of B
     plan = _key_plan(rule)
     if plan is None or agent.edges or len(at) != len(occurrence.places):
