@@ -141,9 +141,8 @@ def test_each_process_expands_the_states_it_made_with_what_they_carry(monkeypatc
     """A state expanded where it was made carries its parent's occurrences, and its own
     are found from them (semantics.bigraphs.reactions); one sent to the other process
     arrives without them.  So each process expands what it made where it can: of the
-    explorer's share, all but the few states the worker made carry them (those sent
-    whole, and those it remakes from their key by taking their reaction alone:
-    workers.remade) — and
+    explorer's share, all but the few states the worker sent it whole carry them (those
+    it remakes from their key carry them too: workers.remade) — and
     what a process gives away whole it forgets (it keeps nothing of its parent), so that
     at the end no state of the space carries anything."""
     monkeypatch.setattr(workers_module, "DEPTH", 16)
@@ -227,9 +226,8 @@ def test_the_explorer_and_a_slow_worker_explore_one_process_s_space(monkeypatch)
 
 def carries(c, carrying: list) -> bool:
     """Whether c carries its parent's occurrences, noted in ``carrying``: built first
-    where it is known by its key alone (a result is given them as it is built, but for
-    the explorer's copy of one the worker made, made by taking its reaction alone:
-    workers.remade)."""
+    where it is known by its key alone (a result is given them as it is built — the
+    explorer's copy too, made by taking the step again: workers.remade)."""
     c._control  # noqa: B018
     carrying.append(c._matched_from is not None)
     return carrying[-1]
@@ -252,14 +250,13 @@ def test_a_worker_keeps_what_the_last_states_it_made_carry(monkeypatch):
     assert not any(carries(c, carried) for c in worker.held[:-2])
 
 
-def test_a_worker_sends_a_result_known_by_its_key_as_that_key(monkeypatch):
+def test_a_worker_sends_a_result_known_by_its_key_as_that_key():
     """``by_key``: a result a worker knows by its key alone is neither built to be sent
-    nor sent whole, but as its key, with the reaction that made it; the explorer's own,
-    remade from its copy of the state expanded, is the same bigraph, spelled the same,
-    with the same hash — built only when read, by taking that reaction alone (the
-    parent is not expanded again: it was the worker's to expand).  Without the reaction,
-    it is built by expanding the parent again, and then carries the parent's
-    occurrences, as where it was made: matched from them, it has the same steps."""
+    nor sent whole, but as its key; the explorer's own, remade from its copy of the
+    state expanded, is the same bigraph, spelled the same, with the same hash — built
+    only when read, and then carrying its parent's occurrences, as where it was made:
+    the explorer that takes it from the worker matches it from them, to the same
+    steps."""
     model = read_model(DINING_5, "dining5.bgm")
     ts = ReactiveSystem(model)
     worker = workers_module.Worker(ts, lambda c: c, by_key=True)
@@ -268,27 +265,20 @@ def test_a_worker_sends_a_result_known_by_its_key_as_that_key(monkeypatch):
     parent = worker.held[1]
     known = [(k, step) for k, step in enumerate(done[0][1]) if isinstance(step[3], workers_module.Known)]
     assert kind == "done" and known
-    expanded = []
-    transitions = ts.transitions
-    monkeypatch.setattr(ts, "transitions", lambda b: expanded.append(b) or transitions(b))
     for k, (_, _, n, sent, key) in known:
         assert key is None and worker.held[n].unbuilt  # not built to be sent
-        assert sent.reaction is not None and sent.reaction[0] == transitions(parent)[k].reaction.rule.name
-        target = transitions(parent)[k].target
         mine = workers_module.remade(ts, parent, k, sent)
+        target = ts.transitions(parent)[k].target
         assert mine.unbuilt and hash(mine) == hash(target) and mine == target
-        assert spelled(mine) == spelled(target) and not mine.unbuilt and not expanded  # the reaction alone
-        again = workers_module.remade(ts, parent, k, sent._replace(reaction=None))
-        assert spelled(again) == spelled(target) and expanded == [parent]  # the parent expanded again
-        expanded.clear()
-        assert again._matched_from is not None  # built by taking the step again, it carries its parent's
+        assert spelled(mine) == spelled(target) and not mine.unbuilt
+        assert mine._matched_from is not None  # built by taking the step again, it carries its parent's
         whole = Bigraph.trusted(  # the same, carrying nothing: matched whole
-            again.signature, *spelled(again), again._site_parent, again.regions, again.outer, again.edges, again._inner
+            mine.signature, *spelled(mine), mine._site_parent, mine.regions, mine.outer, mine.edges, mine._inner
         )
-        assert [(t.label, spelled(t.target)) for t in transitions(again)] == [
-            (t.label, spelled(t.target)) for t in transitions(whole)
+        assert [(t.label, spelled(t.target)) for t in ts.transitions(mine)] == [
+            (t.label, spelled(t.target)) for t in ts.transitions(whole)
         ]
-        assert again._matched_from is None  # read once, as every state's
+        assert mine._matched_from is None  # read once, as every state's
     # without by_key, each is sent whole (and built to be)
     worker = workers_module.Worker(ts, lambda c: c)
     worker.expand([(model.agent,)])

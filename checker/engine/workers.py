@@ -56,9 +56,7 @@ from checker.engine.collector import FREEZE_EVERY
 from semantics import budget
 from semantics.bigraphs.bigraph import Bigraph
 from semantics.bigraphs.canonical import exact_key
-from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.reactions import forget_parent
-from semantics.bigraphs.reactive_system import ReactiveSystem
 from semantics.transitions import Label, Model, Transition
 
 AHEAD = 1024
@@ -125,45 +123,18 @@ class Known(NamedTuple):
     """A target a worker knows by its key alone (a bigraph: Bigraph.keyed), sent as
     that key: the explorer makes its own from it (``remade``), built — from its own copy
     of the state expanded — only if read there.  Most are found again, or expanded by
-    the worker that made them: none is built to be sent.  With it, the reaction that
-    made it (``reaction_of``), for the explorer to take that step alone if it builds it."""
+    the worker that made them: none is built to be sent."""
 
     key: tuple
     hash: int
-    reaction: tuple | None = None
-
-
-def reaction_of(t: Transition) -> tuple | None:
-    """A reactive system's step as plain values (sent with a Known): the rule's name
-    and the occurrence."""
-    if t.reaction is None:
-        return None
-    o = t.reaction.occurrence
-    return (
-        t.reaction.rule.name,
-        tuple(o.nodes.items()),
-        o.places,
-        o.parameters,
-        tuple(o.links.items()),
-        tuple(o.edges.items()),
-    )
 
 
 def remade(ts: Model, parent: Bigraph, place: int, known: Known) -> Bigraph:
     """The target of ``parent``'s step at ``place``, known by its key: built when read,
-    by taking the step again (a reaction keeps the interface: the parent's) — that
-    reaction alone where the worker sent it (a reactive system's), else every step of
-    the parent's, to take the one at ``place`` (a parent known by its key alone is
-    built first, from its own parent: a chain of them would be expanded whole, each)."""
+    by taking the step again (a reaction keeps the interface: the parent's)."""
 
     def build(later: Bigraph) -> None:
-        if known.reaction is not None and isinstance(ts, ReactiveSystem):
-            rule, nodes, places, parameters, links, edges = known.reaction
-            later._fill(
-                ts.react_at(parent, rule, Occurrence(dict(nodes), places, parameters, dict(links), dict(edges)))
-            )
-        else:
-            later._fill(ts.transitions(parent)[place].target)
+        later._fill(ts.transitions(parent)[place].target)
 
     return Bigraph.keyed(parent.signature, parent.regions, parent.outer, known.key, build, known.hash)
 
@@ -214,7 +185,7 @@ class Worker:
                         first = t.label
                     sent: tuple[Any, Any] = (None, None)  # the explorer has it
                     if new and self.by_key and key is t.target and isinstance(key, Bigraph) and key.unbuilt:
-                        sent = (Known(exact_key(key) or (), hash(key), reaction_of(t)), None)
+                        sent = (Known(exact_key(key) or (), hash(key)), None)
                     elif new:
                         sent = (t.target, key)
                     expansion.append((label, first, n, *sent))

@@ -12,8 +12,6 @@ from __future__ import annotations
 
 from semantics.bigraphs.bgm import Model
 from semantics.bigraphs.bigraph import Bigraph
-from semantics.bigraphs.decomposition import react
-from semantics.bigraphs.matching import Occurrence
 from semantics.bigraphs.reactions import reactions
 from semantics.bigraphs.rules import Rule
 from semantics.errors import RuleError
@@ -71,15 +69,6 @@ class ReactiveSystem:
                     )
                 )
         return found
-
-    def react_at(self, b: Bigraph, rule: str, occurrence: Occurrence) -> Bigraph:
-        """The reaction of the rule named ``rule`` at ``occurrence`` in b — one of b's
-        transitions — taken again without matching (a state another process made:
-        checker.engine.workers)."""
-        for r in self.rules(b):
-            if r.name == rule:
-                return react(b, r, occurrence)
-        raise ValueError(f"{rule} is none of the rules of {self.system.source}")
 
     def _event(self, rule: str, match: int) -> dict[str, object]:
         found = self._events.get((rule, match))
