@@ -201,6 +201,7 @@ def _entries(items: list[_Item], occurrence: Occurrence, entry: Callable[[str], 
     """The entries of a place of R' (its children, ``items``) put in ``found``, for
     key_change.  (A function of its own, not a closure calling itself: that would be a
     cycle, kept until the collector runs, holding the agent.)"""
+    links = occurrence.links
     for node, control, ports, inside in items:
         if control is None:  # a site: its parameter, as it is
             found.extend([entry(root) for root in occurrence.parameters[inside]])  # type: ignore[index]
@@ -210,7 +211,6 @@ def _entries(items: list[_Item], occurrence: Occurrence, entry: Callable[[str], 
         if inside:
             _entries(inside, occurrence, entry, children)  # type: ignore[arg-type]
             children.sort()
-        links = occurrence.links
         found.append(("" if is_anonymous(w) else w, control, tuple([links[y] for y in ports]), tuple(children)))
 
 
