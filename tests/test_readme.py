@@ -15,6 +15,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+
+# each example runs where the ones before it ran, after them (one reads what another wrote):
+# under `pytest -n`, in one process (pyproject.toml: --dist loadgroup)
+pytestmark = pytest.mark.xdist_group("readme")
 README = ROOT / "README.md"
 TIMINGS = [
     (re.compile(r"\d[\d,]*(\.\d+)? s\b"), "T s"),
