@@ -286,6 +286,47 @@ def test_a_worker_sends_a_result_known_by_its_key_as_that_key():
     assert not any(isinstance(step[3], workers_module.Known) for step in done[0][1])
 
 
+def test_the_explorer_takes_a_parent_s_steps_again_once_for_all_the_targets_it_remakes(monkeypatch):
+    """The explorer's copy of a target known by its key is built by taking its parent's
+    steps again (remade), and the worker's states it takes are often siblings: the steps
+    are kept (Retaken) for the last RETAKEN parents, so that the parent is expanded
+    once for all of them — matched whole the second time, it would cost more than the
+    first — and each copy is still its own target, spelled the same."""
+    model = read_model(DINING_5, "dining5.bgm")
+    ts = ReactiveSystem(model)
+    worker = workers_module.Worker(ts, lambda c: c, by_key=True)
+    worker.expand([(model.agent,)])
+    _, done = worker.expand([1, 2])  # states that carry their parents' occurrences: results known by key
+    parents = [worker.held[1], worker.held[2]]
+    known = [
+        [(k, step[3]) for k, step in enumerate(steps) if isinstance(step[3], workers_module.Known)] for _, steps in done
+    ]
+    assert len(known[0]) >= 2 and known[1]
+    taken: list[Bigraph] = []
+
+    class Counted:
+        def transitions(self, c):
+            taken.append(c)
+            return ts.transitions(c)
+
+    def remake(retaken, p):
+        copies = [workers_module.remade(retaken, parents[p], k, sent) for k, sent in known[p]]
+        assert all(c.unbuilt for c in copies) and all(c._control for c in copies)  # built when read
+        return copies
+
+    retaken = workers_module.Retaken(Counted())
+    copies = remake(retaken, 0)
+    assert taken == [parents[0]]  # once, for all its targets
+    expected = ts.transitions(parents[0])
+    assert [spelled(c) for c in copies] == [spelled(expected[k].target) for k, _ in known[0]]
+    assert all(c._matched_from is not None for c in copies)  # each carrying its parent's occurrences
+    monkeypatch.setattr(workers_module, "RETAKEN", 1)
+    retaken = workers_module.Retaken(Counted())
+    taken.clear()
+    remake(retaken, 0), remake(retaken, 1), remake(retaken, 0)
+    assert taken == [parents[0], parents[1], parents[0]]  # the first parent's steps were let go
+
+
 def test_where_each_state_is_read_as_it_is_reached_the_workers_send_it_built(monkeypatch):
     """A property checked on each state reads it as it is reached: the explorer would
     build every state remade from a key, taking its step again.  The workers send them

@@ -46,7 +46,7 @@ import os
 import queue
 import signal
 import threading
-from collections import deque
+from collections import OrderedDict, deque
 from collections.abc import Callable, Hashable, Sequence
 from multiprocessing.connection import Connection
 from multiprocessing.reduction import ForkingPickler
@@ -129,7 +129,11 @@ class Known(NamedTuple):
     hash: int
 
 
-def remade(ts: Model, parent: Bigraph, place: int, known: Known) -> Bigraph:
+class Steps(Protocol):
+    def transitions(self, state: Any) -> list[Transition]: ...
+
+
+def remade(ts: Steps, parent: Bigraph, place: int, known: Known) -> Bigraph:
     """The target of ``parent``'s step at ``place``, known by its key: built when read,
     by taking the step again (a reaction keeps the interface: the parent's)."""
 
@@ -137,6 +141,33 @@ def remade(ts: Model, parent: Bigraph, place: int, known: Known) -> Bigraph:
         later._fill(ts.transitions(parent)[place].target)
 
     return Bigraph.keyed(parent.signature, parent.regions, parent.outer, known.key, build, known.hash)
+
+
+RETAKEN = 64
+"""The parents whose steps the explorer keeps once it has taken them again (Retaken)."""
+
+
+class Retaken:
+    """A model's steps, taken again from a parent to build the explorer's copies of its
+    targets known by their keys (``remade``), kept for the last RETAKEN parents.  The
+    worker's states the explorer takes are often siblings: without them, nearly half its
+    builds took a parent's steps once more (dining N=9: 403 of 866) — and matched it
+    whole, since a state's expansion reads what it carries from its own parent once."""
+
+    def __init__(self, ts: Model) -> None:
+        self.ts = ts
+        self.kept: OrderedDict[int, tuple[Any, list[Transition]]] = OrderedDict()  # by the parent's id
+
+    def transitions(self, parent: Any) -> list[Transition]:
+        kept = self.kept.get(id(parent))
+        if kept is not None and kept[0] is parent:  # (kept with it: its id is not another's)
+            self.kept.move_to_end(id(parent))
+            return kept[1]
+        steps = self.ts.transitions(parent)
+        self.kept[id(parent)] = (parent, steps)
+        if len(self.kept) > RETAKEN:
+            self.kept.popitem(last=False)
+        return steps
 
 
 class Worker:
@@ -370,6 +401,7 @@ class Expansions:
         self.known: list[list[tuple[Any, Hashable]]] = [[] for _ in range(workers)]  # worker, number → c, key
         self.labels: list[list[Label]] = [[] for _ in range(workers)]  # worker, number → label
         self.backlog = [0] * workers  # states sent to each worker, not yet received back
+        self.retaken = Retaken(transport.ts)  # the steps that build targets known by their keys
 
     def __enter__(self) -> Expansions:
         return self
@@ -494,7 +526,7 @@ class Expansions:
                 if first is not None:
                     labels.append(first)
                 if isinstance(c, Known):  # (a bigraph, as its key is)
-                    c = key = remade(self.transport.ts, c0, k, c)
+                    c = key = remade(self.retaken, c0, k, c)
                 if c is not None:
                     known.append((c, key))
                 c, key = known[n]
