@@ -323,7 +323,8 @@ def test_the_explorer_takes_a_parent_s_steps_again_once_for_all_the_targets_it_r
     monkeypatch.setattr(workers_module, "RETAKEN", 1)
     retaken = workers_module.Retaken(Counted())
     taken.clear()
-    remake(retaken, 0), remake(retaken, 1), remake(retaken, 0)
+    for p in (0, 1, 0):
+        remake(retaken, p)
     assert taken == [parents[0], parents[1], parents[0]]  # the first parent's steps were let go
 
 

@@ -130,6 +130,8 @@ class Known(NamedTuple):
 
 
 class Steps(Protocol):
+    """What takes a state's steps: a model, or the explorer's Retaken."""
+
     def transitions(self, state: Any) -> list[Transition]: ...
 
 
@@ -154,13 +156,14 @@ class Retaken:
     builds took a parent's steps once more (dining N=9: 403 of 866) — and matched it
     whole, since a state's expansion reads what it carries from its own parent once."""
 
-    def __init__(self, ts: Model) -> None:
+    def __init__(self, ts: Steps) -> None:
         self.ts = ts
-        self.kept: OrderedDict[int, tuple[Any, list[Transition]]] = OrderedDict()  # by the parent's id
+        # by the parent's id, with the parent: held here, its id is no other object's
+        self.kept: OrderedDict[int, tuple[Any, list[Transition]]] = OrderedDict()
 
     def transitions(self, parent: Any) -> list[Transition]:
         kept = self.kept.get(id(parent))
-        if kept is not None and kept[0] is parent:  # (kept with it: its id is not another's)
+        if kept is not None:
             self.kept.move_to_end(id(parent))
             return kept[1]
         steps = self.ts.transitions(parent)
