@@ -7,7 +7,10 @@ Per theorem and readings the table counts the systems *checked* (the hypotheses 
 check is not vacuous), where the literal statement is violated, where the repaired one
 is (it must be 0), and where a bound left the verdict unknown.
 
-    python benchmarks/bench_theorems.py [--count 10000] [--jobs 2] [--theorems 3.1,…] [--timeout S] [--exhaustive]
+    python benchmarks/bench_theorems.py [--count 10000] [--jobs 2] [--ray [ADDRESS]] [--theorems 3.1,…] [--timeout S] [--exhaustive]
+
+The systems are checked on ``--jobs`` forked processes, or as Ray tasks on the cluster at
+``--ray ADDRESS`` (without one: a Ray instance on this machine; checker.engine.batch).
 
 Prints JSON lines (one per theorem, readings and kind of run), then the table.
 """
@@ -16,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
 import sys
 import time
 from collections import Counter
@@ -26,6 +28,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from checker.engine.batch import run_batch  # noqa: E402
 from checker.engine.explore import Bounds  # noqa: E402
 from checker.engine.theorems import REPAIRED, check_theorem  # noqa: E402
 from specs.generated import Scope, Seeded, every_system, system  # noqa: E402
@@ -47,22 +50,22 @@ READINGS = {
 }
 
 
-def verdicts(job: tuple[str, str, str]) -> dict:
-    """Theorem, readings, the system's text → the verdicts of the statement and its repair."""
-    theorem, readings, text = job
+def verdicts(job: tuple[str, str, str, Bounds]) -> dict:
+    """Theorem, readings, the system's text, the bounds → the verdicts of the statement
+    and its repair."""
+    theorem, readings, text, bounds = job
     found = {}
     for statement in [theorem] + [r for r, t in REPAIRED.items() if t == theorem]:
-        report = check_theorem(statement, read_spec(text + READINGS[readings]), bounds=BOUNDS)
+        report = check_theorem(statement, read_spec(text + READINGS[readings]), bounds=bounds)
         found[statement] = report.verdict
         for obligation in report.obligations:  # each repair has one at most
             found[f"{statement} obligation"] = obligation.verdict
     return found
 
 
-def tally(theorem: str, readings: str, texts: list[str], jobs: int) -> dict:
+def tally(theorem: str, readings: str, texts: list[str], jobs: int, ray: str | None, bounds: Bounds) -> dict:
     started = time.perf_counter()
-    with multiprocessing.get_context("fork").Pool(jobs, maxtasksperchild=200) as pool:
-        results = pool.map(verdicts, [(theorem, readings, t) for t in texts], chunksize=20)
+    results = run_batch(verdicts, [(theorem, readings, t, bounds) for t in texts], workers=jobs, ray=ray, chunk=20)
     counts: Counter = Counter()
     for found in results:
         counts["systems"] += 1
@@ -79,26 +82,28 @@ def tally(theorem: str, readings: str, texts: list[str], jobs: int) -> dict:
 
 
 def main() -> None:
-    global BOUNDS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=10_000)
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=2, help="forked processes that check the systems")
+    parser.add_argument("--ray", nargs="?", const="local", metavar="ADDRESS", help="Ray tasks instead, on this cluster")
     parser.add_argument("--theorems", default="3.1,3.2,3.3,3.4")
     parser.add_argument("--readings", default="default,feedback=whole", help="which of: " + ", ".join(READINGS))
     parser.add_argument("--exhaustive", action="store_true", help=f"also every system of {SMALL}, for 3.2")
     parser.add_argument("--timeout", type=float, default=BOUNDS.timeout, help="seconds per check (a bound: unknown)")
     args = parser.parse_args()
-    BOUNDS = replace(BOUNDS, timeout=args.timeout)  # forked, the pool's processes have it
+    bounds = replace(BOUNDS, timeout=args.timeout)
     rows = []
     for theorem in args.theorems.split(","):
         texts = [system(Seeded(seed), SCOPES[theorem]) for seed in range(args.count)]
         for readings in args.readings.split(","):
-            rows.append({"run": f"{args.count} seeded", **tally(theorem, readings, texts, args.jobs)})
+            rows.append({"run": f"{args.count} seeded", **tally(theorem, readings, texts, args.jobs, args.ray, bounds)})
             print(json.dumps(rows[-1]), flush=True)
     if args.exhaustive:
         texts = sorted(set(every_system(SMALL)))
         for readings in args.readings.split(","):
-            rows.append({"run": f"every system of {SMALL}", **tally("3.2", readings, texts, args.jobs)})
+            rows.append(
+                {"run": f"every system of {SMALL}", **tally("3.2", readings, texts, args.jobs, args.ray, bounds)}
+            )
             print(json.dumps(rows[-1]), flush=True)
     print(
         "\n| run | theorem | readings | systems | checked | literal violated | unknown "

@@ -6,15 +6,20 @@ they explore is still the one a single process explores."""
 from __future__ import annotations
 
 import io
+import json
+import shutil
 import sys
 
 import pytest
 import ray
 from paths import corpus_root
+from test_batch import BARS
+from test_trace_check import LOGS
 from test_workers import same_space
 
 from checker.cli.main import main
 from checker.engine import on_ray
+from checker.engine.batch import run_batch
 from checker.engine.explore import Bounds, explore
 from conftest import PAPER
 from semantics.bigactors.executions import BigActorSystem
@@ -64,3 +69,23 @@ def test_without_ray_the_option_says_how_to_have_it(monkeypatch):
     err = io.StringIO()
     assert main(["explore", str(corpus_root() / "bigmc" / "dining.bgm"), "--ray"], stderr=err) == 2
     assert "--ray needs Ray: pip install '.[ray]'" in err.getvalue()
+
+
+def test_batch_jobs_run_as_ray_tasks_in_order():
+    words = [chr(97 + k % 26) * k for k in range(30)]
+    assert list(run_batch(len, words, ray=on_ray.LOCAL, chunk=4)) == list(range(30))
+
+
+def test_a_directory_s_traces_checked_as_ray_tasks_have_the_verdicts_they_have_on_forked_workers(tmp_path):
+    """Some of the corpus's logs, among them rejected and corrupted ones."""
+    for log in LOGS[::12]:
+        shutil.copy(log, tmp_path / log.name)
+    reports = []
+    for where in (["--workers", "2"], ["--ray"]):
+        out = io.StringIO()
+        status = main(["check-trace", str(BARS), str(tmp_path), "--rules", "bars", "--json", *where], stdout=out)
+        reports.append((status, json.loads(out.getvalue())))
+    (forked_status, forked), (ray_status, on_ray_) = reports
+    assert on_ray_["where"] == "as Ray tasks on a local instance"
+    assert forked_status == ray_status == 2 and on_ray_["traces"] == forked["traces"]
+    assert {t["status"] for t in on_ray_["traces"]} == {0, 1, 2}

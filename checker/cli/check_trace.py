@@ -4,7 +4,13 @@ A JSON Lines trace is checked against a spec (``.bas``); a state log (one term p
 as the original runtime wrote them) against a BGM model — SPEC may then be a directory,
 and the model is chosen among its ``*.bgm`` by the controls the log uses.
 
-Exit status: 0 accepted, 1 rejected, 2 input error.
+TRACE may be a directory: each of its traces (``*.jsonl``, ``*.log``) is then checked as
+it would be alone, on the machine's cores (``--workers``) or as Ray tasks (``--ray``),
+and its verdict printed as it comes, in the traces' order (checker.engine.batch).
+
+Exit status: 0 accepted, 1 rejected, 2 input error, 3 unknown (a bound or Ctrl-C came
+first).  A directory's is its worst trace's: an input error, else a rejection, else an
+unknown verdict (and 3 if the run was stopped before every trace was checked).
 
 
     >>> import io
@@ -20,13 +26,21 @@ Exit status: 0 accepted, 1 rejected, 2 input error.
 from __future__ import annotations
 
 import contextlib
+import functools
+import io
 import json
+import time
 from argparse import Namespace
+from collections import Counter
 from collections.abc import Iterable, Iterator
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from checker.cli.progress import ProgressLine
+from checker.engine.batch import run_batch
+from checker.engine.budget import STOPPING, stop_of
+from checker.engine.on_ray import LOCAL
+from checker.engine.workers import cores
 from checker.loading import UserError, load_model, load_system, open_output, read_state_log
 from checker.reports.exploration import readings_text
 from checker.reports.trace_verdicts import step_line, verdict_lines
@@ -40,6 +54,10 @@ EXIT_FOR = {"accepted": 0, "rejected": 1, "unknown": 3}
 
 
 def check_trace_command(args: Namespace) -> int:
+    if Path(args.trace).is_dir():
+        return _directory(args)
+    if args.workers is not None or args.ray:
+        raise UserError("--workers and --ray share out a directory's traces: give a directory, not one trace")
     form = args.format
     if form == "auto":
         form = "jsonl" if args.follow else "state-log" if looks_like_state_log(first_line(args.trace)) else "jsonl"
@@ -109,8 +127,8 @@ def check_trace_command(args: Namespace) -> int:
         if (args.partial or not trace.complete)
         else ""
     )
-    for line in verdict_lines(verdict, partial):
-        print(line, file=out)
+    for text in verdict_lines(verdict, partial):
+        print(text, file=out)
     if elsewhere:
         print(elsewhere, file=out)
     print(f"  readings: {readings_text(dict(system.readings.all()))}", file=out)
@@ -176,3 +194,140 @@ def _state_log(args: Namespace) -> int:
         for reason in verdict.reasons:
             print(f"  {reason}", file=out)
     return EXIT_FOR[verdict.verdict]
+
+
+TRACES = ("*.jsonl", "*.log")
+"""The files of a directory that are its traces: JSON Lines, and the original runtime's
+state logs."""
+
+SUMMARY = {0: "accepted", 1: "rejected", 2: "unreadable", 3: "unknown"}
+"""A trace's exit status, as a directory's summary counts it (any other: failed)."""
+
+WORST = (70, 2, 1, 3)
+"""A directory's exit status: the first of these that one of its traces had (70, an
+internal error; 2, an input error; 1, a rejection; 3, unknown), else 0."""
+
+
+@dataclass(frozen=True)
+class Checked:
+    """One trace of a directory, checked: what ``check-trace SPEC TRACE`` alone exits
+    with and prints."""
+
+    trace: str
+    status: int
+    out: str
+    err: str
+
+
+def check_one(options: dict[str, object], trace: str) -> Checked:
+    """``trace`` checked as ``check-trace`` checks one trace (in a worker, a forked
+    process or a Ray task: ``options`` are the command's, without its streams)."""
+    from checker.cli.main import Printable, run_command  # (main imports this module when it runs it)
+
+    out, err = io.StringIO(), io.StringIO()
+    args = Namespace(
+        **options,
+        trace=trace,
+        workers=None,
+        ray=None,
+        run=check_trace_command,
+        stdout=Printable(out),
+        stderr=err,
+        stdin=None,
+    )
+    status = run_command(args, err)
+    return Checked(trace, status, out.getvalue(), err.getvalue())
+
+
+def _directory(args: Namespace) -> int:
+    if args.follow or args.derivation:
+        raise UserError("--follow and --derivation are for one trace, not a directory of them")
+    folder = Path(args.trace)
+    traces = sorted({str(p) for pattern in TRACES for p in folder.glob(pattern) if p.is_file()})
+    if not traces:
+        raise UserError(f"{folder}: no trace in it ({', '.join(TRACES)})")
+    workers = 1 if args.ray else min(len(traces), cores() if args.workers is None else args.workers)
+    options = {
+        k: v for k, v in vars(args).items() if k not in ("trace", "workers", "ray", "run", "stdout", "stderr", "stdin")
+    }
+    if args.max_memory is not None and workers > 1:  # the machine's memory, shared out
+        options["max_memory"] = max(1, args.max_memory // workers)
+    options["json"] = args.json
+    out, started = args.stdout, time.monotonic()
+    line = ProgressLine(args.stderr)
+    done: list[Checked] = []
+    stop: str | None = None
+    try:
+        # a trace of the corpus takes some 50 ms: a Ray task takes several
+        chunk = 8 if args.ray else 1
+        for checked in run_batch(
+            functools.partial(check_one, options), traces, workers=workers, ray=args.ray, chunk=chunk
+        ):
+            done.append(checked)
+            line.close()
+            if not args.json:
+                for text in _trace_lines(checked, folder):
+                    print(text, file=out, flush=True)
+            line.show(f"{len(done):,} of {len(traces):,} traces checked")
+    except STOPPING as e:  # Ctrl-C or a bound: the verdicts so far are kept
+        stop = str(stop_of(e))
+    except MemoryError as e:  # a worker killed: the others' verdicts are kept as well
+        stop = str(e) or "running out of memory"
+    finally:
+        line.close()
+    found = Counter(SUMMARY.get(c.status, "failed") for c in done)
+    counts = {name: found[name] for name in [*SUMMARY.values(), "failed"] if found[name]}
+    where = (
+        ("as Ray tasks on a local instance" if args.ray == LOCAL else f"as Ray tasks at {args.ray}")
+        if args.ray
+        else f"on {plural(workers, 'worker')}"
+    )
+    seconds = time.monotonic() - started
+    if args.json:
+        shown = [_trace_json(c) for c in done]
+        summary = {"traces": len(traces), "checked": len(done), **counts, "seconds": round(seconds, 3)}
+        print(
+            json.dumps(
+                {"directory": str(folder), "spec": args.spec, "where": where, "summary": summary, "traces": shown}
+                | ({"stop": stop} if stop is not None else {}),
+                indent=2,
+                ensure_ascii=False,
+            ),
+            file=out,
+        )
+    else:
+        tally = ", ".join(f"{n} {name}" for name, n in counts.items())
+        stopped = f"; stopped by {stop} after {len(done)} of {len(traces)}" if stop is not None else ""
+        print(
+            f"{plural(len(traces), 'trace')} in {folder}, checked {where} in {seconds:.1f} s: "
+            f"{tally or 'none checked'}{stopped}",
+            file=out,
+        )
+    if stop is not None:
+        return 3
+    statuses = {c.status for c in done}
+    return next((s for s in WORST if s in statuses), 0)
+
+
+def _trace_lines(checked: Checked, folder: Path) -> list[str]:
+    """A trace's verdict in a directory's report: its first line, and, unless it is
+    accepted, what the command alone would say of it (an accepted trace's derivation is
+    the one printed by checking it alone)."""
+    name = Path(checked.trace).relative_to(folder)
+    said = checked.out.splitlines() or [""]
+    errors = [f"  {text}" for text in checked.err.splitlines()]
+    if checked.status == 2 and errors:
+        return [f"{name}: unreadable", *errors]
+    if checked.status == 0:
+        return [f"{name}: {said[0]}"]
+    return [f"{name}: {said[0]}", *(f"  {text}" for text in said[1:]), *errors]
+
+
+def _trace_json(checked: Checked) -> dict[str, object]:
+    try:
+        shown = json.loads(checked.out) if checked.out else {}
+    except json.JSONDecodeError:  # a status whose output is not JSON: said in the error
+        shown = {}
+    return {"trace": checked.trace, "status": checked.status, **shown} | (
+        {"error": checked.err.strip()} if checked.err.strip() else {}
+    )

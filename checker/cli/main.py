@@ -112,6 +112,16 @@ def _parser() -> argparse.ArgumentParser:
             help="stop when the process holds more than MB megabytes (default: 3/4 of this machine's memory)",
         )
 
+    def on_ray(p: argparse.ArgumentParser, what: str, how_many: str) -> None:
+        p.add_argument(
+            "--ray",
+            nargs="?",
+            const="local",
+            metavar="ADDRESS",
+            help=f"{what} on the Ray cluster at ADDRESS (without one: a Ray instance started on this machine); "
+            f"{how_many} (pip install '.[ray]'; docs/scaling.md)",
+        )
+
     def readings(p: argparse.ArgumentParser) -> None:
         p.add_argument(
             "--reading",
@@ -284,14 +294,7 @@ def _parser() -> argparse.ArgumentParser:
         "itself and move no name a rule or a property reads (BigMC's dining ring: its rotations); the report "
         "gives the states both ways",
     )
-    p.add_argument(
-        "--ray",
-        nargs="?",
-        const="local",
-        metavar="ADDRESS",
-        help="the workers as Ray actors on the cluster at ADDRESS (without one: a Ray instance started on this "
-        "machine); as many as --workers, or as the cluster has CPUs (pip install '.[ray]'; docs/scaling.md)",
-    )
+    on_ray(p, "the workers as Ray actors", "as many as --workers, or as the cluster has CPUs")
     bounded(p)
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the state graph (Graphviz DOT), the counterexample in red")
@@ -387,6 +390,14 @@ def _parser() -> argparse.ArgumentParser:
         help="check a trace that is still being written: print each step of the derivation as the events "
         "determine it, and wait for more at the end of the file, until a rejection, --timeout or Ctrl-C",
     )
+    p.add_argument(
+        "--workers",
+        type=_workers,
+        default=None,
+        metavar="N",
+        help="a directory of traces: the processes that check them, on this machine (default auto: its cores)",
+    )
+    on_ray(p, "a directory of traces: each checked as a Ray task", "one task per CPU at a time")
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     bounded(p)
     readings(p)
@@ -581,8 +592,15 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     # A spec's numbers are the user's, however long they grow (Python guards int↔text
     # conversion at 4300 digits against hostile input; a spec is not that).
     sys.set_int_max_str_digits(0)
+    return run_command(args, stderr, for_good=process)
+
+
+def run_command(args: argparse.Namespace, stderr: TextIO, *, for_good: bool = False) -> int:
+    """The command ``args`` names, run: its exit status, and its errors said on
+    ``stderr`` as the command line says them (a directory's traces are each checked so,
+    in a worker).  ``for_good``: the process ends with the command."""
     try:
-        with stoppable(for_good=process):
+        with stoppable(for_good=for_good):
             return args.run(args)
     except UserError as e:
         print(f"bigactor: {e}", file=stderr)
