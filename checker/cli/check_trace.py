@@ -252,7 +252,6 @@ def _directory(args: Namespace) -> int:
     }
     if args.max_memory is not None and workers > 1:  # the machine's memory, shared out
         options["max_memory"] = max(1, args.max_memory // workers)
-    options["json"] = args.json
     out, started = args.stdout, time.monotonic()
     line = ProgressLine(args.stderr)
     done: list[Checked] = []
@@ -270,9 +269,9 @@ def _directory(args: Namespace) -> int:
                     print(text, file=out, flush=True)
             line.show(f"{len(done):,} of {len(traces):,} traces checked")
     except STOPPING as e:  # Ctrl-C or a bound: the verdicts so far are kept
-        stop = str(stop_of(e))
+        stop = f"stopped by {stop_of(e)}"
     except MemoryError as e:  # a worker killed: the others' verdicts are kept as well
-        stop = str(e) or "running out of memory"
+        stop = f"stopped: {e or 'out of memory'}"
     finally:
         line.close()
     found = Counter(SUMMARY.get(c.status, "failed") for c in done)
@@ -297,7 +296,7 @@ def _directory(args: Namespace) -> int:
         )
     else:
         tally = ", ".join(f"{n} {name}" for name, n in counts.items())
-        stopped = f"; stopped by {stop} after {len(done)} of {len(traces)}" if stop is not None else ""
+        stopped = f"; {stop} after {len(done)} of {len(traces)}" if stop is not None else ""
         print(
             f"{plural(len(traces), 'trace')} in {folder}, checked {where} in {seconds:.1f} s: "
             f"{tally or 'none checked'}{stopped}",
@@ -310,9 +309,9 @@ def _directory(args: Namespace) -> int:
 
 
 def _trace_lines(checked: Checked, folder: Path) -> list[str]:
-    """A trace's verdict in a directory's report: its first line, and, unless it is
-    accepted, what the command alone would say of it (an accepted trace's derivation is
-    the one printed by checking it alone)."""
+    """A trace's verdict in a directory's report: the first line the command alone
+    prints of it, and the rest too unless it is accepted (a derivation is long: checking
+    the trace alone prints it)."""
     name = Path(checked.trace).relative_to(folder)
     said = checked.out.splitlines() or [""]
     errors = [f"  {text}" for text in checked.err.splitlines()]

@@ -362,9 +362,14 @@ def _parser() -> argparse.ArgumentParser:
         "every candidate configuration, and accept it with a derivation or reject it at the first event "
         "no rule explains, saying why.  A state log (one bigraph term per line, as the original runtime "
         "wrote them) is checked against a BGM model instead: SPEC is then the model, or a directory whose "
-        "models are the candidates.  Exit 0 accepted, 1 rejected, 2 input error, 3 unknown: --timeout, --max-memory or Ctrl-C came first (the events explained so far are said).",
+        "models are the candidates.  TRACE may be a directory: each of its traces (*.jsonl, *.log) is checked "
+        "as it would be alone, on the machine's cores or as Ray tasks, a line each as the verdicts come.  Exit 0 "
+        "accepted, 1 rejected, 2 input error, 3 unknown: --timeout, --max-memory or Ctrl-C came first (the events "
+        "explained so far are said); a directory's, its worst trace's.",
     )
-    p.add_argument("spec", metavar="SPEC", help="a BigActor spec (.bas)")
+    p.add_argument(
+        "spec", metavar="SPEC", help="a BigActor spec (.bas); for state logs, a BGM model or a directory of them"
+    )
     p.add_argument("trace", metavar="TRACE", help="a trace (docs/TRACE_FORMAT.md), a state log, or a directory of them")
     p.add_argument(
         "--format", choices=["auto", "jsonl", "state-log"], default="auto", help="the trace's format (default: auto)"
