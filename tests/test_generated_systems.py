@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from hypothesis import given, settings
+from hypothesis import given, reject, settings
 from hypothesis import strategies as st
 from strategies import bigactor_specs
 
@@ -29,6 +29,13 @@ def read(text: str):
     return read_spec(text, "generated.bas", base=TESTS)
 
 
+ORACLE_UP_TO = 20_000
+"""Configurations the oracle enumerates at most: a program has no loop, so every space
+is finite, but a rare one — children created, each with its sends and grabs, η in
+order — has millions (one grew past 9 GB in the suite); such a system is not an
+example (hypothesis.reject), the others are most of them small (dozens of states)."""
+
+
 def reachable(system) -> dict:
     """Every configuration reachable from c0, with its breadth-first depth: the oracle."""
     depth = {system.initial(): 0}
@@ -40,6 +47,8 @@ def reachable(system) -> dict:
                 if t.target not in depth:
                     depth[t.target] = depth[c] + 1
                     following.append(t.target)
+                    if len(depth) > ORACLE_UP_TO:
+                        reject()
         frontier = following
     return depth
 
