@@ -126,11 +126,13 @@ def test_what_is_for_one_trace_or_for_a_directory_is_refused_for_the_other(tmp_p
         ([SPEC, str(good), "--workers", "2"], "--workers and --ray share out a directory's traces"),
         ([SPEC, str(tmp_path), "--follow"], "--follow and --derivation are for one trace"),
         ([SPEC, str(tmp_path / "empty")], "no trace in it (*.jsonl, *.log)"),
+        (["missing.bas", str(tmp_path)], "missing.bas: no such file or directory"),
+        ([SPEC, str(tmp_path), "--reading", "fcfs=never"], "fcfs"),
     ]:
         (tmp_path / "empty").mkdir(exist_ok=True)
         err = io.StringIO()
         assert main(["check-trace", *argv], stdout=io.StringIO(), stderr=err) == 2
-        assert said in err.getvalue()
+        assert said in err.getvalue() and err.getvalue().count("bigactor:") == 1  # said once
 
 
 def test_ctrl_c_keeps_the_verdicts_given_and_says_how_far_it_went():

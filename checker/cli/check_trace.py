@@ -246,6 +246,11 @@ def _directory(args: Namespace) -> int:
     traces = sorted({str(p) for pattern in TRACES for p in folder.glob(pattern) if p.is_file()})
     if not traces:
         raise UserError(f"{folder}: no trace in it ({', '.join(TRACES)})")
+    # what is wrong with the spec or the readings is said once, not once per trace
+    if not Path(args.spec).exists():
+        raise UserError(f"{args.spec}: no such file or directory")
+    if Path(args.spec).suffix == ".bas":
+        load_system(args.spec, args.reading)
     workers = 1 if args.ray else min(len(traces), cores() if args.workers is None else args.workers)
     options = {
         k: v for k, v in vars(args).items() if k not in ("trace", "workers", "ray", "run", "stdout", "stderr", "stdin")
