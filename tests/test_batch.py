@@ -135,6 +135,14 @@ def test_what_is_for_one_trace_or_for_a_directory_is_refused_for_the_other(tmp_p
         assert said in err.getvalue() and err.getvalue().count("bigactor:") == 1  # said once
 
 
+def test_without_ray_a_directory_on_ray_says_how_to_have_it(tmp_path, monkeypatch):
+    recorded(tmp_path)
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray fails, as where it is not installed
+    err = io.StringIO()
+    assert main(["check-trace", SPEC, str(tmp_path), "--ray"], stdout=io.StringIO(), stderr=err) == 2
+    assert err.getvalue() == "bigactor: --ray needs Ray: pip install '.[ray]' (or pip install ray)\n"
+
+
 def test_ctrl_c_keeps_the_verdicts_given_and_says_how_far_it_went():
     command = [sys.executable, "-m", "checker", "check-trace", str(BARS), str(BARS / "logs"), "--rules", "bars"]
     run = subprocess.Popen(command, stdout=subprocess.PIPE, text=True, start_new_session=True)

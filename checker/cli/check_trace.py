@@ -39,7 +39,7 @@ from pathlib import Path
 from checker.cli.progress import ProgressLine
 from checker.engine.batch import run_batch
 from checker.engine.budget import STOPPING, stop_of
-from checker.engine.on_ray import LOCAL
+from checker.engine.on_ray import LOCAL, RayUnavailable
 from checker.engine.workers import cores
 from checker.loading import UserError, load_model, load_system, open_output, read_state_log
 from checker.reports.exploration import readings_text
@@ -277,6 +277,8 @@ def _directory(args: Namespace) -> int:
         stop = f"stopped by {stop_of(e)}"
     except MemoryError as e:  # a worker killed: the others' verdicts are kept as well
         stop = f"stopped: {e or 'out of memory'}"
+    except RayUnavailable as e:  # (when the first task is given out: nothing is done yet)
+        raise UserError(str(e)) from None
     finally:
         line.close()
     found = Counter(SUMMARY.get(c.status, "failed") for c in done)

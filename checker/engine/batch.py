@@ -115,9 +115,9 @@ def _in_order(
 
 
 def _as_ray_tasks(job: Callable[[_Item], _Result], items: Sequence[_Item], address: str, chunk: int) -> Iterator[Any]:
-    from checker.engine.on_ray import _ray, connect
+    from checker.engine.on_ray import connect, ray_module
 
-    ray = _ray()
+    ray = ray_module()
     cores = connect(address)
     task = ray.remote(num_cpus=1, max_retries=0)(_each)
     waited: set = set()  # the tasks submitted whose results are not taken yet

@@ -32,7 +32,8 @@ class RayUnavailable(Exception):
     """Ray is not installed, or the cluster cannot be reached: the reason, in words."""
 
 
-def _ray() -> Any:
+def ray_module() -> Any:
+    """Ray, imported where it is used (RayUnavailable, saying how to install it, where it is not)."""
     try:
         import ray
     except ImportError:
@@ -43,7 +44,7 @@ def _ray() -> Any:
 def connect(address: str) -> int:
     """Join the Ray cluster at ``address`` (or start a local instance: ``LOCAL``), once
     per process; the CPUs it offers."""
-    ray = _ray()
+    ray = ray_module()
     if not ray.is_initialized():
         try:
             ray.init(
@@ -69,7 +70,7 @@ class RayActors:
     here = None  # every worker is an actor: none is the explorer's process
 
     def __init__(self, ts: Model, workers: int | None, config_key: Callable[[Any], Hashable], address: str) -> None:
-        self.ray = ray = _ray()
+        self.ray = ray = ray_module()
         cpus = connect(address)
         self.workers = workers or cpus
         self.ts = ts
