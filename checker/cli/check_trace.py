@@ -37,10 +37,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from checker.cli.progress import ProgressLine
-from checker.engine.batch import run_batch
-from checker.engine.budget import STOPPING, stop_of
-from checker.engine.on_ray import LOCAL, RayUnavailable
-from checker.engine.workers import cores
 from checker.loading import UserError, load_model, load_system, open_output, read_state_log
 from checker.reports.exploration import readings_text
 from checker.reports.trace_verdicts import step_line, verdict_lines
@@ -240,6 +236,12 @@ def check_one(options: dict[str, object], trace: str) -> Checked:
 
 
 def _directory(args: Namespace) -> int:
+    # (the workers' modules, for a directory only: checking one trace starts without them)
+    from checker.engine.batch import run_batch
+    from checker.engine.budget import STOPPING, stop_of
+    from checker.engine.on_ray import RayUnavailable
+    from checker.engine.workers import cores
+
     if args.follow or args.derivation:
         raise UserError("--follow and --derivation are for one trace, not a directory of them")
     folder = Path(args.trace)
@@ -281,6 +283,20 @@ def _directory(args: Namespace) -> int:
         raise UserError(str(e)) from None
     finally:
         line.close()
+    _report(args, traces, done, stop, workers, time.monotonic() - started)
+    if stop is not None:
+        return 3
+    statuses = {c.status for c in done}
+    return next((s for s in WORST if s in statuses), 0)
+
+
+def _report(
+    args: Namespace, traces: list[str], done: list[Checked], stop: str | None, workers: int, seconds: float
+) -> None:
+    """A directory's count (after its traces' lines), or its JSON."""
+    from checker.engine.on_ray import LOCAL
+
+    out, folder = args.stdout, Path(args.trace)
     found = Counter(SUMMARY.get(c.status, "failed") for c in done)
     counts = {name: found[name] for name in [*SUMMARY.values(), "failed"] if found[name]}
     where = (
@@ -288,7 +304,6 @@ def _directory(args: Namespace) -> int:
         if args.ray
         else f"on {plural(workers, 'worker')}"
     )
-    seconds = time.monotonic() - started
     if args.json:
         shown = [_trace_json(c) for c in done]
         summary = {"traces": len(traces), "checked": len(done), **counts, "seconds": round(seconds, 3)}
@@ -309,10 +324,6 @@ def _directory(args: Namespace) -> int:
             f"{tally or 'none checked'}{stopped}",
             file=out,
         )
-    if stop is not None:
-        return 3
-    statuses = {c.status for c in done}
-    return next((s for s in WORST if s in statuses), 0)
 
 
 def _trace_lines(checked: Checked, folder: Path) -> list[str]:

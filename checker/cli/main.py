@@ -593,17 +593,17 @@ def main(argv: Sequence[str] | None = None, stdout=None, stderr=None, stdin=None
     except SystemExit as e:  # argparse has printed the usage error or the help
         return int(e.code or 0)
     args.stdout, args.stderr, args.stdin = Printable(stdout), Printable(stderr), stdin
-    limit_inputs(args.max_input * 1024 * 1024)
-    # A spec's numbers are the user's, however long they grow (Python guards int↔text
-    # conversion at 4300 digits against hostile input; a spec is not that).
-    sys.set_int_max_str_digits(0)
     return run_command(args, stderr, for_good=process)
 
 
 def run_command(args: argparse.Namespace, stderr: TextIO, *, for_good: bool = False) -> int:
     """The command ``args`` names, run: its exit status, and its errors said on
     ``stderr`` as the command line says them (a directory's traces are each checked so,
-    in a worker).  ``for_good``: the process ends with the command."""
+    in a worker, a Ray task's process too).  ``for_good``: the process ends with the command."""
+    limit_inputs(args.max_input * 1024 * 1024)
+    # A spec's numbers are the user's, however long they grow (Python guards int↔text
+    # conversion at 4300 digits against hostile input; a spec is not that).
+    sys.set_int_max_str_digits(0)
     try:
         with stoppable(for_good=for_good):
             return args.run(args)
